@@ -1,0 +1,403 @@
+"""The data objects every job passes around: validated, immutable, SI units.
+
+A reader turns a file into one of these; fitters take them; scripts can also
+build them from their own arrays::
+
+    frf = afmid.FrequencyResponse(freq=f_hz, response=h, coherence=gamma2)
+"""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import numpy as np
+import pandas as pd
+
+from .errors import DataError
+from .plotting import get_axes
+
+MIN_POINTS = 5
+APPROACH, RETRACT = "approach", "retract"
+
+
+def _frozen_array(values, name: str, source, *, dtype=float) -> np.ndarray:
+    try:
+        arr = np.array(values, dtype=dtype, copy=True)
+    except (TypeError, ValueError) as exc:
+        raise DataError(f"{name} is not numeric ({exc})", source=source) from None
+    if arr.ndim != 1:
+        raise DataError(f"{name} must be one-dimensional, got shape {arr.shape}",
+                        source=source)
+    if not np.all(np.isfinite(arr)):
+        bad = int(np.flatnonzero(~np.isfinite(arr))[0])
+        raise DataError(f"{name} has a non-finite value ({arr[bad]}) at index {bad}",
+                        source=source)
+    arr.setflags(write=False)
+    return arr
+
+
+def _same_length(source, **arrays) -> int:
+    lengths = {name: len(a) for name, a in arrays.items() if a is not None}
+    if len(set(lengths.values())) > 1:
+        raise DataError(f"arrays differ in length: {lengths}", source=source)
+    n = next(iter(lengths.values()))
+    if n < MIN_POINTS:
+        raise DataError(f"only {n} points; at least {MIN_POINTS} are needed", source=source)
+    return n
+
+
+def _strictly_increasing(freq: np.ndarray, source) -> None:
+    if freq[0] < 0:
+        raise DataError(f"negative frequency {freq[0]} Hz", source=source)
+    steps = np.diff(freq)
+    if np.any(steps <= 0):
+        i = int(np.flatnonzero(steps <= 0)[0])
+        what = "repeated" if steps[i] == 0 else "decreasing"
+        raise DataError(f"frequency is not strictly increasing: {what} value "
+                        f"{freq[i + 1]} Hz at index {i + 1}", source=source)
+
+
+def _positive_or_none(value, name, source):
+    if value is None:
+        return None
+    value = float(value)
+    if not np.isfinite(value) or value <= 0:
+        raise DataError(f"{name} must be a positive finite number, got {value}", source=source)
+    return value
+
+
+def _freeze_meta(meta) -> MappingProxyType:
+    return MappingProxyType(dict(meta or {}))
+
+
+class _DataObject:
+    """Common behaviour: immutability, `.meta`, `.source`, repr."""
+
+    __slots__ = ("_meta",)
+
+    def __setattr__(self, name, value):
+        if hasattr(self, "_meta"):
+            raise AttributeError(f"{type(self).__name__} is immutable")
+        object.__setattr__(self, name, value)
+
+    @property
+    def meta(self) -> MappingProxyType:
+        """Source file, detected columns and units, instrument metadata, warnings."""
+        return self._meta
+
+    @property
+    def source(self):
+        return self._meta.get("source")
+
+    def with_meta(self, **updates):
+        """A copy whose ``.meta`` has these entries added or replaced."""
+        clone = object.__new__(type(self))
+        for cls in type(self).__mro__:
+            for slot in getattr(cls, "__slots__", ()):
+                if slot != "_meta" and hasattr(self, slot):
+                    object.__setattr__(clone, slot, getattr(self, slot))
+        object.__setattr__(clone, "_meta", _freeze_meta({**self._meta, **updates}))
+        return clone
+
+    def __repr__(self) -> str:
+        src = f" from {self.source}" if self.source else ""
+        return f"<{type(self).__name__} {len(self)} points{src}>"
+
+
+class Segment(_DataObject):
+    """One approach or retract sweep of a force curve.
+
+    ``z`` is the piezo extension toward the sample (m, increasing on approach).
+    The cantilever signal is given in exactly one form: ``deflection`` (m),
+    ``deflection_volts`` (V, photodiode) or ``force`` (N); the other forms
+    follow from ``invols`` (m/V) and ``spring_constant`` (N/m) when known.
+    """
+
+    __slots__ = ("name", "z", "time", "_signal", "_signal_unit",
+                 "spring_constant", "invols")
+
+    def __init__(self, z, deflection=None, *, deflection_volts=None, force=None,
+                 time=None, name=APPROACH, spring_constant=None, invols=None, meta=None):
+        source = (meta or {}).get("source")
+        given = {"deflection": deflection, "deflection_volts": deflection_volts,
+                 "force": force}
+        given = {k: v for k, v in given.items() if v is not None}
+        if len(given) != 1:
+            raise DataError("give exactly one of deflection (m), deflection_volts (V) or "
+                            f"force (N) for the {name} segment; got {sorted(given) or 'none'}",
+                            source=source)
+        (kind, signal), = given.items()
+        self.name = str(name)
+        self.z = _frozen_array(z, f"{name} z", source)
+        self._signal = _frozen_array(signal, f"{name} {kind}", source)
+        self.time = None if time is None else _frozen_array(time, f"{name} time", source)
+        _same_length(source, z=self.z, signal=self._signal, time=self.time)
+        self._signal_unit = {"deflection": "m", "deflection_volts": "V", "force": "N"}[kind]
+        self.spring_constant = _positive_or_none(spring_constant, "spring constant", source)
+        self.invols = _positive_or_none(invols, "InvOLS", source)
+        self._meta = _freeze_meta(meta)
+
+    def __len__(self) -> int:
+        return len(self.z)
+
+    @property
+    def signal_unit(self) -> str:
+        """How the file stored the cantilever signal: 'm', 'V' or 'N'."""
+        return self._signal_unit
+
+    def _need(self, value, what):
+        if value is None:
+            raise DataError(f"the {self.name} segment's deflection is stored in "
+                            f"{self._signal_unit}; {what} is needed to convert it",
+                            source=self.source)
+        return value
+
+    @property
+    def deflection(self) -> np.ndarray:
+        """Cantilever deflection (m)."""
+        if self._signal_unit == "m":
+            return self._signal
+        if self._signal_unit == "V":
+            return self._signal * self._need(self.invols, "the InvOLS (invols=, m/V)")
+        return self._signal / self._need(self.spring_constant,
+                                         "the spring constant (spring_constant=, N/m)")
+
+    @property
+    def deflection_volts(self) -> np.ndarray:
+        """Photodiode signal (V)."""
+        if self._signal_unit == "V":
+            return self._signal
+        return self.deflection / self._need(self.invols, "the InvOLS (invols=, m/V)")
+
+    @property
+    def force(self) -> np.ndarray:
+        """Force on the cantilever (N), positive when pushed away from the sample."""
+        if self._signal_unit == "N":
+            return self._signal
+        return self.deflection * self._need(self.spring_constant,
+                                            "the spring constant (spring_constant=, N/m)")
+
+    def calibrated(self, *, spring_constant=None, invols=None) -> "Segment":
+        """The same measurement with other calibration constants (signal kept as stored)."""
+        kwargs = {{"m": "deflection", "V": "deflection_volts", "N": "force"}[self._signal_unit]:
+                  self._signal}
+        return Segment(self.z, time=self.time, name=self.name,
+                       spring_constant=spring_constant, invols=invols,
+                       meta=self._meta, **kwargs)
+
+    def to_frame(self) -> pd.DataFrame:
+        cols = {"z_m": self.z}
+        if self.time is not None:
+            cols = {"time_s": self.time, **cols}
+        for label, attr in (("deflection_m", "deflection"), ("deflection_V", "deflection_volts"),
+                            ("force_N", "force")):
+            try:
+                cols[label] = getattr(self, attr)
+            except DataError:
+                pass
+        return pd.DataFrame(cols)
+
+
+class ForceCurve(_DataObject):
+    """A force-displacement curve: approach and/or retract :class:`Segment`."""
+
+    __slots__ = ("approach", "retract", "spring_constant", "invols")
+
+    def __init__(self, approach=None, retract=None, *, spring_constant=None, invols=None,
+                 meta=None):
+        source = (meta or {}).get("source")
+        if approach is None and retract is None:
+            raise DataError("a force curve needs an approach or a retract segment",
+                            source=source)
+        self.spring_constant = _positive_or_none(spring_constant, "spring constant", source)
+        self.invols = _positive_or_none(invols, "InvOLS", source)
+        self.approach = self._adopt(approach, APPROACH, source)
+        self.retract = self._adopt(retract, RETRACT, source)
+        self._meta = _freeze_meta(meta)
+
+    def _adopt(self, segment, name, source):
+        if segment is None:
+            return None
+        if not isinstance(segment, Segment):
+            raise DataError(f"{name} must be a Segment, got {type(segment).__name__}",
+                            source=source)
+        seg = segment.calibrated(spring_constant=self.spring_constant, invols=self.invols)
+        object.__setattr__(seg, "name", name)
+        if source is not None and seg.source is None:
+            object.__setattr__(seg, "_meta", _freeze_meta({**seg.meta, "source": source}))
+        return seg
+
+    @property
+    def segments(self) -> list[Segment]:
+        return [s for s in (self.approach, self.retract) if s is not None]
+
+    def __len__(self) -> int:
+        return sum(len(s) for s in self.segments)
+
+    def with_calibration(self, *, spring_constant=None, invols=None) -> "ForceCurve":
+        """A copy with a new spring constant and/or InvOLS.
+
+        A deflection stored in metres was made with the file's InvOLS, so a new
+        InvOLS rescales it by new/old (``meta['invols_file']`` keeps the old);
+        a force stored in newtons is rescaled likewise, and a new spring
+        constant keeps the measured deflection (force/old k) and changes the force.
+        """
+        meta = dict(self._meta)
+        segments = [self._recalibrated(seg, spring_constant, invols) for seg in self.segments]
+        if invols is not None and self.invols is not None:
+            meta.setdefault("invols_file", self.invols)
+        if spring_constant is not None and self.spring_constant is not None:
+            meta.setdefault("spring_constant_file", self.spring_constant)
+        by_name = {s.name: s for s in segments}
+        return ForceCurve(by_name.get(APPROACH), by_name.get(RETRACT),
+                          spring_constant=spring_constant or self.spring_constant,
+                          invols=invols or self.invols, meta=meta)
+
+    def _recalibrated(self, seg: Segment, spring_constant, invols) -> Segment:
+        signal, unit = seg._signal, seg.signal_unit
+        if spring_constant is not None and unit == "N" and self.spring_constant is not None:
+            signal, unit = signal / self.spring_constant, "m"
+        if invols is not None and unit != "V" and self.invols is not None:
+            signal = signal * (float(invols) / self.invols)
+        key = {"m": "deflection", "V": "deflection_volts", "N": "force"}[unit]
+        return Segment(seg.z, time=seg.time, name=seg.name, meta=seg.meta, **{key: signal})
+
+    def to_frame(self) -> pd.DataFrame:
+        frames = [s.to_frame().assign(segment=s.name) for s in self.segments]
+        return pd.concat(frames, ignore_index=True)
+
+    def plot(self, ax=None):
+        ax = get_axes(ax)
+        for seg in self.segments:
+            try:
+                y, label = seg.force * 1e9, "force (nN)"
+            except DataError:
+                try:
+                    y, label = seg.deflection * 1e9, "deflection (nm)"
+                except DataError:
+                    y, label = seg.deflection_volts, "deflection (V)"
+            ax.plot(seg.z * 1e6, y, label=seg.name)
+        ax.set_xlabel("z piezo extension (µm)")
+        ax.set_ylabel(label)
+        ax.legend()
+        return ax
+
+
+class FrequencyResponse(_DataObject):
+    """A measured frequency response: ``freq`` (Hz), complex ``response``, optional coherence."""
+
+    __slots__ = ("freq", "response", "coherence")
+
+    def __init__(self, freq, response, coherence=None, *, meta=None):
+        source = (meta or {}).get("source")
+        self.freq = _frozen_array(freq, "frequency", source)
+        self.response = _frozen_array(response, "response", source, dtype=complex)
+        self.coherence = (None if coherence is None
+                          else _frozen_array(coherence, "coherence", source))
+        _same_length(source, freq=self.freq, response=self.response, coherence=self.coherence)
+        _strictly_increasing(self.freq, source)
+        if self.coherence is not None and (np.any(self.coherence < 0)
+                                           or np.any(self.coherence > 1 + 1e-9)):
+            raise DataError("coherence must lie between 0 and 1", source=source)
+        self._meta = _freeze_meta(meta)
+
+    def __len__(self) -> int:
+        return len(self.freq)
+
+    @property
+    def magnitude(self) -> np.ndarray:
+        return np.abs(self.response)
+
+    @property
+    def phase(self) -> np.ndarray:
+        """Unwrapped phase (rad)."""
+        return np.unwrap(np.angle(self.response))
+
+    def to_frame(self) -> pd.DataFrame:
+        df = pd.DataFrame({"freq_Hz": self.freq, "real": self.response.real,
+                           "imag": self.response.imag, "magnitude": self.magnitude,
+                           "phase_rad": self.phase})
+        if self.coherence is not None:
+            df["coherence"] = self.coherence
+        return df
+
+    def plot(self, ax=None):
+        ax_mag, ax_ph = get_axes(ax, nrows=2)
+        ax_mag.loglog(self.freq, self.magnitude)
+        ax_mag.set_ylabel("|H|")
+        ax_ph.semilogx(self.freq, np.degrees(self.phase))
+        ax_ph.set_ylabel("phase (deg)")
+        ax_ph.set_xlabel("frequency (Hz)")
+        return [ax_mag, ax_ph]
+
+
+class CreepTrace(_DataObject):
+    """A step-response record of the scanner: ``t`` (s), command ``u``, displacement ``y`` (m).
+
+    ``u`` is the command in volts, or in metres (``u_unit='m'``) when the
+    instrument records it as the nominal piezo extension.
+    """
+
+    __slots__ = ("t", "u", "y", "u_unit")
+
+    def __init__(self, t, u, y, *, u_unit="V", meta=None):
+        source = (meta or {}).get("source")
+        self.t = _frozen_array(t, "time", source)
+        self.u = _frozen_array(u, "command u", source)
+        self.y = _frozen_array(y, "displacement y", source)
+        _same_length(source, t=self.t, u=self.u, y=self.y)
+        if np.any(np.diff(self.t) <= 0):
+            i = int(np.flatnonzero(np.diff(self.t) <= 0)[0]) + 1
+            raise DataError(f"time is not strictly increasing at index {i}", source=source)
+        if u_unit not in ("V", "m"):
+            raise DataError(f"u_unit must be 'V' or 'm', got {u_unit!r}", source=source)
+        self.u_unit = u_unit
+        self._meta = _freeze_meta(meta)
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    def to_frame(self) -> pd.DataFrame:
+        return pd.DataFrame({"t_s": self.t, f"u_{self.u_unit}": self.u, "y_m": self.y})
+
+    def plot(self, ax=None):
+        ax = get_axes(ax)
+        ax.plot(self.t, self.y * 1e9)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("displacement (nm)")
+        return ax
+
+
+class ThermalSpectrum(_DataObject):
+    """A one-sided power spectral density: ``freq`` (Hz), ``psd`` in ``unit``.
+
+    ``unit`` is 'V^2/Hz' (photodiode) or 'm^2/Hz' (calibrated deflection).
+    """
+
+    __slots__ = ("freq", "psd", "unit")
+
+    def __init__(self, freq, psd, *, unit="V^2/Hz", meta=None):
+        source = (meta or {}).get("source")
+        self.freq = _frozen_array(freq, "frequency", source)
+        self.psd = _frozen_array(psd, "PSD", source)
+        _same_length(source, freq=self.freq, psd=self.psd)
+        _strictly_increasing(self.freq, source)
+        if np.any(self.psd < 0):
+            raise DataError("a power spectral density cannot be negative", source=source)
+        if unit not in ("V^2/Hz", "m^2/Hz"):
+            raise DataError(f"unit must be 'V^2/Hz' or 'm^2/Hz', got {unit!r}", source=source)
+        self.unit = unit
+        self._meta = _freeze_meta(meta)
+
+    def __len__(self) -> int:
+        return len(self.freq)
+
+    def to_frame(self) -> pd.DataFrame:
+        return pd.DataFrame({"freq_Hz": self.freq, f"psd_{self.unit}": self.psd})
+
+    def plot(self, ax=None):
+        ax = get_axes(ax)
+        ax.loglog(self.freq[self.freq > 0], self.psd[self.freq > 0])
+        ax.set_xlabel("frequency (Hz)")
+        ax.set_ylabel(f"PSD ({self.unit})")
+        return ax

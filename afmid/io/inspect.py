@@ -1,0 +1,90 @@
+"""What a reader made of a file: the report behind ``afmid inspect``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..data import CreepTrace, ForceCurve, FrequencyResponse, ThermalSpectrum
+from ..errors import DataError
+from .recipes import load
+
+_CALIBRATION = ("spring_constant", "invols", "temperature", "sample_rate",
+                "position_x", "position_y", "grid_index_x", "grid_index_y")
+
+
+def _range(values) -> list[float]:
+    return [float(np.min(values)), float(np.max(values))]
+
+
+def describe(obj) -> dict:
+    """A JSON-ready summary of one data object."""
+    meta = obj.meta
+    out = {"type": type(obj).__name__, "points": len(obj),
+           "columns": meta.get("columns", {}),
+           "calibration": {k: meta[k] for k in _CALIBRATION if meta.get(k) is not None},
+           "header_items": len(meta.get("header", {})),
+           "warnings": list(meta.get("warnings", []))}
+    if isinstance(obj, ForceCurve):
+        out["segments"] = [{"name": s.name, "points": len(s), "signal": s.signal_unit,
+                            "z_range_m": _range(s.z)} for s in obj.segments]
+        out["z_convention"] = meta.get("z_convention")
+    elif isinstance(obj, (FrequencyResponse, ThermalSpectrum)):
+        out["freq_range_hz"] = _range(obj.freq)
+        if isinstance(obj, ThermalSpectrum):
+            out["psd_unit"] = obj.unit
+        else:
+            out["response_unit"] = meta.get("response_unit")
+            out["coherence"] = obj.coherence is not None
+    elif isinstance(obj, CreepTrace):
+        out["duration_s"] = float(obj.t[-1] - obj.t[0])
+        out["u_unit"] = obj.u_unit
+    return out
+
+
+def inspect_file(path, kind=None, **options) -> dict:
+    """Report for one file; a file afmid cannot read gives ``ok: False`` and the reason.
+
+    ``options`` are the readers' overrides (``columns=``, ``units=``).
+    """
+    report = {"file": str(path)}
+    try:
+        recipe, objects = load(Path(path), kind, **options)
+    except DataError as exc:
+        return {**report, "ok": False, "error": str(exc)}
+    first = objects[0]
+    report.update(ok=True, recipe=recipe.name, format=first.meta.get("format", recipe.description),
+                  kind=first.meta.get("kind", kind), records=len(objects),
+                  record=describe(first))
+    if len(objects) > 1:
+        report["record_sources"] = sorted({str(o.meta.get("source")) for o in objects})[:5]
+    return report
+
+
+def format_report(report: dict) -> str:
+    """Human-readable text of :func:`inspect_file`'s report."""
+    if not report["ok"]:
+        return f"{report['file']}\n  cannot read: {report['error']}"
+    rec = report["record"]
+    lines = [report["file"],
+             f"  kind: {report['kind']}   format: {report['format']}   recipe: {report['recipe']}",
+             f"  records: {report['records']}   points (first): {rec['points']}"]
+    for role, col in rec["columns"].items():
+        unit = col.get("unit") or "-"
+        si = f" -> {col['si_unit']}" if col.get("si_unit") and col.get("si_unit") != unit else ""
+        lines.append(f"  column {role:>20}: {col.get('column')!s:<32} [{unit}{si}]")
+    for seg in rec.get("segments", []):
+        lo, hi = seg["z_range_m"]
+        lines.append(f"  segment {seg['name']:>8}: {seg['points']} points, signal in "
+                     f"{seg['signal']}, z {lo * 1e6:.4g}..{hi * 1e6:.4g} µm")
+    for key in ("freq_range_hz", "duration_s", "psd_unit", "response_unit", "u_unit"):
+        if key in rec:
+            lines.append(f"  {key}: {rec[key]}")
+    if rec["calibration"]:
+        lines.append("  metadata: " + ", ".join(f"{k}={v:.6g}" if isinstance(v, float)
+                                                else f"{k}={v}"
+                                                for k, v in rec["calibration"].items()))
+    lines.append(f"  header items kept: {rec['header_items']}")
+    lines.extend(f"  warning: {w}" for w in rec["warnings"])
+    return "\n".join(lines)

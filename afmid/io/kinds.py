@@ -1,0 +1,381 @@
+"""Turn a sniffed :class:`~afmid.io.table.Table` into afmid data objects.
+
+One function per kind of measurement; each maps the columns (see
+:mod:`afmid.io.columns`), converts to SI and records what it did in ``.meta``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..data import (APPROACH, MIN_POINTS, RETRACT, CreepTrace, ForceCurve,
+                    FrequencyResponse, Segment, ThermalSpectrum)
+from ..errors import DataError
+from ..units import parse_unit
+from .columns import (Role, column_values, list_columns, map_columns, name_matches,
+                      normalise_name, segment_prefix)
+from .metadata import recognise
+from .table import Block, Table
+
+_FREQ = Role("freq", (r"f", r"freq", r"frequency", r"frequencies", r"freq hz", r"omega", r"w"),
+             ("frequency", "angular_frequency"), by_unit=("frequency", "angular_frequency"),
+             required=False, exclude=("fit", "shift", "center", "centre", "resonance"))
+_CENTER = Role("center_frequency", (r"cent(er|re) frequency", r"carrier frequency"),
+               ("frequency",), required=False)
+_SHIFT = Role("frequency_shift", (r"frequency shift", r"df", r"delta f"), ("frequency",),
+              required=False)
+
+FORCE_ROLES = [
+    Role("z", (r"z", r"height", r"height \(measured\)", r"height \(piezo\)", r"z ?sens(e|or)?",
+               r"zsnsr", r"piezo", r"piezo (position|extension|height)", r"z (position|piezo|"
+               r"extension|rel|height|sensor)", r"extension", r"ramp", r"distance",
+               r"measured height", r"capacitive sensor height", r"zpiezo"), ("length",)),
+    Role("deflection", (r"v?deflection", r"defl", r"dfl", r"cantilever", r"cantilever deflection",
+                        r"vertical deflection", r"deflection error", r"tip deflection",
+                        r"vdefl", r"t b", r"tb", r"top bottom", r"top minus bottom",
+                        r"vertical", r"a b"), ("length", "voltage"), required=False),
+    Role("force", (r"force", r"load", r"tip force"), ("force",), by_unit=("force",),
+         required=False),
+    Role("time", (r"t", r"time", r"seconds", r"segment time", r"series time"), ("time",),
+         by_unit=("time",), required=False),
+    Role("segment", (r"segment", r"segment index", r"segment number"), ("dimensionless",),
+         required=False),
+]
+FRF_ROLES = [
+    _FREQ, _CENTER, _SHIFT,
+    Role("real", (r"re", r"real", r"real part", r"re h", r"h real", r"real h"), ("*",),
+         required=False),
+    Role("imag", (r"im", r"imag", r"imaginary", r"imaginary part", r"im h", r"h imag",
+                  r"imag h"), ("*",), required=False),
+    Role("magnitude", (r"mag", r"magnitude", r"amplitude", r"amp", r"gain", r"abs",
+                       r"\|h\|", r"h", r"response", r"modulus", r"magnitude db", r"gain db"),
+         ("*",), by_unit=("gain_db",), required=False),
+    Role("phase", (r"phase", r"ph", r"angle", r"arg", r"phi", r"phase shift"),
+         ("angle", "dimensionless"), by_unit=("angle",), required=False),
+    Role("coherence", (r"coh", r"coherence", r"gamma2", r"gamma\^2", r"gamma squared"),
+         ("dimensionless",), required=False),
+]
+CREEP_ROLES = [
+    Role("t", (r"t", r"time", r"seconds", r"segment time", r"series time"), ("time",),
+         by_unit=("time",)),
+    Role("u", (r"u", r"input", r"command", r"voltage", r"drive", r"setpoint", r"piezo voltage",
+               r"v ?in", r"excitation", r"height \(piezo\)", r"demand", r"control"),
+         ("voltage", "length"), by_unit=("voltage",)),
+    Role("y", (r"y", r"output", r"sensor", r"displacement", r"position", r"height",
+               r"height \(measured\)", r"z", r"measured", r"measured height", r"z sensor"),
+         ("length",), by_unit=("length",)),
+]
+THERMAL_ROLES = [
+    _FREQ,
+    Role("psd", (r"psd", r"power", r"power spectral density", r"spectral density",
+                 r"amplitude spectral density", r"asd", r"vertical deflection", r"deflection",
+                 r"spectrum", r"noise", r"thermal", r"vdeflection", r"density", r"amplitude",
+                 r"spectrum fft"),
+         ("psd_voltage", "psd_length", "asd_voltage", "asd_length"),
+         by_unit=("psd_voltage", "psd_length", "asd_voltage", "asd_length")),
+]
+
+
+# ----------------------------------------------------------------- shared
+def base_meta(table: Table, kind: str, mapping: dict, extra_warnings=()) -> dict:
+    constants, header, warnings = recognise(table.meta)
+    meta = {"source": table.source, "kind": kind, "format": table.describe(),
+            "columns": {r: m.describe() for r, m in mapping.items()},
+            "header": header, **constants,
+            "warnings": list(table.warnings) + warnings + list(extra_warnings)}
+    return meta
+
+
+def _single_block(table: Table, kind: str) -> Block:
+    if len(table.blocks) == 1:
+        return table.blocks[0]
+    widths = {b.data.shape[1] for b in table.blocks}
+    names = {tuple(c.label for c in b.columns) for b in table.blocks}
+    if len(widths) == 1 and len(names) == 1:
+        data = np.vstack([b.data for b in table.blocks])
+        first = table.blocks[0]
+        table.warnings.append(f"{len(table.blocks)} data blocks with the same columns joined")
+        return Block(first.columns, data, first.first_line, table.blocks[-1].last_line)
+    lines = ", ".join(f"lines {b.first_line}-{b.last_line}" for b in table.blocks)
+    raise DataError(f"{len(table.blocks)} data blocks with different columns ({lines}); a "
+                    f"{kind} file holds one table", source=table.source)
+
+
+def _unit_warning(mapped, default: str, warnings: list) -> str:
+    if mapped.unit is None:
+        warnings.append(f"column {mapped.column.label or mapped.column.index!r} "
+                        f"({mapped.role}) has no unit: taken as {default}")
+    return default
+
+
+# ----------------------------------------------------------------- FRF
+def _frequency(mapping, data, source, warnings) -> np.ndarray:
+    if "freq" in mapping:
+        m = mapping["freq"]
+        f = column_values(m, data, default_unit=_unit_warning(m, "Hz", warnings))
+        return f / (2 * np.pi) if m.unit.quantity == "angular_frequency" else f
+    if "center_frequency" in mapping and "frequency_shift" in mapping:
+        return (column_values(mapping["center_frequency"], data, default_unit="Hz")
+                + column_values(mapping["frequency_shift"], data, default_unit="Hz"))
+    raise DataError("no frequency column found (looked for freq/frequency/f or a unit of "
+                    "Hz, kHz, rad/s); pass columns={'freq': NAME_OR_INDEX}", source=source)
+
+
+def _phase(mapped, data, warnings) -> np.ndarray:
+    raw = data[:, mapped.column.index]
+    if mapped.unit is None or mapped.unit.quantity == "dimensionless":
+        deg = np.nanmax(np.abs(raw)) > 2 * np.pi + 0.1
+        unit = "deg" if deg else "rad"
+        warnings.append(f"phase column {mapped.column.label!r} has no unit: its range says {unit}")
+        mapped.unit = parse_unit(unit)
+    return mapped.unit.to_si(raw)
+
+
+def frf_from_table(table: Table, *, columns=None, units=None) -> FrequencyResponse:
+    block = _single_block(table, "frequency-response")
+    mapping = map_columns(block.columns, FRF_ROLES, source=table.source, overrides=columns,
+                          units=units, kind="frequency-response")
+    warnings: list[str] = []
+    data = block.data
+    freq = _frequency(mapping, data, table.source, warnings)
+    if "real" in mapping and "imag" in mapping:
+        response = (column_values(mapping["real"], data, default_unit="1")
+                    + 1j * column_values(mapping["imag"], data, default_unit="1"))
+    elif "magnitude" in mapping and "phase" in mapping:
+        magnitude = column_values(mapping["magnitude"], data, default_unit="1")
+        response = magnitude * np.exp(1j * _phase(mapping["phase"], data, warnings))
+    else:
+            raise DataError("a frequency response needs real and imaginary columns, or "
+                        f"magnitude and phase; found {list_columns(block.columns)}. Pass columns={{'freq': ..., "
+                        "'magnitude': ..., 'phase': ...}}", source=table.source)
+    coherence = (column_values(mapping["coherence"], data, default_unit="1")
+                 if "coherence" in mapping else None)
+    freq, response, coherence = _ascending(freq, response, coherence, warnings)
+    meta = base_meta(table, "frf", mapping, warnings)
+    gain_unit = mapping.get("real", mapping.get("magnitude")).unit
+    meta["response_unit"] = gain_unit.si_symbol if gain_unit else "1"
+    meta["data_lines"] = (block.first_line, block.last_line)
+    return FrequencyResponse(freq, response, coherence, meta=meta)
+
+
+def _ascending(freq, *arrays_and_warnings):
+    *arrays, warnings = arrays_and_warnings
+    if len(freq) > 1 and np.all(np.diff(freq) < 0):
+        warnings.append("frequencies are in descending order: reversed")
+        return (freq[::-1], *[None if a is None else a[::-1] for a in arrays])
+    return (freq, *arrays)
+
+
+# ----------------------------------------------------------------- thermal
+def thermal_from_table(table: Table, *, columns=None, units=None) -> ThermalSpectrum:
+    block = _single_block(table, "thermal-spectrum")
+    mapping = map_columns(block.columns, THERMAL_ROLES, source=table.source,
+                          overrides=columns, units=units, kind="thermal-spectrum")
+    warnings: list[str] = []
+    freq = _frequency(mapping, block.data, table.source, warnings)
+    psd_col = mapping["psd"]
+    if psd_col.unit is None:
+        raise DataError(f"the spectrum column {psd_col.column.label!r} has no unit; pass "
+                        "units={'psd': 'V^2/Hz'} (or m^2/Hz, V/sqrt(Hz), m/sqrt(Hz))",
+                        source=table.source)
+    values = column_values(psd_col, block.data)
+    quantity = psd_col.unit.quantity
+    if quantity.startswith("asd"):
+        values = values ** 2
+        warnings.append(f"amplitude density {psd_col.unit.text!r} squared to a PSD")
+    unit = "V^2/Hz" if quantity.endswith("voltage") else "m^2/Hz"
+    others = [c.label for c in block.columns if c.index not in
+              {m.column.index for m in mapping.values()}]
+    if others:
+        warnings.append(f"other columns not used: {others}")
+    freq, values = _ascending(freq, values, warnings)
+    meta = base_meta(table, "thermal", mapping, warnings)
+    return ThermalSpectrum(freq, values, unit=unit, meta=meta)
+
+
+# ----------------------------------------------------------------- creep
+def creep_from_table(table: Table, *, columns=None, units=None) -> CreepTrace:
+    block = _single_block(table, "creep")
+    mapping = map_columns(block.columns, CREEP_ROLES, source=table.source, overrides=columns,
+                          units=units, kind="creep")
+    warnings: list[str] = []
+    t = column_values(mapping["t"], block.data,
+                      default_unit=_unit_warning(mapping["t"], "s", warnings))
+    u = column_values(mapping["u"], block.data,
+                      default_unit=_unit_warning(mapping["u"], "V", warnings))
+    y = column_values(mapping["y"], block.data, source=table.source)
+    u_unit = "m" if mapping["u"].unit.quantity == "length" else "V"
+    if mapping["u"].unit.quantity not in ("length", "voltage"):
+        raise DataError(f"the command column {mapping['u'].column.label!r} must be in V "
+                        "(or m of nominal extension)", source=table.source)
+    meta = base_meta(table, "creep", mapping, warnings)
+    return CreepTrace(t, u, y, u_unit=u_unit, meta=meta)
+
+
+# ----------------------------------------------------------------- force curves
+def force_curve_from_table(table: Table, *, columns=None, units=None) -> ForceCurve:
+    warnings: list[str] = []
+    pieces = _force_pieces(table, columns, units, warnings)
+    mapping = pieces[0][1]
+    meta = base_meta(table, "force", mapping, warnings)
+    if any(mp is not mapping for _, mp, _ in pieces):
+        meta["columns"] = {f"{seg}.{r}": m.describe() for seg, mp, _ in pieces
+                           for r, m in mp.items()}
+    segments = {}
+    for name, mp, data in pieces:
+        segments[name] = _segment(name, mp, data, table.source)
+    return assemble_force_curve(segments.get(APPROACH), segments.get(RETRACT), meta)
+
+
+def _force_pieces(table, columns, units, warnings):
+    """[(segment name, column mapping, rows)] for every segment in the file."""
+    kw = dict(source=table.source, overrides=columns, units=units, kind="force-curve")
+    labelled = [b for b in table.blocks if b.segment in (APPROACH, RETRACT)]
+    if labelled:
+        if len(labelled) < len(table.blocks):
+            warnings.append(f"{len(table.blocks) - len(labelled)} data block(s) without a "
+                            "segment label (e.g. pauses) are not part of the curve")
+        return [(b.segment, map_columns(b.columns, FORCE_ROLES, **kw), b.data)
+                for b in labelled]
+    if len(table.blocks) == 2 and not columns:
+        warnings.append("two unlabelled data blocks: taken as approach then retract")
+        return [(name, map_columns(b.columns, FORCE_ROLES, **kw), b.data)
+                for name, b in zip((APPROACH, RETRACT), table.blocks)]
+    block = _single_block(table, "force-curve")
+    prefixed = _split_by_prefix(block, kw)
+    if prefixed:
+        return prefixed
+    mapping = map_columns(block.columns, FORCE_ROLES, **kw)
+    return _split_rows(mapping, block.data, table.source, warnings)
+
+
+def _split_by_prefix(block, kw):
+    groups: dict[str, list] = {}
+    for col in block.columns:
+        seg, _ = segment_prefix(col.name)
+        if seg:
+            groups.setdefault(seg, []).append(col)
+    if len(groups) < 2 or kw["overrides"]:
+        return None
+    pieces = []
+    for seg, cols in groups.items():
+        names = {c.index: segment_prefix(c.name)[1] for c in cols}
+        mapping = map_columns(cols, FORCE_ROLES, names=names, **kw)
+        pieces.append((seg, mapping, block.data))
+    return pieces
+
+
+def _split_rows(mapping, data, source, warnings):
+    if "segment" in mapping:
+        seg = data[:, mapping["segment"].column.index]
+        levels = list(dict.fromkeys(seg.tolist()))
+        if len(levels) > 2:
+            warnings.append(f"{len(levels)} segment values {levels}: the first is the "
+                            "approach and the last the retract; others are left out")
+        pieces = [(APPROACH, mapping, data[seg == levels[0]])]
+        if len(levels) > 1:
+            pieces.append((RETRACT, mapping, data[seg == levels[-1]]))
+        return pieces
+    z = data[:, mapping["z"].column.index]
+    split = turning_point(z)
+    if split is None:
+        return [(APPROACH, mapping, data)]
+    warnings.append(f"no segment labels: split at the turning point of z (row {split + 1})")
+    return [(APPROACH, mapping, data[:split + 1]), (RETRACT, mapping, data[split + 1:])]
+
+
+def turning_point(z: np.ndarray) -> int | None:
+    """Index of the extreme of z where the sweep reverses, or None for a one-way sweep."""
+    i_max, i_min = int(np.argmax(z)), int(np.argmin(z))
+    rise_fall = (z[i_max] - z[0]) + (z[i_max] - z[-1])
+    fall_rise = (z[0] - z[i_min]) + (z[-1] - z[i_min])
+    span = z.max() - z.min()
+    k = i_max if rise_fall >= fall_rise else i_min
+    back = min(abs(z[k] - z[0]), abs(z[k] - z[-1]))
+    if span == 0 or back < 0.05 * span or len(z) - 1 - k < MIN_POINTS:
+        return None
+    return k
+
+
+def _segment(name, mapping, data, source) -> dict:
+    if len(data) < MIN_POINTS:
+        raise DataError(f"the {name} segment has only {len(data)} rows", source=source)
+    z = column_values(mapping["z"], data, source=source)
+    time = column_values(mapping["time"], data, default_unit="s") if "time" in mapping \
+        else None
+    if "deflection" in mapping:
+        m = mapping["deflection"]
+        values = column_values(m, data, source=source)
+        key = "deflection_volts" if m.unit.quantity == "voltage" else "deflection"
+    elif "force" in mapping:
+        values = column_values(mapping["force"], data, source=source)
+        key = "force"
+    else:
+        raise DataError("no deflection or force column found (looked for deflection/defl/"
+                        "vDeflection in m or V, force/load in N); pass columns="
+                        "{'z': ..., 'deflection': ...}", source=source)
+    return {"z": z, key: values, "time": time}
+
+
+def assemble_force_curve(approach: dict | None, retract: dict | None, meta: dict, *,
+                         spring_constant=None, invols=None) -> ForceCurve:
+    """Build a ForceCurve from per-segment arrays, turning a falling 'height' into extension."""
+    approach, retract = _orient(approach, retract, meta)
+    k = spring_constant if spring_constant is not None else meta.get("spring_constant")
+    s = invols if invols is not None else meta.get("invols")
+    segs = {}
+    for name, arrays in ((APPROACH, approach), (RETRACT, retract)):
+        if arrays is not None:
+            segs[name] = Segment(name=name, meta={"source": meta.get("source")}, **arrays)
+    return ForceCurve(segs.get(APPROACH), segs.get(RETRACT), spring_constant=k, invols=s,
+                      meta=meta)
+
+
+def _orient(approach, retract, meta):
+    ref, sign = (approach, 1.0) if approach is not None else (retract, -1.0)
+    if ref is None:
+        raise DataError("the file holds no approach or retract data", source=meta.get("source"))
+    z = ref["z"]
+    n = max(len(z) // 10, 1)
+    moving_toward = sign * (np.mean(z[-n:]) - np.mean(z[:n]))
+    if moving_toward < 0:
+        meta.setdefault("warnings", []).append(
+            "z falls on approach (a height / tip-sample distance): turned into extension")
+        meta["z_convention"] = "height negated to extension"
+        for arrays in (approach, retract):
+            if arrays is not None:
+                arrays["z"] = -arrays["z"]
+    else:
+        meta["z_convention"] = "extension"
+    return approach, retract
+
+
+READERS = {"force": (force_curve_from_table, FORCE_ROLES),
+            "frf": (frf_from_table, FRF_ROLES),
+            "thermal": (thermal_from_table, THERMAL_ROLES),
+            "creep": (creep_from_table, CREEP_ROLES)}
+
+
+def detect_kind(table: Table) -> tuple[str | None, str]:
+    """(kind, '') for the kind whose reader accepts the table, else (None, the reason
+    the most plausible kind gave)."""
+    hint = " ".join(i.key + " " + i.value for i in table.meta[:40]).lower()
+    columns = table.blocks[0].columns
+
+    def plausibility(kind):
+        words = {"thermal": ("thermal", "noise"), "frf": ("sweep", "frequency response",
+                                                          "transfer function")}
+        named = any(w in hint for w in words.get(kind, ()))
+        return (named, name_matches(columns, READERS[kind][1]))
+
+    order = sorted(READERS, key=plausibility, reverse=True)
+    first_reason = ""
+    for kind in order:
+        try:
+            READERS[kind][0](table)
+            return kind, ""
+        except DataError as exc:
+            first_reason = first_reason or f"read as {kind}: {exc.reason}"
+    return None, first_reason
+
+

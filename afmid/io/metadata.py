@@ -1,0 +1,95 @@
+"""Recognise the calibration constants a file's header states, in SI units.
+
+Vendors spell them many ways ("spring constant", "springConstant", "k (N/m)",
+"Deflection Sens", "InvOLS", "settings.temperature: 25.0 ℃"); the unit may sit
+in the value, in its own field or in the key.  Unrecognised items are kept
+verbatim in ``meta['header']``.
+"""
+
+from __future__ import annotations
+
+import re
+
+from ..units import try_parse_unit
+from .table import MetaItem, split_name_unit, split_value_unit
+
+# quantity -> (normalised key spellings, expected unit quantity, SI unit when none is written)
+CALIBRATION_KEYS = {
+    "spring_constant": ({"springconstant", "k", "kc", "springconst", "forceconstant",
+                         "cantileverspringconstant", "springconstantk", "kcantilever"},
+                        "stiffness", "N/m"),
+    "invols": ({"sensitivity", "deflectionsensitivity", "invols", "deflsens",
+                "deflsensitivity", "deflectionsens", "opticalleversensitivity",
+                "invertedopticallevelsensitivity", "sens", "defl.sens"},
+               "sensitivity", None),
+    "temperature": ({"temperature", "cantilevertemperature", "temp", "sampletemperature"},
+                    "temperature", None),
+    "position_x": ({"x", "xposition", "xpos", "positionx"}, "length", "m"),
+    "position_y": ({"y", "yposition", "ypos", "positiony"}, "length", "m"),
+    "sample_rate": ({"samplerate", "samplingrate", "samplingfrequency", "fs",
+                     "sampleratehz"}, "frequency", "Hz"),
+}
+
+
+def normalise_key(key: str) -> tuple[str, str | None]:
+    """'settings.temperature' -> ('temperature', None); 'k (N/m)' -> ('k', 'N/m')."""
+    name, unit = split_name_unit(key)
+    if unit is None and "," in name:  # AFM Workshop writes 'X, um'
+        head, _, tail = name.rpartition(",")
+        if try_parse_unit(tail.strip()) is not None and tail.strip():
+            name, unit = head, tail.strip()
+    name = re.split(r"[.>:]", name.strip().rstrip(":"))[-1] or name
+    return re.sub(r"[^a-z0-9]", "", name.lower()), unit
+
+
+def _default_unit(quantity: str, value: float) -> tuple[str, str | None]:
+    if quantity == "invols":
+        return ("m/V", None) if value < 1e-3 else (
+            "nm/V", f"InvOLS {value:g} written without a unit: taken as nm/V")
+    if quantity == "temperature":
+        return ("degC", f"temperature {value:g} written without a unit: taken as °C") \
+            if value < 150 else ("K", None)
+    return CALIBRATION_KEYS[quantity][2], None
+
+
+def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
+    """Return (calibration constants in SI, raw header dict, warnings)."""
+    found: dict[str, float] = {}
+    origin: dict[str, str] = {}
+    header: dict[str, str] = {}
+    warnings: list[str] = []
+    for item in items:
+        text = f"{item.value} {item.unit}" if item.unit else item.value
+        header.setdefault(item.key, text.strip())
+        key, key_unit = normalise_key(item.key)
+        quantity = next((q for q, (spellings, _, _) in CALIBRATION_KEYS.items()
+                         if key in spellings), None)
+        if quantity is None:
+            continue
+        value, unit_text = split_value_unit(item.value)
+        if value is None:
+            continue
+        unit_text = (item.unit or unit_text or key_unit or "").strip().strip("[]()").strip()
+        note = None
+        if not unit_text:
+            unit_text, note = _default_unit(quantity, value)
+        unit = try_parse_unit(unit_text)
+        expected = CALIBRATION_KEYS[quantity][1]
+        if unit is None or unit.quantity != expected:
+            warnings.append(f"line {item.line}: {item.key} = {text.strip()!r} is not a "
+                            f"{expected}; ignored")
+            continue
+        si = float(unit.to_si(value))
+        if quantity in found:
+            if abs(si - found[quantity]) > 1e-9 * abs(found[quantity]):
+                warnings.append(f"line {item.line}: {item.key} = {text.strip()!r} conflicts "
+                                f"with {origin[quantity]}; the first is used")
+            continue
+        if note:
+            warnings.append(f"line {item.line}: {note}")
+        if si <= 0:
+            warnings.append(f"line {item.line}: {item.key} = {si:g} is not positive; ignored")
+            continue
+        found[quantity] = si
+        origin[quantity] = f"{item.key} = {text.strip()!r} (line {item.line})"
+    return found, header, warnings

@@ -1,0 +1,447 @@
+"""Sniffing of delimited text exports: encoding, delimiter, decimal mark,
+metadata lines, header rows with units, and one or more numeric data blocks.
+
+The result, a :class:`Table`, knows nothing of force curves or spectra; the
+per-kind readers map its columns to quantities.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import DataError
+
+COMMENT_MARKS = ("#", "%", "//", "!")
+_NUMERIC_START = re.compile(r"^\s*[-+]?(\d|\.\d|nan\b|inf)", re.IGNORECASE)
+_KEY_VALUE = re.compile(r"^\s*([^:=\t;]*[^:=\t;\s0-9.+-][^:=\t;]*?)\s*[:=]\s*(.*)$")
+
+DELIMITERS = {"tab": "\t", "semicolon": ";", "comma": ",", "whitespace": None}
+
+
+@dataclass
+class Column:
+    """One column of a data block: its header text split into name and unit."""
+
+    index: int
+    name: str
+    unit: str | None = None
+    unparsed_unit: str | None = None   # a trailing '(...)' that is no unit afmid knows
+
+    @property
+    def label(self) -> str:
+        return f"{self.name} ({self.unit})" if self.unit else self.name
+
+
+@dataclass
+class MetaItem:
+    key: str
+    value: str
+    unit: str | None
+    line: int
+
+
+@dataclass
+class Block:
+    """A run of numeric rows with the same number of columns."""
+
+    columns: list[Column]
+    data: np.ndarray
+    first_line: int
+    last_line: int
+    segment: str | None = None
+    section: str | None = None
+
+    @property
+    def n_rows(self) -> int:
+        return self.data.shape[0]
+
+
+@dataclass
+class Table:
+    source: str
+    encoding: str
+    delimiter: str
+    decimal: str
+    meta: list[MetaItem] = field(default_factory=list)
+    blocks: list[Block] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+    def describe(self) -> str:
+        return (f"delimited text ({self.encoding}, {self.delimiter}-separated, "
+                f"decimal '{self.decimal}', {len(self.blocks)} data block(s))")
+
+
+# ----------------------------------------------------------------- decoding
+def read_text(path) -> tuple[str, str]:
+    """Decode a text file: UTF-8 with or without BOM, else latin-1."""
+    path = Path(path)
+    if not path.exists():
+        raise DataError("file not found", source=path)
+    if path.is_dir():
+        raise DataError("is a folder, not a file", source=path)
+    raw = path.read_bytes()
+    return decode_bytes(raw, path)
+
+
+def decode_bytes(raw: bytes, source) -> tuple[str, str]:
+    if not raw.strip():
+        raise DataError("file is empty", source=source)
+    head = raw[:65536]
+    if b"\x00" in head or _control_fraction(head) > 0.05:
+        raise DataError("not a text file (binary content); if it is an instrument's own "
+                        "format, see `afmid inspect` for the formats afmid reads",
+                        source=source)
+    if raw.startswith(b"\xef\xbb\xbf"):
+        return raw[3:].decode("utf-8", errors="strict"), "utf-8-sig"
+    try:
+        return raw.decode("utf-8"), "utf-8"
+    except UnicodeDecodeError:
+        return raw.decode("latin-1"), "latin-1"
+
+
+def _control_fraction(data: bytes) -> float:
+    controls = sum(1 for b in data if b < 32 and b not in (9, 10, 13, 12))
+    return controls / max(len(data), 1)
+
+
+# ----------------------------------------------------------------- numbers
+def to_float(text: str, decimal: str = ".") -> float | None:
+    """Parse one cell; None when it is not a number."""
+    t = text.strip()
+    if not t:
+        return None
+    if decimal == ",":
+        if "." in t and "," in t:
+            return None
+        t = t.replace(",", ".")
+    try:
+        return float(t)
+    except ValueError:
+        return None
+
+
+_SUPERSCRIPTS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+")
+_VALUE_WITH_UNIT = re.compile(
+    r"^\s*([-+]?(?:\d+[.,]?\d*|[.,]\d+)(?:[eE][-+]?\d+)?)"
+    r"(?:\s*[x×]\s*10\^?([-+]?\d+))?\s*(.*?)\s*$")
+
+
+def split_value_unit(text: str) -> tuple[float | None, str]:
+    """'11.04 nm/V' -> (11.04, 'nm/V'); '4.5×10⁻¹⁰ V²/Hz' -> (4.5e-10, 'V²/Hz')."""
+    t = text.translate(_SUPERSCRIPTS) if "×" in text or "x10" in text else text
+    match = _VALUE_WITH_UNIT.match(t)
+    if not match:
+        return None, text.strip()
+    number = match.group(1).replace(",", ".")
+    try:
+        value = float(number)
+    except ValueError:
+        return None, text.strip()
+    if match.group(2):
+        value *= 10.0 ** int(match.group(2))
+    return value, match.group(3)
+
+
+# ----------------------------------------------------------------- splitting
+def _splitter(delimiter: str):
+    sep = DELIMITERS[delimiter]
+    if sep is None:
+        return lambda line: line.split()
+
+    def split(line: str) -> list[str]:
+        fields = [f.strip() for f in line.split(sep)]
+        while len(fields) > 1 and fields[-1] == "":
+            fields.pop()
+        return fields
+    return split
+
+
+def _numeric_fields(fields, decimal):
+    return [to_float(f, decimal) for f in fields]
+
+
+def _choose_format(lines: list[str], source) -> tuple[str, str]:
+    numeric = [ln for ln in lines if _NUMERIC_START.match(ln)][:400]
+    if not numeric:
+        raise DataError("no numeric data rows found (a header without data?)", source=source)
+    best, best_score = None, None
+    for delimiter in DELIMITERS:
+        split = _splitter(delimiter)
+        for decimal in (".", ","):
+            if decimal == "," and delimiter == "comma":
+                continue
+            counts, ok = {}, 0
+            rows = [split(ln) for ln in numeric]
+            for fields in rows:
+                counts[len(fields)] = counts.get(len(fields), 0) + 1
+            modal = max(counts, key=counts.get)
+            for fields in rows:
+                if len(fields) == modal and all(v is not None for v in
+                                                _numeric_fields(fields, decimal)):
+                    ok += 1
+            score = (ok / len(rows), modal > 1, modal)
+            if best_score is None or score > best_score:
+                best, best_score = (delimiter, decimal), score
+    return best
+
+
+# ----------------------------------------------------------------- metadata
+def parse_meta_line(text: str, split, line: int) -> list[MetaItem]:
+    """Key/value pairs from a header or comment line, in the layouts labs write.
+
+    ``split`` is the data delimiter's splitter, or None for comment lines,
+    whose free text is only split at tabs, semicolons, ':' or '='.
+    """
+    match = _KEY_VALUE.match(text)
+    if match and match.group(1).strip():
+        value, unit = match.group(2).strip(), None
+        if "\t" in value or ";" in value:
+            parts = [p.strip() for p in re.split(r"[\t;]", value) if p.strip()]
+            value, unit = (parts[0], parts[1]) if len(parts) == 2 else (value, None)
+        return [MetaItem(match.group(1).strip(), value, unit, line)]
+    if "\t" in text or ";" in text:
+        fields = [f.strip() for f in re.split(r"[\t;]", text)]
+    elif split is not None:
+        fields = split(text)
+    else:
+        fields = [text]
+    while fields and fields[-1] == "":
+        fields.pop()
+    if len(fields) == 1 and "," in text:
+        fields = [f.strip() for f in text.split(",")]
+    if len(fields) >= 4 and len(fields) % 2 == 0:
+        return [MetaItem(k, v, None, line) for k, v in zip(fields[::2], fields[1::2]) if k]
+    if len(fields) >= 2:
+        unit = fields[2] if len(fields) == 3 else None
+        value = fields[1] if len(fields) <= 3 else " ".join(fields[1:])
+        return [MetaItem(fields[0], value, unit, line)]
+    return [MetaItem(text.strip(), "", None, line)] if text.strip() else []
+
+
+def split_name_unit(label: str) -> tuple[str, str | None]:
+    """'Extend Force(nN)' -> ('Extend Force', 'nN'); 'Amplitude [AVG] (m)' -> (..., 'm')."""
+    from ..units import try_parse_unit
+
+    label = label.strip().strip("'\"")
+    start = _trailing_group(label)
+    if start:
+        unit = label[start + 1:-1].strip()
+        if try_parse_unit(unit) is not None:
+            return label[:start].strip(), unit
+    return label, None
+
+
+def _trailing_group(label: str) -> int | None:
+    """Index of the bracket opening the balanced group that ends the label."""
+    if not label.endswith((")", "]")):
+        return None
+    depth = 0
+    for i in range(len(label) - 1, -1, -1):
+        depth += {")": 1, "]": 1, "(": -1, "[": -1}.get(label[i], 0)
+        if depth == 0:
+            return i
+    return None
+
+
+def _quoted_or_split(value: str) -> list[str]:
+    quoted = re.findall(r"'([^']*)'|\"([^\"]*)\"", value)
+    if quoted:
+        return [a or b for a, b in quoted]
+    return value.split()
+
+
+# ----------------------------------------------------------------- parsing
+@dataclass
+class _Context:
+    """What comment and text lines said about the next data block."""
+
+    segment: str | None = None
+    section: str | None = None
+    columns: list[str] | None = None
+    units: list[str] | None = None
+    text_lines: list[tuple[int, list[str], str]] = field(default_factory=list)
+
+
+_SEGMENT_KEYS = {"segment", "segmentname", "segmenttype", "segmentstyle"}
+
+
+def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
+    """Split decoded text into metadata and numeric blocks (see module docstring)."""
+    lines = text.splitlines()
+    body_lines = [ln for ln in lines if ln.strip() and not ln.lstrip().startswith(COMMENT_MARKS)]
+    delimiter, decimal = _choose_format(body_lines, source)
+    split = _splitter(delimiter)
+    table = Table(str(source), encoding, delimiter, decimal)
+    ctx = _Context()
+    rows: list[list[float]] = []
+    start = 0
+    ncols = 0
+
+    def close_block(last_line):
+        nonlocal rows
+        if rows:
+            table.blocks.append(_make_block(rows, ncols, start, last_line, ctx, table, split))
+            ctx.text_lines = []
+            ctx.columns = ctx.units = None
+        rows = []
+
+    for i, line in enumerate(lines, start=1):
+        stripped = line.strip()
+        if not stripped:
+            continue
+        if stripped.startswith(COMMENT_MARKS):
+            close_block(i - 1)
+            _comment(stripped.lstrip("#%/! \t"), i, ctx, table)
+            continue
+        if re.fullmatch(r"\[[^\]]+\]", stripped):
+            close_block(i - 1)
+            ctx.section = stripped[1:-1]
+            ctx.segment = _segment_word(ctx.section) or ctx.segment
+            continue
+        fields = split(line)
+        values = _numeric_fields(fields, decimal) if _NUMERIC_START.match(line) else None
+        if values is not None and all(v is not None for v in values):
+            if rows and len(values) != ncols:
+                raise DataError(f"ragged row: {len(values)} fields where the rows above "
+                                f"have {ncols}", source=source, line=i)
+            if not rows:
+                start, ncols = i, len(values)
+            rows.append(values)
+            continue
+        if rows and values is not None:
+            bad = next(j for j, v in enumerate(values) if v is None) if len(values) == ncols \
+                else None
+            if bad is None:
+                raise DataError(f"ragged row: {len(values)} fields where the rows above "
+                                f"have {ncols}", source=source, line=i)
+            raise DataError(f"non-numeric cell {fields[bad]!r} in a data row",
+                            source=source, line=i, column=_column_name(table, ctx, bad))
+        if rows and _is_bad_cell_row(fields, ncols, lines, i, split, decimal):
+            bad = next(j for j, f in enumerate(fields) if to_float(f, decimal) is None)
+            raise DataError(f"non-numeric cell {fields[bad]!r} in a data row",
+                            source=source, line=i, column=_column_name(table, ctx, bad))
+        close_block(i - 1)
+        ctx.text_lines.append((i, fields, line))
+    close_block(len(lines))
+    for i, _, line in ctx.text_lines:
+        table.meta.extend(parse_meta_line(line, split, i))
+    if not table.blocks:
+        raise DataError("no numeric data rows found (a header without data?)", source=source)
+    return table
+
+
+def _segment_word(text: str) -> str | None:
+    t = text.lower()
+    if re.search(r"\b(extend|approach|trace|ext|app|loading)\b", t):
+        return "approach"
+    if re.search(r"\b(retract|retrace|ret|withdraw|unloading)\b", t):
+        return "retract"
+    return None
+
+
+def _comment(text: str, line: int, ctx: _Context, table: Table) -> None:
+    for item in parse_meta_line(text, None, line):
+        key = re.sub(r"[^a-z]", "", item.key.lower())
+        if key in ("columns", "fields", "channels", "columnnames"):
+            ctx.columns = _quoted_or_split(item.value)
+        elif key in ("units", "unit", "columnunits"):
+            ctx.units = _quoted_or_split(item.value)
+        elif key in _SEGMENT_KEYS:
+            ctx.segment = _segment_word(item.value) or item.value
+            table.meta.append(item)
+        else:
+            table.meta.append(item)
+
+
+def _is_bad_cell_row(fields, ncols, lines, i, split, decimal) -> bool:
+    """A text row wedged between data rows with the data's width: a bad cell, not a header."""
+    if len(fields) != ncols or all(to_float(f, decimal) is None for f in fields):
+        return False
+    for nxt in lines[i:]:
+        if nxt.strip():
+            vals = _numeric_fields(split(nxt), decimal)
+            return len(vals) == ncols and all(v is not None for v in vals)
+    return False
+
+
+def _column_name(table, ctx, index):
+    names = ctx.columns
+    if names is None and ctx.text_lines:
+        names = ctx.text_lines[-1][1]
+    return names[index] if names and index < len(names) else index
+
+
+def _make_block(rows, ncols, start, last, ctx: _Context, table: Table, split) -> Block:
+    data = np.array(rows, dtype=float)
+    columns = _header_columns(ncols, ctx, table)
+    for i, _, line in ctx.text_lines:  # text before the block, other than its header
+        table.meta.extend(parse_meta_line(line, split, i))
+    bad = ~np.isfinite(data)
+    if bad.any():
+        r, c = np.argwhere(bad)[0]
+        raise DataError(f"non-finite value {data[r, c]} in the data",
+                        source=table.source, line=start + int(r),
+                        column=columns[c].label if columns[c].name else int(c))
+    return Block(columns, data, start, last, ctx.segment, ctx.section)
+
+
+def _merge_unit_tokens(fields: list[str]) -> list[str]:
+    """Whitespace-split 'freq (Hz) real imag' -> ['freq (Hz)', 'real', 'imag']."""
+    merged: list[str] = []
+    for token in fields:
+        if merged and re.fullmatch(r"[\(\[].*[\)\]]", token):
+            merged[-1] += " " + token
+        else:
+            merged.append(token)
+    return merged
+
+
+def _header_columns(ncols: int, ctx: _Context, table: Table) -> list[Column]:
+    header = units = None
+    if table.delimiter == "whitespace":
+        ctx.text_lines = [(i, _merge_unit_tokens(f) if len(f) > ncols else f, line)
+                          for i, f, line in ctx.text_lines]
+    text = ctx.text_lines
+    if text and len(text[-1][1]) == ncols and _all_text(text[-1][1], table.decimal):
+        if len(text) >= 2 and len(text[-2][1]) == ncols and _all_units(text[-1][1]) \
+                and _all_text(text[-2][1], table.decimal):
+            header, units = text[-2][1], text[-1][1]
+            ctx.text_lines = text[:-2]
+        else:
+            header = text[-1][1]
+            ctx.text_lines = text[:-1]
+    if header is None and ctx.columns and len(ctx.columns) == ncols:
+        header = ctx.columns
+    if units is None and ctx.units and len(ctx.units) == ncols:
+        units = ctx.units
+    if header is None:
+        return [Column(j, "") for j in range(ncols)]
+    columns = []
+    for j, label in enumerate(header):
+        name, unit = split_name_unit(label)
+        if units is not None:
+            unit = units[j].strip("[]() ") or unit
+        start = _trailing_group(name) if unit is None else None
+        columns.append(Column(j, name, unit, name[start + 1:-1].strip() if start else None))
+    return columns
+
+
+def _all_text(fields, decimal) -> bool:
+    return all(to_float(f, decimal) is None for f in fields)
+
+
+def _all_units(fields) -> bool:
+    from ..units import try_parse_unit
+
+    return all(f.strip("[]() ") and try_parse_unit(f.strip("[]() ")) is not None
+               for f in fields)
+
+
+def sniff(path) -> Table:
+    """Read a delimited text file into a :class:`Table`."""
+    text, encoding = read_text(path)
+    return parse_table(text, path, encoding)

@@ -1,0 +1,215 @@
+"""Vendor binary force files through afmformats (the ``vendor`` extra).
+
+afmformats computes force = signal x sensitivity x spring constant.  A file
+that lacks either constant is loaded with a placeholder of 1 for it and the
+raw signal is recovered, so an uncalibrated curve is still read (in V or m)
+and can be calibrated afterwards (``read_force_curve(path, invols=...)``).
+"""
+
+from __future__ import annotations
+
+import logging
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from ..data import CreepTrace
+from ..errors import DataError
+from .kinds import assemble_force_curve, turning_point
+
+SUFFIXES = {".jpk-force", ".jpk-force-map", ".jpk-qi-data", ".jpk-qi-series", ".ibw", ".h5"}
+_CREEP_MODALITIES = {"creep-compliance", "stress-relaxation"}
+_KEYS = ("spring constant", "sensitivity")
+
+
+def _afmformats(path):
+    try:
+        import afmformats
+    except ImportError:
+        raise DataError(f"reading {Path(path).suffix} files needs the optional package "
+                        "afmformats: pip install 'afmid[vendor]'", source=path) from None
+    return afmformats
+
+
+def _load_raw(path):
+    """afmformats data list and the calibration keys that were placeholders."""
+    afmformats = _afmformats(path)
+    logging.getLogger("afmformats").setLevel(logging.CRITICAL)
+    placeholders: set[str] = set()
+    for _ in range(2):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                override = {k: 1.0 for k in placeholders}
+                return afmformats.load_data(path, meta_override=override), placeholders
+        except BaseException as exc:  # afmformats' MissingMetaDataError is a BaseException
+            if isinstance(exc, (KeyboardInterrupt, SystemExit)):
+                raise
+            text = str(exc)
+            missing = {k for k in _KEYS if k in text}
+            if type(exc).__name__ == "MissingMetaDataError" and missing - placeholders:
+                placeholders |= missing
+                continue
+            raise DataError(f"afmformats could not read this file ({type(exc).__name__}: "
+                            f"{text.splitlines()[0] if text else 'no message'})",
+                            source=path) from None
+    raise DataError("afmformats could not read this file (calibration metadata missing)",
+                    source=path)
+
+
+def guess_kind(path) -> str:
+    try:
+        afmformats = _afmformats(path)
+        recipe = afmformats.formats.get_recipe(path)
+        modality = recipe.get_modality(path)
+    except BaseException:  # noqa: BLE001 - a guess only; load() reports real errors
+        return "force"
+    return "creep" if modality in _CREEP_MODALITIES else "force"
+
+
+def _metadata(data, path, placeholders) -> dict:
+    md = data.metadata
+    meta = {"source": str(path), "format": f"{md.get('format', 'vendor')} via afmformats",
+            "instrument": md.get("instrument"), "modality": md.get("imaging mode"),
+            "header": {k: _plain(v) for k, v in md.items() if k != "path"},
+            "warnings": []}
+    for key, name in (("spring constant", "spring_constant"), ("sensitivity", "invols")):
+        if key in placeholders:
+            meta["warnings"].append(f"the file states no {key}")
+        elif md.get(key):
+            meta[name] = float(md[key])
+    for key in ("position x", "position y", "grid index x", "grid index y", "enum"):
+        if key in md:
+            meta[key.replace(" ", "_")] = _plain(md[key])
+    return meta
+
+
+def _plain(value):
+    if isinstance(value, (np.generic,)):
+        return value.item()
+    if isinstance(value, (str, int, float, bool)) or value is None:
+        return value
+    return str(value)
+
+
+def _signal(data, placeholders) -> tuple[str, np.ndarray]:
+    k_used = 1.0 if "spring constant" in placeholders else float(data.metadata["spring constant"])
+    raw = np.asarray(data["force"], dtype=float) / k_used
+    return ("deflection_volts" if "sensitivity" in placeholders else "deflection"), raw
+
+
+def _height(data, meta):
+    for column in ("height (measured)", "height (piezo)"):
+        if column in data.columns:
+            meta["columns"] = {"z": {"column": column, "unit": "m"}}
+            return np.asarray(data[column], dtype=float)
+    raise DataError("the file has no height column", source=meta["source"])
+
+
+def load(path, kind=None, **options):
+    try:
+        raw, placeholders = _load_raw(path)
+    except DataError as exc:
+        if Path(path).suffix.lower() != ".ibw" or kind not in (None, "force"):
+            raise
+        return [_igor_force_curve(path, exc)]
+    kind = kind or ("creep" if raw and raw[0].metadata.get("imaging mode") in
+                    _CREEP_MODALITIES else "force")
+    if kind == "creep":
+        return [_creep(d, path, placeholders) for d in raw]
+    if kind != "force":
+        raise DataError(f"afmformats files hold force curves, not {kind} data", source=path)
+    return [_force_curve(d, path, placeholders, i, len(raw)) for i, d in enumerate(raw)]
+
+
+def _force_curve(data, path, placeholders, index, count):
+    meta = _metadata(data, path, placeholders)
+    meta["kind"] = "force"
+    if count > 1:
+        meta["curve_index"] = index
+    z = _height(data, meta)
+    key, signal = _signal(data, placeholders)
+    meta["columns"]["deflection"] = {"column": "force / spring constant",
+                                     "unit": "V" if key == "deflection_volts" else "m"}
+    seg = np.asarray(data["segment"]).astype(int)
+    if len(np.unique(seg)) == 1:
+        split = turning_point(z)
+        if split is not None:
+            seg = (np.arange(len(z)) > split).astype(int)
+            meta["warnings"].append("one segment in the file: split at the turning point of z")
+    time = np.asarray(data["time"], float) if "time" in data.columns else None
+    pieces = {}
+    for name, value in (("approach", 0), ("retract", 1)):
+        rows = seg == value
+        if rows.sum() >= 5:
+            pieces[name] = {"z": z[rows], key: signal[rows],
+                            "time": None if time is None else time[rows]}
+    if not pieces:
+        raise DataError(f"curve {index}: no approach or retract segment", source=path)
+    return assemble_force_curve(pieces.get("approach"), pieces.get("retract"), meta)
+
+
+def _creep(data, path, placeholders):
+    meta = _metadata(data, path, placeholders)
+    meta["kind"] = "creep"
+    missing = [c for c in ("time", "height (piezo)", "height (measured)")
+               if c not in data.columns]
+    if missing:
+        raise DataError(f"a creep record needs time, height (piezo) and height (measured); "
+                        f"missing {missing}", source=path)
+    t = np.asarray(data["time"], float)
+    order = np.argsort(t, kind="stable")
+    if np.any(np.diff(t[order]) <= 0):
+        keep = np.concatenate([[True], np.diff(t[order]) > 0])
+        meta["warnings"].append(f"{int((~keep).sum())} samples with repeated time stamps "
+                                "at segment joins were left out")
+        order = order[keep]
+    meta["columns"] = {"t": {"column": "time", "unit": "s"},
+                       "u": {"column": "height (piezo)", "unit": "m"},
+                       "y": {"column": "height (measured)", "unit": "m"}}
+    return CreepTrace(t[order], np.asarray(data["height (piezo)"], float)[order],
+                      np.asarray(data["height (measured)"], float)[order], u_unit="m",
+                      meta=meta)
+
+
+def _igor_force_curve(path, afmformats_error):
+    """Asylum force waves that afmformats rejects (e.g. no 'Date' in the note), via igor2."""
+    try:
+        from igor2 import binarywave
+        wave = binarywave.load(str(path))["wave"]
+    except Exception:  # noqa: BLE001 - report afmformats' reason, the first reader's
+        raise afmformats_error from None
+    labels = [lb.decode("latin-1") for lb in wave["labels"][1]]
+    data = np.asarray(wave["wData"], dtype=float)
+    note = dict(_note_items(wave["note"].decode("latin-1")))
+    columns = {name: i - 1 for i, name in enumerate(labels) if name}
+    if "Defl" not in columns or not ({"ZSnsr", "Raw"} & set(columns)):
+        raise DataError(f"Igor wave without Defl and ZSnsr columns (labels {labels[1:]})",
+                        source=path)
+    z_name = "ZSnsr" if "ZSnsr" in columns else "Raw"
+    z, defl = data[:, columns[z_name]], data[:, columns["Defl"]]
+    meta = {"source": str(path), "kind": "force", "format": "Asylum Research Igor wave via igor2",
+            "header": note, "warnings": [f"afmformats failed ({afmformats_error.reason}); "
+                                         "read the wave directly"],
+            "columns": {"z": {"column": z_name, "unit": "m"},
+                        "deflection": {"column": "Defl", "unit": "m"}}}
+    for key, name in (("SpringConstant", "spring_constant"), ("InvOLS", "invols")):
+        try:
+            meta[name] = float(note[key])
+        except (KeyError, ValueError):
+            meta["warnings"].append(f"the note states no {key}")
+    split = turning_point(z)
+    rows = np.arange(len(z))
+    pieces = {"approach": rows <= split if split is not None else rows >= 0}
+    if split is not None:
+        pieces["retract"] = rows > split
+    arrays = {name: {"z": z[m], "deflection": defl[m]} for name, m in pieces.items()}
+    return assemble_force_curve(arrays.get("approach"), arrays.get("retract"), meta)
+
+
+def _note_items(note: str):
+    for line in note.replace("\r", "\n").splitlines():
+        key, sep, value = line.partition(":")
+        if sep and key.strip():
+            yield key.strip(), value.strip()

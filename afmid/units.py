@@ -1,0 +1,194 @@
+"""Unit parsing and conversion to SI.
+
+Readers call :func:`parse_unit` on whatever a file wrote ("nm/V", "V²/Hz",
+"µm", "mN/m", "dB", "℃") and get a :class:`Unit` that converts values to SI
+and says which physical quantity they measure.  Everything inside afmid is SI.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+BASES = ("m", "s", "V", "N", "A", "K", "rad")
+
+# symbol -> (scale to SI, exponents over BASES, offset)
+_SYMBOLS: dict[str, tuple[float, tuple, float]] = {
+    "m": (1.0, (1, 0, 0, 0, 0, 0, 0), 0.0),
+    "s": (1.0, (0, 1, 0, 0, 0, 0, 0), 0.0),
+    "sec": (1.0, (0, 1, 0, 0, 0, 0, 0), 0.0),
+    "min": (60.0, (0, 1, 0, 0, 0, 0, 0), 0.0),
+    "h": (3600.0, (0, 1, 0, 0, 0, 0, 0), 0.0),
+    "Hz": (1.0, (0, -1, 0, 0, 0, 0, 0), 0.0),
+    "V": (1.0, (0, 0, 1, 0, 0, 0, 0), 0.0),
+    "N": (1.0, (0, 0, 0, 1, 0, 0, 0), 0.0),
+    "A": (1.0, (0, 0, 0, 0, 1, 0, 0), 0.0),
+    "K": (1.0, (0, 0, 0, 0, 0, 1, 0), 0.0),
+    "degC": (1.0, (0, 0, 0, 0, 0, 1, 0), 273.15),
+    "C": (1.0, (0, 0, 0, 0, 0, 1, 0), 273.15),
+    "rad": (1.0, (0, 0, 0, 0, 0, 0, 1), 0.0),
+    "deg": (math.pi / 180.0, (0, 0, 0, 0, 0, 0, 1), 0.0),
+    "Pa": (1.0, (-2, 0, 0, 1, 0, 0, 0), 0.0),
+    "J": (1.0, (1, 0, 0, 1, 0, 0, 0), 0.0),
+    "W": (1.0, (1, -1, 0, 1, 0, 0, 0), 0.0),
+    "%": (0.01, (0,) * 7, 0.0),
+}
+_PREFIXES = {"f": 1e-15, "p": 1e-12, "n": 1e-9, "u": 1e-6, "m": 1e-3, "c": 1e-2,
+             "k": 1e3, "M": 1e6, "G": 1e9}
+_DIMENSIONLESS_WORDS = {"", "1", "-", "a.u.", "au", "arb", "arb.", "arb. u.", "#",
+                        "counts", "ratio", "none", "1/1"}
+
+QUANTITIES: dict[str, tuple] = {
+    "length": (1, 0, 0, 0, 0, 0, 0),
+    "time": (0, 1, 0, 0, 0, 0, 0),
+    "frequency": (0, -1, 0, 0, 0, 0, 0),
+    "angular_frequency": (0, -1, 0, 0, 0, 0, 1),
+    "voltage": (0, 0, 1, 0, 0, 0, 0),
+    "force": (0, 0, 0, 1, 0, 0, 0),
+    "current": (0, 0, 0, 0, 1, 0, 0),
+    "temperature": (0, 0, 0, 0, 0, 1, 0),
+    "angle": (0, 0, 0, 0, 0, 0, 1),
+    "stiffness": (-1, 0, 0, 1, 0, 0, 0),
+    "sensitivity": (1, 0, -1, 0, 0, 0, 0),
+    "psd_voltage": (0, 1, 2, 0, 0, 0, 0),
+    "psd_length": (2, 1, 0, 0, 0, 0, 0),
+    "asd_voltage": (0, 0.5, 1, 0, 0, 0, 0),
+    "asd_length": (1, 0.5, 0, 0, 0, 0, 0),
+    "dimensionless": (0,) * 7,
+}
+
+
+class UnitError(ValueError):
+    """A unit string that afmid does not understand (readers turn it into DataError)."""
+
+
+@dataclass(frozen=True)
+class Unit:
+    """A parsed unit: ``si = scale * value + offset``; ``decibel`` for dB gains."""
+
+    text: str
+    scale: float
+    dims: tuple
+    offset: float = 0.0
+    decibel: bool = False
+
+    @property
+    def quantity(self) -> str | None:
+        """The name of the quantity in :data:`QUANTITIES` this unit measures, if any."""
+        if self.decibel:
+            return "gain_db"
+        for name, dims in QUANTITIES.items():
+            if dims == self.dims:
+                return name
+        return None
+
+    @property
+    def si_symbol(self) -> str:
+        """The SI unit of the converted values, e.g. 'm', 'V^2/Hz', 'm/V'."""
+        if self.decibel:
+            return "1"
+        return si_symbol(self.dims)
+
+    def to_si(self, values):
+        """Convert values in this unit to SI (dB gains to linear amplitude ratios)."""
+        values = np.asarray(values, dtype=float)
+        if self.decibel:
+            return 10.0 ** (values / 20.0)
+        return values * self.scale + self.offset
+
+
+def si_symbol(dims: tuple) -> str:
+    """Readable SI symbol for exponents over BASES (frequency shown as Hz)."""
+    dims = list(dims)
+    named = {QUANTITIES["psd_voltage"]: "V^2/Hz", QUANTITIES["psd_length"]: "m^2/Hz",
+             QUANTITIES["asd_voltage"]: "V/sqrt(Hz)", QUANTITIES["asd_length"]: "m/sqrt(Hz)",
+             QUANTITIES["frequency"]: "Hz", QUANTITIES["angular_frequency"]: "rad/s"}
+    if tuple(dims) in named:
+        return named[tuple(dims)]
+    num, den = [], []
+    for base, exp in zip(BASES, dims):
+        if exp == 0:
+            continue
+        target = num if exp > 0 else den
+        target.append(base if abs(exp) == 1 else f"{base}^{abs(exp):g}")
+    text = " ".join(num) or "1"
+    return text + ("/" + " ".join(den) if den else "")
+
+
+def _normalise(text: str) -> str:
+    t = text.strip()
+    for old, new in (("µ", "u"), ("μ", "u"), ("²", "^2"), ("³", "^3"), ("⁻", "-"),
+                     ("℃", "degC"), ("°C", "degC"), ("ºC", "degC"), ("°", "deg"),
+                     ("√", "sqrt"), ("·", " "), ("*", " "), ("**", "^")):
+        t = t.replace(old, new)
+    t = re.sub(r"sqrt\s*\(\s*([A-Za-z]+)\s*\)", r"\1^0.5", t)
+    t = re.sub(r"sqrt\s*([A-Za-z]+)", r"\1^0.5", t)
+    t = re.sub(r"\^\s*\(?\s*(-?[0-9.]+)\s*\)?", r"^\1", t)
+    return t
+
+
+def _symbol(token: str) -> tuple[float, tuple, float]:
+    if token in _SYMBOLS:
+        return _SYMBOLS[token]
+    if len(token) > 1 and token[0] in _PREFIXES and token[1:] in _SYMBOLS:
+        scale, dims, offset = _SYMBOLS[token[1:]]
+        if offset:
+            raise UnitError(f"prefix on an offset unit: {token!r}")
+        return _PREFIXES[token[0]] * scale, dims, 0.0
+    lower = {"hz": "Hz", "khz": "kHz", "mhz_": "MHz", "volt": "V", "volts": "V",
+             "nanometer": "nm", "micron": "um", "microns": "um", "degree": "deg",
+             "degrees": "deg", "radian": "rad", "radians": "rad", "second": "s",
+             "seconds": "s", "kelvin": "K", "celsius": "degC"}
+    if token.lower() in lower:
+        return _symbol(lower[token.lower()])
+    raise UnitError(f"unknown unit symbol {token!r}")
+
+
+def _factor(token: str) -> tuple[float, tuple, float]:
+    match = re.fullmatch(r"([A-Za-z%]+)(?:\^(-?[0-9.]+))?", token)
+    if not match:
+        raise UnitError(f"cannot read unit factor {token!r}")
+    scale, dims, offset = _symbol(match.group(1))
+    exp = float(match.group(2)) if match.group(2) else 1.0
+    if exp != 1.0 and offset:
+        raise UnitError(f"power of an offset unit: {token!r}")
+    return scale ** exp, tuple(d * exp for d in dims), offset
+
+
+def parse_unit(text: str | None) -> Unit:
+    """Parse a unit string; raises :class:`UnitError` when it is not understood."""
+    raw = "" if text is None else str(text)
+    t = _normalise(raw)
+    if t.lower() in _DIMENSIONLESS_WORDS:
+        return Unit(raw, 1.0, QUANTITIES["dimensionless"])
+    if t in ("dB", "db", "dBV"):
+        return Unit(raw, 1.0, QUANTITIES["dimensionless"], decibel=True)
+    scale, dims, offset = 1.0, [0.0] * len(BASES), 0.0
+    parts = [p.strip() for p in t.split("/")]
+    if not parts[0] or parts[0] == "1":
+        parts[0] = ""
+    factors = 0
+    for i, part in enumerate(parts):
+        sign = 1.0 if i == 0 else -1.0
+        for token in part.replace("(", " ").replace(")", " ").split():
+            f_scale, f_dims, f_offset = _factor(token)
+            factors += 1
+            offset = offset or f_offset
+            scale *= f_scale ** sign
+            dims = [d + sign * e for d, e in zip(dims, f_dims)]
+    if factors == 0:
+        raise UnitError(f"cannot read unit {raw!r}")
+    if offset and factors > 1:
+        raise UnitError(f"offset unit inside a compound unit: {raw!r}")
+    return Unit(raw, scale, tuple(d if d % 1 else int(d) for d in dims), offset)
+
+
+def try_parse_unit(text: str | None) -> Unit | None:
+    """Like :func:`parse_unit` but ``None`` when the text is not a unit."""
+    try:
+        return parse_unit(text)
+    except UnitError:
+        return None

@@ -1,0 +1,84 @@
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from afmid.cli import main
+
+from conftest import DATASETS, TEST_DATA
+
+SWEEP = str(DATASETS / "frq-sweep001.dat")
+
+
+def test_inspect_prints_detection(capsys):
+    assert main(["inspect", SWEEP, str(DATASETS / "thermal.nid")]) == 0
+    out = capsys.readouterr().out
+    assert "kind: frf" in out and "Phase (deg)" in out and "deg -> rad" in out
+    assert "kind: thermal" in out and "spring_constant=27.13" in out
+
+
+def test_inspect_json(capsys):
+    assert main(["inspect", "--json", str(DATASETS / "fmt-jpk-fd_spot3-0192.jpk-force")]) == 0
+    report = json.loads(capsys.readouterr().out)[0]
+    assert report["ok"] and report["kind"] == "force"
+    assert [s["name"] for s in report["record"]["segments"]] == ["approach", "retract"]
+    assert report["record"]["calibration"]["spring_constant"] == pytest.approx(0.0435, rel=1e-3)
+
+
+def test_inspect_bad_file_exits_1_with_one_line(write, capsys):
+    bad = write("bad.csv", "just words\n")
+    assert main(["inspect", SWEEP, str(bad)]) == 1
+    captured = capsys.readouterr()
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1 and "bad.csv" in lines[0] and "Traceback" not in captured.err
+    assert "kind: frf" in captured.out                    # the good file is still reported
+
+
+def test_inspect_columns_and_units_options(write, capsys):
+    path = write("h.txt", "".join(f"{i}\t{2 * i}\t{i}\n" for i in range(10)))
+    code = main(["inspect", "--kind", "creep", "--columns", "t=0,u=1,y=2",
+                 "--units", "t=ms,u=V,y=nm", str(path)])
+    assert code == 0
+    assert "kind: creep" in capsys.readouterr().out
+
+
+def test_output_folder_written_atomically_and_never_overwritten(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["inspect", SWEEP, "-o", str(out)]) == 0
+    written = json.loads((out / "results.json").read_text())
+    assert written[0]["kind"] == "frf"
+    assert not list(out.glob(".*.tmp"))
+    before = (out / "results.json").read_bytes()
+    assert main(["inspect", str(DATASETS / "thermal.nid"), "-o", str(out)]) == 1
+    assert "overwrite" in capsys.readouterr().err
+    assert (out / "results.json").read_bytes() == before
+    assert main(["inspect", str(DATASETS / "thermal.nid"), "-o", str(out), "--overwrite"]) == 0
+    assert json.loads((out / "results.json").read_text())[0]["kind"] == "thermal"
+
+
+def test_usage_error_exits_2(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["inspect"])
+    assert exc.value.code == 2
+    with pytest.raises(SystemExit) as exc:
+        main(["frobnicate"])
+    assert exc.value.code == 2
+
+
+def test_console_script_and_module_run():
+    script = Path(sys.executable).parent / "afmid"
+    assert script.exists(), "the afmid console script is not installed beside python"
+    for cmd in ([sys.executable, "-m", "afmid", "inspect", SWEEP], [str(script), "inspect", SWEEP]):
+        result = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        assert result.returncode == 0, result.stderr
+        assert "kind: frf" in result.stdout
+
+
+def test_missing_file_from_cli_no_traceback():
+    result = subprocess.run([sys.executable, "-m", "afmid", "inspect",
+                             str(TEST_DATA / "does-not-exist.csv")],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 1
+    assert "not found" in result.stderr and "Traceback" not in result.stderr
