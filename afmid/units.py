@@ -122,7 +122,7 @@ def _normalise(text: str) -> str:
     t = text.strip()
     for old, new in (("µ", "u"), ("μ", "u"), ("²", "^2"), ("³", "^3"), ("⁻", "-"),
                      ("℃", "degC"), ("°C", "degC"), ("ºC", "degC"), ("°", "deg"),
-                     ("√", "sqrt"), ("·", " "), ("*", " "), ("**", "^")):
+                     ("√", "sqrt"), ("·", " "), ("**", "^"), ("*", " ")):
         t = t.replace(old, new)
     t = re.sub(r"sqrt\s*\(\s*([A-Za-z]+)\s*\)", r"\1^0.5", t)
     t = re.sub(r"sqrt\s*([A-Za-z]+)", r"\1^0.5", t)

@@ -143,3 +143,14 @@ def test_errors_are_value_errors_with_no_pandas_or_numpy_types(write):
     with pytest.raises(ValueError) as err:
         afmid.read_frf(write("x.csv", "a;b\n1;x\n"))
     assert type(err.value) is DataError
+
+
+def test_vendor_file_without_the_extra_names_the_extra(monkeypatch):
+    import sys
+
+    from conftest import DATASETS
+
+    monkeypatch.setitem(sys.modules, "afmformats", None)   # import now raises ImportError
+    with pytest.raises(DataError, match=r"afmid\[vendor\]") as err:
+        afmid.read_force_curve(DATASETS / "fmt-jpk-fd_spot3-0192.jpk-force")
+    assert "fmt-jpk-fd_spot3-0192.jpk-force" in str(err.value)

@@ -291,3 +291,25 @@ def test_read_force_curves_many_and_index(write):
     assert len(afmid.read_force_curves(path)) == 1
     with pytest.raises(DataError, match="out of range"):
         afmid.read_force_curve(path, index=3)
+
+
+def test_one_header_for_several_segment_blocks(write):
+    text = ("z (nm),deflection (V)\n# segment: extend\n" + "".join(f"{z},{z / 100}\n" for z in ZS)
+            + "# segment: retract\n" + "".join(f"{z},{z / 100}\n" for z in ZS[::-1]))
+    curve = afmid.read_force_curve(write("c.csv", text), invols=10e-9)
+    np.testing.assert_allclose(curve.retract.z, ZS[::-1] * 1e-9)
+    np.testing.assert_allclose(curve.approach.deflection, ZS / 100 * 10e-9)
+
+
+def test_fortran_style_power_in_units(write):
+    text = "f (Hz),PSD (V**2/Hz)\n" + "".join(f"{f},{2.0}\n" for f in range(1, 9))
+    spec = afmid.read_thermal(write("t.csv", text))
+    assert spec.unit == "V^2/Hz"
+
+
+def test_explicit_columns_comment_wins_over_key_value_line(write):
+    text = "Scan rate (Hz);0.5\n# columns: t u y\n# units: s V nm\n" + "".join(
+        f"{i} 1.0 {i}\n" for i in range(8))
+    trace = afmid.read_creep(write("c.txt", text))
+    assert trace.meta["columns"]["u"]["column"] == "u (V)"
+    assert trace.meta["header"]["Scan rate (Hz)"] == "0.5"

@@ -1,15 +1,18 @@
 """Property-based round trip of the delimited-text readers.
 
-Hypothesis draws SI arrays and a file layout (delimiter, decimal mark, encoding,
-unit spellings and prefixes, where the units and the metadata are written,
-column order, line endings), writes the arrays in the file's units with full
-precision (``repr``), reads the file back with the public readers and checks
-that the SI values come back unchanged (up to the rounding of one unit
-conversion) -- and that calibration constants written in the header end up,
-in SI, on the force curve.
+Hypothesis draws SI arrays and a file layout -- delimiter, decimal mark,
+encoding, micro spelling, number format, line endings, padding, trailing
+delimiters, where the column names and units go (``name (unit)``,
+``name [unit]``, a units row, ``# units:`` / ``# columns:`` comments), how the
+metadata is written (comment or plain ``key;value;unit`` lines), column order
+and, for force curves, how the segments are marked -- writes the arrays in the
+file's units with every digit, reads the file back with the public readers and
+checks that the SI values come back: bit for bit when the file's unit is the
+SI unit, within the rounding of one unit conversion otherwise (1e-9 relative
+for dB magnitudes), and that the spring constant and sensitivity written in
+the header end up, in SI, on the force curve.
 
-When a property fails, hypothesis prints the file text (``note``) of the
-smallest failing example.
+A failing example prints its layout and the whole file text (``note``).
 """
 
 from __future__ import annotations
@@ -26,10 +29,10 @@ from hypothesis.extra import numpy as hnp
 
 import afmid
 
-RTOL = 1e-12        # one unit conversion of a repr()-written number, with margin
-RTOL_DB = 1e-9      # magnitude written in dB and read back with 10**(dB/20)
+RTOL = 1e-12        # one unit conversion of a number written with every digit
+RTOL_DB = 1e-9      # magnitude written in dB and read back as 10**(dB/20)
 
-SETTINGS = settings(max_examples=60, deadline=None,
+SETTINGS = settings(max_examples=100, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow,
                                            HealthCheck.data_too_large])
 
@@ -42,13 +45,15 @@ class Layout:
     delimiter: str          # comma, tab, semicolon, whitespace
     sep: str                # the text written between fields
     decimal: str            # '.' or ','
-    encoding: str           # utf-8, utf-8-sig, latin-1
-    micro: str              # how 'micro' is spelled: µ (U+00B5), μ (U+03BC) or u
+    encoding: str           # utf-8, utf-8-sig (BOM), latin-1
+    micro: str              # 'micro' spelled µ (U+00B5), μ (U+03BC) or u
     header: str             # where names and units go (see _header_lines)
     meta: str               # 'comment' or 'plain' metadata lines
     mark: str               # comment mark
     newline: str
-    pad: bool               # right-align fields (whitespace delimiter only)
+    pad: bool               # right-aligned fields (whitespace delimiter only)
+    trailing: bool          # a delimiter at the end of every row (not whitespace)
+    number: str             # 'repr' or a %-format that keeps every digit
 
     @property
     def spaced(self) -> bool:
@@ -56,7 +61,7 @@ class Layout:
         return self.delimiter != "whitespace"
 
     def num(self, x) -> str:
-        text = repr(float(x))
+        text = repr(float(x)) if self.number == "repr" else self.number % float(x)
         return text.replace(".", ",") if self.decimal == "," else text
 
 
@@ -77,9 +82,11 @@ def layouts(draw) -> Layout:
     return Layout(delimiter=delimiter, sep=sep, decimal=decimal, encoding=encoding,
                   micro=micro, header=draw(st.sampled_from(HEADER_STYLES)),
                   meta=draw(st.sampled_from(["comment", "plain"])),
-                  mark=draw(st.sampled_from(["#", "# ", "%", "//"])),
+                  mark=draw(st.sampled_from(["#", "# ", "%", "//", "!"])),
                   newline=draw(st.sampled_from(["\n", "\r\n"])),
-                  pad=delimiter == "whitespace" and draw(st.booleans()))
+                  pad=delimiter == "whitespace" and draw(st.booleans()),
+                  trailing=delimiter != "whitespace" and draw(st.booleans()),
+                  number=draw(st.sampled_from(["repr", "%.17g", "%.16e", "%.16E"])))
 
 
 @dataclass
@@ -94,7 +101,7 @@ def _cell_name(layout: Layout, name: str) -> str:
 
 
 def _token(name: str) -> str:
-    """A name inside a '# columns:' comment (quoted when it has a space)."""
+    """A name in a '# columns:' comment: quoted when it has a space."""
     return f"'{name}'" if " " in name else name
 
 
@@ -108,14 +115,17 @@ def _with_unit(layout: Layout, name: str, unit: str | None, brackets: str, draw)
 def _join(layout: Layout, cells: list[str]) -> str:
     if layout.pad:
         cells = [c.rjust(26) for c in cells]
-    return layout.sep.join(cells)
+    return layout.sep.join(cells) + ((layout.sep.strip() or layout.sep) if layout.trailing
+                                     else "")
 
 
 def _header_lines(layout: Layout, cols: list[Col], draw) -> list[str]:
     names = [_cell_name(layout, c.name) for c in cols]
     units = [c.unit for c in cols]
     style, mark = layout.header, layout.mark
-    placeholder = draw(st.sampled_from(["-", "a.u."]))
+    placeholder = draw(st.sampled_from(["-", "a.u."]))   # the unit of a unitless column
+    # names and units in comments are separated by spaces (or tabs in a tab-separated file)
+    gap = draw(st.sampled_from([" ", "\t"])) if layout.delimiter == "tab" else " "
     if style == "paren":
         return [_join(layout, [_with_unit(layout, n, u, "()", draw)
                                for n, u in zip(names, units)])]
@@ -124,58 +134,62 @@ def _header_lines(layout: Layout, cols: list[Col], draw) -> list[str]:
                                for n, u in zip(names, units)])]
     if style == "unit_row":
         return [_join(layout, names), _join(layout, [u or placeholder for u in units])]
-    unit_comment = f"{mark}units: " + " ".join(u or placeholder for u in units)
+    unit_comment = f"{mark}units:{gap}" + gap.join(u or placeholder for u in units)
     if style == "units_comment":
         lines = [_join(layout, names)]
         return [unit_comment] + lines if draw(st.booleans()) else lines + [unit_comment]
     if style == "columns_units_comment":
-        return [f"{mark}columns: " + " ".join(_token(c.name) for c in cols), unit_comment]
+        return [f"{mark}columns:{gap}" + gap.join(_token(c.name) for c in cols),
+                unit_comment]
     if style == "columns_comment_paren":
-        return [f"{mark}columns: " + " ".join(
-            _token(c.name) + (f"({c.unit})" if c.unit else "") for c in cols)]
+        space = draw(st.sampled_from(["", " "]))
+        return [f"{mark}columns:{gap}" + gap.join(
+            _token(c.name + (f"{space}({c.unit})" if c.unit else "")) for c in cols)]
     raise AssertionError(style)
 
 
 @dataclass
 class Meta:
     key: str
-    value: object           # a float (written with the file's decimal mark) or text
+    value: float            # written with the file's number format and decimal mark
     unit: str | None = None
 
 
 def _meta_line(layout: Layout, item: Meta, draw) -> str:
-    value = layout.num(item.value) if isinstance(item.value, float) else str(item.value)
-    unit = item.unit
+    key, value, unit = item.key, layout.num(item.value), item.unit
     if layout.meta == "comment":
         mark = layout.mark
-        forms = [f"{mark}{item.key}: {value}" + (f" {unit}" if unit else ""),
-                 f"{mark}{item.key} = {value}" + (f" {unit}" if unit else ""),
-                 f"{mark}{item.key}\t{value}" + (f"\t{unit}" if unit else "")]
+        forms = [f"{mark}{key}: {value}" + (f" {unit}" if unit else ""),
+                 f"{mark}{key} = {value}" + (f" {unit}" if unit else ""),
+                 f"{mark}{key}\t{value}" + (f"\t{unit}" if unit else "")]
         if unit:
-            forms.append(f"{mark}{item.key} ({unit}): {value}")
+            forms.append(f"{mark}{key} ({unit}): {value}")
         return draw(st.sampled_from(forms))
-    forms = [f"{item.key}: {value}" + (f" {unit}" if unit else ""),
-             f"{item.key};{value}" + (f";{unit}" if unit else "")]
+    forms = [f"{key}: {value}" + (f" {unit}" if unit else ""),
+             f"{key};{value}" + (f";{unit}" if unit else ""),
+             f"{key}\t{value}" + (f"\t{unit}" if unit else "")]
     if layout.delimiter != "whitespace":
-        forms.append(layout.sep.join([item.key, value] + ([unit] if unit else [])))
+        forms.append(layout.sep.join([key, value] + ([unit] if unit else [])))
     if unit:
-        forms.append(f"{item.key} ({unit});{value}")
+        forms += [f"{key} ({unit});{value}", f"{key} ({unit})\t{value}"]
     return draw(st.sampled_from(forms))
 
 
-NOISE = [Meta("Scan rate", 0.5, "Hz"), Meta("Setpoint", 1.25, "V"),
-         Meta("Points", 512.0)]
+NOISE = [Meta("Scan rate", 0.5, "Hz"), Meta("Setpoint", 1.25, "V"), Meta("Points", 512.0)]
 
 
-def render(layout: Layout, meta: list[Meta], sections: list[tuple[list[str], list[Col]]],
-           draw) -> str:
-    """Metadata lines, then per section its own lines, header lines and data rows."""
+def noise(draw) -> list[Meta]:
+    return NOISE[: draw(st.integers(0, len(NOISE)))]
+
+
+def render(layout: Layout, meta: list[Meta], sections, draw) -> str:
+    """Metadata lines, then per section (lines before it, columns): its header and rows."""
     lines = []
     if layout.meta == "plain":
         lines.append(f"{layout.mark}exported by the afmid round-trip test")
     lines += [_meta_line(layout, m, draw) for m in meta]
     for pre, cols in sections:
-        lines += pre
+        lines += [_meta_line(layout, p, draw) if isinstance(p, Meta) else p for p in pre]
         lines += _header_lines(layout, cols, draw)
         for row in zip(*(c.cells for c in cols)):
             lines.append(_join(layout, list(row)))
@@ -206,9 +220,7 @@ def array(n, elements):
 
 def increasing(draw, n, start, step_lo, step_hi):
     """A strictly increasing array whose steps are far above float resolution."""
-    x0 = draw(start)
-    steps = draw(array(n, finite(step_lo, step_hi)))
-    return x0 + np.cumsum(steps)
+    return draw(start) + np.cumsum(draw(array(n, finite(step_lo, step_hi))))
 
 
 def frequencies(draw, n):
@@ -216,19 +228,23 @@ def frequencies(draw, n):
 
 
 def scaled(draw, n, magnitude, positive=False):
-    """Values of a typical size: mantissa in [-1e3, 1e3] (or (0, 1e3]) times a scale."""
-    lo = 1e-3 if positive else -1e3
-    return draw(array(n, finite(lo, 1e3))) * magnitude
+    """A mantissa of 0 or 1e-6 <= |x| <= 1e3 (positive: 1e-3 <= x <= 1e3) times a
+    scale, so that no value is subnormal in SI or in the file's unit."""
+    if positive:
+        mantissa = finite(1e-3, 1e3)
+    else:
+        mantissa = finite(-1e3, 1e3).map(lambda x: x if abs(x) >= 1e-6 else 0.0)
+    return draw(array(n, mantissa)) * magnitude
 
 
 def unit_choice(draw, layout: Layout, options):
-    """Pick (unit text, SI scale) from options; '{u}' stands for the micro sign."""
+    """(unit text, SI value of one unit) from options; '{u}' is the micro sign."""
     text, scale = draw(st.sampled_from(options))
-    return text.replace("{u}", layout.micro), scale
+    return (None if text is None else text.replace("{u}", layout.micro)), scale
 
 
 def written(layout: Layout, si, scale):
-    """The cells of SI values written in a unit of the given scale."""
+    """The cells of SI values written in a unit worth ``scale`` SI units."""
     return [layout.num(v / scale) for v in si]
 
 
@@ -236,14 +252,23 @@ def permuted(draw, cols):
     return draw(st.permutations(cols))
 
 
-def close(actual, expected, rtol=RTOL, what=""):
-    np.testing.assert_allclose(np.asarray(actual), np.asarray(expected), rtol=rtol, atol=0,
-                               err_msg=what)
+def close(actual, expected, *, exact=False, rtol=RTOL, what=""):
+    """Values in SI units written in SI come back bit for bit; others within rtol."""
+    actual, expected = np.asarray(actual), np.asarray(expected)
+    if exact:
+        assert actual.shape == expected.shape, what
+        differ = np.flatnonzero(actual != expected)
+        assert differ.size == 0, (
+            f"{what}: {differ.size} values differ from what was written, first at index "
+            f"{differ[0]}: read {actual.flat[differ[0]]!r}, wrote {expected.flat[differ[0]]!r}")
+    else:
+        np.testing.assert_allclose(actual, expected, rtol=rtol, atol=0, err_msg=what)
 
 
-LENGTH = [("m", 1.0), ("nm", 1e-9), ("{u}m", 1e-6), ("mm", 1e-3), ("pm", 1e-12)]
+LENGTH = [("m", 1.0), ("nm", 1e-9), ("{u}m", 1e-6)]
 VOLTAGE = [("V", 1.0), ("mV", 1e-3)]
 TIME = [("s", 1.0), ("ms", 1e-3), ("{u}s", 1e-6)]
+FORCE = [("N", 1.0), ("nN", 1e-9), ("pN", 1e-12)]
 FREQ = [("Hz", 1.0), ("kHz", 1e3), ("MHz", 1e6), ("rad/s", 1 / (2 * math.pi))]
 
 
@@ -251,41 +276,40 @@ FREQ = [("Hz", 1.0), ("kHz", 1e3), ("MHz", 1e6), ("rad/s", 1 / (2 * math.pi))]
 @SETTINGS
 @given(data=st.data())
 def test_frf_roundtrip(tmp_dir, data):
-    draw = data.draw
+    check_frf(tmp_dir, data.draw)
+
+
+def check_frf(tmp_dir, draw):
     layout = draw(layouts())
     n = draw(st.integers(5, 200))
     freq = frequencies(draw, n)
     f_unit, f_scale = unit_choice(draw, layout, FREQ)
     cols = [Col(draw(st.sampled_from(["freq", "f", "Frequency", "frequency"])), f_unit,
                 written(layout, freq, f_scale))]
-    form = draw(st.sampled_from(["real_imag", "mag_phase"]))
-    rtol = RTOL
-    if form == "real_imag":
-        re_ = scaled(draw, n, 1.0)
-        im_ = scaled(draw, n, 1.0)
+    rtol, exact = RTOL, False
+    if draw(st.sampled_from(["real_imag", "mag_phase"])) == "real_imag":
+        re_, im_ = scaled(draw, n, 1.0), scaled(draw, n, 1.0)
+        expected = re_ + 1j * im_
         g_unit, g_scale = unit_choice(draw, layout, [(None, 1.0), ("V/V", 1.0),
                                                      ("nm/V", 1e-9), ("{u}m/V", 1e-6)])
-        g_si = g_scale  # real/imag given in SI of the unit: values = SI / scale
-        expected = re_ + 1j * im_
+        exact = g_scale == 1.0
         cols += [Col(draw(st.sampled_from(["real", "re", "Re", "Real part"])), g_unit,
-                     written(layout, re_, g_si)),
+                     written(layout, re_, g_scale)),
                  Col(draw(st.sampled_from(["imag", "im", "Im", "Imaginary part"])), g_unit,
-                     written(layout, im_, g_si))]
+                     written(layout, im_, g_scale))]
     else:
         mag = scaled(draw, n, 1.0, positive=True)
         phase = draw(array(n, st.floats(-math.pi, math.pi, exclude_min=True,
                                         exclude_max=True, allow_subnormal=False)))
         expected = mag * np.exp(1j * phase)
-        mag_name = draw(st.sampled_from(["magnitude", "mag", "amplitude", "gain",
-                                         "Magnitude"]))
         g_unit, g_scale = unit_choice(draw, layout, [(None, 1.0), ("V/V", 1.0),
                                                      ("nm/V", 1e-9), ("dB", None)])
         if g_unit == "dB":
-            cells = [layout.num(20 * math.log10(m)) for m in mag]
-            rtol = RTOL_DB
+            cells, rtol = [layout.num(20 * math.log10(m)) for m in mag], RTOL_DB
         else:
             cells = written(layout, mag, g_scale)
-        cols.append(Col(mag_name, g_unit, cells))
+        cols.append(Col(draw(st.sampled_from(["magnitude", "mag", "amplitude", "gain",
+                                              "Magnitude"])), g_unit, cells))
         p_unit = draw(st.sampled_from(["deg", "rad", "°", "none-rad", "none-deg"]))
         if p_unit in ("deg", "°", "none-deg"):
             if p_unit == "none-deg":   # a bare phase in degrees is told by its range
@@ -300,36 +324,39 @@ def test_frf_roundtrip(tmp_dir, data):
         coherence = draw(array(n, finite(0.0, 1.0)))
         cols.append(Col(draw(st.sampled_from(["coherence", "coh"])), None,
                         [layout.num(c) for c in coherence]))
-    cols = permuted(draw, cols)
-    text = render(layout, NOISE[: draw(st.integers(0, 3))], [([], cols)], draw)
+    text = render(layout, noise(draw), [([], permuted(draw, cols))], draw)
     path = write(tmp_dir, layout, text, suffix=draw(st.sampled_from([".txt", ".csv", ".dat"])))
 
     frf = afmid.read_frf(path)
 
-    close(frf.freq, freq, what="freq (Hz)")
-    close(frf.response, expected, rtol=rtol, what="response")
+    close(frf.freq, freq, exact=f_scale == 1.0, what="freq (Hz)")
+    close(frf.response, expected, exact=exact, rtol=rtol, what="response")
     if coherence is None:
         assert frf.coherence is None
     else:
-        close(frf.coherence, coherence, what="coherence")
+        close(frf.coherence, coherence, exact=True, what="coherence")
 
 
 # ----------------------------------------------------------------- thermal
-THERMAL_UNITS = [  # (text, SI scale of the written number, amplitude density?, SI unit)
+THERMAL_UNITS = [  # (text, SI value of one unit, amplitude density?, SI unit of the PSD)
     ("V^2/Hz", 1.0, False, "V^2/Hz"), ("V²/Hz", 1.0, False, "V^2/Hz"),
     ("mV^2/Hz", 1e-6, False, "V^2/Hz"),
     ("m^2/Hz", 1.0, False, "m^2/Hz"), ("nm^2/Hz", 1e-18, False, "m^2/Hz"),
     ("pm²/Hz", 1e-24, False, "m^2/Hz"),
     ("V/sqrt(Hz)", 1.0, True, "V^2/Hz"), ("{u}V/sqrt(Hz)", 1e-6, True, "V^2/Hz"),
+    ("V/√Hz", 1.0, True, "V^2/Hz"),
     ("m/sqrt(Hz)", 1.0, True, "m^2/Hz"), ("pm/sqrt(Hz)", 1e-12, True, "m^2/Hz"),
-    ("nm/√Hz", 1e-9, True, "m^2/Hz"),
+    ("fm/sqrt(Hz)", 1e-15, True, "m^2/Hz"), ("nm/√Hz", 1e-9, True, "m^2/Hz"),
 ]
 
 
 @SETTINGS
 @given(data=st.data())
 def test_thermal_roundtrip(tmp_dir, data):
-    draw = data.draw
+    check_thermal(tmp_dir, data.draw)
+
+
+def check_thermal(tmp_dir, draw):
     layout = draw(layouts())
     n = draw(st.integers(5, 200))
     freq = frequencies(draw, n)
@@ -337,8 +364,7 @@ def test_thermal_roundtrip(tmp_dir, data):
     unit, scale, amplitude, si_unit = draw(st.sampled_from(
         [u for u in THERMAL_UNITS if layout.encoding != "latin-1" or "√" not in u[0]]))
     unit = unit.replace("{u}", layout.micro)
-    size = 1e-12 if si_unit == "V^2/Hz" else 1e-26
-    psd = scaled(draw, n, size, positive=True)
+    psd = scaled(draw, n, 1e-12 if si_unit == "V^2/Hz" else 1e-26, positive=True)
     if amplitude:
         cells = [layout.num(math.sqrt(p) / scale) for p in psd]
     else:
@@ -347,30 +373,32 @@ def test_thermal_roundtrip(tmp_dir, data):
                 written(layout, freq, f_scale)),
             Col(draw(st.sampled_from(["PSD", "psd", "spectrum", "noise", "density"])), unit,
                 cells)]
-    cols = permuted(draw, cols)
-    text = render(layout, NOISE[: draw(st.integers(0, 3))], [([], cols)], draw)
+    text = render(layout, noise(draw), [([], permuted(draw, cols))], draw)
     path = write(tmp_dir, layout, text)
 
     spec = afmid.read_thermal(path)
 
     assert spec.unit == si_unit
-    close(spec.freq, freq, what="freq (Hz)")
-    close(spec.psd, psd, what=f"psd ({si_unit})")
+    close(spec.freq, freq, exact=f_scale == 1.0, what="freq (Hz)")
+    close(spec.psd, psd, exact=scale == 1.0 and not amplitude, what=f"psd ({si_unit})")
 
 
 # ----------------------------------------------------------------- creep
 @SETTINGS
 @given(data=st.data())
 def test_creep_roundtrip(tmp_dir, data):
-    draw = data.draw
+    check_creep(tmp_dir, data.draw)
+
+
+def check_creep(tmp_dir, draw):
     layout = draw(layouts())
     n = draw(st.integers(5, 200))
     t = increasing(draw, n, finite(-1.0, 10.0), 1e-6, 1e-1)
     t_unit, t_scale = unit_choice(draw, layout, TIME)
-    u_unit, u_scale = unit_choice(draw, layout, VOLTAGE + LENGTH[:3])
+    u_unit, u_scale = unit_choice(draw, layout, VOLTAGE + LENGTH)
     u_is_length = u_unit not in ("V", "mV")
     u = scaled(draw, n, 1e-8 if u_is_length else 1e-2)
-    y_unit, y_scale = unit_choice(draw, layout, LENGTH[:3])
+    y_unit, y_scale = unit_choice(draw, layout, LENGTH)
     y = scaled(draw, n, 1e-9)
     cols = [Col(draw(st.sampled_from(["t", "time", "Time"])), t_unit,
                 written(layout, t, t_scale)),
@@ -378,16 +406,15 @@ def test_creep_roundtrip(tmp_dir, data):
                 written(layout, u, u_scale)),
             Col(draw(st.sampled_from(["y", "sensor", "displacement", "position"])), y_unit,
                 written(layout, y, y_scale))]
-    cols = permuted(draw, cols)
-    text = render(layout, NOISE[: draw(st.integers(0, 3))], [([], cols)], draw)
+    text = render(layout, noise(draw), [([], permuted(draw, cols))], draw)
     path = write(tmp_dir, layout, text)
 
     trace = afmid.read_creep(path)
 
     assert trace.u_unit == ("m" if u_is_length else "V")
-    close(trace.t, t, what="t (s)")
-    close(trace.u, u, what=f"u ({trace.u_unit})")
-    close(trace.y, y, what="y (m)")
+    close(trace.t, t, exact=t_scale == 1.0, what="t (s)")
+    close(trace.u, u, exact=u_scale == 1.0, what=f"u ({trace.u_unit})")
+    close(trace.y, y, exact=y_scale == 1.0, what="y (m)")
 
 
 # ----------------------------------------------------------------- force curves
@@ -400,51 +427,60 @@ SENS_KEYS = ["sensitivity", "InvOLS", "Deflection Sensitivity", "deflection sens
 def _segment_line(layout: Layout, name: str, draw) -> str:
     word = draw(st.sampled_from({"approach": ["extend", "Extend", "approach"],
                                  "retract": ["retract", "Retract"]}[name]))
-    key = draw(st.sampled_from(["segment", "Segment"]))
-    return f"{layout.mark}{key}: {word}"
+    if draw(st.booleans()):
+        return f"[{word}]"
+    return f"{layout.mark}{draw(st.sampled_from(['segment', 'Segment']))}: {word}"
 
 
 @SETTINGS
 @given(data=st.data())
 def test_force_curve_roundtrip(tmp_dir, data):
-    draw = data.draw
+    check_force_curve(tmp_dir, data.draw)
+
+
+def check_force_curve(tmp_dir, draw):
     layout = draw(layouts())
     segmenting = draw(st.sampled_from(["blocks", "prefix", "segment_column", "turning_point"]))
     n_app = draw(st.integers(5, 100))
     n_ret = n_app if segmenting == "prefix" else draw(st.integers(5, 100))
-    fine = segmenting == "turning_point"    # comparable sweeps so the turn is clear
-    z_app = increasing(draw, n_app, finite(-1e-5, 1e-5), 1e-9 if fine else 1e-11, 1e-8
-                       if fine else 1e-7)
-    z_ret = z_app[-1] - np.cumsum(draw(array(n_ret, finite(1e-9 if fine else 1e-11,
-                                                           1e-8 if fine else 1e-7))))
-    if fine:  # the documented rule of turning_point(): the sweep comes back >= 5 %
+    fine = segmenting == "turning_point"    # comparable sweeps, so the turn is clear
+    step_lo, step_hi = (1e-9, 1e-8) if fine else (1e-11, 1e-7)
+    z_app = increasing(draw, n_app, finite(-1e-5, 1e-5), step_lo, step_hi)
+    z_ret = z_app[-1] - np.cumsum(draw(array(n_ret, finite(step_lo, step_hi))))
+    if fine:  # turning_point() needs the sweep to come back >= 5 % of its span
         z_all = np.concatenate([z_app, z_ret])
         span = z_all.max() - z_all.min()
         assume(min(z_app[-1] - z_app[0], z_app[-1] - z_ret[-1]) >= 0.1 * span)
-    volts = draw(st.booleans())
-    d_unit, d_scale = unit_choice(draw, layout, VOLTAGE if volts else LENGTH[:3])
-    size = 1.0 if volts else 1e-8
+    z_unit, z_scale = unit_choice(draw, layout, LENGTH)
+    signal = draw(st.sampled_from(["m", "V", "N"]))   # how the cantilever signal is stored
+    d_unit, d_scale = unit_choice(draw, layout, {"m": LENGTH, "V": VOLTAGE,
+                                                 "N": FORCE}[signal])
+    size = {"m": 1e-8, "V": 1.0, "N": 1e-9}[signal]
     d_app, d_ret = scaled(draw, n_app, size), scaled(draw, n_ret, size)
-    z_unit, z_scale = unit_choice(draw, layout, LENGTH[:3])
     with_time = draw(st.booleans())
     t_unit, t_scale = unit_choice(draw, layout, TIME[:2])
     time = increasing(draw, n_app + n_ret, finite(0.0, 1.0), 1e-5, 1e-2)
     t_app, t_ret = time[:n_app], time[n_app:]
     z_name = draw(st.sampled_from(["z", "Z", "piezo", "Z Sensor", "Extension"]))
-    d_name = draw(st.sampled_from(["deflection", "Deflection", "Defl", "vDeflection"]))
+    d_name = draw(st.sampled_from(
+        ["force", "Force", "load", "vDeflection"] if signal == "N"
+        else ["deflection", "Deflection", "Defl", "vDeflection"]))
 
-    meta = list(NOISE[: draw(st.integers(0, 3))])
-    k = invols = None
+    meta, calibration = noise(draw), []
+    k = invols = k_scale = s_scale = None
     if draw(st.booleans()):
         k = draw(finite(1e-3, 100.0))
-        unit, scale = unit_choice(draw, layout, SPRING_UNITS)
-        meta.insert(draw(st.integers(0, len(meta))),
-                    Meta(draw(st.sampled_from(SPRING_KEYS)), k / scale, unit))
+        unit, k_scale = unit_choice(draw, layout, SPRING_UNITS)
+        calibration.append(Meta(draw(st.sampled_from(SPRING_KEYS)), k / k_scale, unit))
     if draw(st.booleans()):
         invols = draw(finite(1e-9, 1e-6))
-        unit, scale = unit_choice(draw, layout, SENS_UNITS)
-        meta.insert(draw(st.integers(0, len(meta))),
-                    Meta(draw(st.sampled_from(SENS_KEYS)), invols / scale, unit))
+        unit, s_scale = unit_choice(draw, layout, SENS_UNITS)
+        calibration.append(Meta(draw(st.sampled_from(SENS_KEYS)), invols / s_scale, unit))
+    # the calibration goes before the data, or (segment blocks) between the blocks
+    between = segmenting == "blocks" and draw(st.booleans())
+    if not between:
+        for item in calibration:
+            meta.insert(draw(st.integers(0, len(meta))), item)
 
     def cols_for(z, d, t, prefix=""):
         cols = [Col(prefix + z_name, z_unit, written(layout, z, z_scale)),
@@ -454,15 +490,16 @@ def test_force_curve_roundtrip(tmp_dir, data):
         return cols
 
     if segmenting == "blocks":
-        sections = [([_segment_line(layout, "approach", draw)], permuted(
-                        draw, cols_for(z_app, d_app, t_app))),
-                    ([_segment_line(layout, "retract", draw)], permuted(
-                        draw, cols_for(z_ret, d_ret, t_ret)))]
+        sections = [([_segment_line(layout, "approach", draw)],
+                     permuted(draw, cols_for(z_app, d_app, t_app))),
+                    ((calibration if between else [])
+                     + [_segment_line(layout, "retract", draw)],
+                     permuted(draw, cols_for(z_ret, d_ret, t_ret)))]
     elif segmenting == "prefix":
         words = draw(st.sampled_from([("Extend ", "Retract "), ("Approach ", "Retract "),
                                       ("extend ", "retract ")]))
-        cols = cols_for(z_app, d_app, t_app, words[0]) + cols_for(z_ret, d_ret, t_ret,
-                                                                 words[1])
+        cols = (cols_for(z_app, d_app, t_app, words[0])
+                + cols_for(z_ret, d_ret, t_ret, words[1]))
         sections = [([], permuted(draw, cols))]
     else:
         cols = cols_for(np.concatenate([z_app, z_ret]), np.concatenate([d_app, d_ret]),
@@ -477,29 +514,32 @@ def test_force_curve_roundtrip(tmp_dir, data):
     curve = afmid.read_force_curve(path)
 
     assert curve.approach is not None and curve.retract is not None
-    assert len(curve.approach) == n_app and len(curve.retract) == n_ret
+    assert (len(curve.approach), len(curve.retract)) == (n_app, n_ret)
     if k is None:
         assert curve.spring_constant is None
     else:
-        close(curve.spring_constant, k, what="spring constant (N/m)")
+        close(curve.spring_constant, k, exact=k_scale == 1.0, what="spring constant (N/m)")
     if invols is None:
         assert curve.invols is None
     else:
-        close(curve.invols, invols, what="invols (m/V)")
+        close(curve.invols, invols, exact=s_scale == 1.0, what="invols (m/V)")
     for seg, z, d, t in ((curve.approach, z_app, d_app, t_app),
                          (curve.retract, z_ret, d_ret, t_ret)):
-        close(seg.z, z, what=f"{seg.name} z (m)")
-        assert seg.signal_unit == ("V" if volts else "m")
-        if volts:
-            close(seg.deflection_volts, d, what=f"{seg.name} deflection (V)")
-        else:
-            close(seg.deflection, d, what=f"{seg.name} deflection (m)")
-        if invols is not None:
-            close(seg.deflection_volts if not volts else seg.deflection,
-                  d / invols if not volts else d * invols, what="calibrated deflection")
-        if k is not None and invols is not None or (k is not None and not volts):
-            close(seg.force, seg.deflection * k, what="force (N)")
+        close(seg.z, z, exact=z_scale == 1.0, what=f"{seg.name} z (m)")
+        assert seg.signal_unit == signal
+        # the stored signal, then the other forms the calibration allows
+        stored = {"m": "deflection", "V": "deflection_volts", "N": "force"}[signal]
+        close(getattr(seg, stored), d, exact=d_scale == 1.0, what=f"{seg.name} {stored}")
+        deflection = {"m": d, "V": None if invols is None else d * invols,
+                      "N": None if k is None else d / k}[signal]
+        if deflection is not None:
+            close(seg.deflection, deflection, what=f"{seg.name} deflection (m)")
+            if invols is not None:
+                close(seg.deflection_volts, deflection / invols,
+                      what=f"{seg.name} deflection (V)")
+            if k is not None:
+                close(seg.force, deflection * k, what=f"{seg.name} force (N)")
         if with_time:
-            close(seg.time, t, what=f"{seg.name} time (s)")
+            close(seg.time, t, exact=t_scale == 1.0, what=f"{seg.name} time (s)")
         else:
             assert seg.time is None

@@ -27,7 +27,6 @@ class Recipe:
     description: str
     detect: Callable[[Path, bytes], bool]
     load: Callable[..., list]          # (path, kind, **options) -> list of data objects
-    guess_kind: Callable[[Path], str | None]
 
 
 # ----------------------------------------------------------------- delimited text
@@ -127,17 +126,6 @@ def _load_zip(path, kind, **options):
     return objects
 
 
-def _guess_zip(path):
-    try:
-        with zipfile.ZipFile(path) as archive:
-            names = [m.filename for m in archive.infolist() if not m.is_dir()]
-    except zipfile.BadZipFile:
-        return None
-    if names:
-        return find_recipe(Path(names[0])).guess_kind(Path(names[0]))
-    return None
-
-
 # ----------------------------------------------------------------- registry
 def _vendor():
     from . import vendor
@@ -147,16 +135,15 @@ def _vendor():
 RECIPES: list[Recipe] = [
     Recipe("afmformats", "JPK, Asylum/Igor and HDF5 force files through afmformats",
            lambda p, h: p.suffix.lower() in _vendor().SUFFIXES,
-           lambda p, kind, **o: _vendor().load(p, kind, **o),
-           lambda p: _vendor().guess_kind(p)),
+           lambda p, kind, **o: _vendor().load(p, kind, **o)),
     Recipe("nanosurf-nid", "Nanosurf .nid spectrum (thermal tune)",
-           lambda p, h: is_nid(h), _load_nid, lambda p: "thermal"),
+           lambda p, h: is_nid(h), _load_nid),
     Recipe("bruker", "Bruker NanoScope binary (not supported yet)",
-           _detect_bruker, _load_bruker, lambda p: "force"),
+           _detect_bruker, _load_bruker),
     Recipe("zip", "zip archive of files afmid reads",
-           lambda p, h: h.startswith(b"PK\x03\x04"), _load_zip, _guess_zip),
+           lambda p, h: h.startswith(b"PK\x03\x04"), _load_zip),
     Recipe("text", "delimited text export (CSV, TSV, whitespace; any lab layout)",
-           _detect_text, _load_text, lambda p: None),
+           _detect_text, _load_text),
 ]
 
 
@@ -184,7 +171,7 @@ def _load_unknown(path, kind, **_):
                     f"afmid reads: {', '.join(r.description for r in RECIPES)}", source=path)
 
 
-_UNKNOWN = Recipe("unknown", "no recipe", lambda p, h: True, _load_unknown, lambda p: None)
+_UNKNOWN = Recipe("unknown", "no recipe", lambda p, h: True, _load_unknown)
 
 
 def load(path, kind=None, **options) -> tuple[Recipe, list]:

@@ -7,6 +7,7 @@ per-kind readers map its columns to quantities.
 
 from __future__ import annotations
 
+import io
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -165,7 +166,12 @@ def _numeric_fields(fields, decimal):
 
 
 def _choose_format(lines: list[str], source) -> tuple[str, str]:
-    numeric = [ln for ln in lines if _NUMERIC_START.match(ln)][:400]
+    numeric = []
+    for ln in lines:
+        if _NUMERIC_START.match(ln):
+            numeric.append(ln)
+            if len(numeric) == 400:
+                break
     if not numeric:
         raise DataError("no numeric data rows found (a header without data?)", source=source)
     best, best_score = None, None
@@ -247,11 +253,22 @@ def _trailing_group(label: str) -> int | None:
     return None
 
 
-def _quoted_or_split(value: str) -> list[str]:
-    quoted = re.findall(r"'([^']*)'|\"([^\"]*)\"", value)
-    if quoted:
-        return [a or b for a, b in quoted]
-    return value.split()
+def list_items(value: str) -> list[str]:
+    """Names in a '# columns:' or '# units:' line: tab-, ';'- or ','-separated, else
+    whitespace-separated with 'quoted names' kept whole."""
+    value = value.strip()
+    for sep in ("\t", ";", ","):
+        if sep in value:
+            return [v.strip().strip("'\"") for v in value.split(sep) if v.strip()]
+    return [a or b or c for a, b, c in re.findall(r"'([^']*)'|\"([^\"]*)\"|(\S+)", value)]
+
+
+def unbracket(text: str) -> str:
+    """'(V/sqrt(Hz))' -> 'V/sqrt(Hz)'; '[nm]' -> 'nm'; anything else unchanged."""
+    text = text.strip()
+    if text and _trailing_group(text) == 0:
+        return text[1:-1].strip()
+    return text
 
 
 # ----------------------------------------------------------------- parsing
@@ -269,30 +286,75 @@ class _Context:
 _SEGMENT_KEYS = {"segment", "segmentname", "segmenttype", "segmentstyle"}
 
 
+_FAST_MIN_ROWS = 50
+_NUMBER_CHARS = frozenset("0123456789+-.")
+
+
+def _fast_rows(run: str, delimiter: str, decimal: str) -> np.ndarray | None:
+    """Parse a run of data lines in C (pandas); None when any row needs a closer look."""
+    import pandas as pd
+
+    sep = DELIMITERS[delimiter]
+    try:
+        frame = pd.read_csv(io.StringIO(run), sep=r"\s+" if sep is None else sep,
+                            header=None, decimal=decimal, dtype=float, engine="c",
+                            skipinitialspace=True, na_filter=True)
+    except (ValueError, pd.errors.ParserError):
+        return None
+    data = frame.to_numpy()
+    if sep is not None and data.shape[1] > 1 and np.isnan(data[:, -1]).all():
+        data = data[:, :-1]  # trailing delimiter at each line end
+    return data if np.isfinite(data).all() else None
+
+
+_NOT_NUMBER_LED = re.compile(r"^[ \t]*[^\s0-9+\-.]", re.MULTILINE)
+
+
+def _run_end(text: str, offset: int) -> int:
+    """Character offset of the first line at or after ``offset`` not led by a number."""
+    match = _NOT_NUMBER_LED.search(text, offset)
+    return match.start() if match else len(text)
+
+
 def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
     """Split decoded text into metadata and numeric blocks (see module docstring)."""
-    lines = text.splitlines()
-    body_lines = [ln for ln in lines if ln.strip() and not ln.lstrip().startswith(COMMENT_MARKS)]
-    delimiter, decimal = _choose_format(body_lines, source)
+    text = text.replace("\r\n", "\n").replace("\r", "\n")
+    lines = text.split("\n")
+    delimiter, decimal = _choose_format(lines, source)
     split = _splitter(delimiter)
     table = Table(str(source), encoding, delimiter, decimal)
     ctx = _Context()
-    rows: list[list[float]] = []
-    start = 0
-    ncols = 0
+    chunks: list[np.ndarray] = []
+    start = ncols = 0
 
     def close_block(last_line):
-        nonlocal rows
-        if rows:
-            table.blocks.append(_make_block(rows, ncols, start, last_line, ctx, table, split))
+        nonlocal chunks
+        if chunks:
+            table.blocks.append(_make_block(chunks, start, last_line, ctx, table, split))
             ctx.text_lines = []
             ctx.columns = ctx.units = None
-        rows = []
+        chunks = []
 
-    for i, line in enumerate(lines, start=1):
+    idx = offset = 0
+    while idx < len(lines):
+        line = lines[idx]
+        i = idx + 1
+        idx += 1
+        line_offset, offset = offset, offset + len(line) + 1
         stripped = line.strip()
         if not stripped:
             continue
+        if stripped[0] in _NUMBER_CHARS:
+            end = _run_end(text, line_offset)
+            n_lines = text.count("\n", line_offset, end)
+            data = (_fast_rows(text[line_offset:end], delimiter, decimal)
+                    if n_lines >= _FAST_MIN_ROWS else None)
+            if data is not None and (not chunks or data.shape[1] == ncols):
+                if not chunks:
+                    start, ncols = i, data.shape[1]
+                chunks.append(data)
+                idx, offset = i - 1 + n_lines, end
+                continue
         if stripped.startswith(COMMENT_MARKS):
             close_block(i - 1)
             _comment(stripped.lstrip("#%/! \t"), i, ctx, table)
@@ -305,25 +367,17 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
         fields = split(line)
         values = _numeric_fields(fields, decimal) if _NUMERIC_START.match(line) else None
         if values is not None and all(v is not None for v in values):
-            if rows and len(values) != ncols:
+            if chunks and len(values) != ncols:
                 raise DataError(f"ragged row: {len(values)} fields where the rows above "
                                 f"have {ncols}", source=source, line=i)
-            if not rows:
+            if not chunks:
                 start, ncols = i, len(values)
-            rows.append(values)
+            chunks.append(np.array([values], dtype=float))
             continue
-        if rows and values is not None:
-            bad = next(j for j, v in enumerate(values) if v is None) if len(values) == ncols \
-                else None
-            if bad is None:
-                raise DataError(f"ragged row: {len(values)} fields where the rows above "
-                                f"have {ncols}", source=source, line=i)
-            raise DataError(f"non-numeric cell {fields[bad]!r} in a data row",
-                            source=source, line=i, column=_column_name(table, ctx, bad))
-        if rows and _is_bad_cell_row(fields, ncols, lines, i, split, decimal):
-            bad = next(j for j, f in enumerate(fields) if to_float(f, decimal) is None)
-            raise DataError(f"non-numeric cell {fields[bad]!r} in a data row",
-                            source=source, line=i, column=_column_name(table, ctx, bad))
+        if chunks and values is not None:
+            _raise_bad_row(fields, values, ncols, table, ctx, i)
+        if chunks and _is_bad_cell_row(fields, ncols, lines, i, split, decimal):
+            _raise_bad_row(fields, [to_float(f, decimal) for f in fields], ncols, table, ctx, i)
         close_block(i - 1)
         ctx.text_lines.append((i, fields, line))
     close_block(len(lines))
@@ -332,6 +386,15 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
     if not table.blocks:
         raise DataError("no numeric data rows found (a header without data?)", source=source)
     return table
+
+
+def _raise_bad_row(fields, values, ncols, table, ctx, line):
+    if len(values) != ncols:
+        raise DataError(f"ragged row: {len(values)} fields where the rows above have {ncols}",
+                        source=table.source, line=line)
+    bad = next(j for j, v in enumerate(values) if v is None)
+    raise DataError(f"non-numeric cell {fields[bad]!r} in a data row", source=table.source,
+                    line=line, column=_column_name(table, ctx, bad))
 
 
 def _segment_word(text: str) -> str | None:
@@ -343,14 +406,22 @@ def _segment_word(text: str) -> str | None:
     return None
 
 
+_LIST_LINE = re.compile(r"^\s*(columns|fields|channels|column names|units|unit|column units)"
+                        r"\s*[:=]\s*(.*)$", re.IGNORECASE)
+
+
 def _comment(text: str, line: int, ctx: _Context, table: Table) -> None:
+    listing = _LIST_LINE.match(text)
+    if listing:
+        names = list_items(listing.group(2))
+        if "unit" in listing.group(1).lower():
+            ctx.units = names
+        else:
+            ctx.columns = names
+        return
     for item in parse_meta_line(text, None, line):
         key = re.sub(r"[^a-z]", "", item.key.lower())
-        if key in ("columns", "fields", "channels", "columnnames"):
-            ctx.columns = _quoted_or_split(item.value)
-        elif key in ("units", "unit", "columnunits"):
-            ctx.units = _quoted_or_split(item.value)
-        elif key in _SEGMENT_KEYS:
+        if key in _SEGMENT_KEYS:
             ctx.segment = _segment_word(item.value) or item.value
             table.meta.append(item)
         else:
@@ -375,9 +446,9 @@ def _column_name(table, ctx, index):
     return names[index] if names and index < len(names) else index
 
 
-def _make_block(rows, ncols, start, last, ctx: _Context, table: Table, split) -> Block:
-    data = np.array(rows, dtype=float)
-    columns = _header_columns(ncols, ctx, table)
+def _make_block(chunks, start, last, ctx: _Context, table: Table, split) -> Block:
+    data = np.vstack(chunks)
+    columns = _header_columns(data.shape[1], ctx, table)
     for i, _, line in ctx.text_lines:  # text before the block, other than its header
         table.meta.extend(parse_meta_line(line, split, i))
     bad = ~np.isfinite(data)
@@ -401,33 +472,46 @@ def _merge_unit_tokens(fields: list[str]) -> list[str]:
 
 
 def _header_columns(ncols: int, ctx: _Context, table: Table) -> list[Column]:
-    header = units = None
-    if table.delimiter == "whitespace":
-        ctx.text_lines = [(i, _merge_unit_tokens(f) if len(f) > ncols else f, line)
-                          for i, f, line in ctx.text_lines]
-    text = ctx.text_lines
-    if text and len(text[-1][1]) == ncols and _all_text(text[-1][1], table.decimal):
-        if len(text) >= 2 and len(text[-2][1]) == ncols and _all_units(text[-1][1]) \
-                and _all_text(text[-2][1], table.decimal):
-            header, units = text[-2][1], text[-1][1]
-            ctx.text_lines = text[:-2]
-        else:
-            header = text[-1][1]
-            ctx.text_lines = text[:-1]
+    header, units = _header_lines(ncols, ctx, table)
     if header is None and ctx.columns and len(ctx.columns) == ncols:
         header = ctx.columns
     if units is None and ctx.units and len(ctx.units) == ncols:
         units = ctx.units
     if header is None:
+        previous = table.blocks[-1].columns if table.blocks else []
+        if len(previous) == ncols and any(c.name for c in previous):
+            return list(previous)  # one header for several segment blocks
         return [Column(j, "") for j in range(ncols)]
     columns = []
     for j, label in enumerate(header):
         name, unit = split_name_unit(label)
         if units is not None:
-            unit = units[j].strip("[]() ") or unit
+            unit = unbracket(units[j]) or unit
         start = _trailing_group(name) if unit is None else None
         columns.append(Column(j, name, unit, name[start + 1:-1].strip() if start else None))
     return columns
+
+
+def _header_lines(ncols: int, ctx: _Context, table: Table):
+    """(header fields, units fields) from the text lines just before a block, which are
+    then no longer metadata.  An explicit '# columns:' line wins over a header row."""
+    if ctx.columns and len(ctx.columns) == ncols:
+        return None, None
+    if table.delimiter == "whitespace":
+        ctx.text_lines = [(i, _merge_unit_tokens(f) if len(f) > ncols else f, line)
+                          for i, f, line in ctx.text_lines]
+    text = [t for t in ctx.text_lines
+            if not (table.delimiter == "whitespace" and re.search(r"[;=]|:\s", t[2]))]
+    if not text or len(text[-1][1]) != ncols or not _all_text(text[-1][1], table.decimal):
+        return None, None
+    used = [text[-1]]
+    header, units = text[-1][1], None
+    if len(text) >= 2 and len(text[-2][1]) == ncols and _all_units(text[-1][1]) \
+            and _all_text(text[-2][1], table.decimal):
+        used = text[-2:]
+        header, units = text[-2][1], text[-1][1]
+    ctx.text_lines = [t for t in ctx.text_lines if t not in used]
+    return header, units
 
 
 def _all_text(fields, decimal) -> bool:
@@ -437,8 +521,7 @@ def _all_text(fields, decimal) -> bool:
 def _all_units(fields) -> bool:
     from ..units import try_parse_unit
 
-    return all(f.strip("[]() ") and try_parse_unit(f.strip("[]() ")) is not None
-               for f in fields)
+    return all(unbracket(f) and try_parse_unit(unbracket(f)) is not None for f in fields)
 
 
 def sniff(path) -> Table:

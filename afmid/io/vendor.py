@@ -58,16 +58,6 @@ def _load_raw(path):
                     source=path)
 
 
-def guess_kind(path) -> str:
-    try:
-        afmformats = _afmformats(path)
-        recipe = afmformats.formats.get_recipe(path)
-        modality = recipe.get_modality(path)
-    except BaseException:  # noqa: BLE001 - a guess only; load() reports real errors
-        return "force"
-    return "creep" if modality in _CREEP_MODALITIES else "force"
-
-
 def _metadata(data, path, placeholders) -> dict:
     md = data.metadata
     meta = {"source": str(path), "format": f"{md.get('format', 'vendor')} via afmformats",
