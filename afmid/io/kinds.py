@@ -317,17 +317,16 @@ def _segment(name, mapping, data, source) -> dict:
     return {"z": z, key: values, "time": time}
 
 
-def assemble_force_curve(approach: dict | None, retract: dict | None, meta: dict, *,
-                         spring_constant=None, invols=None) -> ForceCurve:
-    """Build a ForceCurve from per-segment arrays, turning a falling 'height' into extension."""
+def assemble_force_curve(approach: dict | None, retract: dict | None, meta: dict) -> ForceCurve:
+    """Build a ForceCurve from per-segment arrays, turning a falling 'height' into extension;
+    the calibration constants are the header's (``meta``)."""
     approach, retract = _orient(approach, retract, meta)
-    k = spring_constant if spring_constant is not None else meta.get("spring_constant")
-    s = invols if invols is not None else meta.get("invols")
     segs = {}
     for name, arrays in ((APPROACH, approach), (RETRACT, retract)):
         if arrays is not None:
             segs[name] = Segment(name=name, meta={"source": meta.get("source")}, **arrays)
-    return ForceCurve(segs.get(APPROACH), segs.get(RETRACT), spring_constant=k, invols=s,
+    return ForceCurve(segs.get(APPROACH), segs.get(RETRACT),
+                      spring_constant=meta.get("spring_constant"), invols=meta.get("invols"),
                       meta=meta)
 
 

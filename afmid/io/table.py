@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import DataError
+from ..units import try_parse_unit
 
 COMMENT_MARKS = ("#", "%", "//", "!")
 _NUMERIC_START = re.compile(r"^\s*[-+]?(\d|\.\d|nan\b|inf)", re.IGNORECASE)
@@ -104,9 +105,12 @@ def decode_bytes(raw: bytes, source) -> tuple[str, str]:
         return raw.decode("latin-1"), "latin-1"
 
 
+_CONTROL_BYTES = bytes(b for b in range(32) if b not in (9, 10, 12, 13))
+_NOT_CONTROL = bytes(b for b in range(256) if b not in _CONTROL_BYTES)
+
+
 def _control_fraction(data: bytes) -> float:
-    controls = sum(1 for b in data if b < 32 and b not in (9, 10, 13, 12))
-    return controls / max(len(data), 1)
+    return len(data.translate(None, _NOT_CONTROL)) / max(len(data), 1)
 
 
 # ----------------------------------------------------------------- numbers
@@ -170,21 +174,22 @@ def _choose_format(lines: list[str], source) -> tuple[str, str]:
     for ln in lines:
         if _NUMERIC_START.match(ln):
             numeric.append(ln)
-            if len(numeric) == 400:
+            if len(numeric) == 100:
                 break
     if not numeric:
         raise DataError("no numeric data rows found (a header without data?)", source=source)
     best, best_score = None, None
     for delimiter in DELIMITERS:
         split = _splitter(delimiter)
+        rows = [split(ln) for ln in numeric]
+        counts: dict[int, int] = {}
+        for fields in rows:
+            counts[len(fields)] = counts.get(len(fields), 0) + 1
+        modal = max(counts, key=counts.get)
         for decimal in (".", ","):
             if decimal == "," and delimiter == "comma":
                 continue
-            counts, ok = {}, 0
-            rows = [split(ln) for ln in numeric]
-            for fields in rows:
-                counts[len(fields)] = counts.get(len(fields), 0) + 1
-            modal = max(counts, key=counts.get)
+            ok = 0
             for fields in rows:
                 if len(fields) == modal and all(v is not None for v in
                                                 _numeric_fields(fields, decimal)):
@@ -230,8 +235,6 @@ def parse_meta_line(text: str, split, line: int) -> list[MetaItem]:
 
 def split_name_unit(label: str) -> tuple[str, str | None]:
     """'Extend Force(nN)' -> ('Extend Force', 'nN'); 'Amplitude [AVG] (m)' -> (..., 'm')."""
-    from ..units import try_parse_unit
-
     label = label.strip().strip("'\"")
     start = _trailing_group(label)
     if start:
@@ -519,8 +522,6 @@ def _all_text(fields, decimal) -> bool:
 
 
 def _all_units(fields) -> bool:
-    from ..units import try_parse_unit
-
     return all(unbracket(f) and try_parse_unit(unbracket(f)) is not None for f in fields)
 
 

@@ -1,0 +1,82 @@
+"""Reader speed next to the peers a lab would otherwise use.
+
+Peers: pandas.read_csv (given the layout by hand: skip rows, separator, decimal)
+for text exports; afmformats.load_data for vendor files (afmid adds orientation,
+calibration bookkeeping and checks on top of it).  Prints a table with the ratio
+afmid / peer (lower is better); compare ratios within one run on a shared machine.
+
+    python scripts/bench_io.py
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+import afmid
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def best_of(fn, repeat=5):
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return min(times)
+
+
+def synthetic_csv(folder: Path, rows: int) -> Path:
+    z = np.linspace(0, 2e-6, rows)
+    d = np.tanh(z * 1e6) * 1e-8
+    path = folder / f"curve_{rows}.csv"
+    with open(path, "w") as fh:
+        fh.write("# spring constant: 0.1 N/m\n# sensitivity: 50 nm/V\nz (nm);deflection (V)\n")
+        for a, b in zip((z * 1e9).tolist(), (d / 50e-9).tolist()):
+            fh.write(f"{a!r};{b!r}".replace(".", ",") + "\n")
+    return path
+
+
+def main():
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in (2_000, 20_000, 200_000):
+            path = synthetic_csv(Path(tmp), n)
+            ours = best_of(lambda: afmid.read_force_curve(path))
+            peer = best_of(lambda: pd.read_csv(path, sep=";", decimal=",", skiprows=3,
+                                               header=None))
+            rows.append((f"CSV force curve, {n} rows (decimal comma)", "pandas.read_csv",
+                         ours, peer))
+    try:
+        import afmformats
+    except ImportError:
+        afmformats = None
+    for name in ("datasets/real/fmt-jpk-fd_spot3-0192.jpk-force",
+                 "tests/data/fmt-jpk-fd_2020.02.07-16.29.05.036.jpk-qi-data"):
+        path = ROOT / name
+        ours = best_of(lambda: afmid.read_force_curves(path))
+        peer = float("nan")
+        if afmformats is not None:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                peer = best_of(lambda: [d["force"] for d in afmformats.load_data(path)])
+        rows.append((Path(name).name, "afmformats.load_data", ours, peer))
+    path = ROOT / "datasets/real/frq-sweep001.dat"
+    rows.append(("Nanonis sweep (35 header lines)", "pandas.read_csv",
+                 best_of(lambda: afmid.read_frf(path)),
+                 best_of(lambda: pd.read_csv(path, sep="\t", skiprows=37))))
+    width = max(len(r[0]) for r in rows)
+    print(f"{'file':<{width}}  {'peer':<22} {'afmid ms':>9} {'peer ms':>9} {'ratio':>6}")
+    for label, peer_name, ours, peer in rows:
+        print(f"{label:<{width}}  {peer_name:<22} {ours * 1e3:9.2f} {peer * 1e3:9.2f} "
+              f"{ours / peer:6.1f}")
+
+
+if __name__ == "__main__":
+    main()
