@@ -1,0 +1,367 @@
+"""Creep of a piezoelectric scanner: the LTI law, the logarithmic law, and the compensator.
+
+The seed paper (IV-D) describes creep as a slow part that follows the fast
+response and adds up to ~20 % of it over tens of seconds, with almost no
+phase change at low frequency.  A linear time-invariant model of relative
+degree zero reproduces that (physics.md section 5)::
+
+    G(s) = K (1 + sum_i c_i p_i / (s + p_i)),      c_i >= 0, p_i > 0 (rad/s)
+
+    step response  K [1 + sum_i c_i (1 - exp(-p_i t))]
+
+``K`` is the fast (high-frequency) gain, ``c_i`` the creep amounts relative to
+it and ``p_i = 1/tau_i`` the creep rates.  With every ``c_i > 0`` the zeros
+are real and interlace the poles (see :func:`creep_zeros`), so ``1/G`` is a
+stable, proper compensator whose poles are the creep zeros.
+
+All quantities are SI: rates and zeros in rad/s, times in s; ``K`` carries the
+units of the scanner (m/V, or 1 when the command is a nominal extension).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control
+import numpy as np
+from scipy.optimize import brentq, least_squares, nnls
+from scipy.signal import lfilter
+
+__all__ = [
+    "creep_transfer_function", "creep_step_response", "creep_zeros", "creep_fraction",
+    "creep_compensator", "log_creep", "log_spaced_time_constants", "log_creep_approximation",
+    "LogCreepApproximation", "FirstOrderCascade", "discretise_creep_compensator",
+    "discretise_creep_model",
+]
+
+
+# --------------------------------------------------------------------------- checks
+
+def _creep_parameters(gain, amounts, rates):
+    """Validate and return (K, c, p) as float64, sorted by increasing rate."""
+    gain = float(gain)
+    amounts = np.atleast_1d(np.asarray(amounts, dtype=float))
+    rates = np.atleast_1d(np.asarray(rates, dtype=float))
+    if amounts.ndim != 1 or amounts.shape != rates.shape:
+        raise ValueError(f"amounts and rates must be 1-D of one length, got shapes "
+                         f"{amounts.shape} and {rates.shape}")
+    if not np.isfinite(gain) or gain == 0:
+        raise ValueError(f"the fast gain K must be finite and non-zero, got {gain}")
+    if not np.all(np.isfinite(amounts)) or np.any(amounts < 0):
+        raise ValueError(f"creep amounts must be finite and >= 0, got {amounts}")
+    if not np.all(np.isfinite(rates)) or np.any(rates <= 0):
+        raise ValueError(f"creep rates must be finite and > 0 (rad/s), got {rates}")
+    order = np.argsort(rates)
+    return gain, amounts[order], rates[order]
+
+
+# --------------------------------------------------------------------------- LTI law
+
+def creep_transfer_function(gain, amounts, rates) -> control.TransferFunction:
+    """G(s) = K (1 + sum c_i p_i / (s + p_i)) as a python-control transfer function.
+
+    Numerator K [prod(s + p_j) + sum_i c_i p_i prod_{j != i}(s + p_j)] over
+    prod(s + p_j): equal degrees (relative degree zero), DC gain
+    K (1 + sum c_i), high-frequency gain K.
+    """
+    gain, amounts, rates = _creep_parameters(gain, amounts, rates)
+    den = np.poly(-rates) if len(rates) else np.array([1.0])
+    num = den.copy()
+    for i, (c, p) in enumerate(zip(amounts, rates)):
+        others = np.poly(-np.delete(rates, i)) if len(rates) > 1 else np.array([1.0])
+        num[1:] += c * p * others
+    return control.tf(gain * num, den)
+
+
+def creep_step_response(t, gain, amounts, rates, step_time=0.0, amplitude=1.0):
+    """Response to a command step of ``amplitude`` at ``step_time`` (zero before it).
+
+    amplitude K [1 + sum_i c_i (1 - exp(-p_i (t - t_step)))] for t >= t_step.
+    Vectorised over ``t`` (any shape).
+    """
+    gain, amounts, rates = _creep_parameters(gain, amounts, rates)
+    t = np.asarray(t, dtype=float)
+    elapsed = t - float(step_time)
+    after = elapsed >= 0
+    # -expm1 keeps the early creep (p t << 1) exact instead of 1 - (1 - tiny).
+    settled = -np.expm1(-np.multiply.outer(np.where(after, elapsed, 0.0), rates))
+    response = amplitude * gain * (1.0 + settled @ amounts)
+    return np.where(after, response, 0.0)
+
+
+def creep_fraction(amounts) -> float:
+    """Slow (creep) part over the total settled response: sum c / (1 + sum c).
+
+    The seed reports up to ~20 % over tens of seconds, i.e. sum c ~ 0.25.
+    """
+    amounts = np.atleast_1d(np.asarray(amounts, dtype=float))
+    if np.any(amounts < 0):
+        raise ValueError(f"creep amounts must be >= 0, got {amounts}")
+    total = float(amounts.sum())
+    return total / (1.0 + total)
+
+
+def creep_zeros(gain, amounts, rates) -> np.ndarray:
+    """Magnitudes z_i (rad/s) of the real zeros s = -z_i of G, increasing.
+
+    Why they are real and interlace the poles: G(-sigma) = 0 is the secular
+    equation f(sigma) = 1 + sum_i c_i p_i / (p_i - sigma) = 0.  For
+    sigma < p_1 every term is positive, so f > 0 (no zero there).  Just above
+    a pole p_i the i-th term goes to -inf, just below the next pole p_{i+1}
+    the (i+1)-th term goes to +inf, so f changes sign exactly once per gap
+    (f is increasing between poles: every term increases with sigma).  Above
+    p_n, f rises from -inf to its limit 1.  That gives n real zeros with
+    0 < p_1 < z_1 < p_2 < z_2 < ... < p_n < z_n, and z_n < p_n + sum c_i p_i
+    because f >= 0 beyond it.  A term with c_i = 0 contributes a zero equal
+    to its pole (cancellation), returned as z_i = p_i.  ``gain`` does not
+    move the zeros; it is accepted for a uniform signature.
+    """
+    _, amounts, rates = _creep_parameters(gain, amounts, rates)
+    live = amounts > 0
+    weights, poles = amounts[live] * rates[live], rates[live]
+    zeros = [_secular_root(weights, poles, low, high) for low, high in
+             zip(poles, np.append(poles[1:], poles[-1] + weights.sum() if len(poles) else []))]
+    # A term with c_i = 0 drops out of the numerator and the denominator alike.
+    return np.sort(np.concatenate([zeros, rates[~live]]))
+
+
+def _secular_root(weights, poles, low, high):
+    """The root of 1 + sum w_i/(p_i - sigma) in the open interval (low, high)."""
+    def secular(sigma):
+        return 1.0 + np.sum(weights / (poles - sigma))
+
+    if high <= low:                 # equal rates: the extra pole is cancelled
+        return low
+    lo, hi = np.nextafter(low, np.inf), high if high > poles[-1] else np.nextafter(high, -np.inf)
+    # A tiny c_i (or equal rates) puts the root within an ulp of a pole: return that end.
+    if secular(lo) >= 0:
+        return lo
+    if secular(hi) <= 0:
+        return hi
+    return brentq(secular, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps)
+
+
+def creep_compensator(gain, amounts, rates) -> control.TransferFunction:
+    """The inverse creep filter C = 1/G: stable, proper, minimum phase.
+
+    C(s) = (1/K) prod(s + p_i) / prod(s + z_i): its poles are the creep zeros
+    (all in the left half plane by the interlacing), DC gain 1/(K (1 + sum c)).
+    """
+    gain, amounts, rates = _creep_parameters(gain, amounts, rates)
+    zeros = creep_zeros(gain, amounts, rates)
+    return control.tf(np.poly(-rates) / gain, np.poly(-zeros))
+
+
+# --------------------------------------------------------------------------- log law
+
+def log_creep(t, x0, gamma, t0):
+    """Logarithmic creep (Jung & Gweon): x(t) = x0 [1 + gamma log10(t / t0)].
+
+    ``gamma`` is the creep per decade (typically 0.01-0.05), ``t0`` the time
+    at which x = x0.  Not an LTI law: it diverges as t -> 0, so it is only a
+    reference over a finite range of t > 0.
+    """
+    t = np.asarray(t, dtype=float)
+    if np.any(t <= 0) or t0 <= 0:
+        raise ValueError("the logarithmic law needs t > 0 and t0 > 0")
+    return x0 * (1.0 + gamma * np.log10(t / t0))
+
+
+def log_spaced_time_constants(t_min, t_max, n_terms=None) -> np.ndarray:
+    """A flat spread of creep time constants (s) over [t_min, t_max].
+
+    One per decade by default; the constants sit at the centres of equal
+    log-time slices of the range, so each term carries one slice of the
+    logarithm.  Use them as a start for :func:`log_creep_approximation`.
+    """
+    if not 0 < t_min < t_max:
+        raise ValueError(f"need 0 < t_min < t_max, got {t_min}, {t_max}")
+    decades = np.log10(t_max / t_min)
+    n_terms = max(1, int(np.ceil(decades - 1e-9))) if n_terms is None else int(n_terms)
+    if n_terms < 1:
+        raise ValueError("n_terms must be >= 1")
+    centres = (np.arange(n_terms) + 0.5) / n_terms
+    return t_min * 10.0 ** (decades * centres)
+
+
+@dataclass(frozen=True)
+class LogCreepApproximation:
+    """An LTI creep law fitted to the logarithmic law over a time range.
+
+    ``max_error`` is the largest deviation over the range as a fraction of
+    the logarithmic creep amplitude x0 gamma log10(t_max / t_min).
+    """
+    gain: float
+    amounts: np.ndarray
+    rates: np.ndarray
+    t_min: float
+    t_max: float
+    max_error: float
+
+    @property
+    def time_constants(self) -> np.ndarray:
+        return 1.0 / self.rates
+
+
+def log_creep_approximation(x0, gamma, t0, t_min=0.1, t_max=400.0, n_terms=None,
+                            n_points=2000) -> LogCreepApproximation:
+    """Fit K, c_i, p_i so the LTI step response follows the log law over [t_min, t_max].
+
+    Least squares on a logarithmic time grid (uniform sampling would put
+    ~90 % of the weight in the last decade, physics.md section 5), with the
+    amounts non-negative (so the fit stays invertible) and the time
+    constants refined from :func:`log_spaced_time_constants`.  The relative
+    error does not depend on x0, gamma or t0.  Over 0.1-400 s the largest
+    residual is ~2 % of the creep amplitude with 3 terms, ~0.7 % with 4 and
+    ~0.25 % with 5.
+    """
+    if gamma <= 0:
+        raise ValueError("gamma must be > 0 for a creep that grows with time")
+    t = np.logspace(np.log10(t_min), np.log10(t_max), int(n_points))
+    target = log_creep(t, x0, gamma, t0)
+    amplitude = x0 * gamma * np.log10(t_max / t_min)
+
+    def linear_fit(log_taus):
+        basis = np.column_stack([np.ones_like(t)]
+                                + [-np.expm1(-t / tau) for tau in 10.0 ** log_taus])
+        # Fit in units of the creep amplitude so nnls sees O(1) numbers.
+        scale = 1.0 / amplitude
+        coefs, _ = nnls(basis, target * scale)
+        return coefs / scale, (basis @ coefs - target * scale)
+
+    start = np.log10(log_spaced_time_constants(t_min, t_max, n_terms))
+    refined = least_squares(lambda lt: linear_fit(lt)[1], start, x_scale=1.0).x
+    coefs, residual = linear_fit(refined)
+    gain = coefs[0]
+    order = np.argsort(-refined)                # increasing rate
+    return LogCreepApproximation(
+        gain=float(gain), amounts=coefs[1:][order] / gain, rates=10.0 ** -refined[order],
+        t_min=float(t_min), t_max=float(t_max), max_error=float(np.max(np.abs(residual))))
+
+
+# --------------------------------------------------------------------------- discrete
+
+class FirstOrderCascade:
+    """A cascade of first-order sections (s + a_i)/(s + b_i), each ZOH-discretised.
+
+    Why not one transfer function: at kHz rates the creep poles sit 1e-5 to
+    1e-6 from z = 1, where a direct-form polynomial loses the pole positions
+    (float32 goes unstable, float64 misses the DC gain by percents).  Each
+    section is written in delta form, which stores the small number itself::
+
+        x[k+1] = x[k] + alpha (u[k] - x[k])      alpha = 1 - exp(-b T)
+        y[k]   = u[k] - beta x[k]                beta  = 1 - a/b
+
+    The fixed point x = u is exact in any precision, so each section's DC
+    gain is 1 - beta = a/b whatever the rounding of alpha.  The float32 path
+    also carries the rounding error of the state update forward
+    (compensated summation), otherwise updates smaller than half an ulp of
+    the state would stall the slow sections short of their target.
+
+    ``sections`` gives the equivalent (b0, b1, a1) of
+    H(z) = (b0 + b1 z^-1)/(1 + a1 z^-1) for a float64 implementation; a
+    float32 one should run ``alpha`` and ``beta`` in the delta form above.
+    """
+
+    def __init__(self, numerator_rates, denominator_rates, high_frequency_gain, sample_rate):
+        numerator_rates = np.asarray(numerator_rates, dtype=float)
+        denominator_rates = np.asarray(denominator_rates, dtype=float)
+        if numerator_rates.shape != denominator_rates.shape:
+            raise ValueError("one numerator rate per denominator rate is needed")
+        if np.any(denominator_rates <= 0) or np.any(numerator_rates < 0):
+            raise ValueError("section rates must be >= 0 (numerator) and > 0 (denominator)")
+        if not sample_rate > 0:
+            raise ValueError(f"sample_rate must be > 0, got {sample_rate}")
+        self.sample_rate = float(sample_rate)
+        self.gain = float(high_frequency_gain)
+        period = 1.0 / self.sample_rate
+        self.alpha = -np.expm1(-denominator_rates * period)
+        self.beta = (denominator_rates - numerator_rates) / denominator_rates
+        self.section_dc_gains = numerator_rates / denominator_rates
+
+    @property
+    def dc_gain(self) -> float:
+        return self.gain * float(np.prod(self.section_dc_gains))
+
+    @property
+    def sections(self) -> list[tuple[float, float, float]]:
+        """(b0, b1, a1) per section, the first carrying the overall gain."""
+        out = []
+        for i, (alpha, dc) in enumerate(zip(self.alpha, self.section_dc_gains)):
+            g = self.gain if i == 0 else 1.0
+            out.append((g, g * (-1.0 + alpha * dc), -(1.0 - alpha)))
+        return out
+
+    def filter(self, u, dtype=np.float64, initial=None):
+        """Run the cascade on ``u``; ``dtype`` float64 (fast) or float32 (DSP check).
+
+        ``initial`` is the input value the filter has settled on before the
+        first sample (default: the first sample, so a record that starts at
+        rest on an offset does not produce a transient).
+        """
+        u = np.asarray(u, dtype=float)
+        if u.ndim != 1 or len(u) == 0:
+            raise ValueError("u must be a non-empty 1-D array")
+        settled_input = u[0] if initial is None else float(initial)
+        dtype = np.dtype(dtype)
+        if dtype == np.float64:
+            return self._filter_float64(u, settled_input)
+        if dtype == np.float32:
+            return self._filter_float32(u, settled_input)
+        raise ValueError(f"dtype must be float64 or float32, got {dtype}")
+
+    def _filter_float64(self, u, settled_input):
+        # Equivalent direct form per section, run in C by lfilter; in float64
+        # the coefficients keep ~1e-10 of the pole distance, enough here.
+        y = u * self.gain
+        level = settled_input * self.gain
+        for alpha, beta in zip(self.alpha, self.beta):
+            b = [1.0, -1.0 + alpha * (1.0 - beta)]
+            a = [1.0, -(1.0 - alpha)]
+            # lfilter's (transposed direct form) state when input and output
+            # have settled on 'level' and level (1 - beta).
+            zi = np.array([level * (b[1] - a[1] * (1.0 - beta))])
+            y, _ = lfilter(b, a, y, zi=zi)
+            level = level * (1.0 - beta)
+        return y
+
+    def _filter_float32(self, u, settled_input):
+        f32 = np.float32
+        signal = (u * self.gain).astype(f32)
+        level = f32(settled_input * self.gain)
+        for alpha, beta in zip(self.alpha.astype(f32), self.beta.astype(f32)):
+            signal, level = _delta_section_float32(signal, alpha, beta, level)
+        return signal.astype(float)
+
+
+def _delta_section_float32(u, alpha, beta, settled):
+    """One delta-form section in float32 with compensated state accumulation."""
+    out = np.empty_like(u)
+    state, carry = settled, np.float32(0.0)
+    for k, uk in enumerate(u.tolist()):
+        uk = np.float32(uk)
+        out[k] = uk - beta * state
+        increment = alpha * (uk - state) - carry
+        updated = state + increment
+        carry = (updated - state) - increment       # what the addition dropped
+        state = updated
+    return out, settled * (np.float32(1.0) - beta)
+
+
+def discretise_creep_compensator(gain, amounts, rates, sample_rate) -> FirstOrderCascade:
+    """The compensator 1/G as a cascade of first-order sections at ``sample_rate`` (Hz).
+
+    Section i is (s + p_i)/(s + z_i) with DC gain p_i/z_i; the cascade's DC
+    gain is exactly 1/(K (1 + sum c)) up to the float rounding of the
+    product of the section gains.
+    """
+    gain, amounts, rates = _creep_parameters(gain, amounts, rates)
+    zeros = creep_zeros(gain, amounts, rates)
+    return FirstOrderCascade(rates, zeros, 1.0 / gain, sample_rate)
+
+
+def discretise_creep_model(gain, amounts, rates, sample_rate) -> FirstOrderCascade:
+    """The creep law G itself as a cascade (s + z_i)/(s + p_i), for simulation."""
+    gain, amounts, rates = _creep_parameters(gain, amounts, rates)
+    zeros = creep_zeros(gain, amounts, rates)
+    return FirstOrderCascade(zeros, rates, gain, sample_rate)

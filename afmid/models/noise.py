@@ -1,0 +1,330 @@
+"""Thermal noise of the cantilever, detector noise, and noise for simulated FRFs.
+
+Equipartition (seed IV-G, physics.md section 6): every flexural mode n holds
+(1/2) k_n <z_n^2> = (1/2) k_B T.  Mode 1 seen as a simple harmonic
+oscillator gives the one-sided PSD of the true tip deflection::
+
+    S(f) = P_white + S0 / ((1 - (f/f0)^2)^2 + (f/(Q f0))^2),
+    S0 = 2 k_B T / (pi k f0 Q)                      (m^2/Hz)
+
+Amplitude convention: S0 is the DC (low-frequency) level; the peak at f0
+is S0 Q^2.  Fitting codes that call the peak height "S0" are off by Q^2.
+The area of the SHO term, (pi/2) S0 f0 Q, is k_B T / k.
+
+The optical lever measures the slope at the free end, and the InvOLS comes
+from a static force curve (end-loaded shape, slope/deflection = 3/(2L)).
+Mode n therefore reads as an apparent deflection z*_n = chi_n z_n, with
+chi_n the mode's slope/deflection ratio over the static one.  The beam
+constants below follow from the Euler-Bernoulli clamped-free modes
+(eigenvalues alpha_n, 1 + cos(alpha) cosh(alpha) = 0)::
+
+    k_n = k alpha_n^4 / 12           (modal stiffness at the tip)
+    <z_n^2>  = (12 / alpha_n^4) k_B T / k              mode 1: 0.9707
+    chi_n = (2/3) alpha_n sin(a) tanh(a) / (sin(a) + tanh(a) sech(a))
+                                                        mode 1: 0.9177
+    <z*_1^2> = chi_1^2 0.9707 k_B T / k = 0.8174 k_B T / k
+    sum_n <z*_n^2> = (4/3) k_B T / k    (= k_B T times the static
+                                         tip-slope compliance L/EI, scaled)
+
+So the rectangular-lever thermal calibration is k = 0.8174 k_B T / <z*_1^2>
+(Butt & Jaschke 1995; Bruker's 1.106 = 1/sqrt(0.8174)).  The seed's 3/4
+(garbled in its text) is the all-mode relation written as
+(3/4) k <z*^2> = k_B T.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+from scipy.linalg import cholesky, expm
+from scipy.optimize import brentq
+from scipy.signal import lfilter
+
+from ..data import FrequencyResponse, ThermalSpectrum
+
+__all__ = [
+    "BOLTZMANN", "ELEMENTARY_CHARGE", "CANTILEVER_EIGENVALUES", "MODE1_TIP_VARIANCE_SHARE",
+    "MODE1_SLOPE_FACTOR", "RECTANGULAR_MODE1_FACTOR", "V_SHAPED_MODE1_FACTOR",
+    "ALL_MODES_SLOPE_FACTOR", "EFFECTIVE_MASS_FRACTION", "BRUKER_CORRECTION_FACTOR",
+    "cantilever_eigenvalues", "tip_variance_share", "optical_lever_factor",
+    "modal_stiffness", "beam_mode_frequencies", "apparent_mode_variance",
+    "thermal_calibration_factor", "sho_psd", "thermal_psd", "shot_noise_floor",
+    "simulate_thermal_trace", "chi_square_spectrum", "simulate_thermal_spectrum",
+    "add_frf_noise",
+]
+
+BOLTZMANN = 1.380649e-23            # J/K (exact, SI 2019)
+ELEMENTARY_CHARGE = 1.602176634e-19  # C (exact)
+
+# Rounded reference values of physics.md section 7; the functions below
+# compute them to full precision from the beam equation.
+CANTILEVER_EIGENVALUES = (1.87510, 4.69409, 7.85476, 10.99554)
+MODE1_TIP_VARIANCE_SHARE = 0.9707   # <z_1^2> / (k_B T / k)
+MODE1_SLOPE_FACTOR = 0.9177         # chi_1: slope/deflection of mode 1 vs static shape
+RECTANGULAR_MODE1_FACTOR = 0.8174   # k = factor k_B T / <z*_1^2>, rectangular, spot at end
+V_SHAPED_MODE1_FACTOR = 0.764       # the same for a V-shaped lever (literature value)
+ALL_MODES_SLOPE_FACTOR = 4.0 / 3.0  # <z*^2> over all modes = factor k_B T / k
+EFFECTIVE_MASS_FRACTION = 0.2427    # m_eff / m_c = 3 / alpha_1^4 (k / omega_1^2)
+BRUKER_CORRECTION_FACTOR = 1.106    # 1 / sqrt(0.8174)
+
+SENSORS = ("slope", "deflection")
+
+
+# --------------------------------------------------------------------------- beam modes
+
+def cantilever_eigenvalues(n_modes: int) -> np.ndarray:
+    """alpha_n = beta_n L of the first ``n_modes`` clamped-free Euler-Bernoulli modes.
+
+    Roots of cos(a) + sech(a) = 0 (the usual 1 + cos cosh = 0 divided by
+    cosh, which does not overflow for high modes); root n lies in
+    ((n-1) pi, n pi) and tends to (n - 1/2) pi.
+    """
+    n_modes = int(n_modes)
+    if n_modes < 1:
+        raise ValueError("n_modes must be >= 1")
+    return np.array([_eigenvalue(n) for n in range(1, n_modes + 1)])
+
+
+@lru_cache(maxsize=None)
+def _eigenvalue(n: int) -> float:
+    def characteristic(a):
+        return np.cos(a) + 1.0 / np.cosh(a) if a < 700 else np.cos(a)
+
+    return brentq(characteristic, (n - 1) * np.pi, n * np.pi, xtol=1e-15)
+
+
+def _mode_eigenvalue(mode) -> np.ndarray:
+    modes = np.atleast_1d(np.asarray(mode, dtype=int))
+    if np.any(modes < 1):
+        raise ValueError(f"modes are numbered from 1, got {modes}")
+    return cantilever_eigenvalues(int(modes.max()))[modes - 1]
+
+
+def tip_variance_share(mode=1):
+    """<z_n^2> / (k_B T / k) = 12 / alpha_n^4 (the shares of all modes add to 1)."""
+    alpha = _mode_eigenvalue(mode)
+    share = 12.0 / alpha ** 4
+    return share if np.ndim(mode) else float(share[0])
+
+
+def modal_stiffness(spring_constant, mode=1):
+    """Stiffness of mode n at the tip, k alpha_n^4 / 12 (N/m)."""
+    return spring_constant / tip_variance_share(mode)
+
+
+def optical_lever_factor(mode=1):
+    """chi_n: tip slope/deflection of mode n divided by that of the static end-loaded shape.
+
+    For the mode shape cosh - cos - sigma (sinh - sin), L phi'(L)/phi(L) =
+    alpha sinh(a) sin(a) / (cosh(a) sin(a) - cos(a) sinh(a)), rewritten with
+    tanh and sech so high modes do not overflow; the static shape has
+    L w'(L)/w(L) = 3/2.  chi_1 = 0.9177, chi_n -> (2/3) alpha_n.
+    """
+    alpha = _mode_eigenvalue(mode)
+    sin, tanh = np.sin(alpha), np.tanh(alpha)
+    sech = np.where(alpha < 700, 1.0 / np.cosh(np.minimum(alpha, 700)), 0.0)
+    slope_ratio = alpha * sin * tanh / (sin + tanh * sech)
+    chi = slope_ratio / 1.5
+    return chi if np.ndim(mode) else float(chi[0])
+
+
+def beam_mode_frequencies(first_frequency, n_modes):
+    """Ideal-beam frequencies f_n = f_1 (alpha_n / alpha_1)^2 (Hz)."""
+    alpha = cantilever_eigenvalues(n_modes)
+    return first_frequency * (alpha / alpha[0]) ** 2
+
+
+def _check_sensor(sensor):
+    if sensor not in SENSORS:
+        raise ValueError(f"sensor must be one of {SENSORS}, got {sensor!r}")
+
+
+def thermal_calibration_factor(mode=1, sensor="slope"):
+    """beta_n in k = beta_n k_B T / <z_n^2> for one mode's (apparent) deflection variance.
+
+    ``sensor='slope'``: optical lever with InvOLS from a static curve
+    (0.8174 for mode 1 of a rectangular lever, spot at the end);
+    ``'deflection'``: an interferometer reading the true tip deflection (0.9707).
+    """
+    _check_sensor(sensor)
+    share = tip_variance_share(mode)
+    return share * optical_lever_factor(mode) ** 2 if sensor == "slope" else share
+
+
+def apparent_mode_variance(spring_constant, temperature, mode=1, sensor="slope"):
+    """<z*_n^2> (m^2): the variance mode n shows in the calibrated deflection signal."""
+    return thermal_calibration_factor(mode, sensor) * BOLTZMANN * temperature / spring_constant
+
+
+# --------------------------------------------------------------------------- spectra
+
+def _check_oscillator(f0, Q, spring_constant, temperature):
+    for name, value in (("f0", f0), ("Q", Q), ("spring_constant", spring_constant),
+                        ("temperature", temperature)):
+        if not np.all(np.asarray(value) > 0):
+            raise ValueError(f"{name} must be > 0, got {value}")
+
+
+def sho_psd(f, f0, Q, spring_constant, temperature, white=0.0):
+    """One-sided PSD (m^2/Hz) of a thermally driven oscillator plus a white floor.
+
+    P_white + S0 / ((1 - (f/f0)^2)^2 + (f/(Q f0))^2), S0 = 2 k_B T/(pi k f0 Q).
+    S0 is the DC level; the peak is S0 Q^2.  Integrating the SHO term over
+    0 <= f < inf gives k_B T / k (equipartition).  Here ``spring_constant``
+    is the stiffness of the mode in the measured coordinate; for mode n of
+    a lever read by an optical lever use k / thermal_calibration_factor(n).
+    """
+    _check_oscillator(f0, Q, spring_constant, temperature)
+    x = np.asarray(f, dtype=float) / f0
+    dc_level = 2.0 * BOLTZMANN * temperature / (np.pi * spring_constant * f0 * Q)
+    return white + dc_level / ((1.0 - x * x) ** 2 + (x / Q) ** 2)
+
+
+def thermal_psd(f, frequencies, quality_factors, spring_constant, temperature, white=0.0,
+                sensor="slope"):
+    """PSD of the calibrated deflection signal for several flexural modes (m^2/Hz).
+
+    ``frequencies`` and ``quality_factors`` list modes 1, 2, ... (see
+    :func:`beam_mode_frequencies` for ideal-beam values); ``spring_constant``
+    is the static k.  Mode n carries the apparent variance
+    :func:`apparent_mode_variance` (the optical-lever factor for
+    ``sensor='slope'``).  The modes are summed incoherently (they are
+    independent in thermal equilibrium).
+    """
+    frequencies = np.atleast_1d(np.asarray(frequencies, dtype=float))
+    quality_factors = np.broadcast_to(np.asarray(quality_factors, dtype=float),
+                                      frequencies.shape)
+    modes = np.arange(1, len(frequencies) + 1)
+    factors = np.atleast_1d(thermal_calibration_factor(modes, sensor))
+    total = np.full(np.shape(f), float(white))
+    for fn, qn, factor in zip(frequencies, quality_factors, factors):
+        total = total + sho_psd(f, fn, qn, spring_constant / factor, temperature)
+    return total
+
+
+def shot_noise_floor(photocurrent, current_per_deflection):
+    """Deflection-equivalent one-sided PSD (m^2/Hz) of photodiode shot noise.
+
+    Shot noise of the total photocurrent I is 2 e I (A^2/Hz, one-sided); the
+    difference signal of a split diode carries the noise of both halves,
+    i.e. of I.  Divided by the squared sensitivity dI/dz (A/m).
+    """
+    if photocurrent <= 0 or current_per_deflection == 0:
+        raise ValueError("photocurrent must be > 0 and current_per_deflection non-zero")
+    return 2.0 * ELEMENTARY_CHARGE * photocurrent / current_per_deflection ** 2
+
+
+def _rng(rng):
+    return rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+
+
+def chi_square_spectrum(model_psd, n_averages=1, rng=None, dc_and_nyquist=None):
+    """A periodogram-like draw of ``model_psd`` averaged over ``n_averages`` segments.
+
+    Each bin of a Welch average of n non-overlapping segments is
+    S chi^2(2n) / (2n): multiplicative noise, a Gamma(n, S/n) variable.  The
+    real-valued DC and Nyquist bins have only n degrees of freedom; mark them
+    with the boolean mask ``dc_and_nyquist``.
+    """
+    model_psd = np.asarray(model_psd, dtype=float)
+    n = int(n_averages)
+    if n < 1:
+        raise ValueError("n_averages must be >= 1")
+    rng = _rng(rng)
+    shape = np.full(model_psd.shape, float(n))
+    if dc_and_nyquist is not None:
+        shape = np.where(dc_and_nyquist, n / 2.0, shape)
+    return model_psd * rng.gamma(shape, 1.0 / shape)
+
+
+def simulate_thermal_spectrum(freq, f0, Q, spring_constant, temperature, n_averages=1,
+                              white=0.0, rng=None) -> ThermalSpectrum:
+    """A simulated thermal spectrum of one mode: SHO times chi-square(2 n)/(2 n) noise.
+
+    A bin at f = 0 is treated as a DC bin (chi-square with n degrees of
+    freedom).  Returns a :class:`afmid.ThermalSpectrum` in m^2/Hz whose meta
+    records the true parameters.
+    """
+    freq = np.asarray(freq, dtype=float)
+    model = sho_psd(freq, f0, Q, spring_constant, temperature, white)
+    psd = chi_square_spectrum(model, n_averages, rng, dc_and_nyquist=freq == 0)
+    return ThermalSpectrum(freq, psd, unit="m^2/Hz", meta={
+        "source": "simulated", "true_f0_Hz": f0, "true_Q": Q,
+        "true_spring_constant_N_per_m": spring_constant, "temperature_K": temperature,
+        "white_m2_per_Hz": white, "n_averages": int(n_averages)})
+
+
+# --------------------------------------------------------------------------- time series
+
+def _sampled_oscillator(f0, Q, sample_period):
+    """Transition matrix and process-noise factor of the SHO sampled exactly.
+
+    State scaled by its stationary standard deviations (x / sqrt(k_B T/k),
+    v / (omega0 sqrt(k_B T/k))), so the stationary covariance is the
+    identity and the noise covariance over one step is I - Phi Phi^T: the
+    sampled sequence is then exactly the continuous process at the sample
+    instants, with exact variance (no Euler error, no burn-in).
+    """
+    omega0 = 2.0 * np.pi * f0
+    drift = omega0 * np.array([[0.0, 1.0], [-1.0, -1.0 / Q]])
+    transition = expm(drift * sample_period)
+    step_covariance = np.eye(2) - transition @ transition.T
+    return transition, cholesky(step_covariance, lower=True)
+
+
+def simulate_thermal_trace(duration, sample_rate, f0, Q, spring_constant, temperature,
+                           rng=None, white=0.0) -> np.ndarray:
+    """Thermal tip deflection (m) sampled at ``sample_rate`` for ``duration`` s.
+
+    The exact sampled oscillator is driven by Gaussian noise and started
+    from its stationary distribution, so the variance is k_B T / k from
+    the first sample.  The PSD is the SHO of :func:`sho_psd` for
+    f << sample_rate/2; near Nyquist it carries the (small) aliased tail of
+    an unfiltered sampler.  ``white`` adds a detector floor (one-sided PSD,
+    m^2/Hz, i.e. variance white * sample_rate / 2).
+    """
+    _check_oscillator(f0, Q, spring_constant, temperature)
+    n_samples = int(round(duration * sample_rate))
+    if n_samples < 2:
+        raise ValueError("duration * sample_rate gives fewer than 2 samples")
+    rng = _rng(rng)
+    transition, noise_factor = _sampled_oscillator(f0, Q, 1.0 / sample_rate)
+    # The first 'step' draws the stationary initial state (covariance I); the
+    # rest are the per-step kicks.  Running from rest over both is then exact.
+    kicks = np.vstack([rng.standard_normal((1, 2)),
+                       rng.standard_normal((n_samples - 1, 2)) @ noise_factor.T])
+    (p, q), (_, s) = transition
+    denominator = [1.0, -np.trace(transition), np.linalg.det(transition)]
+    # Position = first row of adj(zI - Phi) / det(zI - Phi) applied to the kicks.
+    position = (lfilter([0.0, 1.0, -s], denominator, np.append(kicks[:, 0], 0.0))
+                + lfilter([0.0, 0.0, q], denominator, np.append(kicks[:, 1], 0.0)))[1:]
+    trace = position * np.sqrt(BOLTZMANN * temperature / spring_constant)
+    if white:
+        trace = trace + rng.standard_normal(n_samples) * np.sqrt(white * sample_rate / 2.0)
+    return trace
+
+
+# --------------------------------------------------------------------------- FRF noise
+
+def add_frf_noise(response, relative_level, rng=None):
+    """Add complex Gaussian noise proportional to |H| to a frequency response.
+
+    Convention: noise n_k with E|n_k|^2 = (relative_level |H_k|)^2, i.e. the
+    real and imaginary parts are independent with standard deviation
+    relative_level |H_k| / sqrt(2) each (the 'complex variance' sigma^2 of
+    physics.md section 4; real-residual solvers need sigma^2 / 2 per part).
+    Accepts a :class:`afmid.FrequencyResponse` (returns a new one, coherence
+    kept, the level recorded in meta) or a complex array (returns an array).
+    """
+    if relative_level < 0:
+        raise ValueError("relative_level must be >= 0")
+    rng = _rng(rng)
+    h = response.response if isinstance(response, FrequencyResponse) else np.asarray(response)
+    part_sigma = relative_level * np.abs(h) / np.sqrt(2.0)
+    noisy = h + part_sigma * (rng.standard_normal(h.shape) + 1j * rng.standard_normal(h.shape))
+    if not isinstance(response, FrequencyResponse):
+        return noisy
+    return FrequencyResponse(response.freq, noisy, response.coherence,
+                             meta={**response.meta, "simulated_noise_relative_level":
+                                   float(relative_level)})
