@@ -81,8 +81,29 @@ def step_profile(n_pixels, pixel_size, period, height, duty=0.5, offset=0.0):
     return x, np.where(phase < duty, height, 0.0)
 
 
+def frequency_scaled_state_space(tf: control.TransferFunction) -> control.StateSpace:
+    """A realisation of ``tf`` that stays well conditioned for kHz modes.
+
+    control.ss() on the raw polynomials of a 10th-order AFM model gives an A
+    matrix with condition number ~1e68, and its ZOH discretisation turns stable
+    poles unstable.  Realising H in sigma = s / w0 (w0 the geometric mean pole
+    magnitude, so the coefficients are O(1)) and scaling back, A = w0 A_sigma and
+    B = w0 B_sigma, keeps the condition number near 1e6.
+    """
+    num = np.atleast_1d(np.squeeze(tf.num[0][0])).astype(float)
+    den = np.atleast_1d(np.squeeze(tf.den[0][0])).astype(float)
+    poles = np.roots(den)
+    w0 = float(np.exp(np.mean(np.log(np.abs(poles[poles != 0]))))) if np.any(poles) else 1.0
+    num_scaled = num * w0 ** np.arange(len(num) - 1, -1, -1)
+    den_scaled = den * w0 ** np.arange(len(den) - 1, -1, -1)
+    scaled = control.ss(control.tf(num_scaled / den_scaled[0], den_scaled / den_scaled[0]))
+    return control.ss(scaled.A * w0, scaled.B * w0, scaled.C, scaled.D)
+
+
 def _as_state_space(plant):
-    if isinstance(plant, (control.TransferFunction, control.StateSpace)):
+    if isinstance(plant, control.TransferFunction) and plant.ninputs == plant.noutputs == 1:
+        sys = frequency_scaled_state_space(plant)
+    elif isinstance(plant, (control.TransferFunction, control.StateSpace)):
         sys = control.ss(plant)
     else:
         raise TypeError("plant must be a python-control TransferFunction or StateSpace")
