@@ -1,0 +1,215 @@
+"""Quasi-static force curve: a cantilever of stiffness k_c driven against a contact law.
+
+The scanner position Z (m, increasing toward the sample) sets the cantilever base;
+the tip sits where the lever force balances the interaction (physics.md section 2)::
+
+    F = k_c d,     delta = (Z - Z0) - d     =>     Z = Z0 + delta + F(delta)/k_c
+
+with d the deflection (positive when pushed away from the sample) and Z0
+(``contact_z``) the scanner position at which the undeformed tip and sample touch
+(delta = 0).  Along the contact law's path the equilibrium Z(path) is explicit, so
+no root finding is needed: the tip follows the path while Z increases (approach) and
+jumps, at constant Z, to the next point with the same Z where Z(path) turns back
+(dZ/d(path) = 0, equivalently dF/d(delta) = -k_c).  The retract sweep starts from the
+state where the approach ended and runs the path backwards.  The jump-in (pull-in)
+and jump-out (pull-off) points therefore depend on k_c (seed Fig. 7), and so does
+the hysteresis between them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..data import ForceCurve, Segment
+from .contact import ContactLaw, _at, follow_stable_states
+
+__all__ = ["Sweep", "Jump", "QuasiStaticCurve", "simulate_force_curve", "to_force_curve"]
+
+_FIELDS = ("delta", "force", "a", "path")
+_STATE = ("delta", "force", "a")
+
+
+@dataclass(frozen=True, eq=False)
+class Sweep:
+    """One sweep of the simulated curve, in the order it is traversed (all SI)."""
+
+    z: np.ndarray               # scanner position (m)
+    deflection: np.ndarray      # cantilever deflection F/k_c (m)
+    force: np.ndarray           # load on the tip (N), positive when repulsive
+    indentation: np.ndarray     # delta (m); minus the gap to the contact point out of contact
+    contact_radius: np.ndarray  # a (m), 0 out of contact
+    in_contact: np.ndarray      # bool
+
+
+@dataclass(frozen=True, eq=False)
+class Jump:
+    """A loss of equilibrium: the tip jumps at constant scanner position ``z``."""
+
+    z: float
+    force_before: float
+    force_after: float
+    indentation_before: float
+    indentation_after: float
+    contact_radius_before: float
+    contact_radius_after: float
+    spring_constant: float
+
+    @property
+    def deflection_change(self) -> float:
+        """Jump of the cantilever deflection (m): (F_after - F_before)/k_c."""
+        return (self.force_after - self.force_before) / self.spring_constant
+
+
+@dataclass(frozen=True, eq=False)
+class QuasiStaticCurve:
+    """Result of :func:`simulate_force_curve`.
+
+    ``pull_in`` is the first jump on approach, ``pull_off`` the first on retract (None
+    when the sweep has none, e.g. a lever stiffer than every negative slope of the law).
+    ``pull_off.force_before`` is the force at which the tip leaves: the load-controlled
+    pull-off for a soft lever, less adhesive for a stiff one, which follows the neck past
+    the force minimum; ``retract.force.min()`` is the adhesion force as usually read.
+    """
+
+    approach: Sweep
+    retract: Sweep
+    spring_constant: float
+    contact_z: float
+    law: ContactLaw
+    pull_in: Jump | None
+    pull_off: Jump | None
+
+
+def simulate_force_curve(law: ContactLaw, spring_constant, z, *, contact_z=0.0,
+                         branch_points=1500) -> QuasiStaticCurve:
+    """Quasi-static approach and retract of a cantilever (``spring_constant`` N/m) over ``law``.
+
+    ``z`` are the scanner positions (m) at which both sweeps are sampled, in any order;
+    the approach visits them increasing, the retract decreasing.  The approach starts out
+    of contact.  ``contact_z`` is Z0, where delta = 0.  Vectorised: the law is sampled
+    once along its path (``branch_points``) and interpolated linearly.
+    """
+    k = float(spring_constant)
+    if not np.isfinite(k) or k <= 0:
+        raise ValueError(f"spring_constant must be a positive finite number (N/m), got {k}")
+    z_up = np.sort(np.asarray(z, dtype=float).ravel())
+    if len(z_up) < 2 or not np.all(np.isfinite(z_up)) or z_up[-1] == z_up[0]:
+        raise ValueError("z needs at least two distinct finite positions")
+    relative = z_up - float(contact_z)
+    path = _covering_branch(law, k, relative[0], relative[-1], branch_points)
+    path["Z"] = path["delta"] + path["force"] / k
+    index, weight = follow_stable_states(path["Z"], relative)
+    approach = _sweep(path, index, weight, z_up, k)
+    pull_in = _first_jump(path["Z"], path, k, contact_z, reached=relative[-1])
+
+    back = _reversed_up_to(path, index[-1], weight[-1])
+    index, weight = follow_stable_states(-back["Z"], -relative[::-1])
+    retract = _sweep(back, index, weight, z_up[::-1], k)
+    pull_off = _first_jump(-back["Z"], back, k, contact_z, reached=-relative[0], sign=-1.0)
+    return QuasiStaticCurve(approach, retract, k, float(contact_z), law, pull_in, pull_off)
+
+
+def _covering_branch(law, k, z_low, z_high, n):
+    """The law's path sampled far enough out and deep enough in for Z in [z_low, z_high]."""
+    margin = 0.02 * (z_high - z_low)
+    # out of contact the force is attractive, so Z <= delta there: this gap suffices
+    gap = max(law.contact_point[0] - z_low, 0.0) + margin
+    depth = max(z_high, 0.0) + margin
+    for _ in range(40):
+        path = law.branch(n, max_indentation=depth, max_gap=gap)
+        Z = path["delta"] + path["force"] / k
+        if Z[-1] >= z_high and Z[-1] > Z[-2]:      # ends on a stable, rising part
+            return path
+        depth *= 2.0
+    raise ValueError(f"{law!r} does not reach Z = {z_high:g} m within {depth:g} m of indentation")
+
+
+def _sweep(path, index, weight, z, k):
+    force = _at(path["force"], index, weight)
+    return Sweep(z=z, deflection=force / k, force=force,
+                 indentation=_at(path["delta"], index, weight),
+                 contact_radius=_at(path["a"], index, weight),
+                 in_contact=_at(path["path"], index, weight) > 0)
+
+
+def _reversed_up_to(path, index, weight):
+    """The path from its start to the state (index, weight), reversed for the retract."""
+    keys = _FIELDS + ("Z",)
+    return {key: np.append(path[key][:index], _at(path[key], index, weight))[::-1]
+            for key in keys}
+
+
+def _first_jump(control, path, k, contact_z, *, reached, sign=1.0):
+    """First fold of ``control`` (swept upwards) below ``reached``, as a Jump, or None.
+
+    The fold position comes from a parabola through the three samples around the local
+    maximum, so the pull-off force is accurate to second order in the grid spacing.
+    """
+    envelope = np.maximum.accumulate(control)
+    behind = control < envelope - 1e-12 * np.max(np.abs(control))
+    edges = np.diff(behind.astype(np.int8))
+    starts, ends = np.flatnonzero(edges == 1) + 1, np.flatnonzero(edges == -1) + 1
+    if len(starts) == 0 or len(ends) == 0 or starts[0] < 2:
+        return None
+    top, land = starts[0] - 1, ends[0]
+    fold_control, before = _vertex(control, top, path)
+    if fold_control > reached:
+        return None
+    low, high = control[land - 1], control[land]
+    after = {key: _at(path[key], land, np.clip((fold_control - low) / (high - low), 0.0, 1.0))
+             for key in _STATE}
+    return Jump(z=float(contact_z + sign * fold_control),
+                force_before=float(before["force"]), force_after=float(after["force"]),
+                indentation_before=float(before["delta"]),
+                indentation_after=float(after["delta"]),
+                contact_radius_before=float(before["a"]), contact_radius_after=float(after["a"]),
+                spring_constant=k)
+
+
+def _vertex(control, top, path):
+    """Maximum of ``control`` near sample ``top`` and the state there.
+
+    A parabola in the path parameter through the three samples around ``top`` places the
+    fold between samples, so the jump force is accurate to second order in the spacing.
+    A fold at the point of contact is a corner of the path, taken as it is.
+    """
+    window = slice(top - 1, top + 2)
+    t = path["path"][window]
+    if len(set(t > 0)) > 1:
+        return control[top], {key: path[key][top] for key in _STATE}
+    slope, curvature = _divided_differences(t, control[window])
+    vertex = t[1] if curvature >= 0 else float(np.clip(   # t decreases on the retract
+        0.5 * (t[0] + t[1]) - slope / (2.0 * curvature), t.min(), t.max()))
+
+    def quadratic(q):
+        q_slope, q_curvature = _divided_differences(t, q[window])
+        return q[top - 1] + (vertex - t[0]) * (q_slope + q_curvature * (vertex - t[1]))
+
+    return quadratic(control), {key: quadratic(path[key]) for key in _STATE}
+
+
+def _divided_differences(t, q):
+    """First and second divided differences of three samples (Newton form of the parabola)."""
+    first = (q[1] - q[0]) / (t[1] - t[0])
+    return first, ((q[2] - q[1]) / (t[2] - t[1]) - first) / (t[2] - t[0])
+
+
+def to_force_curve(result: QuasiStaticCurve, *, noise=0.0, rng=None, meta=None) -> ForceCurve:
+    """The simulated curve as an :class:`afmid.ForceCurve` (deflection in m, spring constant set).
+
+    ``noise`` is the standard deviation (m) of white Gaussian deflection noise drawn from
+    ``rng`` (a numpy Generator or a seed).  ``meta`` entries are added to the curve's meta.
+    """
+    noise = float(noise)
+    if not np.isfinite(noise) or noise < 0:
+        raise ValueError(f"noise must be a non-negative deflection (m), got {noise}")
+    rng = np.random.default_rng(rng)
+    segments = [Segment(sweep.z, deflection=sweep.deflection
+                        + noise * rng.standard_normal(len(sweep.z)), name=name)
+                for sweep, name in ((result.approach, "approach"), (result.retract, "retract"))]
+    info = {"source": f"simulated {result.law.model} force curve", "simulated": True,
+            "contact_law": repr(result.law), "contact_z": result.contact_z,
+            "deflection_noise": noise, **dict(meta or {})}
+    return ForceCurve(*segments, spring_constant=result.spring_constant, meta=info)
