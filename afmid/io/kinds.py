@@ -96,7 +96,8 @@ def _single_block(table: Table, kind: str) -> Block:
         first = table.blocks[0]
         table.warnings.append(f"{len(table.blocks)} data blocks with the same columns joined")
         return Block(first.columns, data, first.first_line, table.blocks[-1].last_line)
-    lines = ", ".join(f"lines {b.first_line}-{b.last_line}" for b in table.blocks)
+    lines = ", ".join(f"lines {b.first_line}-{b.last_line}" for b in table.blocks[:4])
+    lines += ", ..." if len(table.blocks) > 4 else ""
     raise DataError(f"{len(table.blocks)} data blocks with different columns ({lines}); a "
                     f"{kind} file holds one table", source=table.source)
 

@@ -36,6 +36,9 @@ def _load_text(path, kind, *, columns=None, units=None, text=None, **_):
         text, encoding = decode_bytes(raw, path)
     else:
         encoding = "utf-8"
+    if text.lstrip()[:1] in ("{", "[") and _is_json(text):
+        raise DataError("a JSON document (results or metadata), not a measurement export",
+                        source=path)
     table = parse_table(text, path, encoding)
     if kind is None and columns is None and all(
             not c.name for b in table.blocks for c in b.columns):
@@ -51,6 +54,16 @@ def _load_text(path, kind, *, columns=None, units=None, text=None, **_):
                             "(name the kind with --kind / the read_* function)", source=path)
     reader = kinds.READERS[kind][0]
     return [reader(table, columns=columns, units=units)]
+
+
+def _is_json(text: str) -> bool:
+    import json
+
+    try:
+        json.loads(text)
+    except ValueError:
+        return False
+    return True
 
 
 def _detect_text(path, head):
