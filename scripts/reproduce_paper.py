@@ -93,15 +93,16 @@ def fig11():
 
 
 def fig18():
-    """PI scans of 100 nm steps: the paper's low gains at two speeds, and 10x gains."""
+    """PI scans of 100 nm steps on a soft contact (k_s/k_c = 1, away from the bending
+    mode's cancellation ratio): low gains at two speeds, and 20x gains."""
     params = zdynamics.ZDynamicsParams()
-    ratio = 20.0
+    ratio = 1.0
     # the loop acts on the deflection (m): PSD signal (V) times the InvOLS (m/V)
     plant = zdynamics.z_transfer_function(ratio, params) * params.deflection_sensitivity_m_per_v
     k_c = params.cantilever_stiffness_n_per_m
     x, profile = scan.step_profile(512, 40e-9, 5e-6, 100e-9)
     dc = float(np.real(zdynamics.dc_gain(ratio, params))) * params.deflection_sensitivity_m_per_v
-    cases = ((1.0, 72e-6), (1.0, 400e-6), (10.0, 72e-6))
+    cases = ((1.0, 72e-6), (1.0, 400e-6), (20.0, 72e-6))
     fig, axes = plt.subplots(len(cases), 1, sharex=True, figsize=(6.4, 7.5))
     for ax, (gain, speed) in zip(axes, cases):
         kp, ki = 0.005 * gain / dc, 2 * np.pi * 40 * gain / dc
@@ -115,6 +116,12 @@ def fig18():
         ax.set_title(f"gains x{gain:g}, {speed * 1e6:g} µm/s" + (lost if result.lost_contact
                                                                   else ""), fontsize=9)
         ax.legend(fontsize=8, loc="upper right")
+        if gain > 1:
+            zoom = ax.inset_axes([0.3, 0.25, 0.35, 0.45])
+            plateau = (x > 10.2e-6) & (x < 12.3e-6)
+            zoom.plot(x[plateau] * 1e6, (result.image[plateau] - 100e-9) * 1e9)
+            zoom.set_title("ringing on the plateau (nm)", fontsize=7)
+            zoom.tick_params(labelsize=6)
     axes[-1].set_xlabel("x (µm)")
     fig.suptitle("Fig. 18: PI scan of calibration steps")
     return fig

@@ -168,17 +168,18 @@ class ZDynamicsParams:
 
     Defaults, and why:
 
-    * extension modes 4.5 kHz (zeta 0.03, 8 nm/V) and 7.5 kHz (zeta 0.05, 2 nm/V):
-      the paper puts them at 4-8 kHz; 10 nm/V total is a typical tube Z
-      sensitivity.
-    * bending modes 380 Hz (zeta 0.01) and 2 kHz (zeta 0.01), the paper's two
-      modes, lightly damped ("closest to the jw axis").  Tilts -5e-7 and -3e-7
-      rad/V: the thin-wall estimate for the paper's 50 um eccentricity in a
-      ~0.5 mm wall of a 12.7 mm tube is tilt/extension ~ (e/h0)/R ~ 16 rad/m,
-      i.e. ~1.6e-7 rad/V for 10 nm/V; we take a few times that so the modes are
-      as visible as in the paper's Fig. 10, which still keeps the calibration
-      error from bending on a hard sample below the paper's 1 %.  The negative
-      sign gives zeros above the poles at large k_s/k_c, as the paper shows.
+    * extension modes 4.5 kHz and 7.5 kHz (zeta 0.10, 8 and 2 nm/V): the paper puts
+      them at 4-8 kHz; 10 nm/V total is a typical tube Z sensitivity; their damping
+      (Q = 5, a damped mount) decides the gain at which the loop goes unstable there.
+    * bending modes 380 Hz (zeta 0.003, tilt -1.5e-6 rad/V) and 2 kHz (zeta 0.005,
+      -3e-7 rad/V), the paper's two modes, very lightly damped ("closest to the jw
+      axis").  The thin-wall estimate for the paper's 50 um eccentricity in a
+      ~0.5 mm wall of a 12.7 mm tube is tilt/extension ~ (e/h0)/R ~ 16 rad/m, i.e.
+      ~1.6e-7 rad/V for 10 nm/V; we take the 380 Hz mode ~10x stronger so that, as
+      in the paper (V-E, Fig. 20), high PI gains make the image ring at it, while
+      the calibration error from bending on a hard sample stays below the paper's
+      1 % (0.7 %).  The negative sign gives zeros above the poles at large k_s/k_c,
+      as the paper shows.
     * cantilever k_c = 0.2 N/m, 13 kHz, zeta 0.02, L_c = 200 um: a soft contact
       lever like the paper's (0.08-0.14 N/m, 13-14 kHz).
     * tip offset from the tube axis 167 um (tip 167 um from the axis, base 33 um
@@ -192,12 +193,12 @@ class ZDynamicsParams:
     """
 
     extension_modes: tuple[ScannerMode, ...] = (
-        ScannerMode(4500.0, 0.03, 8e-9),
-        ScannerMode(7500.0, 0.05, 2e-9),
+        ScannerMode(4500.0, 0.10, 8e-9),
+        ScannerMode(7500.0, 0.10, 2e-9),
     )
     bending_modes: tuple[ScannerMode, ...] = (
-        ScannerMode(380.0, 0.01, -5e-7),
-        ScannerMode(2000.0, 0.01, -3e-7),
+        ScannerMode(380.0, 0.003, -1.5e-6),
+        ScannerMode(2000.0, 0.005, -3e-7),
     )
     cantilever_stiffness_n_per_m: float = 0.2
     cantilever_frequency_hz: float = 13e3
