@@ -30,28 +30,31 @@ from afmid.models import contact, creep, noise, quasistatic, scan, zdynamics  # 
 
 OUT = Path(__file__).resolve().parent.parent / "datasets" / "sim"
 TEMPERATURE = 298.15
-TIP_RADIUS = 20e-9
 FRF_DELAY = 20e-6
 FRF_NOISE = 0.01
 
 PAIRS = {
     "A_glass": dict(spring_constant=0.08, f0=13e3, Q=30.0, invols=52e-9, stale_invols=47e-9,
+                    tip_radius=20e-9,
                     params=zdynamics.ZDynamicsParams.cantilever_a(),
                     sample=dict(model="maugis", youngs_modulus=60e9, poisson=0.25, w=0.10,
                                 lam=0.3),
                     setpoints=(5e-9, 14e-9, 17e-9), amplitudes=(2e-9, 10e-9)),
+    # a blunt 100 nm tip on the soft sample puts k_s/k_c on both sides of the bending
+    # mode's cancellation ratio (~4) across the set-points, so the FRFs show the flip
     "B_pdms": dict(spring_constant=0.14, f0=14e3, Q=35.0, invols=61e-9, stale_invols=66e-9,
+                   tip_radius=100e-9,
                    params=zdynamics.ZDynamicsParams.cantilever_b(),
                    sample=dict(model="maugis", youngs_modulus=2.5e6, poisson=0.5, w=0.05,
                                lam=3.0),
-                   setpoints=(20e-9, 36e-9, 50e-9), amplitudes=(5e-9, 17e-9)),
+                   setpoints=(2e-9, 10e-9, 36e-9), amplitudes=(5e-9, 17e-9)),
 }
 REFERENCE = dict(model="dmt", youngs_modulus=400e9, poisson=0.25, w=0.02)  # sapphire
 
 
-def sample_law(sample, hamaker=5e-20):
+def sample_law(sample, tip_radius, hamaker=5e-20):
     E_star = contact.reduced_modulus(sample["youngs_modulus"], sample["poisson"])
-    return contact.ContactLaw(sample["model"], E_star, TIP_RADIUS, w=sample["w"],
+    return contact.ContactLaw(sample["model"], E_star, tip_radius, w=sample["w"],
                               lam=sample.get("lam"), hamaker=hamaker)
 
 
@@ -62,7 +65,8 @@ def simulated_curve(law, k_c, max_force, rng, *, invols, contact_z=37.3e-9,
     depth = law.branch(max_indentation=None)
     z_end = contact_z + max_force / k_c + float(np.interp(max_force, depth["force"],
                                                           depth["delta"]))
-    z = np.linspace(contact_z - 150e-9, z_end, points)
+    # start far enough out that the retract leaves contact: pull-off needs |F_c|/k_c of travel
+    z = np.linspace(contact_z - 150e-9 - 2 * abs(law.pull_off_force) / k_c, z_end, points)
     curve = quasistatic.simulate_force_curve(law, k_c, z, contact_z=contact_z)
     segments = []
     for name, sweep in (("approach", curve.approach), ("retract", curve.retract)):
@@ -102,8 +106,8 @@ def _loading_curve(law):
 # ----------------------------------------------------------------- writers per kind
 def write_force_curves(name, pair, rng, truth):
     k_c, invols = pair["spring_constant"], pair["invols"]
-    reference = sample_law(REFERENCE)
-    sample = sample_law(pair["sample"])
+    reference = sample_law(REFERENCE, pair["tip_radius"])
+    sample = sample_law(pair["sample"], pair["tip_radius"])
     max_force = 1.2 * max(pair["setpoints"])
     for kind, law in (("reference", reference), ("sample", sample)):
         curve, info = simulated_curve(law, k_c, max_force, rng, invols=invols)
@@ -128,7 +132,7 @@ def law_truth(law):
 
 def write_frfs(name, pair, rng, truth):
     params, k_c = pair["params"], pair["spring_constant"]
-    law = sample_law(pair["sample"])
+    law = sample_law(pair["sample"], pair["tip_radius"])
     freq = np.logspace(np.log10(50), np.log10(20e3), 1000)
     for i, setpoint in enumerate(pair["setpoints"]):
         for amplitude in pair["amplitudes"]:
@@ -203,7 +207,7 @@ def write_creep(rng, truth):
 def write_sweep_record(rng, truth):
     pair = PAIRS["A_glass"]
     params = pair["params"]
-    law = sample_law(pair["sample"])
+    law = sample_law(pair["sample"], pair["tip_radius"])
     ratio = float(law.stiffness(14e-9)) / pair["spring_constant"]
     fs, duration = 100e3, 0.2
     t = np.arange(0, duration, 1 / fs)

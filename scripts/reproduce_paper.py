@@ -129,7 +129,7 @@ def fig18():
 
 def fig21():
     """The scanner creeps by the logarithmic law (here an 8-term LTI law that follows it to
-    0.01 %); the paper's 3rd-order LTI compensator is fitted over 0.1-400 s."""
+    0.13 %); the paper's 3rd-order LTI compensator is fitted over 0.1-400 s."""
     scanner = creep.log_creep_approximation(1.0, 0.03, 1.0, 0.01, 4000.0, n_terms=8)
     fitted = creep.log_creep_approximation(1.0, 0.03, 1.0, 0.1, 400.0, n_terms=3)
     fs, t_step = 20.0, 1.0

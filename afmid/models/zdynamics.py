@@ -178,7 +178,7 @@ class ZDynamicsParams:
       ~1.6e-7 rad/V for 10 nm/V; we take the 380 Hz mode ~10x stronger so that, as
       in the paper (V-E, Fig. 20), high PI gains make the image ring at it, while
       the calibration error from bending on a hard sample stays below the paper's
-      1 % (0.7 %).  The negative sign gives zeros above the poles at large k_s/k_c,
+      1 % (0.6 %).  The negative sign gives zeros above the poles at large k_s/k_c,
       as the paper shows.
     * cantilever k_c = 0.2 N/m, 13 kHz, zeta 0.02, L_c = 200 um: a soft contact
       lever like the paper's (0.08-0.14 N/m, 13-14 kHz).
