@@ -1,0 +1,9 @@
+"""Force-curve analysis: preprocessing (baseline, contact point, sign) and calibration."""
+
+from .calibration import ContactStiffness, InvolsResult, contact_stiffness, fit_invols
+from .preprocess import (Baseline, ContactEstimate, PreparedSegment, check_deflection_sign,
+                         estimate_contact_point, fit_baseline, locate_contact, prepare)
+
+__all__ = ["Baseline", "ContactEstimate", "PreparedSegment", "fit_baseline",
+           "estimate_contact_point", "locate_contact", "check_deflection_sign", "prepare",
+           "InvolsResult", "ContactStiffness", "fit_invols", "contact_stiffness"]

@@ -1,0 +1,709 @@
+"""Force-curve preprocessing: baseline, contact point, sign check, indentation.
+
+Each step is a function on plain arrays that a user can call, check and plot on its
+own; :func:`prepare` chains them on a :class:`~afmid.ForceCurve` (physics.md section 2)::
+
+    baseline   d_free(z) = offset + tilt (z - z_start)   fitted on the non-contact part
+    deflection d = d_raw - d_free(z)                      (both segments, same baseline)
+    indentation delta = (z - z_contact) - d               positive in contact
+    force      F = k_c d
+
+Conventions: ``z`` is the piezo extension toward the sample (m, increasing on approach),
+the deflection is positive when the sample pushes the tip away.  The array functions
+work in whatever unit the deflection is given (m, or V for the InvOLS calibration);
+the tip position ``z - d`` used for adhesive contacts needs metres.
+
+The baseline tilt is an optical artefact of the z motion (virtual deflection), so it is
+removed from the whole curve, in contact too, and the approach's baseline is applied to
+the retract.  Contact point and tilt dominate the error of every later fit, so both come
+with an uncertainty: :attr:`Baseline.tilt_stderr` and, for snap-in curves, the bracket
+:attr:`ContactEstimate.z_bracket`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+
+import numpy as np
+
+from ..errors import DataError
+from ..plotting import get_axes
+
+__all__ = ["Baseline", "ContactEstimate", "PreparedSegment", "fit_baseline",
+           "estimate_contact_point", "locate_contact", "check_deflection_sign",
+           "check_sweep", "prepare"]
+
+CONTACT_SIGMAS = 5.0        # a deflection this many noise sigmas off the baseline is real
+MIN_CONTACT_POINTS = 10
+BASELINE_FRACTION = 0.9     # part of the non-contact span the final baseline fit uses
+HUBER_K = 1.345             # 95 % efficiency on Gaussian noise
+_MAD_TO_SIGMA = 1.4826
+_THEIL_SEN_POINTS = 100     # subsample for the starting line: 4,950 pairwise slopes
+
+
+# --------------------------------------------------------------------------- statistics
+
+def robust_std(values) -> float:
+    """Noise level from the median absolute deviation (Gaussian-consistent)."""
+    values = np.asarray(values, dtype=float)
+    return float(_MAD_TO_SIGMA * np.median(np.abs(values - np.median(values))))
+
+
+def difference_noise(values) -> float:
+    """Noise of a slowly varying signal from its point-to-point differences.
+
+    Steps and slopes barely move the median of |diff|, so this needs no baseline model.
+    """
+    return robust_std(np.diff(np.asarray(values, dtype=float))) / np.sqrt(2.0)
+
+
+def correlation_inflation(residuals) -> tuple[float, float]:
+    """(factor, n_eff / n) for a standard error from residuals that may be correlated.
+
+    Least-squares standard errors assume independent residuals.  Drift, interference
+    ripple or a slightly curved branch make neighbouring residuals alike, and the
+    data then hold fewer independent points than samples, so the naive stderr is too
+    small.  With the lag-1 autocorrelation rho of an AR(1) model the effective sample
+    size is n (1 - rho)/(1 + rho); the stderr grows by sqrt((1 + rho)/(1 - rho)).  Only a
+    correlation significant at 2/sqrt(n) is corrected, so white noise keeps factor 1.
+    """
+    r = np.asarray(residuals, dtype=float)
+    r = r - r.mean()
+    denominator = float(r @ r)
+    if len(r) < 4 or denominator == 0.0:
+        return 1.0, 1.0
+    rho = float(r[1:] @ r[:-1]) / denominator
+    if rho <= 2.0 / np.sqrt(len(r)):
+        return 1.0, 1.0
+    rho = min(rho, 0.99)
+    return float(np.sqrt((1.0 + rho) / (1.0 - rho))), (1.0 - rho) / (1.0 + rho)
+
+
+def _theil_sen(x, y):
+    """Median of pairwise slopes on an even subsample: a line that ignores 29 % outliers."""
+    pick = np.unique(np.linspace(0, len(x) - 1, min(len(x), _THEIL_SEN_POINTS)).astype(int))
+    xs, ys = x[pick], y[pick]
+    i, j = np.triu_indices(len(xs), k=1)
+    dx = xs[j] - xs[i]
+    ok = dx != 0
+    slope = float(np.median((ys[j] - ys[i])[ok] / dx[ok])) if ok.any() else 0.0
+    return float(np.median(ys - slope * xs)), slope
+
+
+@dataclass(frozen=True)
+class _Line:
+    intercept: float        # at x = 0
+    slope: float
+    sigma: float            # robust residual std
+    intercept_stderr: float
+    slope_stderr: float
+    residual: np.ndarray
+
+
+def robust_line(x, y, *, iterations=30) -> _Line:
+    """Huber M-estimate of y = a + b x by iteratively reweighted least squares.
+
+    Starts from a Theil-Sen line, so snap-in dips, spikes and the start of a contact
+    branch in the fitted range pull it little.  Standard errors are Huber's asymptotic
+    ones, sum(psi^2)/(n-2) / mean(psi')^2 (X'X)^-1, inflated for correlated residuals.
+    """
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    x_mid, x_half = 0.5 * (x[0] + x[-1]), max(0.5 * abs(x[-1] - x[0]), 1e-300)
+    u = (x - x_mid) / x_half                   # O(1) abscissa: well-conditioned sums
+    a, b = _theil_sen(u, y)
+    sigma = 0.0
+    for iteration in range(iterations):
+        r = y - a - b * u
+        if iteration < 3:       # the scale settles with the line; medians are the cost here
+            sigma = robust_std(r) or float(np.std(r)) or 1e-300
+        w = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
+        sw, swu, swuu = w.sum(), w @ u, w @ (u * u)
+        swy, swuy = w @ y, w @ (u * y)
+        det = sw * swuu - swu * swu
+        a_new, b_new = (swuu * swy - swu * swuy) / det, (sw * swuy - swu * swy) / det
+        converged = abs(a_new - a) + abs(b_new - b) < 1e-6 * sigma
+        a, b = a_new, b_new
+        if converged and iteration >= 3:
+            break
+    sigma = robust_std(y - a - b * u) or sigma
+    r = y - a - b * u
+    psi = np.clip(r, -HUBER_K * sigma, HUBER_K * sigma)
+    inside = max(float(np.mean(np.abs(r) <= HUBER_K * sigma)), 0.5)
+    scale2 = float(psi @ psi) / max(len(r) - 2, 1) / inside ** 2
+    factor = correlation_inflation(r)[0]
+    n, su, suu = len(u), u.sum(), u @ u
+    det = n * suu - su * su
+    var_b = scale2 * n / det * factor ** 2
+    var_a = scale2 * suu / det * factor ** 2
+    cov_ab = -scale2 * su / det * factor ** 2
+    # back to x: y = (a - b x_mid/x_half) + (b/x_half) x
+    slope = b / x_half
+    intercept = a - slope * x_mid
+    slope_var = var_b / x_half ** 2
+    # intercept at x = 0 is a - b x_mid/x_half: propagate with the covariance
+    g = -x_mid / x_half
+    intercept_var = var_a + g * g * var_b + 2 * g * cov_ab
+    return _Line(intercept, slope, sigma, float(np.sqrt(intercept_var)),
+                 float(np.sqrt(slope_var)), r)
+
+
+# --------------------------------------------------------------------------- baseline
+
+@dataclass(frozen=True)
+class Baseline:
+    """The free-cantilever line fitted on the non-contact part of a sweep.
+
+    ``offset`` is the baseline deflection at ``z = z_start`` (the first fitted z, not
+    z = 0, which is arbitrary on real instruments), ``tilt`` its slope (deflection per
+    unit z, dimensionless in m/m), ``z_start``/``z_end`` the fitted z range, ``noise`` the
+    robust std of the residual, ``n_points`` the number fitted.  Units follow the
+    deflection it was fitted to (m, or V inside the InvOLS calibration).
+    ``offset_stderr``/``tilt_stderr`` are the fit's standard errors: the tilt error
+    enters every slope measured in contact (InvOLS, contact stiffness).
+    """
+
+    offset: float
+    tilt: float
+    z_start: float
+    z_end: float
+    noise: float
+    n_points: int
+    offset_stderr: float = 0.0
+    tilt_stderr: float = 0.0
+
+    def evaluate(self, z) -> np.ndarray:
+        """Baseline deflection at ``z``: offset + tilt (z - z_start)."""
+        return self.offset + self.tilt * (np.asarray(z, dtype=float) - self.z_start)
+
+    def to_dict(self) -> dict:
+        return {k: (int(v) if k == "n_points" else float(v)) for k, v in asdict(self).items()}
+
+
+def fit_baseline(z, deflection, *, contact_index=None, fraction=None, source=None) -> Baseline:
+    """Robust baseline (offset and tilt) of an approach sweep from its non-contact part.
+
+    ``z`` increases toward the sample and the sweep ends in contact.  The line is a
+    Huber M-estimate (Theil-Sen start), so noise spikes, slow drift residue and a van der
+    Waals snap-in dip near contact pull it little.  It is fitted on the first
+    ``fraction`` (default 0.9) of the z span between the start and the contact point
+    (``contact_index``), leaving the rest as a margin for long-range forces before contact.
+
+    Without ``contact_index`` the contact is found here: a first line on the first half
+    of the span before a rough contact estimate (the last point within 20 % of the
+    excursion from the start level), then the contact index of the corrected curve
+    (threshold crossing or snap-in, :func:`locate_contact`), then the final fit; twice,
+    so the fitted range settles.
+    """
+    return _baseline_and_contact(z, deflection, contact_index=contact_index,
+                                 fraction=fraction, source=source)[0]
+
+
+def _baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, source=None,
+                          refine=False):
+    """(Baseline, ContactEstimate or None): the baseline iterations of :func:`fit_baseline`,
+    with the refined contact point of the final corrected curve when ``refine``."""
+    z, d = _arrays(z, deflection, source)
+    fraction = BASELINE_FRACTION if fraction is None else float(fraction)
+    if not 0.0 < fraction <= 1.0:
+        raise DataError(f"fraction must lie in (0, 1], got {fraction}", source=source)
+    if contact_index is not None:
+        return _baseline_before(z, d, int(contact_index), fraction, source), None
+    baseline = _baseline_before(z, d, _rough_contact_index(z, d), 0.5, source)
+    for _ in range(2):
+        contact = locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise,
+                                 source=source, refine=False)
+        baseline = _baseline_before(z, d, contact.index, fraction, source)
+    if not refine:
+        return baseline, None
+    return baseline, locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise,
+                                    source=source)
+
+
+def _arrays(z, deflection, source):
+    z, d = np.asarray(z, dtype=float), np.asarray(deflection, dtype=float)
+    if z.shape != d.shape or z.ndim != 1:
+        raise DataError(f"z and deflection must be 1-D arrays of one length, got {z.shape} "
+                        f"and {d.shape}", source=source)
+    if len(z) < 2 * MIN_CONTACT_POINTS:
+        raise DataError(f"only {len(z)} points: too few for a baseline and a contact branch",
+                        source=source)
+    return z, d
+
+
+def _rough_contact_index(z, d) -> int:
+    """Last point before the deepest one still within 20 % of the excursion from the start level."""
+    start_level = np.median(d[: max(len(d) // 10, 5)])
+    deepest = int(np.argmax(z))
+    excursion = np.median(d[max(deepest - max(len(d) // 100, 3), 0): deepest + 1]) - start_level
+    near = np.flatnonzero(np.abs(d[: deepest + 1] - start_level) < 0.2 * abs(excursion))
+    return int(near[-1]) if near.size else deepest
+
+
+def _baseline_before(z, d, contact_index, fraction, source) -> Baseline:
+    contact_index = int(np.clip(contact_index, 1, len(z) - 1))
+    z_stop = z[0] + fraction * (z[contact_index] - z[0])
+    n_fit = int(np.searchsorted(z[:contact_index], z_stop, side="right"))
+    if n_fit < MIN_CONTACT_POINTS:
+        raise DataError(f"only {n_fit} points before the contact point at z = "
+                        f"{z[contact_index]:.4g} m: too few for a baseline (the sweep starts "
+                        "in contact or too close to it)", source=source)
+    line = robust_line(z[:n_fit], d[:n_fit])
+    z_start = float(z[0])
+    return Baseline(offset=float(line.intercept + line.slope * z_start), tilt=float(line.slope),
+                    z_start=z_start, z_end=float(z[n_fit - 1]), noise=float(line.sigma),
+                    n_points=n_fit, offset_stderr=_value_stderr_at(z[:n_fit], z_start, line),
+                    tilt_stderr=float(line.slope_stderr))
+
+
+def _value_stderr_at(x, x0, line: _Line) -> float:
+    """Stderr of the fitted line's value at x0 (design-based, slope stderr reused)."""
+    mean = float(np.mean(x))
+    # var(a + b x0) = var(mean level) + (x0 - mean)^2 var(b); var(mean level) = var(b) Sxx/n
+    sxx = float(np.sum((x - mean) ** 2))
+    var_b = line.slope_stderr ** 2
+    return float(np.sqrt(var_b * sxx / len(x) + (x0 - mean) ** 2 * var_b))
+
+
+# --------------------------------------------------------------------------- contact point
+
+@dataclass(frozen=True)
+class ContactEstimate:
+    """Model-free contact point of an approach sweep (see :func:`locate_contact`).
+
+    ``index``: first point in contact; ``z``: the contact point Z0 (m, where the
+    indentation is zero); ``kind``: 'smooth' (the branch rises from the baseline),
+    'snap-in' (the tip jumped onto the sample) or 'dip' (a continuous attractive dip,
+    stiff lever); ``z_bracket``: an interval that holds Z0 model-free (for a snap-in the
+    tip positions just before and after the jump); ``threshold_index``: first point of
+    the final run above the noise threshold; ``exponent``: power of the local fit
+    d ~ (z - Z0)^p of a smooth branch (1 hard, 1.5 sphere, 2 cone), else None.
+    """
+
+    index: int
+    z: float
+    kind: str
+    z_bracket: tuple
+    threshold_index: int
+    threshold: float
+    noise: float
+    exponent: float | None = None
+
+    def to_dict(self) -> dict:
+        out = asdict(self)
+        out["z_bracket"] = [float(v) for v in self.z_bracket]
+        return out
+
+
+def estimate_contact_point(z, deflection_corrected, *, noise=None, source=None) -> int:
+    """Index of the first point in contact of an approach sweep (baseline removed).
+
+    The rule, model-free (details in :func:`locate_contact`, which also returns Z0):
+
+    1. the contact branch is the final run of points more than 5 noise sigmas above the
+       baseline that ends at the deepest push; its first point is the threshold crossing;
+    2. a smooth branch (no adhesion) rises from the baseline before it crosses the
+       threshold: the contact is where a local power-law fit d = A (z - Z0)^p of the
+       branch's foot (p free in 1..2.5, baseline points included) meets the baseline;
+    3. an adhesive curve dips below the baseline first.  The tip touches the sample at
+       the bottom of the jump (snap-in), not at the minimum of the dip: after the jump a
+       JKR-like contact can keep losing force while Z grows.  The contact is the landing
+       point, and Z0 is the tip position there, z - d (the indentation is zero when the
+       tip reaches the undeformed surface, and the landing is exactly there for DMT-like
+       contacts; for JKR-like ones it lies a jump-in indentation deeper, which only a
+       contact-model fit can resolve).  A dip without a jump (a lever stiffer than the
+       attraction gradient) touches at its minimum.
+    """
+    return locate_contact(z, deflection_corrected, noise=noise, source=source).index
+
+
+def locate_contact(z, deflection_corrected, *, noise=None, source=None,
+                   refine=True) -> ContactEstimate:
+    """Contact point of an approach sweep: index, Z0 and how it was found.
+
+    ``deflection_corrected`` has its baseline removed; ``noise`` is its std (from the
+    baseline fit; else from point-to-point differences).  ``refine=False`` skips the
+    power-law fit of a smooth branch (the index is then the threshold crossing).
+    Raises DataError when the curve never leaves the baseline or starts in contact.
+    """
+    z, d = _arrays(z, deflection_corrected, source)
+    sigma = float(noise) if noise else difference_noise(d)
+    sigma = max(sigma, 1e-15 * max(float(np.max(np.abs(d))), 1e-300))
+    threshold = CONTACT_SIGMAS * sigma
+    deepest = int(np.argmax(d))
+    if d[deepest] < 2.0 * threshold:
+        raise DataError(f"no contact found: the curve never leaves the baseline (its highest "
+                        f"point is {d[deepest] / sigma:.1f} noise sigmas above it)", source=source)
+    low = np.flatnonzero(d[: deepest + 1] <= threshold)
+    rise = int(low[-1]) + 1 if low.size else 0
+    if rise < MIN_CONTACT_POINTS:
+        raise DataError("the sweep starts in contact: no baseline before the contact branch",
+                        source=source)
+    attached = _adhesive_touch(z, d, rise, threshold)
+    if attached is not None:
+        index, contact_z, kind, bracket = attached
+        return ContactEstimate(index=index, z=contact_z, kind=kind, z_bracket=bracket,
+                               threshold_index=rise, threshold=threshold, noise=sigma)
+    if not refine:
+        return ContactEstimate(index=rise, z=float(z[rise]), kind="smooth",
+                               z_bracket=(float(z[0]), float(z[rise])), threshold_index=rise,
+                               threshold=threshold, noise=sigma)
+    return _smooth_contact(z, d, rise, deepest, threshold, sigma)
+
+
+def _adhesive_touch(z, d, rise, threshold):
+    """(index, Z0, kind, bracket) of a snap-in or attractive dip just before the rise, or None."""
+    before = d[:rise]
+    steps = np.diff(before)
+    if steps.size == 0:
+        return None
+    jump = int(np.argmin(steps))
+    if steps[jump] < -threshold and before[jump + 1] < -threshold:
+        start, landing = jump, jump + 1
+        while start > 0 and steps[start - 1] < -threshold:        # a jump spread over samples
+            start -= 1
+        while landing < rise - 1 and steps[landing] < -threshold:
+            landing += 1
+        kind = "snap-in"
+    else:
+        landing = int(np.argmin(before))
+        if before[landing] >= -threshold:
+            return None
+        # a continuous dip: Z0 lies between where the attraction shows and its minimum
+        shallow = np.flatnonzero(before[:landing] > -threshold)
+        start, kind = (int(shallow[-1]) if shallow.size else 0), "dip"
+    # a real dip leads into the rise; a glitch returns to the baseline and stays there
+    if np.mean(d[landing:rise] < -threshold) < 0.2:
+        return None
+    tip_after = float(z[landing] - d[landing])
+    tip_before = float(z[start] - d[start])
+    bracket = (min(tip_before, tip_after), max(tip_before, tip_after))
+    return landing, tip_after, kind, bracket
+
+
+FOOT_TOP = 0.05             # the foot fit ends 5 % of the way from threshold to the top
+_EXPONENTS = np.array([1.0, 1.25, 1.5, 1.75, 2.0, 2.5])
+_FOOT_POINTS = 400
+
+
+def _smooth_contact(z, d, rise, deepest, threshold, sigma) -> ContactEstimate:
+    """Foot of a smooth branch: power-law fit d = A (z - Z0)_+^p near the threshold crossing."""
+    top = d[deepest]
+    # the foot only: higher up d(z) bends toward the springs-in-series line and the
+    # power law's exponent, then Z0, drift late (+0.9 nm on a soft sphere at 20 %)
+    level = threshold + FOOT_TOP * (top - threshold)
+    above = np.flatnonzero(d[rise: deepest + 1] >= level)
+    high = rise + max(int(above[0]) if above.size else deepest - rise, 5)
+    high = min(high, deepest)
+    span = max(z[high] - z[rise], 5 * float(np.median(np.abs(np.diff(z)))))
+    low = int(np.searchsorted(z, z[rise] - 2.0 * span))
+    low = max(min(low, rise - MIN_CONTACT_POINTS), 0)
+    # at most _FOOT_POINTS evenly spread points: the grid costs points x candidates x powers
+    pick = np.unique(np.linspace(low, high, min(high - low + 1, _FOOT_POINTS)).astype(int))
+    x = (z[pick] - z[rise]) / span          # O(1) units, 0 at the crossing
+    y = d[pick] / sigma
+    candidates = np.linspace(x[0], 0.0, 33)
+    z0, exponent = _best_foot(x, y, candidates, _EXPONENTS)
+    step = candidates[1] - candidates[0]
+    fine = np.linspace(max(z0 - 1.5 * step, x[0]), min(z0 + 1.5 * step, 0.0), 17)
+    z0, exponent = _best_foot(x, y, fine, np.linspace(max(exponent - 0.2, 1.0),
+                                                       min(exponent + 0.2, 2.5), 5))
+    contact_z = float(z[rise] + z0 * span)
+    index = int(np.clip(np.searchsorted(z, contact_z), 1, rise))
+    bracket = (float(z[low]), float(z[rise]))
+    return ContactEstimate(index=index, z=contact_z, kind="smooth", z_bracket=bracket,
+                           threshold_index=rise, threshold=threshold, noise=sigma,
+                           exponent=float(exponent))
+
+
+def _best_foot(x, y, candidates, exponents):
+    """Grid search of (Z0, p) with the amplitude solved in closed form (vectorised)."""
+    gap = np.clip(x[None, :] - candidates[:, None], 0.0, None)         # (c, n)
+    shapes = gap[None, :, :] ** exponents[:, None, None]               # (p, c, n)
+    fit = shapes @ y                                                    # (p, c)
+    norm = np.einsum("pcn,pcn->pc", shapes, shapes)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        explained = np.where(norm > 0, np.where(fit > 0, fit * fit / norm, 0.0), 0.0)
+    sse = float(y @ y) - explained
+    p, c = np.unravel_index(int(np.argmin(sse)), sse.shape)
+    if 0 < c < len(candidates) - 1:                                     # parabola vertex
+        s0, s1, s2 = sse[p, c - 1], sse[p, c], sse[p, c + 1]
+        curvature = s0 - 2 * s1 + s2
+        shift = 0.5 * (s0 - s2) / curvature if curvature > 0 else 0.0
+        z0 = candidates[c] + np.clip(shift, -1, 1) * (candidates[1] - candidates[0])
+    else:
+        z0 = candidates[c]
+    return float(z0), float(exponents[p])
+
+
+# --------------------------------------------------------------------------- sign and z checks
+
+def _sign_excursion(z, deflection):
+    """(sign, excursion, noise): the deepest push relative to the far baseline, extrapolated."""
+    z, d = np.asarray(z, dtype=float), np.asarray(deflection, dtype=float)
+    order = np.argsort(z, kind="stable")
+    z, d = z[order], d[order]
+    far = z <= z[0] + 0.2 * (z[-1] - z[0])
+    if far.sum() < 5:
+        far[:5] = True
+    line = robust_line(z[far], d[far])
+    deep = slice(len(z) - max(len(z) // 50, 3), len(z))
+    excursion = float(np.median(d[deep] - line.intercept - line.slope * z[deep]))
+    noise = line.sigma or difference_noise(d)
+    if abs(excursion) < 2 * CONTACT_SIGMAS * noise:
+        return 1, excursion, noise           # no clear contact: nothing to decide here
+    return (1 if excursion > 0 else -1), excursion, noise
+
+
+def check_deflection_sign(segment_z, deflection) -> int:
+    """+1 if the deflection rises in contact (the sample pushes the tip away), -1 if inverted.
+
+    The deepest points (largest z) are compared with the far baseline extrapolated there:
+    in contact the lever must be pushed away, so a correct curve ends above its
+    baseline.  A curve that ends far below (10 noise sigmas) has its sign inverted (a
+    reader or instrument convention flipped it).  Undecidable curves (no clear contact)
+    return +1: contact detection then reports them.
+    """
+    return _sign_excursion(segment_z, deflection)[0]
+
+
+def check_sweep(z, name, *, source=None) -> None:
+    """DataError unless ``z`` runs one way, toward the sample on the approach, away on the retract.
+
+    Back-steps within noise are allowed: up to 10 median steps or 1 % of the range
+    (position sensors jitter and quantise); a reversal beyond that is not one sweep.
+    """
+    z = np.asarray(z, dtype=float)
+    direction = 1.0 if name == "approach" else -1.0
+    travel = direction * (z[-1] - z[0])
+    if travel <= 0:
+        wrong, right = ("away from", "toward") if direction > 0 else ("toward", "away from")
+        raise DataError(f"the {name} segment's z runs {wrong} the sample; an {name} must move "
+                        f"{right} it (z is the extension toward the sample)", source=source)
+    forward = direction * z
+    back = np.maximum.accumulate(forward) - forward
+    tolerance = max(10.0 * float(np.median(np.abs(np.diff(z)))), 0.01 * abs(travel))
+    worst = int(np.argmax(back))
+    if back[worst] > tolerance:
+        raise DataError(f"z is not monotonic within the {name} segment: it moves back "
+                        f"{back[worst]:.3g} m at index {worst} (beyond the {tolerance:.3g} m "
+                        "allowed for noise)", source=source)
+
+
+# --------------------------------------------------------------------------- prepared segment
+
+@dataclass(frozen=True, eq=False)
+class PreparedSegment:
+    """One segment ready to fit: baseline removed, contact point found, indentation computed.
+
+    ``deflection`` (m) is baseline-corrected; ``force`` (N) is None without a spring
+    constant (:meth:`require_force` raises then); ``indentation`` is
+    delta = (z - contact_z) - deflection, positive in contact; ``contact_index`` is the
+    segment's boundary point between contact and non-contact as traversed (the first
+    point in contact on the approach, the last one with delta >= 0 on the retract);
+    ``baseline``, ``contact_z`` and ``contact`` (the :class:`ContactEstimate`, None when
+    ``contact_z`` was given) come from the approach; ``sign`` is -1 when the deflection
+    was negated (``flip_sign=True``).  ``warnings`` lists what a fit should know (e.g. a
+    retract baseline away from the approach's).
+    """
+
+    name: str
+    z: np.ndarray
+    deflection: np.ndarray
+    force: np.ndarray | None
+    indentation: np.ndarray
+    contact_z: float
+    contact_index: int
+    baseline: Baseline
+    spring_constant: float | None
+    source: str | None
+    contact: ContactEstimate | None = None
+    sign: int = 1
+    warnings: tuple = ()
+
+    @property
+    def in_contact(self) -> np.ndarray:
+        """Boolean mask of the contact branch (contiguous from the contact index)."""
+        mask = np.zeros(len(self.z), bool)
+        if self.name == "retract":
+            mask[: self.contact_index + 1] = True
+        else:
+            mask[self.contact_index:] = True
+        return mask
+
+    def require_force(self) -> np.ndarray:
+        """The force (N), or DataError naming the curve when the spring constant is missing."""
+        if self.force is None:
+            raise DataError(f"the spring constant is missing: the {self.name} force cannot be "
+                            "computed (read the curve with spring_constant=..., N/m)",
+                            source=self.source)
+        return self.force
+
+    def to_dict(self) -> dict:
+        """The scalars (JSON-able): contact point, baseline, counts, warnings; no arrays."""
+        return {"name": self.name, "source": None if self.source is None else str(self.source),
+                "contact_z": float(self.contact_z), "contact_index": int(self.contact_index),
+                "n_points": int(len(self.z)), "n_in_contact": int(self.in_contact.sum()),
+                "spring_constant": self.spring_constant, "sign": int(self.sign),
+                "baseline": self.baseline.to_dict(),
+                "contact": None if self.contact is None else self.contact.to_dict(),
+                "warnings": list(self.warnings)}
+
+    def to_frame(self):
+        import pandas as pd
+        cols = {"z_m": self.z, "deflection_m": self.deflection,
+                "indentation_m": self.indentation, "in_contact": self.in_contact}
+        if self.force is not None:
+            cols["force_N"] = self.force
+        return pd.DataFrame(cols)
+
+    def plot(self, ax=None):
+        """Raw deflection with the fitted baseline and the contact point (nm vs nm)."""
+        ax = get_axes(ax)
+        raw = self.deflection + self.baseline.evaluate(self.z)
+        ax.plot(self.z * 1e9, raw * 1e9, ".", ms=2, color="0.5", label=f"{self.name} data")
+        fitted = np.array([self.baseline.z_start, self.baseline.z_end])
+        extended = np.array([self.z.min(), self.z.max()])
+        ax.plot(extended * 1e9, self.baseline.evaluate(extended) * 1e9, "--", color="C0",
+                lw=1, label="baseline (extrapolated)")
+        ax.plot(fitted * 1e9, self.baseline.evaluate(fitted) * 1e9, "-", color="C0", lw=2,
+                label="baseline fit range")
+        i = self.contact_index
+        ax.axvline(self.contact_z * 1e9, color="C3", lw=1, label="contact point Z0")
+        ax.plot(self.z[i] * 1e9, raw[i] * 1e9, "o", color="C3", mfc="none",
+                label="first point in contact")
+        ax.set_xlabel("z piezo extension (nm)")
+        ax.set_ylabel("deflection (nm)")
+        ax.legend(fontsize="small")
+        return ax
+
+
+@dataclass(frozen=True)
+class _Reference:
+    """What the approach gives every segment: sign, baseline, contact point."""
+    sign: int
+    baseline: Baseline
+    contact: ContactEstimate | None
+    contact_z: float
+
+
+def reference_from_sweep(z, signal, name, *, contact_z=None, flip_sign=False,
+                         source=None) -> _Reference:
+    """Sign, baseline and contact point from one sweep (approach preferred).
+
+    Works in the signal's own unit; Z0 of an adhesive contact needs metres.  A retract
+    used as the reference is reversed so that it runs toward the sample like an approach.
+    """
+    check_sweep(z, name, source=source)
+    z, signal = np.asarray(z, dtype=float), np.asarray(signal, dtype=float)
+    if name == "retract":
+        z, signal = z[::-1], signal[::-1]
+    sign, excursion, noise = _sign_excursion(z, signal)
+    if flip_sign:
+        if sign > 0 and abs(excursion) >= 2 * CONTACT_SIGMAS * noise:
+            raise DataError(f"flip_sign=True, but the {name} deflection already rises in contact "
+                            f"({excursion:.3g} above its baseline at the deepest point); "
+                            "flipping it would fit the curve upside down", source=source)
+        signal = -signal
+    elif sign < 0:
+        raise DataError(f"the deflection sign looks inverted: the {name} ends "
+                        f"{abs(excursion):.3g} below its baseline ({abs(excursion) / noise:.0f} "
+                        "noise sigmas) where the sample should push the tip away; check the "
+                        "reader's sign convention, or pass flip_sign=True to negate it",
+                        source=source)
+    if contact_z is None:
+        baseline, contact = _baseline_and_contact(z, signal, source=source, refine=True)
+        if name == "retract":       # indices back to the retract's own order
+            last = len(z) - 1
+            contact = replace(contact, index=last - contact.index,
+                              threshold_index=last - contact.threshold_index)
+        return _Reference(-1 if flip_sign else 1, baseline, contact, contact.z)
+    index = int(np.searchsorted(z, float(contact_z)))
+    if not MIN_CONTACT_POINTS <= index < len(z):
+        raise DataError(f"contact_z = {contact_z:.4g} m lies outside the {name} sweep's z range "
+                        f"[{z[0]:.4g}, {z[-1]:.4g}] m or leaves no baseline", source=source)
+    baseline = fit_baseline(z, signal, contact_index=index, source=source)
+    return _Reference(-1 if flip_sign else 1, baseline, None, float(contact_z))
+
+
+def prepare(curve, segment="approach", *, contact_z=None, flip_sign=False) -> PreparedSegment:
+    """Baseline-corrected deflection, force and indentation of one segment of ``curve``.
+
+    The baseline (offset and tilt) and the contact point come from the approach (the
+    retract of a retract-only curve), and the same baseline is applied to the retract:
+    the tilt is an optical artefact of the z motion.  ``contact_z`` (m) replaces the
+    contact estimate.  A curve whose deflection falls in contact raises DataError saying
+    the sign looks inverted; ``flip_sign=True`` negates it instead.
+    DataError, naming the curve, also for: a missing segment, non-monotonic z, a curve
+    that never leaves its baseline, fewer than 10 points in contact, and a deflection
+    that cannot be had in metres (volts without InvOLS).
+    """
+    source = curve.source
+    if segment not in ("approach", "retract"):
+        raise DataError(f"segment must be 'approach' or 'retract', got {segment!r}",
+                        source=source)
+    seg = getattr(curve, segment)
+    if seg is None:
+        raise DataError(f"the curve has no {segment} segment", source=source)
+    ref_seg = curve.approach if curve.approach is not None else curve.retract
+    ref = reference_from_sweep(ref_seg.z, ref_seg.deflection, ref_seg.name,
+                               contact_z=contact_z, flip_sign=flip_sign, source=source)
+    if seg is not ref_seg:
+        check_sweep(seg.z, seg.name, source=source)
+    z = np.asarray(seg.z, dtype=float)
+    deflection = ref.sign * seg.deflection - ref.baseline.evaluate(z)
+    indentation = (z - ref.contact_z) - deflection
+    contact_index = _contact_boundary(seg.name, indentation, z,
+                                      CONTACT_SIGMAS * ref.baseline.noise)
+    if ref.contact is not None and seg is ref_seg and seg.name == "approach":
+        contact_index = ref.contact.index
+    n_contact = len(z) - contact_index if seg.name == "approach" else contact_index + 1
+    if n_contact < MIN_CONTACT_POINTS:
+        raise DataError(f"too few points in contact on the {seg.name}: {n_contact} (at least "
+                        f"{MIN_CONTACT_POINTS} are needed)", source=source)
+    k = curve.spring_constant
+    warnings = _retract_offset_warning(seg.name, z, deflection, ref)
+    return PreparedSegment(name=seg.name, z=z, deflection=deflection,
+                           force=None if k is None else deflection * k,
+                           indentation=indentation, contact_z=float(ref.contact_z),
+                           contact_index=int(contact_index), baseline=ref.baseline,
+                           spring_constant=k, source=source, contact=ref.contact,
+                           sign=ref.sign, warnings=warnings)
+
+
+def _contact_boundary(name, indentation, z, tolerance) -> int:
+    """Index where the segment's contact branch meets delta = 0, robust to noise.
+
+    On a stiff sample the indentation in contact is sub-nanometre, so noise alone makes
+    single points negative.  The branch ends where delta falls below -``tolerance`` (a few
+    noise sigmas) for good; the boundary is the zero crossing just inside that point:
+    the first point with delta >= 0 after it on the approach, the last one before it on
+    the retract.
+    """
+    deepest = int(np.argmax(z))
+    if name == "approach":
+        clearly_out = np.flatnonzero(indentation[: deepest + 1] < -tolerance)
+        start = int(clearly_out[-1]) + 1 if clearly_out.size else 0
+        touching = np.flatnonzero(indentation[start: deepest + 1] >= 0)
+        return start + (int(touching[0]) if touching.size else deepest - start)
+    clearly_out = np.flatnonzero(indentation[deepest:] < -tolerance)
+    stop = deepest + int(clearly_out[0]) if clearly_out.size else len(z)
+    touching = np.flatnonzero(indentation[deepest:stop] >= 0)
+    return deepest + (int(touching[-1]) if touching.size else 0)
+
+
+def _retract_offset_warning(name, z, deflection, ref) -> tuple:
+    """Warn when the retract's free part sits off the approach baseline (drift, hysteresis)."""
+    if name != "retract":
+        return ()
+    free = z <= ref.baseline.z_end
+    if free.sum() < MIN_CONTACT_POINTS:
+        return ()
+    shift = float(np.median(deflection[free]))
+    noise = ref.baseline.noise
+    # beyond one noise sigma it biases adhesion forces more than the noise does; the
+    # median's own scatter (1.25 sigma/sqrt(n)) must not trigger it on short segments
+    if abs(shift) <= max(noise, 5.0 * 1.25 * noise / np.sqrt(free.sum())):
+        return ()
+    return (f"the retract's free part sits {shift:.3g} m off the approach baseline "
+            f"({abs(shift) / noise:.1f} noise sigmas: drift or hysteresis); retract forces "
+            "include this offset",)
