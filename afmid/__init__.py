@@ -1,5 +1,7 @@
 """afmid: identified physical models from measured atomic force microscope data."""
 
+from importlib import import_module
+
 from .data import CreepTrace, ForceCurve, FrequencyResponse, Segment, ThermalSpectrum
 from .errors import AfmidError, DataError, FitError
 from .io import (read_creep, read_force_curve, read_force_curves, read_frf,
@@ -7,8 +9,21 @@ from .io import (read_creep, read_force_curve, read_force_curves, read_frf,
 
 __version__ = "0.1.0"
 
+# Job-level names load their package on first use, so `import afmid` stays fast.
+_LAZY = {
+    "fit_invols": "afmid.force",
+    "contact_stiffness": "afmid.force",
+}
+
 __all__ = [
     "AfmidError", "DataError", "FitError",
     "ForceCurve", "Segment", "FrequencyResponse", "CreepTrace", "ThermalSpectrum",
     "read_force_curve", "read_force_curves", "read_frf", "read_creep", "read_thermal",
+    *_LAZY,
 ]
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        return getattr(import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'afmid' has no attribute {name!r}")

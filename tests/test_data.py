@@ -104,6 +104,8 @@ def test_frames_and_plots():
 def test_public_names():
     for name in ["read_force_curve", "read_frf", "read_creep", "read_thermal",
                  "ForceCurve", "FrequencyResponse", "CreepTrace", "ThermalSpectrum",
-                 "DataError", "FitError"]:
+                 "DataError", "FitError", "fit_invols", "contact_stiffness"]:
         assert hasattr(afmid, name)
     assert issubclass(afmid.DataError, ValueError)
+    with pytest.raises(AttributeError):
+        afmid.no_such_name
