@@ -13,6 +13,9 @@ __version__ = "0.1.0"
 _LAZY = {
     "fit_invols": "afmid.force",
     "contact_stiffness": "afmid.force",
+    "fit_contact": "afmid.force",
+    "ContactFit": "afmid.force",
+    "FitResult": "afmid.fitting",
 }
 
 __all__ = [

@@ -1,0 +1,1317 @@
+"""Contact-model fits to one force curve: Hertz, cone, pyramid, DMT, JKR, Maugis-Dugdale.
+
+The data flow, top to bottom::
+
+    prepared = preprocess.prepare(curve, segment)      baseline, contact-point start
+    window   = the branch the model describes          approach, or retract to pull-off
+    fit      = d(z) of the lever in equilibrium        contact point z0 free, O(1) scaling
+    result   = ContactFit                                params in SI with honest stderr
+
+The fitted laws are exactly those of :mod:`afmid.models.contact` (and of the
+simulator): ``hertz_force`` for a sphere, ``cone_force``/``pyramid_force`` for sharp
+tips, Hertz plus the DMT pull-off for DMT, and the JKR and Maugis-Dugdale branches in
+Johnson-Greenwood units (``maugis_scales``) on their part with delta increasing in
+the contact radius: the part a retracting tip follows down to pull-off and an
+approaching one after the jump to contact.
+
+Why the model is d(z) and not F(delta) with delta = (z - z0) - d taken from the data:
+the deflection noise then sits in the abscissa too, and near the contact point (where
+z0 is decided) the curvature of F(delta) turns it into a bias (measured: -0.7 sigma
+on E* and z0 for a Hertz curve, coverage 85 % instead of 95 %).  Here the lever and
+the contact are solved together, delta + F(delta)/k_c = z - z0 (vectorised Newton
+steps), so the only noisy quantity is the measured deflection d and the residual
+(d - F/k_c)/sigma_d is homoscedastic: least squares is maximum likelihood and the
+stderr follow from the Jacobian.  With the implicit-function theorem the Jacobian
+stays analytic: d(F/k_c)/d theta = (dF/d theta)/(k_c + dF/d delta), and
+d(F/k_c)/d z0 = -(dF/d delta)/(k_c + dF/d delta).
+
+Adhesive branches end where the lever loses the contact (the fold, k_c + dF/d delta
+= 0).  Three things keep their fits sound: an explicit first stage (delta from the
+data, weights 1/(k_c + dF/d delta)) brings the parameters close; the last retract
+points before the jump, within half a k_c of that instability, are left out (there
+d(z) turns vertical, and real tips leave early on thermal noise); and points that a
+trial law would already have released get a smooth penalty instead of a flat
+plateau (:class:`_Problem`).  Maugis-Dugdale's lambda is profiled over 0.01..100:
+its interval, not the linearised covariance, gives the stderr of lambda, and those
+of w and E* include their spread along the profile.
+
+Every stderr also carries the uncertainty of the baseline that ``prepare`` removed
+(its level and tilt, with the cross terms when the baseline points are fitted too),
+is widened for correlated residuals, and comes with the fit-range sensitivity (the
+change when only the shallower half of the indentation is fitted), since physics.md
+warns that the range can matter 100x more than the noise.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import asdict, dataclass
+
+import lmfit
+import numpy as np
+from scipy.special import expit
+
+from ..errors import DataError, FitError
+from ..fitting import (FitResult, LeastSquaresOutcome, ParameterSpec, autocorrelation_inflation,
+                       build_parameters, covariance_from_jacobian, least_squares_fit)
+from ..models.contact import (MODELS, ContactLaw, cone_force, contact_stiffness, hertz_force,
+                              jkr_branch, maugis_dimensionless,
+                              maugis_dimensionless_stiffness, maugis_scales, pull_off_force,
+                              pyramid_force)
+from ..plotting import get_axes
+from .preprocess import prepare
+
+__all__ = ["fit_contact", "ContactFit", "ForceEvent", "find_pull_off", "find_pull_in",
+           "DEFAULT_SEGMENT"]
+
+ADHESIVE = ("dmt", "jkr", "maugis")
+SHARP = ("hertz_cone", "hertz_pyramid")
+DEFAULT_SEGMENT = {"hertz": "approach", "hertz_cone": "approach", "hertz_pyramid": "approach",
+                   "dmt": "retract", "jkr": "retract", "maugis": "retract"}
+UNITS = {"E_star": "Pa", "youngs_modulus": "Pa", "work_of_adhesion": "J/m^2", "lam": "",
+         "contact_point": "m"}
+
+MIN_CONTACT_POINTS = 10      # in the fit window with delta > 0 at the start
+JUMP_SIGMAS = 6.0            # a jump must exceed this many force-noise steps
+LAM_RANGE = (0.01, 100.0)    # where the Maugis-Dugdale branch is robust (models.contact)
+LAM_PROFILE_POINTS = 17
+_HALF_PI = 0.5 * np.pi
+
+
+# --------------------------------------------------------------------------- events
+
+@dataclass(frozen=True)
+class ForceEvent:
+    """A jump of the tip: ``force`` (N) just before it, ``force_after``, at piezo ``z`` (m).
+
+    ``index`` is the last sample before the jump in ``segment`` (in its own order).
+    """
+
+    z: float
+    force: float
+    force_after: float
+    index: int
+    segment: str
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def _step_noise(prepared) -> float:
+    """Force noise (N) of one sample, from the baseline."""
+    return float(prepared.baseline.noise) * float(prepared.spring_constant)
+
+
+def find_pull_off(prepared) -> ForceEvent | None:
+    """Where a retracting tip jumps free: the largest rise of force after the most attractive
+    point, before the force is back halfway to zero; None when there is no such jump.
+
+    With a soft lever the jump starts at the force minimum; a stiff one follows the
+    adhesive neck past it, so the jump can come later and be smaller.
+    """
+    force = np.asarray(prepared.require_force(), float)
+    i_min = int(np.argmin(force))
+    noise = _step_noise(prepared)
+    if i_min >= len(force) - 1 or not force[i_min] < -JUMP_SIGMAS * noise:
+        return None
+    recovered = np.flatnonzero(force[i_min:] > 0.5 * force[i_min])
+    end = i_min + (int(recovered[0]) if len(recovered) else len(force) - 1 - i_min)
+    steps = np.diff(force[i_min:end + 1])
+    if len(steps) == 0:
+        return None
+    j = i_min + int(np.argmax(steps))
+    rise = force[j + 1] - force[j]
+    if not rise > max(JUMP_SIGMAS * np.sqrt(2.0) * noise, 0.05 * abs(force[i_min])):
+        return None
+    return ForceEvent(float(prepared.z[j]), float(force[j]), float(force[j + 1]), j,
+                      prepared.name)
+
+
+def find_pull_in(prepared) -> ForceEvent | None:
+    """The jump to contact on approach: the largest drop of force before the contact
+    rise, when it exceeds the noise; None otherwise (e.g. a non-adhesive contact)."""
+    force = np.asarray(prepared.require_force(), float)
+    stop = max(int(np.argmax(force)), 1)
+    steps = np.diff(force[:stop + 1])
+    if len(steps) == 0:
+        return None
+    j = int(np.argmin(steps))
+    if not -steps[j] > JUMP_SIGMAS * np.sqrt(2.0) * _step_noise(prepared):
+        return None
+    return ForceEvent(float(prepared.z[j]), float(force[j]), float(force[j + 1]), j,
+                      prepared.name)
+
+
+# --------------------------------------------------------------------------- the laws
+#
+# Each law gives, at law parameters p (SI, in ``names`` order):
+#   evaluate(p, delta)        -> F, dF/d delta, dF/d p (columns), at fixed delta
+#   equilibrium(p, u, k)      -> delta solving delta + F(delta)/k = u  (u = z - z0)
+#   start(delta, force, F_po) -> rough p from the data, for the optimiser's start
+
+class _PowerLaw:
+    """Non-adhesive indenters F = E* c delta^n: Hertz (n = 3/2), cone and pyramid (n = 2)."""
+
+    names = ("E_star",)
+
+    def __init__(self, model, R, half_angle):
+        self.model, self.R, self.half_angle = model, R, half_angle
+        self.exponent = 1.5 if model == "hertz" else 2.0
+        self.coefficient = float(self.unit_force(np.array([1.0]))[0])   # c: g at 1 m
+
+    def unit_force(self, delta):
+        """g(delta) = F / E*, from the package's force laws (zero for delta <= 0)."""
+        if self.model in ("hertz", "dmt"):
+            return hertz_force(delta, 1.0, self.R)
+        law = cone_force if self.model == "hertz_cone" else pyramid_force
+        return law(delta, 1.0, self.half_angle)
+
+    def load_offset(self, p):
+        """Load at the point of contact (N): 0 here, the pull-off for DMT."""
+        return 0.0
+
+    def evaluate(self, p, delta):
+        g = self.unit_force(delta)
+        positive = np.where(delta > 0, delta, 1.0)
+        slope = np.where(delta > 0, self.exponent * g / positive, 0.0)   # g ~ delta^n
+        return p[0] * g + self.load_offset(p), p[0] * slope, self.columns(g)
+
+    def columns(self, g):
+        return g[:, None]
+
+    def equilibrium(self, p, u, k):
+        """(delta, beyond, u_fold): delta + (E* c delta^n + F0)/k = u by Newton steps from
+        above (h is convex and increasing in delta >= 0, so they converge monotonically).
+        Out of contact the free tip has delta = u.  DMT's branch ends at delta = 0, at
+        u_fold = F0/k: points beyond (``beyond``) have no contact equilibrium and are held
+        at the end of the branch (see :class:`_Problem`)."""
+        delta = self._solve_power_law(p, u, k)
+        if self.model != "dmt":
+            return delta, np.zeros(len(u), bool), -np.inf
+        fold = self.load_offset(p) / k
+        return delta, u < fold, fold
+
+    def _solve_power_law(self, p, u, k):
+        v = u - self.load_offset(p) / k
+        alpha, n = p[0] * self.coefficient / k, self.exponent
+        inside = v > 0
+        target = v[inside]
+        # both are upper bounds of the root: h(v) = alpha v^n >= 0, h((v/alpha)^(1/n)) >= 0
+        ratio = target / alpha
+        delta = np.minimum(target, np.cbrt(ratio * ratio) if n == 1.5 else np.sqrt(ratio))
+        tolerance = 1e-13 * max(float(np.max(target, initial=0.0)), 1e-300)
+        for _ in range(60):
+            power = np.sqrt(delta) if n == 1.5 else delta        # delta^(n - 1)
+            step = (delta + alpha * delta * power - target) / (1.0 + n * alpha * power)
+            delta = np.maximum(delta - step, 0.0)
+            if float(np.max(np.abs(step), initial=0.0)) <= tolerance:
+                break
+        out = u.copy() if self.model != "dmt" else np.zeros_like(u)
+        out[inside] = delta
+        return out
+
+    def start(self, delta, force, pull_off):
+        g = self.unit_force(delta)
+        return [max(float(force @ g) / max(float(g @ g), 1e-300), 1e-300)]
+
+
+class _DMTLaw(_PowerLaw):
+    """DMT: Hertz plus the constant adhesive load outside the contact, -2 pi w R."""
+
+    names = ("E_star", "work_of_adhesion")
+
+    def __init__(self, R):
+        super().__init__("hertz", R, None)
+        self.model = "dmt"
+        self.pull_off_per_w = float(pull_off_force("dmt", R, 1.0))
+
+    def load_offset(self, p):
+        return p[1] * self.pull_off_per_w
+
+    def columns(self, g):
+        return np.column_stack([g, np.full_like(g, self.pull_off_per_w)])
+
+    def start(self, delta, force, pull_off):
+        return super().start(delta, force - pull_off, 0.0) + [pull_off / self.pull_off_per_w]
+
+
+def _safe_slopes(x, y, slope):
+    """Node slopes for :func:`_hermite`: one that is not finite or far steeper than the
+    neighbouring secants (where delta(a) turns, dF/d delta is infinite) becomes the mean
+    secant, so the cubic never overshoots."""
+    secant = np.diff(y) / np.diff(x)
+    neighbour = np.maximum(np.abs(np.concatenate([[secant[0]], secant])),
+                           np.abs(np.concatenate([secant, [secant[-1]]])))
+    fallback = np.concatenate([[secant[0]], 0.5 * (secant[:-1] + secant[1:]), [secant[-1]]])
+    return np.where(np.isfinite(slope) & (np.abs(slope) <= 10.0 * neighbour + 1e-300),
+                    slope, fallback)
+
+
+def _hermite(x, y, slope, xq):
+    """Cubic Hermite interpolation of y(x) (x increasing, slopes from :func:`_safe_slopes`)
+    -> (y, dy/dx).  Targets outside the nodes take the end values (slope zero there)."""
+    i = np.clip(np.searchsorted(x, xq) - 1, 0, len(x) - 2)
+    h = x[i + 1] - x[i]
+    t = np.clip((xq - x[i]) / h, 0.0, 1.0)
+    t2, t3 = t * t, t * t * t
+    y0, y1, s0, s1 = y[i], y[i + 1], slope[i] * h, slope[i + 1] * h
+    value = y0 + t * s0 + t2 * (3 * (y1 - y0) - 2 * s0 - s1) + t3 * (2 * (y0 - y1) + s0 + s1)
+    derivative = (s0 + 2 * t * (3 * (y1 - y0) - 2 * s0 - s1)
+                  + 3 * t2 * (2 * (y0 - y1) + s0 + s1)) / h
+    outside = (xq < x[0]) | (xq > x[-1])
+    return value, np.where(outside, 0.0, derivative)
+
+
+class _UnitBranchLaw:
+    """JKR or Maugis-Dugdale in Johnson-Greenwood units: F = pi w R P(delta / delta_s).
+
+    The unit branch P(D) on its part with D increasing in A (from the turn of D, the
+    fixed-grip pull-off, to deep contact) is sampled once per lambda and
+    interpolated with its exact slope dP/dD; E* and w only rescale it.
+    """
+
+    def __init__(self, model, R):
+        self.model, self.R = model, R
+        self.names = ("E_star", "work_of_adhesion") + (("lam",) if model == "maugis" else ())
+        self._cache = {}
+
+    def unit_branch(self, lam, D_max):
+        """(D, P, dP/dD) on the rising part, reaching at least D_max (cached per lambda)."""
+        cached = self._cache.get(lam)
+        if cached is not None and cached[0][-1] >= D_max:
+            return cached
+        branch = self._jkr_unit(D_max) if self.model == "jkr" else self._maugis_unit(lam, D_max)
+        if len(self._cache) > 64:
+            self._cache.clear()
+        self._cache[lam] = branch
+        return branch
+
+    @staticmethod
+    def _rising_part(D, P, S):
+        """The part after the minimum of D, with D strictly increasing (slopes made safe)."""
+        start = int(np.argmin(D))
+        D, P, S = D[start:], P[start:], S[start:]
+        keep = np.concatenate([[True], np.diff(D) > 0])
+        D, P, S = D[keep], P[keep], S[keep]
+        if len(D) < 4:
+            raise FitError("the contact branch could not be sampled at these parameters")
+        return D, P, _safe_slopes(D, P, S)
+
+    def _jkr_unit(self, D_max):
+        # E* = 3/4 (K = 1), R = 1, w = 1/pi make every Johnson-Greenwood scale 1
+        unit = (0.75, 1.0, 1.0 / np.pi)
+        A_top = np.sqrt(max(D_max, 0.0)) + 3.0
+        A = np.geomspace(0.5, A_top, 1500)      # the turn of D is at A = 6^(-1/3) = 0.55
+        D, P = jkr_branch(A, *unit)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            S = contact_stiffness("jkr", A, *unit)
+        return self._rising_part(D, P, S)
+
+    def _maugis_unit(self, lam, D_max):
+        x_low = 4.0           # theta = (pi/2) expit(x): x -> -inf is deep contact
+        while maugis_dimensionless(_HALF_PI * expit(x_low), lam)[2] < 1.05 * D_max + 1.0:
+            x_low -= 1.0
+        x = np.linspace(12.0, x_low, 2000)      # from the point of contact inwards
+        theta = _HALF_PI * expit(x)
+        _, P, D = maugis_dimensionless(theta, lam)
+        S = maugis_dimensionless_stiffness(theta, lam)
+        return self._rising_part(D, P, S)
+
+    def _split(self, p):
+        lam = float(p[2]) if self.model == "maugis" else None
+        _, force_scale, length = maugis_scales(p[0], self.R, p[1])
+        return lam, float(force_scale), float(length)
+
+    def _unit(self, lam, D):
+        branch = self.unit_branch(lam, float(np.max(D, initial=1.0)))
+        return _hermite(*branch, D)
+
+    def evaluate(self, p, delta):
+        E_star, w = p[0], p[1]
+        lam, force_scale, length = self._split(p)
+        D = delta / length
+        P, S = self._unit(lam, D)
+        # F = F_s P(delta/delta_s) with F_s = pi w R and delta_s ~ w^(2/3) E*^(-2/3)
+        columns = [force_scale * S * D * (2.0 / 3.0) / E_star,
+                   force_scale * (P - S * D * (2.0 / 3.0)) / w]
+        if lam is not None:
+            h = 1e-4 * lam
+            columns.append(force_scale * (self._unit(lam + h, D)[0]
+                                          - self._unit(lam - h, D)[0]) / (2.0 * h))
+        return force_scale * P, force_scale * S / length, np.column_stack(columns)
+
+    def equilibrium(self, p, u, k):
+        """(delta, beyond, u_fold) with delta + F/k = u on the part of the branch stable
+        under the lever: from the minimum of U = D + kappa P (kappa = F_s/(k delta_s)),
+        where the tip jumps, to deep contact.  U(D) is inverted by interpolation and two
+        Newton steps.  The fold is placed between nodes by a parabola, so that u_fold
+        moves smoothly with the parameters; points below it (``beyond``) have no
+        equilibrium and are held at the fold (see :class:`_Problem`)."""
+        lam, force_scale, length = self._split(p)
+        kappa = force_scale / (k * length)
+        U = u / length
+        D_branch, P_branch, S_branch = self.unit_branch(
+            lam, float(np.max(U, initial=1.0)) + 2.0 * kappa + 1.0)
+        U_branch = D_branch + kappa * P_branch
+        first = int(np.argmin(U_branch))
+        D_fold, U_fold = _vertex(D_branch, U_branch, first)
+        D_stable = np.concatenate([[D_fold], D_branch[first + 1:]])
+        U_stable = np.concatenate([[U_fold], U_branch[first + 1:]])
+        rising = np.concatenate([[True], np.diff(U_stable) > 0])
+        D_stable, U_stable = D_stable[rising], U_stable[rising]
+        D = np.interp(U, U_stable, D_stable)
+        for _ in range(2):
+            P, S = _hermite(D_branch, P_branch, S_branch, D)
+            slope = np.maximum(1.0 + kappa * S, 1e-9)
+            D = np.clip(D - (D + kappa * P - U) / slope, D_fold, D_stable[-1])
+        beyond = U < U_fold
+        return np.where(beyond, D_fold, D) * length, beyond, U_fold * length
+
+    def start(self, delta, force, pull_off):
+        share = 1.5 if self.model == "jkr" else 1.75     # pull-off between JKR 1.5 and DMT 2
+        w = -pull_off / (share * np.pi * self.R)
+        g = hertz_force(delta, 1.0, self.R)
+        E = max(float((force - pull_off) @ g) / max(float(g @ g), 1e-300), 1e-300)
+        return [E, w] + ([1.0] if self.model == "maugis" else [])
+
+
+def _vertex(x, y, i):
+    """Minimum of y(x) near node i from the parabola through nodes i-1..i+1 (else the node)."""
+    if 0 < i < len(x) - 1:
+        x0, x1, x2 = x[i - 1:i + 2]
+        y0, y1, y2 = y[i - 1:i + 2]
+        d01, d12 = (y1 - y0) / (x1 - x0), (y2 - y1) / (x2 - x1)
+        curvature = (d12 - d01) / (x2 - x0)
+        if curvature > 0:
+            vertex = float(np.clip(0.5 * (x0 + x1) - d01 / (2.0 * curvature), x0, x2))
+            return vertex, float(y0 + (vertex - x0) * (d01 + curvature * (vertex - x1)))
+    return float(x[i]), float(y[i])
+
+
+def _make_law(model, R, half_angle):
+    if model in ("hertz",) + SHARP:
+        return _PowerLaw(model, R, half_angle)
+    if model == "dmt":
+        return _DMTLaw(R)
+    return _UnitBranchLaw(model, R)
+
+
+# --------------------------------------------------------------------------- the problem
+
+class _Problem:
+    """The points of the fit window and the residual of a law on them.
+
+    ``values`` are the law parameters followed by the contact point z0 (SI).  The
+    residual is (d - F/k_c)/sigma_d with F at the equilibrium of lever and contact
+    (module docstring), followed by one penalty row per point: zero where the trial
+    law has an equilibrium, (u_fold - u)/sigma_d where it has already jumped off
+    (an adhesive branch ends at its fold).  Such a point is held at the fold, and the
+    penalty makes the chi-square rise smoothly as the fold passes the data, instead of
+    leaving the optimiser a flat, stalling plateau; it vanishes at any admissible fit.
+
+    ``explicit=True`` switches to the classic residual
+    (k_c d - F((z - z0) - d))/(sigma_d (k_c + dF/d delta)), with delta from the data
+    and weights fixed at :meth:`reweight`: slightly biased, but defined everywhere,
+    so it is the first stage for adhesive laws.
+    """
+
+    def __init__(self, law, z, deflection, spring_constant, noise):
+        self.law, self.z, self.d = law, z, deflection
+        self.k = spring_constant
+        self.noise = noise                          # deflection noise sigma_d (m)
+        self.explicit = False
+        self.weight = np.full(len(z), 1.0 / (noise * spring_constant))
+        self._memo = (None, None)
+
+    @property
+    def n_points(self) -> int:
+        return len(self.z)
+
+    def evaluate(self, values):
+        """(F, dF/d delta, dF/d p, beyond, u_fold) at every point, memoised."""
+        key = (self.explicit, values.tobytes())
+        if self._memo[0] != key:
+            p, u = values[:-1], self.z - values[-1]
+            if self.explicit:
+                delta, beyond, fold = u - self.d, np.zeros(len(u), bool), -np.inf
+            else:
+                delta, beyond, fold = self.law.equilibrium(p, u, self.k)
+            self._memo = (key, self.law.evaluate(p, delta) + (beyond, fold))
+        return self._memo[1]
+
+    def residual(self, values):
+        force, _, _, beyond, fold = self.evaluate(values)
+        if self.explicit:
+            return (self.k * self.d - force) * self.weight
+        u = self.z - values[-1]
+        penalty = np.where(beyond, (fold - u) / self.noise, 0.0)
+        return np.concatenate([(self.d - force / self.k) / self.noise, penalty])
+
+    def jacobian(self, values):
+        _, stiffness, columns, beyond, _ = self.evaluate(values)
+        if self.explicit:       # d delta/d z0 = -1
+            return np.column_stack([-columns, stiffness]) * self.weight[:, None]
+        # implicit function theorem on delta + F/k = z - z0; k + dF/d delta > 0 on the
+        # stable part (it vanishes only at the fold itself)
+        series = np.maximum(self.k + stiffness, 1e-9 * self.k)
+        data_rows = -np.column_stack([columns, -stiffness]) / (series[:, None] * self.noise)
+        J = np.vstack([data_rows, np.zeros_like(data_rows)])
+        if np.any(beyond):      # held at the fold: rows by finite differences
+            rows = np.concatenate([beyond, beyond])
+            J[rows] = self._difference_rows(values, rows)
+        return J
+
+    def _difference_rows(self, values, rows):
+        base = self.residual(values)[rows]
+        out = np.empty((int(rows.sum()), len(values)))
+        for j, value in enumerate(values):
+            step = 1e-7 * (abs(value) if j < len(values) - 1 else self._length())
+            trial = values.copy()
+            trial[j] += step
+            out[:, j] = (self.residual(trial)[rows] - base) / step
+        self.evaluate(values)           # restore the memo of the point asked for
+        return out
+
+    def _length(self):
+        return max(float(np.ptp(self.z)), self.noise)
+
+    def reweight(self, values):
+        """Explicit weights 1/(sigma_d (k_c + dF/d delta)) at ``values``, floored at 0.3 k_c
+        (near a pull-off dF/d delta -> -k_c and the linearised variance vanishes)."""
+        explicit, self.explicit = self.explicit, True
+        stiffness = self.evaluate(values)[1]
+        self.explicit = explicit
+        self.weight = 1.0 / (self.noise * np.maximum(self.k + stiffness, 0.3 * self.k))
+
+    def model_force(self, values):
+        explicit, self.explicit = self.explicit, False
+        force = self.evaluate(values)[0]
+        self.explicit = explicit
+        return force
+
+    def subset(self, keep):
+        return _Problem(self.law, self.z[keep], self.d[keep], self.k, self.noise)
+
+
+def _specs(law, start, contact_z, length, lam_fixed=None):
+    specs = [ParameterSpec("E_star", start[0], "Pa", log=True)]
+    if "work_of_adhesion" in law.names:
+        specs.append(ParameterSpec("work_of_adhesion", start[1], "J/m^2", log=True))
+    if "lam" in law.names:
+        lam = start[2] if lam_fixed is None else lam_fixed
+        specs.append(ParameterSpec("lam", lam, "", log=True, scale=1.0,
+                                   min=LAM_RANGE[0], max=LAM_RANGE[1],
+                                   vary=lam_fixed is None))
+    specs.append(ParameterSpec("contact_point", contact_z, "m", scale=length, offset=contact_z))
+    return specs
+
+
+def _restart(specs, values):
+    """The same specs started at ``values`` (scales kept)."""
+    return [ParameterSpec(s.name, float(v), s.unit, None if s.log else s.step,
+                          float(v) if s.name == "contact_point" else s.offset, s.log,
+                          s.min, s.max, s.vary) for s, v in zip(specs, values)]
+
+
+def _solve(problem, specs, source, what):
+    """Least squares on the equilibrium residual; adhesive laws start from an explicit fit.
+
+    An adhesive branch has no equilibrium beyond its jump, and a trial law that jumps
+    too early clamps the last points there, where the optimiser stalls; the explicit
+    residual, defined everywhere, first brings the parameters within noise of the
+    optimum (two passes, the second with the weights of the first solution).
+    """
+    if isinstance(problem.law, (_DMTLaw, _UnitBranchLaw)):
+        problem.explicit = True
+        try:
+            problem.reweight(np.array([s.value for s in specs], float))
+            first = least_squares_fit(problem.residual, problem.jacobian, specs,
+                                      source=source, what=what)
+            problem.reweight(first.values)
+            first = least_squares_fit(problem.residual, problem.jacobian,
+                                      _restart(specs, first.values), source=source, what=what)
+        finally:
+            problem.explicit = False
+        specs = _restart(specs, first.values)
+    return least_squares_fit(problem.residual, problem.jacobian, specs, source=source,
+                             what=what, n_points=problem.n_points)
+
+
+# --------------------------------------------------------------------------- windows
+
+def _window(prepared, model, fit_range, pull_off, pull_in, source):
+    """Indices of the fit: the branch the model describes, within ``fit_range``."""
+    n = len(prepared.z)
+    z = np.asarray(prepared.z)
+    if model in ADHESIVE:
+        if prepared.name == "retract":
+            start, stop = 0, pull_off.index + 1
+        else:
+            first = pull_in.index + 1 if pull_in is not None else int(prepared.contact_index)
+            start, stop = first, n
+    else:
+        # as much z before the contact as in contact: enough free points to pin z0
+        contact = float(prepared.contact_z)
+        reach = float(np.max(z)) - contact
+        inside = np.flatnonzero(z >= contact - reach)
+        start, stop = int(inside.min()), int(inside.max()) + 1
+    index = np.arange(start, stop)
+    if fit_range is not None:
+        low, high = sorted(float(v) for v in fit_range)
+        index = index[(z[index] >= low) & (z[index] <= high)]
+    if len(index) == 0:
+        raise FitError(f"no points of the {prepared.name} segment in the fit range "
+                       f"{fit_range} m", source=source)
+    return index
+
+
+# --------------------------------------------------------------------------- result
+
+class ContactFit(FitResult):
+    """A contact-model fit to one force curve (see :func:`fit_contact`).
+
+    ``params``: ``E_star`` (Pa), ``youngs_modulus`` (Pa, when a Poisson ratio was
+    given), ``work_of_adhesion`` (J/m^2), ``lam`` (Maugis-Dugdale) and
+    ``contact_point`` (m, piezo position where delta = 0), with stderr and
+    correlations.  ``adhesion_force`` is the most attractive force on the retract
+    curve (N, negative), ``pull_off``/``pull_in`` the jumps (:class:`ForceEvent` or
+    None), ``segment`` and ``fit_range`` (z_min, z_max in m) the data fitted, and
+    ``residual`` the force residual (N) on those points.  For Maugis-Dugdale,
+    ``lam_profile`` holds the profile likelihood of lambda and ``lam_interval`` its
+    68 % and 95 % intervals; ``range_sensitivity`` is the relative change of each
+    parameter when only the shallower half of the indentation is fitted.
+    """
+
+    kind = "contact"
+    title = "Contact fit"
+
+    def __init__(self, params, *, model, tip_radius, spring_constant, segment, fit_range,
+                 half_angle=None, poisson=None, adhesion_force=None, pull_off=None,
+                 pull_in=None, lam_profile=None, lam_interval=None, range_sensitivity=None,
+                 curve_data=None, **base):
+        super().__init__(params, **base)
+        self.model = model
+        self.tip_radius = tip_radius
+        self.half_angle = half_angle
+        self.poisson = poisson
+        self.spring_constant = spring_constant
+        self.segment = segment
+        self.fit_range = tuple(fit_range)
+        self.adhesion_force = adhesion_force
+        self.pull_off = pull_off
+        self.pull_in = pull_in
+        self.lam_profile = lam_profile
+        self.lam_interval = lam_interval
+        self.range_sensitivity = dict(range_sensitivity or {})
+        self.curve_data = {k: np.asarray(v, float) for k, v in (curve_data or {}).items()}
+
+    @property
+    def contact_point(self) -> float:
+        return self.params["contact_point"].value
+
+    @property
+    def law(self) -> ContactLaw:
+        """The fitted interaction as an :class:`afmid.models.contact.ContactLaw`."""
+        p = self.params
+        w = p["work_of_adhesion"].value if "work_of_adhesion" in p else 0.0
+        lam = p["lam"].value if "lam" in p else None
+        return ContactLaw(self.model, p["E_star"].value, self.tip_radius, w=w, lam=lam,
+                          half_angle=self.half_angle)
+
+    @property
+    def model_pull_off_force(self) -> float:
+        """Load-controlled pull-off force (N) of the fitted law (0 for non-adhesive models)."""
+        return self.law.pull_off_force
+
+    def contact_stiffness(self, force):
+        """dF/d(delta) (N/m) of the fitted law at load ``force`` (N), on its load-stable branch."""
+        return self.law.stiffness(force)
+
+    # ------------------------------------------------------------------ text
+
+    def _header_items(self):
+        items = [("model", self.model), ("tip radius", _si(self.tip_radius, "m"))]
+        if self.half_angle is not None:
+            items.append(("half angle", f"{np.degrees(self.half_angle):.4g} deg"))
+        if self.poisson is not None:
+            items.append(("Poisson ratio", f"{self.poisson:.4g}"))
+        items += [("spring constant", _si(self.spring_constant, "N/m")),
+                  ("segment", self.segment),
+                  ("fit range", f"z = {self.fit_range[0]:.6g} .. {self.fit_range[1]:.6g} m")]
+        return items + super()._header_items()
+
+    def _extra_report_lines(self):
+        lines = ["[[Curve]]",
+                 f"    adhesion force (most attractive, retract): {_si(self.adhesion_force, 'N')}"]
+        for label, event in (("pull-off", self.pull_off), ("pull-in", self.pull_in)):
+            text = "none" if event is None else (
+                f"{event.force:.4g} N at z = {event.z:.6g} m ({event.segment})")
+            lines.append(f"    {label}: {text}")
+        if self.model in ADHESIVE:
+            lines.append(f"    model pull-off force (load control): "
+                         f"{_si(self.model_pull_off_force, 'N')}")
+        if self.lam_interval:
+            for level, (low, high) in self.lam_interval.items():
+                lines.append(f"    lam {level} profile interval: [{low:.3g}, {high:.3g}]")
+        if self.range_sensitivity:
+            lines.append("[[Fit-range sensitivity]] (relative change, shallower half only)")
+            lines += [f"    {name}: {change:+.3g}" for name, change in
+                      self.range_sensitivity.items()]
+        return lines
+
+    # ------------------------------------------------------------------ export
+
+    def _extra_to_dict(self, data) -> dict:
+        return {"model": self.model, "tip_radius": self.tip_radius,
+                "half_angle": self.half_angle, "poisson": self.poisson,
+                "spring_constant": self.spring_constant, "segment": self.segment,
+                "fit_range": list(self.fit_range), "fit_range_unit": "m",
+                "adhesion_force": self.adhesion_force, "adhesion_force_unit": "N",
+                "pull_off": None if self.pull_off is None else self.pull_off.to_dict(),
+                "pull_in": None if self.pull_in is None else self.pull_in.to_dict(),
+                "lam_profile": self.lam_profile, "lam_interval": self.lam_interval,
+                "range_sensitivity": self.range_sensitivity,
+                "curve_data": self.curve_data if data else {},
+                "curve_data_units": {"z": "m", "force": "N", "fit_z": "m", "fit_force": "N",
+                                     "model_force": "N"}}
+
+    @classmethod
+    def _extra_from_dict(cls, params, base, data):
+        event = (lambda e: None if e is None else ForceEvent(**e))
+        return cls(params, model=data["model"], tip_radius=data["tip_radius"],
+                   half_angle=data.get("half_angle"), poisson=data.get("poisson"),
+                   spring_constant=data["spring_constant"], segment=data["segment"],
+                   fit_range=data["fit_range"], adhesion_force=data.get("adhesion_force"),
+                   pull_off=event(data.get("pull_off")), pull_in=event(data.get("pull_in")),
+                   lam_profile=data.get("lam_profile"), lam_interval=data.get("lam_interval"),
+                   range_sensitivity=data.get("range_sensitivity"),
+                   curve_data=data.get("curve_data"), **base)
+
+    # ------------------------------------------------------------------ figure
+
+    def plot(self, ax=None):
+        """Data, fit, contact point and pull-off (top) and the force residual (bottom).
+
+        ``ax``: None (new figure), a pair of Axes, or one Axes (no residual panel).
+        """
+        axes = get_axes(ax, nrows=2) if ax is None else ax
+        top, bottom = (axes[0], axes[1]) if isinstance(axes, (list, tuple)) else (axes, None)
+        data, nN = self.curve_data, 1e9
+        span = float(np.ptp(data["z"])) if "z" in data else abs(self.fit_range[1]
+                                                                  - self.fit_range[0])
+        zs, z_unit = (1e9, "nm") if span < 2e-6 else (1e6, "µm")
+        if "z" in data:
+            top.plot(data["z"] * zs, data["force"] * nN, ".", ms=2, color="0.6",
+                     label=f"{self.segment} data")
+        if "fit_z" in data:
+            top.plot(data["fit_z"] * zs, data["model_force"] * nN, "-", color="C3",
+                     label=f"{self.model} fit")
+        top.axvline(self.contact_point * zs, color="C0", ls="--", lw=1, label="contact point")
+        if self.pull_off is not None:
+            top.plot(self.pull_off.z * zs, self.pull_off.force * nN, "v", color="C2",
+                     label="pull-off")
+        top.set_ylabel("force (nN)")
+        top.legend(fontsize="small")
+        label = f"z piezo extension ({z_unit})"
+        if bottom is not None and "fit_z" in data:
+            bottom.plot(data["fit_z"] * zs, self.residual * nN, ".", ms=2)
+            bottom.axhline(0.0, color="k", lw=0.8)
+            bottom.set_ylabel("residual (nN)")
+            bottom.set_xlabel(label)
+        else:
+            top.set_xlabel(label)
+        return [top, bottom] if bottom is not None else top
+
+
+def _si(value, unit):
+    return "none" if value is None else f"{value:.4g} {unit}"
+
+
+# --------------------------------------------------------------------------- the fit
+
+def fit_contact(curve, model, *, tip_radius, poisson=None, segment=None, fit_range=None,
+                half_angle=None, contact_z=None) -> ContactFit:
+    """Fit a contact model to a force curve, the contact point free.
+
+    ``model``: 'hertz', 'dmt', 'jkr', 'maugis' (sphere of ``tip_radius`` m) or
+    'hertz_cone', 'hertz_pyramid' (``half_angle`` in rad; ``tip_radius`` may be None).
+    ``segment``: 'approach' or 'retract'; by default JKR, Maugis-Dugdale and DMT fit
+    the retract contact branch down to pull-off, the others the approach.
+    ``fit_range``: (z_min, z_max) in m of piezo extension to restrict the points.
+    ``contact_z``: a start for the contact point (m) instead of the detected one.
+    ``poisson`` adds ``youngs_modulus`` = E_star (1 - nu^2) (rigid tip).
+
+    The stderr include the uncertainty of the baseline (offset and tilt) that
+    ``prepare`` removed; for Maugis-Dugdale they come from the profile of lambda.
+    Raises FitError (naming the curve) for too few points in contact, an adhesive
+    model on a curve without pull-off, a fit that does not converge or gives
+    non-finite parameters; DataError for unusable input.
+    """
+    source = curve.source
+    R, half_angle, poisson = _check_inputs(model, tip_radius, half_angle, poisson, source)
+    segment = DEFAULT_SEGMENT[model] if segment is None else segment
+    if segment not in ("approach", "retract"):
+        raise DataError(f"segment must be 'approach' or 'retract', got {segment!r}",
+                        source=source)
+    if getattr(curve, segment, None) is None:
+        raise FitError(f"the curve has no {segment} segment to fit {model} to", source=source)
+    seen = _observe(curve, segment, contact_z, model)
+
+    index = _window(seen["prepared"], model, fit_range, seen["pull_off"], seen["pull_in"],
+                    source)
+    law = _make_law(model, R, half_angle)
+    problem, index, z0 = _problem(seen, law, index, model, contact_z)
+    fit = _fit_model(problem, law, z0, seen["pull_off"], source, model)
+
+    prepared, outcome = seen["prepared"], fit["outcome"]
+    reference = "approach" if curve.approach is not None else "retract"
+    baseline_part = _baseline_covariance(problem, outcome, prepared.baseline,
+                                         shares_baseline=prepared.name == reference)
+    params, fit_warnings = _parameters(outcome, fit.get("stderr"), baseline_part)
+    _check_modulus_determined(params, problem, model, source)
+    warnings = list(getattr(prepared, "warnings", ())) + fit_warnings + fit["warnings"]
+    sensitivity = _range_sensitivity(problem, outcome, model, source, warnings)
+    if poisson is not None:
+        params = _with_youngs_modulus(params, poisson)
+    _check_contact_inside(params, problem, warnings)
+    return _result(params, seen, problem, index, fit, sensitivity, warnings,
+                   model=model, tip_radius=R, half_angle=half_angle, poisson=poisson)
+
+
+def _observe(curve, segment, contact_z, model):
+    """Both segments prepared alike, the jumps and the adhesion force.
+
+    The other segment gets the contact point that ``prepare`` found for this one, so it
+    is not detected twice (both share the approach's baseline anyway).
+    """
+    source = curve.source
+    prepared = prepare(curve, segment, contact_z=contact_z)
+    prepared.require_force()        # DataError naming the curve without a spring constant
+    other = "retract" if segment == "approach" else "approach"
+    companion = (prepare(curve, other, contact_z=prepared.contact_z)
+                 if getattr(curve, other) is not None else None)
+    approach, retract = ((prepared, companion) if segment == "approach"
+                         else (companion, prepared))
+    pull_off = find_pull_off(retract) if retract is not None else None
+    adhesion = float(np.min(retract.force)) if retract is not None else None
+    if model in ADHESIVE and pull_off is None:
+        detail = ("the curve has no retract segment" if retract is None else
+                  f"the most attractive retract force {adhesion:.3g} N is not a jump clear "
+                  f"of the noise ({_step_noise(retract):.2g} N)")
+        raise FitError(f"{model} needs an adhesive pull-off, but {detail}; fit 'hertz' "
+                       "instead", source=source)
+    return {"prepared": prepared, "pull_off": pull_off, "adhesion": adhesion,
+            "pull_in": find_pull_in(approach) if approach is not None else None}
+
+
+def _problem(seen, law, index, model, contact_z):
+    """The fit problem on the window, its contact-point start, and the window used."""
+    prepared = seen["prepared"]
+    z0 = _contact_start(prepared, model, seen["pull_off"], contact_z)
+    problem = _Problem(law, np.asarray(prepared.z)[index],
+                       np.asarray(prepared.deflection)[index],
+                       float(prepared.spring_constant), _noise(prepared))
+    _check_contact_points(problem, z0, model, prepared.name, prepared.source)
+    if isinstance(law, _UnitBranchLaw) and prepared.name == "retract":
+        problem, index = _trim_before_jump(problem, index, law, z0, seen["pull_off"],
+                                           prepared.source, model)
+    return problem, index, z0
+
+
+def _result(params, seen, problem, index, fit, sensitivity, warnings, **settings):
+    prepared, outcome = seen["prepared"], fit["outcome"]
+    model_force = problem.model_force(outcome.values)
+    measured = problem.k * problem.d
+    z_range = (float(problem.z.min()), float(problem.z.max()))
+    return ContactFit(
+        params, **settings, spring_constant=problem.k, segment=prepared.name,
+        fit_range=z_range, adhesion_force=seen["adhesion"], pull_off=seen["pull_off"],
+        pull_in=seen["pull_in"], lam_profile=fit.get("profile"),
+        lam_interval=fit.get("interval"), range_sensitivity=sensitivity,
+        curve_data={"z": prepared.z, "force": prepared.force, "fit_z": problem.z,
+                    "fit_force": measured, "model_force": model_force},
+        units={name: UNITS[name] for name in params}, converged=True,
+        residual=measured - model_force, n_points=outcome.n_points,
+        n_varys=outcome.n_varys, chi_square=outcome.chi_square,
+        chi_square_unit="(baseline noise)^2", residual_unit="N", warnings=_unique(warnings),
+        data_range={"segment": prepared.name, "first_index": int(index[0]),
+                    "last_index": int(index[-1]), "points": len(index),
+                    "z_min": z_range[0], "z_max": z_range[1],
+                    "force_min": float(measured.min()), "force_max": float(measured.max()),
+                    "deflection_noise": problem.noise},
+        method=f"least squares, {settings['model']} with the lever in equilibrium",
+        message=outcome.message, source=prepared.source)
+
+
+def _check_inputs(model, tip_radius, half_angle, poisson, source):
+    if model not in MODELS:
+        raise DataError(f"unknown contact model {model!r}; choose from {', '.join(MODELS)}",
+                        source=source)
+    R = None if tip_radius is None else float(tip_radius)
+    if model not in SHARP and (R is None or not np.isfinite(R) or R <= 0):
+        raise DataError(f"{model} needs a positive tip_radius (m), got {tip_radius}",
+                        source=source)
+    if model in SHARP:
+        if half_angle is None:
+            raise DataError(f"{model} needs half_angle (rad)", source=source)
+        half_angle = float(half_angle)
+        if not 0 < half_angle < _HALF_PI:
+            raise DataError(f"half_angle must lie in (0, pi/2) rad, got {half_angle} "
+                            "(degrees? use numpy.radians)", source=source)
+    elif half_angle is not None:
+        raise DataError(f"half_angle applies only to {' and '.join(SHARP)}", source=source)
+    if poisson is not None:
+        poisson = float(poisson)
+        if not -1.0 < poisson <= 0.5:
+            raise DataError(f"poisson must lie in (-1, 0.5], got {poisson}", source=source)
+    return R, half_angle, poisson
+
+
+def _noise(prepared) -> float:
+    """Deflection noise (m) from the baseline; a tiny floor keeps the scaling finite."""
+    noise = float(getattr(prepared.baseline, "noise", 0.0) or 0.0)
+    scale = float(np.max(np.abs(prepared.deflection))) or 1e-9
+    return noise if np.isfinite(noise) and noise > 1e-9 * scale else 1e-9 * scale
+
+
+def _contact_start(prepared, model, pull_off, contact_z):
+    """A first contact point: given, detected on approach, or (retract) from the pull-off."""
+    if contact_z is not None:
+        return float(contact_z)
+    if model in ADHESIVE and prepared.name == "retract":
+        # the undeformed surfaces touch close to where the tip leaves (delta ~ 0)
+        return float(pull_off.z - prepared.deflection[pull_off.index])
+    return float(prepared.contact_z)
+
+
+def _check_contact_points(problem, z0, model, segment, source):
+    if model in ADHESIVE:
+        inside = len(problem.z)       # the window is the contact branch itself
+    else:
+        inside = int(np.count_nonzero(problem.z - z0 - problem.d > 0))
+    if inside < MIN_CONTACT_POINTS:
+        raise FitError(f"only {inside} points in contact in the fit window of the {segment} "
+                       f"segment; {model} needs at least {MIN_CONTACT_POINTS}", source=source)
+
+
+def _trim_before_jump(problem, index, law, z0, pull_off, source, model):
+    """Leave out the last retract points before the jump, where k_c + dF/d delta < k_c/2.
+
+    There the lever is about to lose the contact: the equilibrium d(z) turns vertical,
+    and a trial law that jumps a little earlier has no equilibrium for these points at
+    all, which stalls the optimiser (and on real curves thermal noise makes the tip
+    leave early).  A rough explicit fit on the whole window decides where that is.
+    """
+    start = _start_values(problem, law, z0, pull_off)
+    specs = _specs(law, start, z0, _length_scale(problem, z0))
+    problem.explicit = True
+    try:
+        problem.reweight(np.array([s.value for s in specs], float))
+        rough = least_squares_fit(problem.residual, problem.jacobian, specs, source=source,
+                                  what=f"{model} fit")
+    finally:
+        problem.explicit = False
+    problem.explicit = True
+    stiffness = problem.evaluate(rough.values)[1]
+    problem.explicit = False
+    unstable = np.flatnonzero(problem.k + stiffness < 0.5 * problem.k)
+    # the window runs from deep contact to the jump: cut from the first such point on
+    # that lies in the last fifth (the neck), never into the body of the branch
+    tail = unstable[unstable >= 0.8 * len(index)]
+    stop = int(tail[0]) if len(tail) else len(index)
+    if stop < len(index) and stop >= MIN_CONTACT_POINTS:
+        keep = np.arange(stop)
+        return problem.subset(keep), index[keep]
+    return problem, index
+
+
+def _start_values(problem, law, z0, pull_off):
+    delta = problem.z - z0 - problem.d
+    adhesion = 0.0 if pull_off is None else pull_off.force
+    return law.start(np.where(delta > 0, delta, 0.0), problem.k * problem.d, adhesion)
+
+
+def _length_scale(problem, z0):
+    """O(1) steps of the contact point: a twentieth of the indentation depth."""
+    depth = float(np.max(problem.z - z0 - problem.d))
+    return max(0.05 * depth, problem.noise, 1e-12)
+
+
+def _fit_model(problem, law, z0, pull_off, source, model):
+    start = _start_values(problem, law, z0, pull_off)
+    length = _length_scale(problem, z0)
+    what = f"{model} fit"
+    if model != "maugis":
+        return {"outcome": _solve(problem, _specs(law, start, z0, length), source, what),
+                "warnings": []}
+    return _fit_maugis(problem, law, start, z0, length, source, what)
+
+
+# --------------------------------------------------------------------------- uncertainties
+
+def _baseline_covariance(problem, outcome, baseline, shares_baseline):
+    """Covariance the baseline's own uncertainty (level and tilt) adds to the parameters.
+
+    ``prepare`` subtracted a fitted line b(z); its error epsilon(z) shifts every
+    deflection coherently, which the fit's stderr (independent noise per point) does
+    not see: to first order the parameters move by -J^+ epsilon/sigma_d.  The level
+    is taken at the middle of the baseline fit, where it is independent of the tilt
+    (covariance C diagonal).  When the fitted points include points of the baseline
+    fit (``shares_baseline``: an approach fitted with some free points), their noise
+    made epsilon, and the cross terms subtract: with A = [1, z - mid] on the window
+    and X the same on the shared points,
+
+        extra = Q C Q^T - Y C Q^T - Q C Y^T,  Q = J^+ A/sigma_d,  Y = J^+_shared X/sigma_d.
+    """
+    offset_sd = float(getattr(baseline, "offset_stderr", 0.0) or 0.0)
+    tilt_sd = float(getattr(baseline, "tilt_stderr", 0.0) or 0.0)
+    if not (offset_sd > 0 or tilt_sd > 0):
+        return None
+    middle = 0.5 * (baseline.z_start + baseline.z_end)
+    level_var = max(offset_sd ** 2 - ((baseline.z_start - middle) * tilt_sd) ** 2, 0.0)
+    C = np.diag([level_var, tilt_sd ** 2])
+    varied = [i for i, s in enumerate(outcome.specs) if s.vary]
+    J = problem.jacobian(outcome.values)[:problem.n_points, varied]
+    norms = np.linalg.norm(J, axis=0)     # SI columns differ by 1e20: normalise first
+    try:
+        pseudo_inverse = np.linalg.pinv(J / norms) / norms[:, None]
+    except np.linalg.LinAlgError:
+        return None
+    design = np.column_stack([np.ones_like(problem.z), problem.z - middle]) / problem.noise
+    Q = pseudo_inverse @ design
+    extra = Q @ C @ Q.T
+    if shares_baseline:
+        shared = (problem.z >= baseline.z_start) & (problem.z <= baseline.z_end)
+        Y = pseudo_inverse[:, shared] @ design[shared]
+        extra -= Y @ C @ Q.T + Q @ C @ Y.T
+    return extra if np.all(np.isfinite(extra)) else None
+
+
+def _parameters(outcome, profile_stderr, baseline_part):
+    """lmfit Parameters with stderr = fit (or profile) and baseline parts in quadrature.
+
+    The fit's part is widened when its residuals are correlated (the model misses
+    the shape of the data: the points then count for fewer independent ones).
+    """
+    warnings = list(outcome.warnings)
+    factor, rho = autocorrelation_inflation(outcome.residual)
+    covariance = None if outcome.covariance is None else outcome.covariance * factor ** 2
+    if factor > 1.0:
+        warnings.append(f"the residuals are correlated (lag-1 autocorrelation {rho:.2f}): the "
+                        f"stderr are widened by {factor:.2f} for the fewer independent points")
+    if covariance is not None and baseline_part is not None:
+        covariance = covariance + baseline_part
+    params = build_parameters(outcome.specs, outcome.values, covariance, warnings=warnings)
+    if profile_stderr:
+        varied = [s.name for s in outcome.specs if s.vary]
+        extra = ({} if baseline_part is None else
+                 dict(zip(varied, np.sqrt(np.clip(np.diag(baseline_part), 0.0, None)))))
+        for name, value in profile_stderr.items():
+            params[name].stderr = (None if value is None else
+                                   float(np.hypot(value * factor, extra.get(name, 0.0)
+                                                  if name != "lam" else 0.0)))
+        missing = [name for name, value in profile_stderr.items() if value is None]
+        warnings = [w for w in warnings if "could not be estimated" not in w]
+        if missing:
+            warnings.append("the uncertainties of " + ", ".join(missing) + " could not be "
+                            "estimated even at fixed lam; treat these values as unconstrained")
+    return params, warnings
+
+
+def _with_youngs_modulus(params, poisson):
+    """A copy with ``youngs_modulus`` = E_star (1 - nu^2) after E_star, stderr propagated."""
+    factor = 1.0 - poisson ** 2
+    out = lmfit.Parameters()
+    for name, p in params.items():
+        out.add(copy.deepcopy(p))
+        if name == "E_star":
+            out.add("youngs_modulus", expr=f"E_star*{factor!r}")
+            derived = out["youngs_modulus"]
+            derived.stderr = None if p.stderr is None else p.stderr * factor
+            derived.correl = dict(p.correl or {}) or None
+    return out
+
+
+# --------------------------------------------------------------------------- Maugis-Dugdale
+
+def _fit_maugis(problem, law, start, z0, length, source, what):
+    """Profile lambda over LAM_RANGE (lambda fixed, the rest fitted), then free it.
+
+    The profile gives an honest interval when one curve barely constrains lambda
+    (physics.md: with a free contact point it may span 0.03 to 33 for a true 0.8);
+    E* and w follow lambda, so their stderr include their spread over the 68 %
+    interval (see :func:`_summarise_profile`).
+    """
+    first = _solve(problem, _specs(law, start, z0, length, lam_fixed=1.0), source, what)
+    profile = _LamProfile(problem, law, length, source, what)
+    profile.scan(np.geomspace(*LAM_RANGE, LAM_PROFILE_POINTS), first.values)
+    for _ in range(3):
+        # least squares never ends above its start, so a free fit from the lowest profile
+        # point is the minimum; refining the intervals may find a lower one elsewhere
+        seed = profile.best_values()
+        outcome = _solve(problem, _specs(law, seed[:3], seed[3], length), source, what)
+        profile.add(outcome.values, outcome.chi_square)
+        summary = _summarise_profile(outcome, profile)
+        if profile.best_chi_square() >= outcome.chi_square - 0.1 * outcome.reduced_chi_square:
+            break
+    best = outcome.values
+    conditional = _solve(problem, _specs(law, best[:3], best[3], length, lam_fixed=best[2]),
+                         source, what)
+    summary["stderr"] = _profile_stderr(summary, profile, conditional)
+    return summary
+
+
+class _LamProfile:
+    """chi-square of the best fit with lambda fixed, as a function of log lambda."""
+
+    def __init__(self, problem, law, length, source, what):
+        self.problem, self.law, self.length = problem, law, length
+        self.source, self.what = source, what
+        self.points = {}                     # log lambda -> (chi-square, SI values)
+
+    def add(self, values, chi_square):
+        self.points[float(np.log(values[2]))] = (float(chi_square), np.array(values, float))
+
+    def evaluate(self, lam, seed):
+        specs = _specs(self.law, seed[:3], seed[3], self.length, lam_fixed=float(lam))
+        try:
+            result = _solve(self.problem, specs, self.source, self.what)
+        except FitError:
+            return None
+        self.add(result.values, result.chi_square)
+        return result.values
+
+    def scan(self, grid, values):
+        """Every grid value, warm-started outwards from the one nearest ``values``."""
+        centre = int(np.argmin(np.abs(np.log(grid / values[2]))))
+        for order in (range(centre, len(grid)), range(centre - 1, -1, -1)):
+            seed = values
+            for i in order:
+                seed = self.evaluate(grid[i], seed)
+                if seed is None:
+                    seed = values
+
+    def table(self):
+        keys = np.array(sorted(self.points))
+        chi = np.array([self.points[k][0] for k in keys])
+        values = np.array([self.points[k][1] for k in keys])
+        return keys, chi, values
+
+    def best_chi_square(self):
+        return min(c for c, _ in self.points.values())
+
+    def best_values(self):
+        return min(self.points.values(), key=lambda item: item[0])[1]
+
+    def crossing(self, level, side, noise_variance, refinements=4):
+        """log lambda where (chi-square - min)/noise_variance reaches ``level`` on one side
+        of the minimum, refined by interpolation in sqrt(excess) (about linear near the
+        minimum), and whether it was bracketed (False: the curve stays below the level
+        up to the end of LAM_RANGE)."""
+        for _ in range(refinements + 1):
+            keys, chi, values = self.table()
+            excess = (chi - chi.min()) / noise_variance
+            i_min = int(np.argmin(excess))
+            steps = range(i_min, len(keys) - 1) if side > 0 else range(i_min, 0, -1)
+            bracket = next(((i, i + side) for i in steps if excess[i + side] >= level), None)
+            if bracket is None:
+                return float(keys[-1] if side > 0 else keys[0]), False
+            i, j = bracket
+            root_i, root_j = np.sqrt(excess[i]), np.sqrt(excess[j])
+            t = (np.sqrt(level) - root_i) / (root_j - root_i)
+            guess = keys[i] + t * (keys[j] - keys[i])
+            if abs(keys[j] - keys[i]) < 0.02 or abs(excess[j] - level) < 0.05 * level:
+                return float(guess), True
+            self.evaluate(np.exp(guess), values[i])
+        return float(guess), True
+
+
+def _summarise_profile(outcome, profile):
+    """68 % and 95 % profile intervals of lambda, the profile table and a warning when
+    lambda is poorly constrained (68 % interval wider than a factor 2, or open)."""
+    noise_variance = outcome.reduced_chi_square
+    interval, open_end = {}, {}
+    for level, label in ((1.0, "68%"), (4.0, "95%")):
+        low, low_closed = profile.crossing(level, -1, noise_variance)
+        high, high_closed = profile.crossing(level, +1, noise_variance)
+        interval[label] = (float(np.exp(low)), float(np.exp(high)))
+        open_end[label] = (not low_closed, not high_closed)
+    log_lam, chi, values = profile.table()
+    warning = _lam_warning(interval, open_end["68%"], _range_along(profile, interval["68%"], 1))
+    table = {"lam": np.exp(log_lam), "delta_chi_square": (chi - chi.min()) / noise_variance,
+             "E_star": values[:, 0], "work_of_adhesion": values[:, 1],
+             "contact_point": values[:, 3]}
+    return {"outcome": outcome, "warnings": [warning] if warning else [], "profile": table,
+            "interval": interval}
+
+
+def _lam_warning(interval, open_end, w_range):
+    """The sentence a reader needs when lambda is not pinned down, or None."""
+    (low68, high68), (low95, high95) = interval["68%"], interval["95%"]
+    follows = (f"; work_of_adhesion follows it ({w_range[0]:.3g} to {w_range[1]:.3g} J/m^2 "
+               "over the 68 % interval), and the stderr of work_of_adhesion and E_star "
+               "include that spread")
+    if all(open_end):
+        return (f"lam is not constrained by this curve anywhere in the range searched "
+                f"[{LAM_RANGE[0]:g}, {LAM_RANGE[1]:g}]" + follows)
+    if open_end[0]:
+        return (f"lam reaches the DMT end of the range searched ({LAM_RANGE[0]:g}): only an "
+                f"upper bound is known, lam < {high95:.3g} (95 %)" + follows)
+    if open_end[1]:
+        return (f"lam reaches the JKR end of the range searched ({LAM_RANGE[1]:g}): only a "
+                f"lower bound is known, lam > {low95:.3g} (95 %)" + follows)
+    if high68 / low68 > 2.0:
+        return (f"lam is poorly constrained by this curve: 68 % profile interval "
+                f"[{low68:.3g}, {high68:.3g}] (95 %: [{low95:.3g}, {high95:.3g}])" + follows)
+    return None
+
+
+def _range_along(profile, bounds, k):
+    """(min, max) of parameter k along the profile for lambda within ``bounds``."""
+    log_lam, _, values = profile.table()
+    ends = np.log(bounds)
+    inside = values[(log_lam >= ends[0] - 1e-12) & (log_lam <= ends[1] + 1e-12), k]
+    at_ends = np.interp(ends, log_lam, values[:, k])
+    both = np.concatenate([inside, at_ends])
+    return float(both.min()), float(both.max())
+
+
+def _profile_stderr(summary, profile, conditional):
+    """stderr that include the uncertainty of lambda.
+
+    lam: the larger of half its 68 % interval and a quarter of its 95 % interval
+    (the profile is far from parabolic: steep towards DMT, flat towards JKR).  The
+    others, by the law of total variance: their variance at fixed lambda
+    (``conditional`` fit) plus the square of their spread along the profile, taken
+    the same way over those intervals.  The covariance of the free fit is not used:
+    where lambda trades off with w the chi-square valley is curved and the
+    linearised covariance is wrong in either direction.
+    """
+    intervals = summary["interval"]
+
+    def spread(low_high):
+        (low68, high68), (low95, high95) = low_high(intervals["68%"]), low_high(intervals["95%"])
+        return max(0.5 * (high68 - low68), 0.25 * (high95 - low95))
+
+    stderr = {"lam": spread(lambda bounds: bounds)}
+    varied = [s.name for s in conditional.specs if s.vary]
+    at_fixed = (dict(zip(varied, np.sqrt(np.diag(conditional.covariance))))
+                if conditional.covariance is not None else {})
+    for k, name in enumerate(s.name for s in summary["outcome"].specs):
+        if name == "lam":
+            continue
+        sd = at_fixed.get(name)
+        along = spread(lambda bounds, k=k: _range_along(profile, bounds, k))
+        stderr[name] = None if sd is None else float(np.hypot(sd, along))
+    return stderr
+
+
+# --------------------------------------------------------------------------- diagnostics
+
+def _range_sensitivity(problem, outcome, model, source, warnings):
+    """Relative change of the parameters when only the shallower half is fitted.
+
+    The stderr covers noise and baseline only; physics.md warns that fit-range
+    systematics can be 100x larger.  A change beyond 3 sigma of the difference
+    (var_sub - var_full for nested windows) and 2 % is reported as a warning.
+    """
+    values = outcome.values
+    delta = problem.z - values[-1] - problem.d
+    keep = np.flatnonzero(delta <= 0.5 * float(np.max(delta)))
+    if np.count_nonzero(delta[keep] > 0) < max(MIN_CONTACT_POINTS, 3 * len(values)):
+        return {}
+    sub = problem.subset(keep)
+    try:
+        refit = _gauss_newton(sub, outcome)
+    except FitError:
+        refit = None
+    if refit is None:
+        try:
+            refit = _solve(sub, _restart(outcome.specs, values), source,
+                           f"{model} fit (shallower half)")
+        except FitError:
+            warnings.append("the fit to the shallower half of the indentation failed: the "
+                            "fit-range sensitivity is unknown")
+            return {}
+    changes = {}
+    for k, spec in enumerate(outcome.specs):
+        if not spec.vary or spec.name == "contact_point":
+            continue
+        change = refit.values[k] / values[k] - 1.0
+        changes[spec.name] = float(change)
+        full, part = _variance(outcome, k), _variance(refit, k)
+        if full is None or part is None:
+            continue
+        sigma = np.sqrt(max(part - full, full))
+        if abs(refit.values[k] - values[k]) > 3.0 * sigma and abs(change) > 0.02:
+            warnings.append(f"{spec.name} changes by {100 * change:+.1f} % when only the "
+                            "shallower half of the indentation is fitted, beyond its noise "
+                            "stderr: the model does not describe the whole range, and the "
+                            "fit-range systematics exceed the stated uncertainty")
+    return changes
+
+
+def _gauss_newton(problem, outcome, steps=6):
+    """Refit ``problem`` from ``outcome`` by plain Gauss-Newton steps (no solver overhead:
+    the start is close), or None if they do not settle; the result carries what
+    :func:`_variance` needs."""
+    varied = np.array([i for i, s in enumerate(outcome.specs) if s.vary])
+    values = outcome.values.copy()
+    for _ in range(steps):
+        r = problem.residual(values)
+        J = problem.jacobian(values)[:, varied]
+        norms = np.linalg.norm(J, axis=0)
+        if not np.all(np.isfinite(J)) or np.any(norms == 0):
+            return None
+        step = np.linalg.lstsq(J / norms, -r, rcond=None)[0]
+        values[varied] += step / norms
+        if not all(np.isfinite(v) and spec.min <= v <= spec.max and (v > 0 or not spec.log)
+                   for spec, v in zip(outcome.specs, values)):
+            return None         # left the admissible range: let the bounded solver do it
+        if np.max(np.abs(step)) < 1e-6:          # in units of each parameter's precision
+            r = problem.residual(values)
+            chi_square = float(r @ r)
+            dof = max(problem.n_points - len(varied), 1)
+            covariance = covariance_from_jacobian(J, chi_square / dof)
+            return LeastSquaresOutcome(specs=outcome.specs, values=values,
+                                       covariance=covariance, residual=r[:problem.n_points],
+                                       chi_square=chi_square, n_points=problem.n_points,
+                                       n_varys=len(varied), nfev=0, message="Gauss-Newton",
+                                       units=outcome.units)
+    return None
+
+
+def _variance(outcome, k):
+    varied = [i for i, s in enumerate(outcome.specs) if s.vary]
+    if outcome.covariance is None or k not in varied:
+        return None
+    return float(outcome.covariance[varied.index(k), varied.index(k)])
+
+
+def _check_modulus_determined(params, problem, model, source):
+    """FitError when the curve does not determine E_star (stderr missing or above the value).
+
+    Typically a contact far stiffer than the lever: the deflection follows z, the
+    indentation is lost in the noise and E_star runs away to infinity.
+    """
+    E = params["E_star"]
+    if E.stderr is not None and E.stderr < E.value:
+        return
+    force = float(np.max(problem.k * problem.d))
+    depth = float(np.max(problem.z - params["contact_point"].value - problem.d))
+    raise FitError(f"E_star is not determined by this curve ({E.value:.3g} Pa +/- "
+                   f"{'unknown' if E.stderr is None else f'{E.stderr:.3g}'}): the largest "
+                   f"force {force:.3g} N comes with an indentation of only {depth:.3g} m "
+                   f"(deflection noise {problem.noise:.2g} m); the sample is too stiff for "
+                   f"this lever, or {model} does not describe the curve", source=source)
+
+
+def _check_contact_inside(params, problem, warnings):
+    z0 = params["contact_point"].value
+    if not problem.z.min() <= z0 <= problem.z.max():
+        warnings.append(f"the fitted contact point {z0:.6g} m lies outside the fitted z range "
+                        f"[{problem.z.min():.6g}, {problem.z.max():.6g}] m")
+
+
+def _unique(items):
+    return list(dict.fromkeys(items))

@@ -1,0 +1,327 @@
+"""fit_contact and the shared FitResult: accuracy on simulated curves with known truth,
+honest uncertainties, the JSON round trip, reports, errors, and a real cell curve."""
+
+import json
+
+import numpy as np
+import pytest
+
+from afmid.data import ForceCurve, Segment
+from afmid.errors import DataError, FitError
+from afmid.fitting import (FitResult, ParameterSpec, autocorrelation_inflation,
+                           least_squares_fit, stderr_from_covariance)
+from afmid.force import fit as force_fit
+from afmid.force.fit import ContactFit, fit_contact
+from afmid.models.contact import ContactLaw
+from afmid.models.quasistatic import simulate_force_curve, to_force_curve
+
+from conftest import DATASETS
+
+R = 30e-9           # tip radius (m)
+E_STAR = 20e6       # Pa
+W = 0.02            # J/m^2
+CONTACT_Z = 5e-9    # m
+OFFSET, TILT = 3e-9, 0.01   # baseline added to every simulated deflection (m, m/m)
+
+
+def simulated(model, *, k=0.2, noise=0.05e-9, seed=0, span=(-60e-9, 60e-9), n=2000,
+              E_star=E_STAR, R=R, **law):
+    """(quasi-static truth, ForceCurve with noise, baseline offset and tilt)."""
+    contact = ContactLaw(model, E_star, R, **law)
+    z = np.linspace(*span, n)
+    sim = simulate_force_curve(contact, k, z, contact_z=CONTACT_Z)
+    clean = to_force_curve(sim, noise=noise, rng=seed)
+    segments = [Segment(s.z, deflection=s.deflection + OFFSET + TILT * (s.z - span[0]),
+                        name=s.name) for s in clean.segments]
+    return sim, ForceCurve(*segments, spring_constant=k, meta=dict(clean.meta))
+
+
+def relative(value, truth):
+    return abs(value / truth - 1.0)
+
+
+# --------------------------------------------------------------------------- accuracy
+
+def test_hertz_recovers_modulus_and_contact_point():
+    _, curve = simulated("hertz", k=0.1, noise=0.1e-9, span=(-100e-9, 100e-9))
+    result = fit_contact(curve, "hertz", tip_radius=R)
+    p = result.params
+    assert relative(p["E_star"].value, E_STAR) < 0.05
+    assert abs(p["contact_point"].value - CONTACT_Z) < 0.3e-9
+    assert result.segment == "approach" and result.converged
+    assert 0.7 < result.reduced_chi_square < 1.3      # residual at the baseline noise
+    assert result.pull_off is None and result.pull_in is None
+
+
+@pytest.mark.parametrize("model, law", [("dmt", {"w": W, "hamaker": 1e-19}),
+                                        ("jkr", {"w": W})])
+def test_adhesive_models_recover_modulus_adhesion_and_pull_off(model, law):
+    sim, curve = simulated(model, **law)
+    result = fit_contact(curve, model, tip_radius=R)
+    p = result.params
+    assert result.segment == "retract"            # their default branch
+    assert relative(p["E_star"].value, E_STAR) < 0.05
+    assert relative(p["work_of_adhesion"].value, W) < 0.03
+    assert abs(p["contact_point"].value - CONTACT_Z) < 0.3e-9
+    assert relative(result.pull_off.force, sim.pull_off.force_before) < 0.03
+    assert abs(result.pull_off.z - sim.pull_off.z) < 0.5e-9
+    assert relative(result.adhesion_force, sim.retract.force.min()) < 0.03
+    assert relative(result.model_pull_off_force, curve_law(model, **law).pull_off_force) < 0.03
+    assert result.pull_in is not None               # both jump to contact on approach
+    assert result.fit_range[0] >= result.pull_off.z - 1e-12
+
+
+def curve_law(model, **law):
+    return ContactLaw(model, E_STAR, R, **law)
+
+
+def test_dmt_on_the_approach_starts_after_the_jump_to_contact():
+    sim, curve = simulated("dmt", w=W, hamaker=1e-19)
+    result = fit_contact(curve, "dmt", tip_radius=R, segment="approach")
+    assert result.segment == "approach"
+    assert result.fit_range[0] > sim.pull_in.z - 1e-12
+    assert relative(result.params["E_star"].value, E_STAR) < 0.05
+    assert relative(result.params["work_of_adhesion"].value, W) < 0.05
+
+
+def test_maugis_recovers_modulus_and_brackets_lambda():
+    sim, curve = simulated("maugis", k=1.0, noise=0.1e-9, w=W, lam=0.8, hamaker=1e-19)
+    result = fit_contact(curve, "maugis", tip_radius=R)
+    p = result.params
+    assert relative(p["E_star"].value, E_STAR) < 0.08
+    assert relative(p["work_of_adhesion"].value, W) < 0.1
+    low, high = result.lam_interval["95%"]
+    assert low <= 0.8 <= high
+    assert abs(p["lam"].value - 0.8) < 2 * p["lam"].stderr
+    assert abs(p["work_of_adhesion"].value - W) < 2 * p["work_of_adhesion"].stderr
+    assert relative(result.pull_off.force, sim.pull_off.force_before) < 0.03
+
+
+def test_poorly_constrained_lambda_is_said_so_with_an_interval_covering_the_truth():
+    # weak adhesion and a noisy deflection: the branch shape barely tells DMT from JKR
+    _, curve = simulated("maugis", noise=0.2e-9, w=0.01, lam=0.8, hamaker=1e-19)
+    result = fit_contact(curve, "maugis", tip_radius=R)
+    p = result.params
+    assert any(w.startswith("lam ") and "work_of_adhesion follows" in w for w in result.warnings)
+    low, high = result.lam_interval["95%"]
+    assert low <= 0.8 <= high
+    assert high / low > 4 and p["lam"].stderr > 0.5 * (high - low) / 4
+    assert abs(p["work_of_adhesion"].value - 0.01) < 2 * p["work_of_adhesion"].stderr
+    assert relative(p["E_star"].value, E_STAR) < 0.08
+    assert "lam 95%" in result.report()
+
+
+@pytest.mark.parametrize("model", ["hertz_cone", "hertz_pyramid"])
+def test_sharp_tips(model):
+    angle = np.radians(20)
+    contact = ContactLaw(model, 5e6, None, half_angle=angle)
+    sim = simulate_force_curve(contact, 0.05, np.linspace(-300e-9, 300e-9, 2000),
+                               contact_z=20e-9)
+    result = fit_contact(to_force_curve(sim, noise=0.1e-9, rng=3), model, tip_radius=None,
+                         half_angle=angle)
+    assert relative(result.params["E_star"].value, 5e6) < 0.05
+    assert abs(result.params["contact_point"].value - 20e-9) < 0.5e-9
+
+
+def test_contact_stiffness_and_youngs_modulus():
+    _, curve = simulated("hertz", k=0.1, noise=0.1e-9, span=(-100e-9, 100e-9))
+    result = fit_contact(curve, "hertz", tip_radius=R, poisson=0.5)
+    p = result.params
+    assert p["youngs_modulus"].value == pytest.approx(0.75 * p["E_star"].value)
+    assert p["youngs_modulus"].stderr == pytest.approx(0.75 * p["E_star"].stderr)
+    truth = ContactLaw("hertz", E_STAR, R).stiffness(5e-9)
+    assert relative(float(result.contact_stiffness(5e-9)), float(truth)) < 0.05
+    assert list(p)[:2] == ["E_star", "youngs_modulus"]
+
+
+# --------------------------------------------------------------------------- honesty
+
+def test_hertz_stderr_covers_the_truth_about_95_percent_of_the_time():
+    contact = ContactLaw("hertz", E_STAR, R)
+    z = np.linspace(-100e-9, 100e-9, 2000)
+    sim = simulate_force_curve(contact, 0.1, z, contact_z=CONTACT_Z)
+    rng = np.random.default_rng(2024)
+    inside = []
+    for _ in range(60):
+        clean = to_force_curve(sim, noise=0.1e-9, rng=rng)
+        curve = ForceCurve(*[Segment(s.z, deflection=s.deflection + OFFSET + TILT * s.z,
+                                     name=s.name) for s in clean.segments],
+                           spring_constant=0.1)
+        p = fit_contact(curve, "hertz", tip_radius=R).params
+        inside.append([abs(p["E_star"].value - E_STAR) < 2 * p["E_star"].stderr,
+                       abs(p["contact_point"].value - CONTACT_Z)
+                       < 2 * p["contact_point"].stderr])
+    coverage = np.mean(inside, axis=0)
+    assert np.all((coverage >= 0.85) & (coverage <= 0.99)), coverage
+
+
+def test_range_sensitivity_flags_a_model_that_does_not_fit():
+    # a cone curve fitted as a sphere: the modulus depends on how deep one fits
+    angle = np.radians(35)
+    sim = simulate_force_curve(ContactLaw("hertz_cone", 5e6, None, half_angle=angle), 0.05,
+                               np.linspace(-300e-9, 300e-9, 2000), contact_z=20e-9)
+    result = fit_contact(to_force_curve(sim, noise=0.1e-9, rng=4), "hertz", tip_radius=R)
+    assert abs(result.range_sensitivity["E_star"]) > 0.05
+    assert any("shallower half" in w for w in result.warnings)
+
+
+def test_missing_uncertainty_is_a_warning_not_a_number():
+    x = np.linspace(0.0, 1.0, 50)
+    y = 2.0 * x
+
+    def residual(v):        # a and b only ever appear as their sum: not separable
+        return (v[0] + v[1]) * x - y
+
+    specs = [ParameterSpec("a", 1.0, "m"), ParameterSpec("b", 0.5, "m")]
+    outcome = least_squares_fit(residual, None, specs)
+    params = outcome.params
+    assert params["a"].stderr is None and params["b"].stderr is None
+    assert any("could not be estimated" in w for w in outcome.warnings)
+    result = FitResult(params, units=outcome.units, residual=outcome.residual,
+                       warnings=outcome.warnings)
+    assert "not estimated" in result.report()
+    warnings = []
+    assert stderr_from_covariance(np.diag([4.0, -1.0]), ["a", "b"], warnings=warnings) == {
+        "a": 2.0, "b": None}
+    assert len(warnings) == 1
+
+
+def test_autocorrelation_inflation_leaves_white_noise_alone():
+    rng = np.random.default_rng(0)
+    assert autocorrelation_inflation(rng.standard_normal(2000))[0] == 1.0
+    smooth = np.convolve(rng.standard_normal(2000), np.ones(20), "same")
+    assert autocorrelation_inflation(smooth)[0] > 3.0
+
+
+# --------------------------------------------------------------------------- results
+
+def test_result_round_trips_through_json(tmp_path):
+    sim, curve = simulated("jkr", w=W)
+    result = fit_contact(curve, "jkr", tip_radius=R, poisson=0.3)
+    text = json.dumps(result.to_dict(), allow_nan=False)
+    back = FitResult.from_dict(json.loads(text))
+    assert isinstance(back, ContactFit)
+    for name, p in result.params.items():
+        assert back.params[name].value == pytest.approx(p.value, rel=1e-12)
+        assert back.params[name].stderr == pytest.approx(p.stderr, rel=1e-12)
+        assert back.units[name] == result.units[name]
+    assert back.params["E_star"].correl == pytest.approx(result.params["E_star"].correl)
+    assert back.pull_off == result.pull_off and back.pull_in == result.pull_in
+    assert back.segment == "retract" and back.fit_range == result.fit_range
+    assert back.report() == result.report()
+    np.testing.assert_allclose(back.residual, result.residual)
+    path = result.save(tmp_path / "fit.json")
+    assert FitResult.load(path).to_dict() == back.to_dict()
+    assert back.contact_stiffness(1e-9) == pytest.approx(result.contact_stiffness(1e-9))
+    compact = result.to_dict(data=False)
+    assert compact["curve_data"] == {} and compact["residual"] is None
+    assert FitResult.from_dict(compact).params["E_star"].value == result.params["E_star"].value
+
+
+def test_maugis_result_keeps_its_profile_through_json():
+    _, curve = simulated("maugis", k=1.0, noise=0.1e-9, w=W, lam=0.8, hamaker=1e-19)
+    result = fit_contact(curve, "maugis", tip_radius=R)
+    back = ContactFit.from_json(result.to_json())
+    assert back.lam_interval["95%"] == pytest.approx(result.lam_interval["95%"])
+    np.testing.assert_allclose(back.lam_profile["delta_chi_square"],
+                               result.lam_profile["delta_chi_square"])
+
+
+def test_report_names_every_parameter_with_its_unit_and_the_data_used():
+    _, curve = simulated("dmt", w=W, hamaker=1e-19)
+    result = fit_contact(curve, "dmt", tip_radius=R, poisson=0.5)
+    report = result.report()
+    lines = report.splitlines()
+    for name, unit in result.units.items():
+        line = next(line for line in lines if line.strip().startswith(name))
+        assert f" {unit}" in line and "+/-" in line
+    assert "retract" in report and "fit range" in report and "pull-off" in report
+    assert "[[Correlations]]" in report and "[[Warnings]]" in report
+
+
+def test_plot_marks_data_fit_contact_point_and_pull_off():
+    _, curve = simulated("jkr", w=W)
+    result = fit_contact(curve, "jkr", tip_radius=R)
+    top, bottom = result.plot()
+    labels = [line.get_label() for line in top.get_lines()]
+    assert {"retract data", "jkr fit", "contact point", "pull-off"} <= set(labels)
+    assert len(bottom.get_lines()) >= 1
+    back = FitResult.from_dict(result.to_dict())
+    assert back.plot() is not None            # a loaded result plots without the data
+
+
+# --------------------------------------------------------------------------- bad input
+
+def test_adhesive_model_without_pull_off_is_a_fit_error_naming_the_curve():
+    _, curve = simulated("hertz", k=0.1, noise=0.1e-9, span=(-100e-9, 100e-9))
+    with pytest.raises(FitError, match="pull-off") as info:
+        fit_contact(curve, "jkr", tip_radius=R)
+    assert info.value.source == curve.source and "simulated" in str(info.value)
+
+
+def test_too_few_points_in_contact():
+    _, curve = simulated("hertz", k=0.1, noise=0.1e-9, span=(-100e-9, 100e-9))
+    with pytest.raises(FitError, match="points in contact") as info:
+        fit_contact(curve, "hertz", tip_radius=R, fit_range=(-100e-9, 5.5e-9))
+    assert info.value.source == curve.source
+
+
+def test_a_sample_too_stiff_for_the_lever_is_a_fit_error_not_a_huge_modulus():
+    # 100 GPa under a 0.01 N/m lever: the indentation (10 pm) hides in 100 pm of noise
+    _, curve = simulated("hertz", k=0.01, noise=0.1e-9, span=(-100e-9, 100e-9), E_star=1e11)
+    with pytest.raises(FitError, match="not determined"):
+        fit_contact(curve, "hertz", tip_radius=R)
+
+
+def test_non_finite_model_is_a_fit_error(monkeypatch):
+    _, curve = simulated("hertz", k=0.1, noise=0.1e-9, span=(-100e-9, 100e-9))
+    monkeypatch.setattr(force_fit, "hertz_force", lambda delta, E, R: np.full_like(delta, np.nan))
+    with pytest.raises(FitError) as info:
+        fit_contact(curve, "hertz", tip_radius=R)
+    assert info.value.source == curve.source
+
+
+def test_a_fit_that_does_not_converge_is_an_error_not_a_result():
+    x = np.linspace(0.0, 1.0, 50)
+    with pytest.raises(FitError, match="did not converge"):
+        least_squares_fit(lambda v: np.exp(v[0] * x) - np.exp(3.0 * x), None,
+                          [ParameterSpec("rate", 0.1, "1/s", scale=1.0)], max_nfev=2,
+                          source="test data")
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"model": "sneddon", "tip_radius": R}, "unknown contact model"),
+    ({"model": "hertz", "tip_radius": -1.0}, "tip_radius"),
+    ({"model": "hertz_cone", "tip_radius": None, "half_angle": 35.0}, "degrees"),
+    ({"model": "hertz", "tip_radius": R, "poisson": 0.7}, "poisson"),
+])
+def test_bad_arguments_are_data_errors(kwargs, match):
+    _, curve = simulated("hertz", k=0.1, noise=0.1e-9, span=(-100e-9, 100e-9))
+    with pytest.raises(DataError, match=match):
+        fit_contact(curve, **kwargs)
+
+
+def test_missing_spring_constant_is_a_data_error():
+    _, curve = simulated("hertz", k=0.1, noise=0.1e-9, span=(-100e-9, 100e-9))
+    bare = ForceCurve(*curve.segments, meta={"source": "no-k.csv"})
+    with pytest.raises(DataError, match="spring constant"):
+        fit_contact(bare, "hertz", tip_radius=R)
+
+
+# --------------------------------------------------------------------------- real data
+
+def test_real_cell_curve_hertz_fit():
+    # JPK CellHesion curve on a soft cell-like sample; the file does not say which tip
+    # was used, so only sanity is checked (a colloidal probe of a few micrometres)
+    from afmid.io import read_force_curve
+
+    curve = read_force_curve(DATASETS / "fmt-jpk-fd_spot3-0192.jpk-force")
+    result = fit_contact(curve, "hertz", tip_radius=5e-6, poisson=0.5)
+    p = result.params
+    assert result.converged and 1e2 < p["E_star"].value < 1e6
+    assert np.isfinite(p["E_star"].stderr) and 0 < p["E_star"].stderr < p["E_star"].value
+    z = curve.approach.z
+    assert z.min() < p["contact_point"].value < z.max()
+    assert np.isfinite(p["contact_point"].stderr)
+    assert result.adhesion_force < 0
+    json.dumps(result.to_dict(), allow_nan=False)
