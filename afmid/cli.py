@@ -53,6 +53,121 @@ def _cmd_inspect(args) -> int:
     return EXIT_DATA if failed else EXIT_OK
 
 
+def _force_row(path, index, curve, fit, stiffness) -> dict:
+    """One results.csv row: the file, the map position, every parameter and stderr."""
+    row = {"file": str(path), "curve": index}
+    for key in ("position_x", "position_y", "grid_index_x", "grid_index_y"):
+        if curve.meta.get(key) is not None:
+            row[key] = curve.meta[key]
+    for name, param in fit.params.items():
+        row[name] = param.value
+        row[f"{name}_stderr"] = param.stderr
+    row["adhesion_force"] = fit.adhesion_force
+    row["pull_off_force"] = fit.pull_off.force if fit.pull_off else None
+    for segment, result in (stiffness or {}).items():
+        row[f"k_s_{segment}"] = result.value
+        row[f"k_s_{segment}_stderr"] = result.stderr
+        row[f"k_s_ratio_{segment}"] = result.ratio
+    row["warnings"] = " | ".join(fit.warnings)
+    row["error"] = ""
+    return row
+
+
+def _save_figure(fig, path):
+    from io import BytesIO
+
+    from .export import atomic_write_bytes
+
+    buffer = BytesIO()
+    fig.savefig(buffer, format="png", dpi=100, bbox_inches="tight")
+    atomic_write_bytes(path, buffer.getvalue())
+
+
+def _fit_one(curve, args):
+    from .force import contact_stiffness, fit_contact
+
+    half_angle = None if args.half_angle is None else __import__("math").radians(args.half_angle)
+    fit = fit_contact(curve, args.model, tip_radius=args.tip_radius, poisson=args.poisson,
+                      half_angle=half_angle)
+    stiffness = None
+    if args.setpoint is not None:
+        stiffness = contact_stiffness(curve, args.setpoint, segment="both")
+        if not isinstance(stiffness, dict):
+            stiffness = {stiffness.segment: stiffness}
+    return fit, stiffness
+
+
+def _cmd_force(args) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import pandas as pd
+
+    from .errors import AfmidError
+    from .export import atomic_write_text, prepare_outdir, write_json
+    from .io import read_force_curves
+
+    outdir = prepare_outdir(args.output, ["results.json", "results.csv"],
+                            overwrite=args.overwrite)
+    rows, records, failures = [], [], []
+    for path in progress(args.files, "force"):
+        try:
+            curves = read_force_curves(path, spring_constant=args.spring_constant,
+                                       invols=args.invols)
+        except AfmidError as exc:
+            failures.append(str(exc))
+            rows.append({"file": str(path), "curve": None, "error": str(exc)})
+            continue
+        for index, curve in enumerate(curves):
+            try:
+                fit, stiffness = _fit_one(curve, args)
+            except AfmidError as exc:   # one bad curve never stops the batch
+                failures.append(f"{exc}" + (f" (curve {index})" if len(curves) > 1 else ""))
+                rows.append({"file": str(path), "curve": index, "error": str(exc)})
+                continue
+            rows.append(_force_row(path, index, curve, fit, stiffness))
+            records.append({"file": str(path), "curve": index, "fit": fit.to_dict(data=False),
+                            "contact_stiffness": {k: v.to_dict() for k, v in
+                                                  (stiffness or {}).items()}})
+            print(_force_summary(path, index, len(curves), fit, stiffness))
+            if len(curves) == 1 and len(args.files) <= args.max_figures:
+                fig = plt.figure(figsize=(6.4, 5.5))
+                fit.plot(list(fig.subplots(2, 1, sharex=True)))
+                _save_figure(fig, outdir / f"{_stem(path)}_{args.model}.png")
+                plt.close(fig)
+    atomic_write_text(outdir / "results.csv", pd.DataFrame(rows).to_csv(index=False))
+    write_json(outdir / "results.json", {"model": args.model, "tip_radius_m": args.tip_radius,
+                                         "poisson": args.poisson, "setpoint_n": args.setpoint,
+                                         "fits": records, "failures": failures})
+    for failure in failures:
+        print(f"afmid: {failure}", file=sys.stderr)
+    print(f"{len(records)} curve(s) fitted, {len(failures)} failed; results in {outdir}")
+    return EXIT_DATA if failures else EXIT_OK
+
+
+def _stem(path) -> str:
+    from pathlib import Path
+
+    return Path(path).name.replace(".", "_")
+
+
+def _force_summary(path, index, count, fit, stiffness) -> str:
+    def fmt(name, scale, unit):
+        p = fit.params.get(name)
+        if p is None:
+            return ""
+        err = f" ± {p.stderr * scale:.3g}" if p.stderr is not None else " (no stderr)"
+        return f" {name}={p.value * scale:.4g}{err} {unit}"
+
+    where = f"{path}" + (f" [{index}]" if count > 1 else "")
+    text = (where + fmt("E_star", 1e-6, "MPa") + fmt("work_of_adhesion", 1e3, "mJ/m^2")
+            + fmt("lam", 1, "") + fmt("contact_point", 1e9, "nm"))
+    for segment, result in (stiffness or {}).items():
+        text += f" k_s({segment})={result.value:.4g} N/m"
+    return text
+
+
 def _pairs(text, *, numbers=False):
     """'t=0,u=Command' -> {'t': 0, 'u': 'Command'} (None when not given)."""
     if not text:
@@ -89,6 +204,29 @@ def build_parser() -> argparse.ArgumentParser:
     inspect.add_argument("--json", action="store_true", help="machine-readable output")
     _add_output(inspect, required=False)
     inspect.set_defaults(run=_cmd_inspect)
+
+    force = sub.add_parser("force", help="fit contact mechanics to force curves",
+                           description="Fit a contact model (and, with --setpoint, the "
+                           "contact stiffness) to every curve in the files or maps; writes "
+                           "results.csv, results.json and, for single curves, figures.")
+    force.add_argument("files", nargs="+", metavar="FILE")
+    force.add_argument("--model", default="hertz",
+                       choices=["hertz", "dmt", "jkr", "maugis", "hertz_cone", "hertz_pyramid"])
+    force.add_argument("--tip-radius", type=float, required=True, metavar="M",
+                       help="tip radius in metres (e.g. 20e-9)")
+    force.add_argument("--poisson", type=float, help="sample Poisson ratio: also report E")
+    force.add_argument("--half-angle", type=float, metavar="DEG",
+                       help="cone/pyramid half-angle in degrees")
+    force.add_argument("--setpoint", type=float, metavar="N",
+                       help="also the contact stiffness k_s at this force (N)")
+    force.add_argument("--spring-constant", type=float, metavar="N/M",
+                       help="override the file's spring constant")
+    force.add_argument("--invols", type=float, metavar="M/V",
+                       help="override (recalibrate) the file's deflection sensitivity")
+    force.add_argument("--max-figures", type=int, default=20, metavar="N",
+                       help="draw a figure per curve for up to N single-curve files")
+    _add_output(force, required=True)
+    force.set_defaults(run=_cmd_force)
     return parser
 
 
@@ -112,6 +250,12 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("afmid: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:  # a bug, not bad input: still one line unless --debug
+        if args.debug:
+            raise
+        print(f"afmid: internal error ({type(exc).__name__}: {exc}); rerun with --debug "
+              "and report it", file=sys.stderr)
+        return EXIT_DATA
 
 
 if __name__ == "__main__":

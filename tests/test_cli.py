@@ -82,3 +82,35 @@ def test_missing_file_from_cli_no_traceback():
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 1
     assert "not found" in result.stderr and "Traceback" not in result.stderr
+
+
+SIM = DATASETS.parent / "sim"
+
+
+def test_force_fits_writes_csv_json_figure_and_keeps_going(tmp_path, capsys):
+    out = tmp_path / "fit"
+    good = str(SIM / "B_pdms_sample_curve.csv")
+    bad = str(DATASETS / "fmt-afm-workshop-fd_single_2020-02-14_13.41.25.csv")  # no k
+    code = main(["force", good, bad, "--model", "dmt", "--tip-radius", "100e-9",
+                 "--setpoint", "10e-9", "-o", str(out)])
+    assert code == 1                                     # one curve failed ...
+    captured = capsys.readouterr()
+    assert "E_star=" in captured.out and "spring constant" in captured.err
+    assert len(captured.err.strip().splitlines()) == 1
+    results = json.loads((out / "results.json").read_text())
+    assert len(results["fits"]) == 1 and len(results["failures"]) == 1   # ... the batch went on
+    fit = results["fits"][0]["fit"]
+    assert fit["params"]["E_star"]["value"] > 0 and fit["params"]["E_star"]["stderr"] > 0
+    assert set(results["fits"][0]["contact_stiffness"]) == {"approach", "retract"}
+    import pandas as pd
+
+    table = pd.read_csv(out / "results.csv")
+    assert list(table["error"].fillna("")) [0] == "" and "spring constant" in table["error"][1]
+    assert (out / "B_pdms_sample_curve_csv_dmt.png").stat().st_size > 1000
+    assert main(["force", good, "--tip-radius", "1e-7", "-o", str(out)]) == 1   # no overwrite
+
+
+def test_force_requires_tip_radius():
+    with pytest.raises(SystemExit) as exc:
+        main(["force", SWEEP, "-o", "x"])
+    assert exc.value.code == 2
