@@ -14,7 +14,9 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ..errors import DataError, FitError
-from .preprocess import correlation_inflation, prepare, reference_from_sweep
+from ..export import jsonable
+from ..fitting import autocorrelation_inflation
+from .preprocess import prepare, reference_from_sweep
 
 __all__ = ["InvolsResult", "ContactStiffness", "fit_invols", "contact_stiffness"]
 
@@ -23,19 +25,6 @@ MIN_FIT_POINTS = 5
 STIFFNESS_WINDOW = 0.5              # half-width of the force window, relative to the set-point
 CURVATURE_BIAS = 0.03               # prior sd of the quadratic's bias, relative to k_s, at 0.5
 MIN_WINDOW_POINTS = 8
-
-
-def _plain(value):
-    """JSON-able: floats, ints, str, None, lists."""
-    if isinstance(value, (tuple, list)):
-        return [_plain(v) for v in value]
-    if isinstance(value, dict):
-        return {k: _plain(v) for k, v in value.items()}
-    if isinstance(value, (np.floating, float)):
-        return float(value)
-    if isinstance(value, (np.integer, int)) and not isinstance(value, bool):
-        return int(value)
-    return value
 
 
 @dataclass(frozen=True)
@@ -58,7 +47,8 @@ def _fit_line(x, y) -> _LineFit:
     residual = y - intercept - slope * x
     residual_std = float(np.sqrt(residual @ residual / max(len(x) - 2, 1)))
     naive = residual_std / np.sqrt(sxx)
-    factor, fraction = correlation_inflation(residual)
+    factor, rho = autocorrelation_inflation(residual)
+    fraction = (1.0 - rho) / (1.0 + rho) if factor > 1.0 else 1.0   # n_eff / n
     return _LineFit(slope, naive * factor, naive, residual_std, fraction, intercept)
 
 
@@ -117,8 +107,8 @@ class InvolsResult:
         return "\n".join(lines)
 
     def to_dict(self) -> dict:
-        out = _plain(asdict(self))
-        out["relative_change"] = _plain(self.relative_change)
+        out = jsonable(asdict(self))
+        out["relative_change"] = jsonable(self.relative_change)
         return out
 
 
@@ -283,7 +273,7 @@ class ContactStiffness:
         return "\n".join(lines)
 
     def to_dict(self) -> dict:
-        return _plain(asdict(self))
+        return jsonable(asdict(self))
 
 
 def contact_stiffness(curve, setpoint, *, segment="both", window=None, invols_reference=None,
@@ -449,7 +439,7 @@ def _polynomial_slope(u, d, target, degree):
     coef, *_ = np.linalg.lstsq(design, d, rcond=None)
     residual = d - design @ coef
     sigma2 = float(residual @ residual) / max(len(d) - degree - 1, 1)
-    cov = sigma2 * np.linalg.inv(design.T @ design) * correlation_inflation(residual)[0] ** 2
+    cov = sigma2 * np.linalg.inv(design.T @ design) * autocorrelation_inflation(residual)[0] ** 2
     roots = np.roots(np.r_[coef[::-1][:-1], coef[0] - target])
     roots = roots[np.abs(roots.imag) < 1e-9].real
     roots = roots[np.abs(roots) <= 1.5]

@@ -27,6 +27,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 
 from ..errors import DataError
+from ..fitting import autocorrelation_inflation
 from ..plotting import get_axes
 
 __all__ = ["Baseline", "ContactEstimate", "PreparedSegment", "fit_baseline",
@@ -55,28 +56,6 @@ def difference_noise(values) -> float:
     Steps and slopes barely move the median of |diff|, so this needs no baseline model.
     """
     return robust_std(np.diff(np.asarray(values, dtype=float))) / np.sqrt(2.0)
-
-
-def correlation_inflation(residuals) -> tuple[float, float]:
-    """(factor, n_eff / n) for a standard error from residuals that may be correlated.
-
-    Least-squares standard errors assume independent residuals.  Drift, interference
-    ripple or a slightly curved branch make neighbouring residuals alike, and the
-    data then hold fewer independent points than samples, so the naive stderr is too
-    small.  With the lag-1 autocorrelation rho of an AR(1) model the effective sample
-    size is n (1 - rho)/(1 + rho); the stderr grows by sqrt((1 + rho)/(1 - rho)).  Only a
-    correlation significant at 2/sqrt(n) is corrected, so white noise keeps factor 1.
-    """
-    r = np.asarray(residuals, dtype=float)
-    r = r - r.mean()
-    denominator = float(r @ r)
-    if len(r) < 4 or denominator == 0.0:
-        return 1.0, 1.0
-    rho = float(r[1:] @ r[:-1]) / denominator
-    if rho <= 2.0 / np.sqrt(len(r)):
-        return 1.0, 1.0
-    rho = min(rho, 0.99)
-    return float(np.sqrt((1.0 + rho) / (1.0 - rho))), (1.0 - rho) / (1.0 + rho)
 
 
 def _theil_sen(x, y):
@@ -130,7 +109,7 @@ def robust_line(x, y, *, iterations=30) -> _Line:
     psi = np.clip(r, -HUBER_K * sigma, HUBER_K * sigma)
     inside = max(float(np.mean(np.abs(r) <= HUBER_K * sigma)), 0.5)
     scale2 = float(psi @ psi) / max(len(r) - 2, 1) / inside ** 2
-    factor = correlation_inflation(r)[0]
+    factor = autocorrelation_inflation(r)[0]
     n, su, suu = len(u), u.sum(), u @ u
     det = n * suu - su * su
     var_b = scale2 * n / det * factor ** 2
