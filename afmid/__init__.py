@@ -15,6 +15,8 @@ _LAZY = {
     "contact_stiffness": "afmid.force",
     "fit_contact": "afmid.force",
     "ContactFit": "afmid.force",
+    "fit_many": "afmid.force",
+    "plot_map": "afmid.force",
     "FitResult": "afmid.fitting",
 }
 

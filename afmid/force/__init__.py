@@ -1,6 +1,7 @@
 """Force-curve analysis: preprocessing (baseline, contact point, sign), calibration
 (InvOLS, contact stiffness) and contact-mechanics fits."""
 
+from .batch import fit_many, plot_map
 from .calibration import ContactStiffness, InvolsResult, contact_stiffness, fit_invols
 from .fit import ContactFit, ForceEvent, fit_contact
 from .preprocess import (Baseline, ContactEstimate, PreparedSegment, check_deflection_sign,
@@ -9,4 +10,4 @@ from .preprocess import (Baseline, ContactEstimate, PreparedSegment, check_defle
 __all__ = ["Baseline", "ContactEstimate", "PreparedSegment", "fit_baseline",
            "estimate_contact_point", "locate_contact", "check_deflection_sign", "prepare",
            "InvolsResult", "ContactStiffness", "fit_invols", "contact_stiffness",
-           "ContactFit", "ForceEvent", "fit_contact"]
+           "ContactFit", "ForceEvent", "fit_contact", "fit_many", "plot_map"]

@@ -1,0 +1,483 @@
+"""Many force curves at once: parallel fits, one results row per curve, streamed to CSV.
+
+:func:`fit_many` fits every curve of many files (or force maps, one row per pixel)
+on local processes by default, on any :class:`concurrent.futures.Executor`, or on a
+``dask.distributed`` Client.  Rows are appended to ``results_path`` as they finish,
+so an interrupted batch keeps every row done and ``resume=True`` continues it.
+:func:`plot_map` draws one column of the table on the map grid.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import threading
+import time
+from pathlib import Path
+
+from ..errors import AfmidError, DataError
+
+__all__ = ["fit_many", "plot_map"]
+
+_GRID = ("position_x", "position_y", "grid_index_x", "grid_index_y")
+_FSYNC_INTERVAL = 1.0     # s between fsyncs of the results file (every row is flushed)
+
+
+# --------------------------------------------------------------------------- worker side
+
+def _result_row(file, index, curve, fit, stiffness) -> dict:
+    """The one place a fit becomes a results row (the CLI's row plus quality flags)."""
+    from ..cli import _force_row
+
+    row = _force_row(file, index, curve, fit, stiffness)
+    warnings, error = row.pop("warnings"), row.pop("error")
+    row["converged"] = bool(fit.converged)
+    row["n_warnings"] = len(fit.warnings)
+    row["warnings"] = warnings
+    row["error"] = error
+    return row
+
+
+def _error_row(file, index, exc, curve=None) -> dict:
+    row = {"file": str(file), "curve": index}
+    if curve is not None:
+        for key in _GRID:
+            if curve.meta.get(key) is not None:
+                row[key] = curve.meta[key]
+    text = str(exc) if isinstance(exc, AfmidError) else f"{type(exc).__name__}: {exc}"
+    row.update(converged=False, n_warnings=0, warnings="", error=text or type(exc).__name__)
+    return row
+
+
+def _fit_curve(file, index, curve, opts) -> dict:
+    """Fit one curve; any exception becomes an error row (one bad curve never stops a batch)."""
+    from .calibration import contact_stiffness
+    from .fit import fit_contact
+
+    try:
+        fit = fit_contact(curve, opts["model"], tip_radius=opts["tip_radius"],
+                          poisson=opts["poisson"], half_angle=opts["half_angle"])
+        stiffness = None
+        if opts["setpoint"] is not None:
+            stiffness = contact_stiffness(curve, opts["setpoint"], segment="both")
+            if not isinstance(stiffness, dict):
+                stiffness = {stiffness.segment: stiffness}
+        return _result_row(file, index, curve, fit, stiffness)
+    except Exception as exc:   # noqa: BLE001 - reported in the row
+        return _error_row(file, index, exc, curve)
+
+
+# Each worker keeps the curves of the last file it read, so a chunk of a map costs no
+# re-read when the same worker gets the next chunk; one file per worker at most.
+_CACHE: dict = {}
+_CACHE_LOCK = threading.Lock()
+
+
+def _load(path, calibration):
+    from ..io import read_force_curves
+
+    key = (str(path), calibration)
+    with _CACHE_LOCK:
+        if key in _CACHE:
+            return _CACHE[key]
+    curves = read_force_curves(path, spring_constant=calibration[0], invols=calibration[1])
+    with _CACHE_LOCK:
+        _CACHE.clear()
+        _CACHE[key] = curves
+    return curves
+
+
+def _scan_task(path, calibration):
+    """Number of curves in a file, or the text of why it cannot be read."""
+    try:
+        return len(_load(path, calibration)), None
+    except Exception as exc:   # noqa: BLE001
+        return None, _error_row(path, None, exc)["error"]
+
+
+def _path_task(path, indices, calibration, opts):
+    try:
+        curves = _load(path, calibration)
+    except Exception as exc:   # noqa: BLE001
+        return [_error_row(path, i, exc) for i in indices]
+    return [_fit_curve(str(path), i, curves[i], opts) for i in indices]
+
+
+def _curve_task(file, index, packed, opts):
+    try:
+        curve = _unpack(packed)
+    except Exception as exc:   # noqa: BLE001
+        return [_error_row(file, index, exc)]
+    return [_fit_curve(file, index, curve, opts)]
+
+
+# Data objects are immutable (read-only meta mapping) and do not pickle as they are: a
+# curve travels to a process or a cluster as (class, {slot: value}) and is rebuilt
+# there slot by slot, an exact copy with no re-validation.
+
+def _slots(cls):
+    for klass in cls.__mro__:
+        yield from getattr(klass, "__slots__", ())
+
+
+def _pack(obj):
+    from ..data import _DataObject
+
+    if not isinstance(obj, _DataObject):
+        return obj
+    state = {}
+    for slot in _slots(type(obj)):
+        if hasattr(obj, slot):
+            value = getattr(obj, slot)
+            state[slot] = dict(value) if slot == "_meta" else _pack(value)
+    return ("afmid-data-object", type(obj), state)
+
+
+def _unpack(packed):
+    import numpy as np
+    from types import MappingProxyType
+
+    if not (isinstance(packed, tuple) and len(packed) == 3 and packed[0] == "afmid-data-object"):
+        return packed
+    _, cls, state = packed
+    obj = object.__new__(cls)
+    for slot, value in state.items():
+        if slot == "_meta":
+            continue
+        value = _unpack(value)
+        if isinstance(value, np.ndarray):
+            value.flags.writeable = False
+        object.__setattr__(obj, slot, value)
+    object.__setattr__(obj, "_meta", MappingProxyType(dict(state.get("_meta", {}))))
+    return obj
+
+
+# --------------------------------------------------------------------------- executors
+
+class _Runner:
+    """submit + as_completed over a concurrent.futures Executor or a dask Client."""
+
+    def __init__(self, executor):
+        self.own = executor is None
+        if self.own:
+            from concurrent.futures import ProcessPoolExecutor
+
+            executor = ProcessPoolExecutor(max_workers=os.cpu_count() or 1)
+        self.executor = executor
+        self.dask = type(executor).__module__.split(".")[0] == "distributed"
+
+    @property
+    def n_workers(self) -> int:
+        if self.dask:
+            try:
+                workers = self.executor.scheduler_info()["workers"].values()
+                return max(1, sum(w.get("nthreads", 1) for w in workers))
+            except Exception:   # noqa: BLE001
+                return os.cpu_count() or 1
+        return getattr(self.executor, "_max_workers", None) or os.cpu_count() or 1
+
+    def submit(self, fn, *args):
+        if self.dask:
+            return self.executor.submit(fn, *args, pure=False)
+        return self.executor.submit(fn, *args)
+
+    def as_completed(self, futures):
+        if self.dask:
+            from distributed import as_completed
+        else:
+            from concurrent.futures import as_completed
+        return as_completed(futures)
+
+    def cancel(self, futures):
+        for future in futures:
+            future.cancel()
+
+    def close(self):
+        if self.own:
+            self.executor.shutdown(wait=True, cancel_futures=True)
+
+
+# --------------------------------------------------------------------------- results file
+
+class _Sink:
+    """Append rows to a CSV, flushed per row; a new column rewrites the file atomically."""
+
+    def __init__(self, path, header, rows):
+        self.path = Path(path) if path is not None else None
+        self.header = list(header)
+        self.rows = rows            # every row in the file (previous ones included)
+        self.fh = None
+        self.last_sync = time.monotonic()
+        if self.path is not None:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            if not self.path.exists() or self.path.stat().st_size == 0:
+                self.path.write_text("")
+            self.fh = open(self.path, "a", newline="", encoding="utf-8")
+
+    def write(self, row):
+        self.rows.append(row)
+        if self.fh is None:
+            return
+        new = [k for k in row if k not in self.header]
+        if new or not self.header:
+            self.header += new
+            self._rewrite()
+            return
+        csv.DictWriter(self.fh, self.header, restval="").writerow(_cells(row))
+        self.fh.flush()
+        if time.monotonic() - self.last_sync > _FSYNC_INTERVAL:
+            os.fsync(self.fh.fileno())
+            self.last_sync = time.monotonic()
+
+    def _rewrite(self):
+        import io
+
+        from ..export import atomic_write_text
+
+        buffer = io.StringIO()
+        writer = csv.DictWriter(buffer, self.header, restval="", lineterminator="\r\n")
+        writer.writeheader()
+        writer.writerows(_cells(r) for r in self.rows)
+        self.fh.close()
+        atomic_write_text(self.path, buffer.getvalue())
+        self.fh = open(self.path, "a", newline="", encoding="utf-8")
+
+    def close(self):
+        if self.fh is not None:
+            self.fh.flush()
+            os.fsync(self.fh.fileno())
+            self.fh.close()
+            self.fh = None
+
+
+def _cells(row):
+    return {k: ("" if v is None or (isinstance(v, float) and math.isnan(v)) else v)
+            for k, v in row.items()}
+
+
+def _read_previous(path):
+    """(header, rows) of an existing results file; a half-written last line is dropped."""
+    import pandas as pd
+
+    from ..export import atomic_write_text
+
+    text = Path(path).read_text(encoding="utf-8")
+    if text and not text.endswith("\n"):          # killed mid-row: drop the partial line
+        text = text[: text.rfind("\n") + 1]
+        atomic_write_text(path, text)
+    if not text.strip():
+        return [], []
+    import io
+
+    table = pd.read_csv(io.StringIO(text), keep_default_na=True)
+    rows = []
+    for record in table.to_dict("records"):
+        row = {k: (None if isinstance(v, float) and math.isnan(v) else v)
+               for k, v in record.items()}
+        row["file"] = str(row["file"])
+        row["curve"] = None if row.get("curve") is None else int(row["curve"])
+        for key in ("warnings", "error"):
+            row[key] = "" if row.get(key) is None else str(row[key])
+        rows.append(row)
+    return list(table.columns), rows
+
+
+# --------------------------------------------------------------------------- API
+
+def fit_many(curves_or_paths, model="hertz", *, tip_radius, poisson=None, half_angle=None,
+             setpoint=None, spring_constant=None, invols=None, executor=None,
+             results_path=None, resume=False, progress=None):
+    """Fit ``model`` to every curve of many files, maps or ForceCurve objects, in parallel.
+
+    ``curves_or_paths``: a path, a ForceCurve, or a list mixing them; a file holding a
+    map gives one row per pixel.  ``model``, ``tip_radius`` (m), ``poisson`` and
+    ``half_angle`` (rad) are those of :func:`afmid.force.fit_contact`; ``setpoint``
+    (N) adds the contact stiffness ``k_s_approach``/``k_s_retract`` (N/m, with stderr
+    and k_s/k_c ratio); ``spring_constant`` (N/m) and ``invols`` (m/V) override the
+    files' calibration.
+
+    ``executor``: None runs on a local ProcessPoolExecutor with ``os.cpu_count()``
+    workers; or any :class:`concurrent.futures.Executor`; or a ``dask.distributed``
+    Client.  Files travel to workers as (path, curve indices), so the parent never
+    holds the arrays of a map.
+
+    ``results_path``: a CSV to which every row is appended (and flushed) as it
+    finishes.  It must not exist unless ``resume=True``, which reads it, skips the
+    (file, curve) pairs already there (a file that could not be read counts as done)
+    and fits only the rest.  ``progress``: a callable ``progress(done, total)`` called
+    after each row.
+
+    Returns a pandas DataFrame, one row per curve, ordered by input then curve index:
+    ``file``, ``curve``, the grid position (``grid_index_x/y``, ``position_x/y`` when
+    the file has them), every parameter and ``<name>_stderr`` (SI),
+    ``adhesion_force`` and ``pull_off_force`` (N), the k_s columns with a set-point,
+    ``converged``, ``n_warnings``, ``warnings`` (text joined by " | ") and ``error``
+    (empty for a success; the reason for a curve or file that failed, which then has
+    no parameters).
+    """
+    import pandas as pd
+
+    from ..data import ForceCurve
+    from .fit import DEFAULT_SEGMENT as MODELS
+
+    if model not in MODELS:
+        raise DataError(f"unknown contact model {model!r}; choose one of {', '.join(MODELS)}")
+    items = [curves_or_paths] if isinstance(curves_or_paths, (str, os.PathLike, ForceCurve)) \
+        else list(curves_or_paths)
+    opts = {"model": model, "tip_radius": tip_radius, "poisson": poisson,
+            "half_angle": half_angle, "setpoint": setpoint}
+    calibration = (spring_constant, invols)
+
+    header, previous = [], []
+    if results_path is not None and Path(results_path).exists():
+        if not resume:
+            raise DataError("the results file exists; pass resume=True to continue it or "
+                            "choose another results_path", source=results_path)
+        header, previous = _read_previous(results_path)
+    done = {(r["file"], r["curve"]) for r in previous}
+    failed_files = {f for f, c in done if c is None}
+
+    order = {}                       # file -> input position, for the final sort
+    curve_units, paths = [], []
+    for position, item in enumerate(items):
+        if isinstance(item, ForceCurve):
+            file = str(item.meta.get("source") or item.source or "<curve>")
+            index = item.meta.get("curve_index")
+            index = position if index is None else int(index)
+            order.setdefault(file, position)
+            if (file, index) not in done:
+                curve_units.append((file, index, item))
+        else:
+            file = str(item)
+            order.setdefault(file, position)
+            if file not in failed_files:
+                paths.append(file)
+
+    sink = _Sink(results_path, header, list(previous))
+    runner = _Runner(executor)
+    new_rows, futures = [], set()
+    total = len(curve_units)
+
+    def record(rows):
+        for row in rows:
+            sink.write(row)
+            new_rows.append(row)
+            if progress is not None:
+                progress(len(new_rows), total)
+
+    try:
+        # 1. how many curves each file holds (read in the workers, never here)
+        scans = {runner.submit(_scan_task, p, calibration): p for p in dict.fromkeys(paths)}
+        keys = {}        # future -> the (file, curve) pairs it fits, for error rows
+
+        def submit(fn, pairs, *args):
+            try:
+                future = runner.submit(fn, *args)
+            except Exception as exc:   # noqa: BLE001 - e.g. an object that cannot travel
+                record([_error_row(f, i, exc) for f, i in pairs])
+                return
+            keys[future] = pairs
+            futures.add(future)
+
+        def collect(future):
+            try:
+                return future.result()
+            except Exception as exc:   # noqa: BLE001 - a worker lost, a pickling error...
+                return [_error_row(f, i, exc) for f, i in keys[future]]
+
+        for file, index, curve in curve_units:
+            submit(_curve_task, [(file, index)], file, index, _pack(curve), opts)
+        todo = []
+        for future in runner.as_completed(list(scans)):
+            path = scans[future]
+            try:
+                count, error = future.result()
+            except Exception as exc:   # noqa: BLE001
+                count, error = None, _error_row(path, None, exc)["error"]
+            if error is not None:
+                total += 1
+                record([{"file": path, "curve": None, "converged": False, "n_warnings": 0,
+                         "warnings": "", "error": error}])
+                continue
+            missing = [i for i in range(count) if (path, i) not in done]
+            total += len(missing)
+            todo.append((path, missing))
+        # 2. chunks of curve indices per file: a few chunks per worker for balance
+        workers = runner.n_workers
+        for path, missing in todo:
+            size = max(1, min(32, math.ceil(len(missing) / (4 * workers))))
+            for start in range(0, len(missing), size):
+                chunk = missing[start:start + size]
+                submit(_path_task, [(path, i) for i in chunk], path, chunk, calibration, opts)
+        for future in runner.as_completed(list(futures)):
+            futures.discard(future)
+            record(collect(future))
+    except BaseException:
+        runner.cancel(futures)
+        raise
+    finally:
+        sink.close()
+        runner.close()
+
+    table = pd.DataFrame(sink.rows)
+    if table.empty:
+        return table
+    table["curve"] = table["curve"].astype("Int64")
+    table["_order"] = table["file"].map(order).fillna(len(order))
+    table = table.sort_values(["_order", "curve"], kind="stable", na_position="first")
+    table = table.drop(columns="_order").reset_index(drop=True)
+    for key in ("warnings", "error"):
+        table[key] = table[key].fillna("").astype(str)
+    return table
+
+
+_UNITS = {"E_star": "Pa", "youngs_modulus": "Pa", "work_of_adhesion": "J/m$^2$",
+          "lam": "1", "contact_point": "m", "adhesion_force": "N", "pull_off_force": "N",
+          "position_x": "m", "position_y": "m", "n_warnings": "1"}
+
+
+def _unit(column: str) -> str:
+    base = column[:-len("_stderr")] if column.endswith("_stderr") else column
+    if base.startswith("k_s_ratio"):
+        return "1"
+    if base.startswith("k_s"):
+        return "N/m"
+    return _UNITS.get(base, "")
+
+
+def plot_map(df, column, ax=None):
+    """An image of ``column`` of a :func:`fit_many` table on the map grid.
+
+    Pixels are placed by ``grid_index_x`` (columns) and ``grid_index_y`` (rows, origin
+    at the bottom); failed or missing pixels are NaN (blank).  A colorbar carries the
+    column's name and SI unit.  Returns the Axes.
+    """
+    import numpy as np
+    import pandas as pd
+
+    missing = [c for c in ("grid_index_x", "grid_index_y", column) if c not in df.columns]
+    if missing:
+        raise DataError(f"plot_map needs the column(s) {', '.join(missing)}: a map table "
+                        "from fit_many holds grid_index_x/grid_index_y")
+    grid = df[["grid_index_x", "grid_index_y"]].apply(pd.to_numeric, errors="coerce")
+    values = pd.to_numeric(df[column], errors="coerce")
+    ok = grid.notna().all(axis=1)
+    if not ok.any():
+        raise DataError("no row of the table has a grid position to plot")
+    ix, iy = grid["grid_index_x"][ok].astype(int), grid["grid_index_y"][ok].astype(int)
+    image = np.full((iy.max() + 1, ix.max() + 1), np.nan)
+    image[iy.to_numpy(), ix.to_numpy()] = values[ok].to_numpy(dtype=float)
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots(figsize=(5.5, 4.5))
+    shown = ax.imshow(np.ma.masked_invalid(image), origin="lower", interpolation="nearest",
+                      aspect="equal")
+    unit = _unit(column)
+    bar = ax.figure.colorbar(shown, ax=ax)
+    bar.set_label(f"{column} ({unit})" if unit else column)
+    ax.set_xlabel("grid x (pixel)")
+    ax.set_ylabel("grid y (pixel)")
+    ax.set_title(column)
+    return ax
