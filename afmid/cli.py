@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 
 from .errors import AfmidError
@@ -53,26 +54,6 @@ def _cmd_inspect(args) -> int:
     return EXIT_DATA if failed else EXIT_OK
 
 
-def _force_row(path, index, curve, fit, stiffness) -> dict:
-    """One results.csv row: the file, the map position, every parameter and stderr."""
-    row = {"file": str(path), "curve": index}
-    for key in ("position_x", "position_y", "grid_index_x", "grid_index_y"):
-        if curve.meta.get(key) is not None:
-            row[key] = curve.meta[key]
-    for name, param in fit.params.items():
-        row[name] = param.value
-        row[f"{name}_stderr"] = param.stderr
-    row["adhesion_force"] = fit.adhesion_force
-    row["pull_off_force"] = fit.pull_off.force if fit.pull_off else None
-    for segment, result in (stiffness or {}).items():
-        row[f"k_s_{segment}"] = result.value
-        row[f"k_s_{segment}_stderr"] = result.stderr
-        row[f"k_s_ratio_{segment}"] = result.ratio
-    row["warnings"] = " | ".join(fit.warnings)
-    row["error"] = ""
-    return row
-
-
 def _save_figure(fig, path):
     from io import BytesIO
 
@@ -83,67 +64,71 @@ def _save_figure(fig, path):
     atomic_write_bytes(path, buffer.getvalue())
 
 
-def _fit_one(curve, args):
-    from .force import contact_stiffness, fit_contact
-
-    half_angle = None if args.half_angle is None else __import__("math").radians(args.half_angle)
-    fit = fit_contact(curve, args.model, tip_radius=args.tip_radius, poisson=args.poisson,
-                      half_angle=half_angle)
-    stiffness = None
-    if args.setpoint is not None:
-        stiffness = contact_stiffness(curve, args.setpoint, segment="both")
-        if not isinstance(stiffness, dict):
-            stiffness = {stiffness.segment: stiffness}
-    return fit, stiffness
-
-
 def _cmd_force(args) -> int:
+    import pandas as pd
+
+    from .export import prepare_outdir, write_json
+    from .force import fit_many
+
+    # --resume continues results.csv and rewrites results.json from it
+    protected = [] if args.resume else ["results.json", "results.csv"]
+    outdir = prepare_outdir(args.output, protected, overwrite=args.overwrite)
+    if args.overwrite and not args.resume:
+        (outdir / "results.csv").unlink(missing_ok=True)
+    bar = _progress_bar("force") if sys.stderr.isatty() else None
+    half_angle = None if args.half_angle is None else math.radians(args.half_angle)
+    table = fit_many(args.files, args.model, tip_radius=args.tip_radius, poisson=args.poisson,
+                     half_angle=half_angle, setpoint=args.setpoint,
+                     spring_constant=args.spring_constant, invols=args.invols,
+                     results_path=outdir / "results.csv", resume=args.resume, progress=bar)
+    failed = table[table["error"].fillna("") != ""]
+    fitted = table[table["error"].fillna("") == ""]
+    for _, row in fitted.head(args.max_figures).iterrows():
+        print(_force_summary(row))
+    if len(fitted) <= args.max_figures:
+        _force_figures(fitted, args, outdir)
+    write_json(outdir / "results.json", {
+        "model": args.model, "tip_radius_m": args.tip_radius, "poisson": args.poisson,
+        "setpoint_n": args.setpoint, "rows": table.astype(object).where(pd.notna(table), None)
+        .to_dict(orient="records")})
+    for error in failed["error"]:
+        print(f"afmid: {error}", file=sys.stderr)
+    print(f"{len(fitted)} curve(s) fitted, {len(failed)} failed; results in {outdir}")
+    return EXIT_DATA if len(failed) else EXIT_OK
+
+
+def _progress_bar(label):
+    def show(done, total):
+        width = 30 * done // max(total, 1)
+        sys.stderr.write(f"\r{label} [{'#' * width}{'.' * (30 - width)}] {done}/{total}")
+        if done == total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+    return show
+
+
+def _force_figures(fitted, args, outdir):
+    """A figure per fitted single-curve file (refitted here: the batch keeps no arrays)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import pandas as pd
 
-    from .errors import AfmidError
-    from .export import atomic_write_text, prepare_outdir, write_json
+    from .force import fit_contact
     from .io import read_force_curves
 
-    outdir = prepare_outdir(args.output, ["results.json", "results.csv"],
-                            overwrite=args.overwrite)
-    rows, records, failures = [], [], []
-    for path in progress(args.files, "force"):
-        try:
-            curves = read_force_curves(path, spring_constant=args.spring_constant,
-                                       invols=args.invols)
-        except AfmidError as exc:
-            failures.append(str(exc))
-            rows.append({"file": str(path), "curve": None, "error": str(exc)})
+    for path in sorted(set(fitted["file"])):
+        curves = read_force_curves(path, spring_constant=args.spring_constant,
+                                   invols=args.invols)
+        if len(curves) != 1:
             continue
-        for index, curve in enumerate(curves):
-            try:
-                fit, stiffness = _fit_one(curve, args)
-            except AfmidError as exc:   # one bad curve never stops the batch
-                failures.append(f"{exc}" + (f" (curve {index})" if len(curves) > 1 else ""))
-                rows.append({"file": str(path), "curve": index, "error": str(exc)})
-                continue
-            rows.append(_force_row(path, index, curve, fit, stiffness))
-            records.append({"file": str(path), "curve": index, "fit": fit.to_dict(data=False),
-                            "contact_stiffness": {k: v.to_dict() for k, v in
-                                                  (stiffness or {}).items()}})
-            print(_force_summary(path, index, len(curves), fit, stiffness))
-            if len(curves) == 1 and len(args.files) <= args.max_figures:
-                fig = plt.figure(figsize=(6.4, 5.5))
-                fit.plot(list(fig.subplots(2, 1, sharex=True)))
-                _save_figure(fig, outdir / f"{_stem(path)}_{args.model}.png")
-                plt.close(fig)
-    atomic_write_text(outdir / "results.csv", pd.DataFrame(rows).to_csv(index=False))
-    write_json(outdir / "results.json", {"model": args.model, "tip_radius_m": args.tip_radius,
-                                         "poisson": args.poisson, "setpoint_n": args.setpoint,
-                                         "fits": records, "failures": failures})
-    for failure in failures:
-        print(f"afmid: {failure}", file=sys.stderr)
-    print(f"{len(records)} curve(s) fitted, {len(failures)} failed; results in {outdir}")
-    return EXIT_DATA if failures else EXIT_OK
+        half_angle = None if args.half_angle is None else math.radians(args.half_angle)
+        fit = fit_contact(curves[0], args.model, tip_radius=args.tip_radius,
+                          poisson=args.poisson, half_angle=half_angle)
+        fig = plt.figure(figsize=(6.4, 5.5))
+        fit.plot(list(fig.subplots(2, 1, sharex=True)))
+        _save_figure(fig, outdir / f"{_stem(path)}_{args.model}.png")
+        plt.close(fig)
 
 
 def _stem(path) -> str:
@@ -152,19 +137,22 @@ def _stem(path) -> str:
     return Path(path).name.replace(".", "_")
 
 
-def _force_summary(path, index, count, fit, stiffness) -> str:
+def _force_summary(row) -> str:
     def fmt(name, scale, unit):
-        p = fit.params.get(name)
-        if p is None:
+        value = row.get(name)
+        if value is None or value != value:
             return ""
-        err = f" ± {p.stderr * scale:.3g}" if p.stderr is not None else " (no stderr)"
-        return f" {name}={p.value * scale:.4g}{err} {unit}"
+        err = row.get(f"{name}_stderr")
+        err = f" ± {err * scale:.3g}" if err == err and err is not None else " (no stderr)"
+        return f" {name}={value * scale:.4g}{err} {unit}"
 
-    where = f"{path}" + (f" [{index}]" if count > 1 else "")
-    text = (where + fmt("E_star", 1e-6, "MPa") + fmt("work_of_adhesion", 1e3, "mJ/m^2")
-            + fmt("lam", 1, "") + fmt("contact_point", 1e9, "nm"))
-    for segment, result in (stiffness or {}).items():
-        text += f" k_s({segment})={result.value:.4g} N/m"
+    text = (f"{row['file']} [{int(row['curve'])}]" + fmt("E_star", 1e-6, "MPa")
+            + fmt("work_of_adhesion", 1e3, "mJ/m^2") + fmt("lam", 1, "")
+            + fmt("contact_point", 1e9, "nm"))
+    for segment in ("approach", "retract"):
+        if row.get(f"k_s_{segment}") == row.get(f"k_s_{segment}"):
+            if row.get(f"k_s_{segment}") is not None:
+                text += f" k_s({segment})={row[f'k_s_{segment}']:.4g} N/m"
     return text
 
 
@@ -224,7 +212,10 @@ def build_parser() -> argparse.ArgumentParser:
     force.add_argument("--invols", type=float, metavar="M/V",
                        help="override (recalibrate) the file's deflection sensitivity")
     force.add_argument("--max-figures", type=int, default=20, metavar="N",
-                       help="draw a figure per curve for up to N single-curve files")
+                       help="print and draw each curve when at most N were fitted")
+    force.add_argument("--resume", action="store_true",
+                       help="continue an interrupted batch: keep the rows in OUTDIR/results.csv, "
+                       "fit the rest, rewrite results.json")
     _add_output(force, required=True)
     force.set_defaults(run=_cmd_force)
     return parser

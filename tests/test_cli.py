@@ -97,17 +97,31 @@ def test_force_fits_writes_csv_json_figure_and_keeps_going(tmp_path, capsys):
     captured = capsys.readouterr()
     assert "E_star=" in captured.out and "spring constant" in captured.err
     assert len(captured.err.strip().splitlines()) == 1
-    results = json.loads((out / "results.json").read_text())
-    assert len(results["fits"]) == 1 and len(results["failures"]) == 1   # ... the batch went on
-    fit = results["fits"][0]["fit"]
-    assert fit["params"]["E_star"]["value"] > 0 and fit["params"]["E_star"]["stderr"] > 0
-    assert set(results["fits"][0]["contact_stiffness"]) == {"approach", "retract"}
+    rows = json.loads((out / "results.json").read_text())["rows"]
+    assert len(rows) == 2                                # ... the batch went on
+    ok = next(r for r in rows if not r["error"])
+    assert ok["E_star"] > 0 and ok["E_star_stderr"] > 0
+    assert ok["k_s_approach"] > 0 and ok["k_s_retract"] > 0
     import pandas as pd
 
     table = pd.read_csv(out / "results.csv")
-    assert list(table["error"].fillna("")) [0] == "" and "spring constant" in table["error"][1]
+    errors = dict(zip(table["file"], table["error"].fillna("")))
+    assert errors[good] == "" and "spring constant" in errors[bad]
     assert (out / "B_pdms_sample_curve_csv_dmt.png").stat().st_size > 1000
     assert main(["force", good, "--tip-radius", "1e-7", "-o", str(out)]) == 1   # no overwrite
+
+
+def test_force_resume_keeps_done_rows(tmp_path, capsys):
+    out = tmp_path / "fit"
+    first = str(SIM / "B_pdms_sample_curve.csv")
+    second = str(SIM / "B_pdms_reference_curve.csv")
+    assert main(["force", first, "--model", "dmt", "--tip-radius", "1e-7", "-o", str(out)]) == 0
+    done = (out / "results.csv").read_text()
+    assert main(["force", first, second, "--model", "dmt", "--tip-radius", "1e-7",
+                 "-o", str(out), "--resume"]) in (0, 1)
+    lines = (out / "results.csv").read_text().splitlines()
+    assert lines[:len(done.splitlines())] == done.splitlines()    # kept, not refitted
+    assert sum(second in line for line in lines) == 1
 
 
 def test_force_requires_tip_radius():

@@ -26,17 +26,28 @@ _FSYNC_INTERVAL = 1.0     # s between fsyncs of the results file (every row is f
 
 # --------------------------------------------------------------------------- worker side
 
-def _result_row(file, index, curve, fit, stiffness) -> dict:
-    """The one place a fit becomes a results row (the CLI's row plus quality flags)."""
-    from ..cli import _force_row
-
-    row = _force_row(file, index, curve, fit, stiffness)
-    warnings, error = row.pop("warnings"), row.pop("error")
+def _result_row(path, index, curve, fit, stiffness) -> dict:
+    """The one place a fit becomes a results row: the file, the map position, every
+    parameter and its stderr, forces, k_s and quality flags."""
+    row = {"file": str(path), "curve": index}
+    for key in ("position_x", "position_y", "grid_index_x", "grid_index_y"):
+        if curve.meta.get(key) is not None:
+            row[key] = curve.meta[key]
+    for name, param in fit.params.items():
+        row[name] = param.value
+        row[f"{name}_stderr"] = param.stderr
+    row["adhesion_force"] = fit.adhesion_force
+    row["pull_off_force"] = fit.pull_off.force if fit.pull_off else None
+    for segment, result in (stiffness or {}).items():
+        row[f"k_s_{segment}"] = result.value
+        row[f"k_s_{segment}_stderr"] = result.stderr
+        row[f"k_s_ratio_{segment}"] = result.ratio
     row["converged"] = bool(fit.converged)
     row["n_warnings"] = len(fit.warnings)
-    row["warnings"] = warnings
-    row["error"] = error
+    row["warnings"] = " | ".join(fit.warnings)
+    row["error"] = ""
     return row
+
 
 
 def _error_row(file, index, exc, curve=None) -> dict:
