@@ -32,8 +32,8 @@ from .plotting import get_axes
 
 __all__ = ["ParameterSpec", "LeastSquaresOutcome", "least_squares_fit", "covariance_from_jacobian",
            "covariance_from_perturbations", "autocorrelation_inflation",
-           "stderr_from_covariance", "build_parameters", "check_finite_parameters",
-           "FitResult"]
+           "stderr_from_covariance", "build_parameters", "propagate_derived",
+           "check_finite_parameters", "FitResult"]
 
 # Relative singular value below which J^T J counts as singular: the directions it
 # leaves are not determined by the data, and 1/s^2 would only report rounding.
@@ -198,17 +198,24 @@ def _correlations(covariance):
     return np.clip(np.nan_to_num(corr), -1.0, 1.0)
 
 
-def build_parameters(specs, values, covariance, *, warnings: list) -> lmfit.Parameters:
+def build_parameters(specs, values, covariance, *, warnings: list,
+                     derived=()) -> lmfit.Parameters:
     """lmfit Parameters in SI from fitted ``values`` and the SI covariance of the varied ones.
 
     Each varied parameter gets its stderr (None with a warning when it cannot be
-    estimated) and its correlations with the other varied parameters.
+    estimated) and its correlations with the other varied parameters.  ``derived``:
+    (name, source, factor) triples, each adding ``name`` = source * factor right after
+    ``source`` (see :func:`propagate_derived`).
     """
+    after = {source: (name, factor) for name, source, factor in derived}
     params = lmfit.Parameters()
     for spec, value in zip(specs, values):
         params.add(spec.name, value=float(value), vary=spec.vary,
                    min=spec.min, max=spec.max)
         params[spec.name].init_value = float(spec.value)
+        if spec.name in after:
+            name, factor = after[spec.name]
+            params.add(name, expr=f"{spec.name}*{factor!r}")
     varied = [spec.name for spec in specs if spec.vary]
     stderr = stderr_from_covariance(covariance, varied, warnings=warnings)
     for name in varied:
@@ -219,7 +226,17 @@ def build_parameters(specs, values, covariance, *, warnings: list) -> lmfit.Para
             params[name].correl = {other: float(corr[i, j]) for j, other in enumerate(varied)
                                    if j != i and stderr[name] is not None
                                    and stderr[other] is not None}
+    propagate_derived(params, derived)
     return params
+
+
+def propagate_derived(params, derived):
+    """Give each derived parameter (name, source, factor) the stderr of its source times
+    ``factor`` and the source's correlations (call again after changing a source's stderr)."""
+    for name, source, factor in derived:
+        stderr = params[source].stderr
+        params[name].stderr = None if stderr is None else stderr * factor
+        params[name].correl = dict(params[source].correl or {}) or None
 
 
 def check_finite_parameters(params, *, source=None, what="fit"):

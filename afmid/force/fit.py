@@ -44,22 +44,21 @@ warns that the range can matter 100x more than the noise.
 
 from __future__ import annotations
 
-import copy
 from dataclasses import asdict, dataclass
 
-import lmfit
 import numpy as np
 from scipy.special import expit
 
 from ..errors import DataError, FitError
 from ..fitting import (FitResult, LeastSquaresOutcome, ParameterSpec, autocorrelation_inflation,
-                       build_parameters, covariance_from_jacobian, least_squares_fit)
+                       build_parameters, covariance_from_jacobian, least_squares_fit,
+                       propagate_derived)
 from ..models.contact import (MODELS, ContactLaw, cone_force, contact_stiffness, hertz_force,
                               jkr_branch, maugis_dimensionless,
                               maugis_dimensionless_stiffness, maugis_scales, pull_off_force,
                               pyramid_force)
 from ..plotting import get_axes
-from .preprocess import prepare
+from .preprocess import prepare_with_companion
 
 __all__ = ["fit_contact", "ContactFit", "ForceEvent", "find_pull_off", "find_pull_in",
            "DEFAULT_SEGMENT"]
@@ -153,6 +152,7 @@ class _PowerLaw:
     """Non-adhesive indenters F = E* c delta^n: Hertz (n = 3/2), cone and pyramid (n = 2)."""
 
     names = ("E_star",)
+    adhesive = False            # a branch that ends at a fold (penalty rows, _Problem)
 
     def __init__(self, model, R, half_angle):
         self.model, self.R, self.half_angle = model, R, half_angle
@@ -219,6 +219,7 @@ class _DMTLaw(_PowerLaw):
     """DMT: Hertz plus the constant adhesive load outside the contact, -2 pi w R."""
 
     names = ("E_star", "work_of_adhesion")
+    adhesive = True
 
     def __init__(self, R):
         super().__init__("hertz", R, None)
@@ -269,6 +270,8 @@ class _UnitBranchLaw:
     fixed-grip pull-off, to deep contact) is sampled once per lambda and
     interpolated with its exact slope dP/dD; E* and w only rescale it.
     """
+
+    adhesive = True
 
     def __init__(self, model, R):
         self.model, self.R = model, R
@@ -408,6 +411,7 @@ class _Problem:
     (an adhesive branch ends at its fold).  Such a point is held at the fold, and the
     penalty makes the chi-square rise smoothly as the fold passes the data, instead of
     leaving the optimiser a flat, stalling plateau; it vanishes at any admissible fit.
+    A law without a fold (not ``law.adhesive``) has no penalty rows.
 
     ``explicit=True`` switches to the classic residual
     (k_c d - F((z - z0) - d))/(sigma_d (k_c + dF/d delta)), with delta from the data
@@ -443,9 +447,11 @@ class _Problem:
         force, _, _, beyond, fold = self.evaluate(values)
         if self.explicit:
             return (self.k * self.d - force) * self.weight
-        u = self.z - values[-1]
-        penalty = np.where(beyond, (fold - u) / self.noise, 0.0)
-        return np.concatenate([(self.d - force / self.k) / self.noise, penalty])
+        data_rows = (self.d - force / self.k) / self.noise
+        if not self.law.adhesive:
+            return data_rows
+        penalty = np.where(beyond, (fold - (self.z - values[-1])) / self.noise, 0.0)
+        return np.concatenate([data_rows, penalty])
 
     def jacobian(self, values):
         _, stiffness, columns, beyond, _ = self.evaluate(values)
@@ -455,6 +461,8 @@ class _Problem:
         # stable part (it vanishes only at the fold itself)
         series = np.maximum(self.k + stiffness, 1e-9 * self.k)
         data_rows = -np.column_stack([columns, -stiffness]) / (series[:, None] * self.noise)
+        if not self.law.adhesive:
+            return data_rows
         J = np.vstack([data_rows, np.zeros_like(data_rows)])
         if np.any(beyond):      # held at the fold: rows by finite differences
             rows = np.concatenate([beyond, beyond])
@@ -767,12 +775,12 @@ def fit_contact(curve, model, *, tip_radius, poisson=None, segment=None, fit_ran
     reference = "approach" if curve.approach is not None else "retract"
     baseline_part = _baseline_covariance(problem, outcome, prepared.baseline,
                                          shares_baseline=prepared.name == reference)
-    params, fit_warnings = _parameters(outcome, fit.get("stderr"), baseline_part)
+    derived = (() if poisson is None else
+               (("youngs_modulus", "E_star", 1.0 - poisson ** 2),))   # rigid tip
+    params, fit_warnings = _parameters(outcome, fit.get("stderr"), baseline_part, derived)
     _check_modulus_determined(params, problem, model, source)
     warnings = list(getattr(prepared, "warnings", ())) + fit_warnings + fit["warnings"]
     sensitivity = _range_sensitivity(problem, outcome, model, source, warnings)
-    if poisson is not None:
-        params = _with_youngs_modulus(params, poisson)
     _check_contact_inside(params, problem, warnings)
     return _result(params, seen, problem, index, fit, sensitivity, warnings,
                    model=model, tip_radius=R, half_angle=half_angle, poisson=poisson)
@@ -785,11 +793,9 @@ def _observe(curve, segment, contact_z, model):
     is not detected twice (both share the approach's baseline anyway).
     """
     source = curve.source
-    prepared = prepare(curve, segment, contact_z=contact_z)
-    prepared.require_force()        # DataError naming the curve without a spring constant
-    other = "retract" if segment == "approach" else "approach"
-    companion = (prepare(curve, other, contact_z=prepared.contact_z)
-                 if getattr(curve, other) is not None else None)
+    # require_force: DataError naming the curve without a spring constant
+    prepared, companion = prepare_with_companion(curve, segment, contact_z=contact_z,
+                                                 require_force=True)
     approach, retract = ((prepared, companion) if segment == "approach"
                          else (companion, prepared))
     pull_off = find_pull_off(retract) if retract is not None else None
@@ -987,8 +993,9 @@ def _baseline_covariance(problem, outcome, baseline, shares_baseline):
     return extra if np.all(np.isfinite(extra)) else None
 
 
-def _parameters(outcome, profile_stderr, baseline_part):
-    """lmfit Parameters with stderr = fit (or profile) and baseline parts in quadrature.
+def _parameters(outcome, profile_stderr, baseline_part, derived=()):
+    """lmfit Parameters with stderr = fit (or profile) and baseline parts in quadrature,
+    and the ``derived`` ones (see :func:`~afmid.fitting.build_parameters`).
 
     The fit's part is widened when its residuals are correlated (the model misses
     the shape of the data: the points then count for fewer independent ones).
@@ -1001,7 +1008,8 @@ def _parameters(outcome, profile_stderr, baseline_part):
                         f"stderr are widened by {factor:.2f} for the fewer independent points")
     if covariance is not None and baseline_part is not None:
         covariance = covariance + baseline_part
-    params = build_parameters(outcome.specs, outcome.values, covariance, warnings=warnings)
+    params = build_parameters(outcome.specs, outcome.values, covariance, warnings=warnings,
+                              derived=derived)
     if profile_stderr:
         varied = [s.name for s in outcome.specs if s.vary]
         extra = ({} if baseline_part is None else
@@ -1010,26 +1018,13 @@ def _parameters(outcome, profile_stderr, baseline_part):
             params[name].stderr = (None if value is None else
                                    float(np.hypot(value * factor, extra.get(name, 0.0)
                                                   if name != "lam" else 0.0)))
+        propagate_derived(params, derived)
         missing = [name for name, value in profile_stderr.items() if value is None]
         warnings = [w for w in warnings if "could not be estimated" not in w]
         if missing:
             warnings.append("the uncertainties of " + ", ".join(missing) + " could not be "
                             "estimated even at fixed lam; treat these values as unconstrained")
     return params, warnings
-
-
-def _with_youngs_modulus(params, poisson):
-    """A copy with ``youngs_modulus`` = E_star (1 - nu^2) after E_star, stderr propagated."""
-    factor = 1.0 - poisson ** 2
-    out = lmfit.Parameters()
-    for name, p in params.items():
-        out.add(copy.deepcopy(p))
-        if name == "E_star":
-            out.add("youngs_modulus", expr=f"E_star*{factor!r}")
-            derived = out["youngs_modulus"]
-            derived.stderr = None if p.stderr is None else p.stderr * factor
-            derived.correl = dict(p.correl or {}) or None
-    return out
 
 
 # --------------------------------------------------------------------------- Maugis-Dugdale

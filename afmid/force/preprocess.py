@@ -23,6 +23,7 @@ with an uncertainty: :attr:`Baseline.tilt_stderr` and, for snap-in curves, the b
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, replace
+from functools import lru_cache
 
 import numpy as np
 
@@ -32,7 +33,7 @@ from ..plotting import get_axes
 
 __all__ = ["Baseline", "ContactEstimate", "PreparedSegment", "fit_baseline",
            "estimate_contact_point", "locate_contact", "check_deflection_sign",
-           "check_sweep", "prepare"]
+           "check_sweep", "prepare", "prepare_with_companion"]
 
 CONTACT_SIGMAS = 5.0        # a deflection this many noise sigmas off the baseline is real
 MIN_CONTACT_POINTS = 10
@@ -44,10 +45,20 @@ _THEIL_SEN_POINTS = 100     # subsample for the starting line: 4,950 pairwise sl
 
 # --------------------------------------------------------------------------- statistics
 
+def _median(values) -> float:
+    """np.median of a finite 1-D array, the same number without its generic overhead
+    (the robust line takes a dozen medians per baseline)."""
+    half = len(values) // 2
+    if len(values) % 2:
+        return float(np.partition(values, half)[half])
+    part = np.partition(values, (half - 1, half))
+    return float((part[half - 1] + part[half]) / 2)
+
+
 def robust_std(values) -> float:
     """Noise level from the median absolute deviation (Gaussian-consistent)."""
     values = np.asarray(values, dtype=float)
-    return float(_MAD_TO_SIGMA * np.median(np.abs(values - np.median(values))))
+    return float(_MAD_TO_SIGMA * _median(np.abs(values - _median(values))))
 
 
 def difference_noise(values) -> float:
@@ -58,15 +69,24 @@ def difference_noise(values) -> float:
     return robust_std(np.diff(np.asarray(values, dtype=float))) / np.sqrt(2.0)
 
 
+@lru_cache(maxsize=64)
+def _theil_sen_pairs(n):
+    """(pick, i, j): the even subsample of n points and its index pairs (read-only)."""
+    pick = np.unique(np.linspace(0, n - 1, min(n, _THEIL_SEN_POINTS)).astype(int))
+    i, j = np.triu_indices(len(pick), k=1)
+    for array in (pick, i, j):
+        array.flags.writeable = False
+    return pick, i, j
+
+
 def _theil_sen(x, y):
     """Median of pairwise slopes on an even subsample: a line that ignores 29 % outliers."""
-    pick = np.unique(np.linspace(0, len(x) - 1, min(len(x), _THEIL_SEN_POINTS)).astype(int))
+    pick, i, j = _theil_sen_pairs(len(x))
     xs, ys = x[pick], y[pick]
-    i, j = np.triu_indices(len(xs), k=1)
     dx = xs[j] - xs[i]
     ok = dx != 0
-    slope = float(np.median((ys[j] - ys[i])[ok] / dx[ok])) if ok.any() else 0.0
-    return float(np.median(ys - slope * xs)), slope
+    slope = _median((ys[j] - ys[i])[ok] / dx[ok]) if ok.any() else 0.0
+    return _median(ys - slope * xs), slope
 
 
 @dataclass(frozen=True)
@@ -90,22 +110,23 @@ def robust_line(x, y, *, iterations=30) -> _Line:
     x_mid, x_half = 0.5 * (x[0] + x[-1]), max(0.5 * abs(x[-1] - x[0]), 1e-300)
     u = (x - x_mid) / x_half                   # O(1) abscissa: well-conditioned sums
     a, b = _theil_sen(u, y)
+    uu, uy = u * u, u * y
     sigma = 0.0
     for iteration in range(iterations):
         r = y - a - b * u
         if iteration < 3:       # the scale settles with the line; medians are the cost here
             sigma = robust_std(r) or float(np.std(r)) or 1e-300
         w = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
-        sw, swu, swuu = w.sum(), w @ u, w @ (u * u)
-        swy, swuy = w @ y, w @ (u * y)
+        sw, swu, swuu = w.sum(), w @ u, w @ uu
+        swy, swuy = w @ y, w @ uy
         det = sw * swuu - swu * swu
         a_new, b_new = (swuu * swy - swu * swuy) / det, (sw * swuy - swu * swy) / det
         converged = abs(a_new - a) + abs(b_new - b) < 1e-6 * sigma
         a, b = a_new, b_new
         if converged and iteration >= 3:
             break
-    sigma = robust_std(y - a - b * u) or sigma
     r = y - a - b * u
+    sigma = robust_std(r) or sigma
     psi = np.clip(r, -HUBER_K * sigma, HUBER_K * sigma)
     inside = max(float(np.mean(np.abs(r) <= HUBER_K * sigma)), 0.5)
     scale2 = float(psi @ psi) / max(len(r) - 2, 1) / inside ** 2
@@ -188,10 +209,13 @@ def _baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, s
     if contact_index is not None:
         return _baseline_before(z, d, int(contact_index), fraction, source), None
     baseline = _baseline_before(z, d, _rough_contact_index(z, d), 0.5, source)
+    fitted_before = None            # the contact index of the current baseline's fit
     for _ in range(2):
         contact = locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise,
                                  source=source, refine=False)
-        baseline = _baseline_before(z, d, contact.index, fraction, source)
+        if contact.index != fitted_before:      # else the same fit again: settled
+            baseline = _baseline_before(z, d, contact.index, fraction, source)
+            fitted_before = contact.index
     if not refine:
         return baseline, None
     return baseline, locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise,
@@ -397,7 +421,9 @@ def _smooth_contact(z, d, rise, deepest, threshold, sigma) -> ContactEstimate:
 def _best_foot(x, y, candidates, exponents):
     """Grid search of (Z0, p) with the amplitude solved in closed form (vectorised)."""
     gap = np.clip(x[None, :] - candidates[:, None], 0.0, None)         # (c, n)
-    shapes = gap[None, :, :] ** exponents[:, None, None]               # (p, c, n)
+    with np.errstate(divide="ignore"):      # gap^p as exp(p log gap): 0 at gap = 0, and
+        log_gap = np.log(gap)               # twice as fast as the power of an array
+    shapes = np.exp(exponents[:, None, None] * log_gap[None, :, :])    # (p, c, n)
     fit = shapes @ y                                                    # (p, c)
     norm = np.einsum("pcn,pcn->pc", shapes, shapes)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -565,6 +591,16 @@ class _Reference:
     contact_z: float
 
 
+@dataclass(frozen=True)
+class _Sweep:
+    """A checked reference sweep running toward the sample, its signal sign-corrected."""
+    z: np.ndarray
+    signal: np.ndarray
+    name: str
+    sign: int
+    source: object
+
+
 def reference_from_sweep(z, signal, name, *, contact_z=None, flip_sign=False,
                          source=None) -> _Reference:
     """Sign, baseline and contact point from one sweep (approach preferred).
@@ -572,6 +608,11 @@ def reference_from_sweep(z, signal, name, *, contact_z=None, flip_sign=False,
     Works in the signal's own unit; Z0 of an adhesive contact needs metres.  A retract
     used as the reference is reversed so that it runs toward the sample like an approach.
     """
+    return _reference(_checked_sweep(z, signal, name, flip_sign, source), contact_z)
+
+
+def _checked_sweep(z, signal, name, flip_sign, source) -> _Sweep:
+    """The sweep toward the sample with its deflection sign checked (and flipped on request)."""
     check_sweep(z, name, source=source)
     z, signal = np.asarray(z, dtype=float), np.asarray(signal, dtype=float)
     if name == "retract":
@@ -589,19 +630,25 @@ def reference_from_sweep(z, signal, name, *, contact_z=None, flip_sign=False,
                         "noise sigmas) where the sample should push the tip away; check the "
                         "reader's sign convention, or pass flip_sign=True to negate it",
                         source=source)
+    return _Sweep(z, signal, name, -1 if flip_sign else 1, source)
+
+
+def _reference(sweep: _Sweep, contact_z) -> _Reference:
+    """Baseline and contact point of a checked sweep (``contact_z`` given or detected)."""
+    z, signal, name, source = sweep.z, sweep.signal, sweep.name, sweep.source
     if contact_z is None:
         baseline, contact = _baseline_and_contact(z, signal, source=source, refine=True)
         if name == "retract":       # indices back to the retract's own order
             last = len(z) - 1
             contact = replace(contact, index=last - contact.index,
                               threshold_index=last - contact.threshold_index)
-        return _Reference(-1 if flip_sign else 1, baseline, contact, contact.z)
+        return _Reference(sweep.sign, baseline, contact, contact.z)
     index = int(np.searchsorted(z, float(contact_z)))
     if not MIN_CONTACT_POINTS <= index < len(z):
         raise DataError(f"contact_z = {contact_z:.4g} m lies outside the {name} sweep's z range "
                         f"[{z[0]:.4g}, {z[-1]:.4g}] m or leaves no baseline", source=source)
     baseline = fit_baseline(z, signal, contact_index=index, source=source)
-    return _Reference(-1 if flip_sign else 1, baseline, None, float(contact_z))
+    return _Reference(sweep.sign, baseline, None, float(contact_z))
 
 
 def prepare(curve, segment="approach", *, contact_z=None, flip_sign=False) -> PreparedSegment:
@@ -616,16 +663,53 @@ def prepare(curve, segment="approach", *, contact_z=None, flip_sign=False) -> Pr
     that never leaves its baseline, fewer than 10 points in contact, and a deflection
     that cannot be had in metres (volts without InvOLS).
     """
-    source = curve.source
+    seg = _segment(curve, segment)
+    sweep = _reference_sweep(curve, flip_sign)
+    return _prepared(curve, seg, _reference(sweep, contact_z))
+
+
+def prepare_with_companion(curve, segment="approach", *, contact_z=None,
+                           require_force=False):
+    """(prepared, companion): ``prepare(curve, segment, contact_z=contact_z)`` and the other
+    segment prepared with the contact point found for the first (None when the curve has
+    no other segment).  The same as two :func:`prepare` calls, with the reference sweep
+    checked once.  ``require_force``: DataError for a missing spring constant before the
+    companion is prepared (see :meth:`PreparedSegment.require_force`)."""
+    seg = _segment(curve, segment)
+    sweep = _reference_sweep(curve, False)
+    prepared = _prepared(curve, seg, _reference(sweep, contact_z))
+    if require_force:
+        prepared.require_force()
+    other = curve.retract if segment == "approach" else curve.approach
+    if other is None:
+        return prepared, None
+    return prepared, _prepared(curve, other, _reference(sweep, prepared.contact_z))
+
+
+def _segment(curve, segment):
     if segment not in ("approach", "retract"):
         raise DataError(f"segment must be 'approach' or 'retract', got {segment!r}",
-                        source=source)
+                        source=curve.source)
     seg = getattr(curve, segment)
     if seg is None:
-        raise DataError(f"the curve has no {segment} segment", source=source)
-    ref_seg = curve.approach if curve.approach is not None else curve.retract
-    ref = reference_from_sweep(ref_seg.z, ref_seg.deflection, ref_seg.name,
-                               contact_z=contact_z, flip_sign=flip_sign, source=source)
+        raise DataError(f"the curve has no {segment} segment", source=curve.source)
+    return seg
+
+
+def _reference_segment(curve):
+    return curve.approach if curve.approach is not None else curve.retract
+
+
+def _reference_sweep(curve, flip_sign) -> _Sweep:
+    ref_seg = _reference_segment(curve)
+    return _checked_sweep(ref_seg.z, ref_seg.deflection, ref_seg.name, flip_sign,
+                          curve.source)
+
+
+def _prepared(curve, seg, ref: _Reference) -> PreparedSegment:
+    """``seg`` of ``curve`` with the reference's sign, baseline and contact point applied."""
+    source = curve.source
+    ref_seg = _reference_segment(curve)
     if seg is not ref_seg:
         check_sweep(seg.z, seg.name, source=source)
     z = np.asarray(seg.z, dtype=float)
