@@ -19,18 +19,22 @@ from .errors import AfmidError
 EXIT_OK, EXIT_DATA, EXIT_USAGE = 0, 1, 2
 
 
+def _draw_bar(label: str, done: int, total: int) -> None:
+    width = 30 * done // max(total, 1)
+    sys.stderr.write(f"\r{label} [{'#' * width}{'.' * (30 - width)}] {done}/{total}")
+    if done == total:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
 def progress(items, label: str):
     """Yield items, drawing a progress bar on stderr when it is a terminal."""
     items = list(items)
     show = sys.stderr.isatty() and len(items) > 1
     for i, item in enumerate(items, start=1):
         if show:
-            done = int(30 * i / len(items))
-            sys.stderr.write(f"\r{label} [{'#' * done}{'.' * (30 - done)}] {i}/{len(items)}")
-            sys.stderr.flush()
+            _draw_bar(label, i, len(items))
         yield item
-    if show:
-        sys.stderr.write("\n")
 
 
 def _cmd_inspect(args) -> int:
@@ -75,7 +79,7 @@ def _cmd_force(args) -> int:
     outdir = prepare_outdir(args.output, protected, overwrite=args.overwrite)
     if args.overwrite and not args.resume:
         (outdir / "results.csv").unlink(missing_ok=True)
-    bar = _progress_bar("force") if sys.stderr.isatty() else None
+    bar = (lambda done, total: _draw_bar("force", done, total)) if sys.stderr.isatty() else None
     half_angle = None if args.half_angle is None else math.radians(args.half_angle)
     table = fit_many(args.files, args.model, tip_radius=args.tip_radius, poisson=args.poisson,
                      half_angle=half_angle, setpoint=args.setpoint,
@@ -86,7 +90,7 @@ def _cmd_force(args) -> int:
     for _, row in fitted.head(args.max_figures).iterrows():
         print(_force_summary(row))
     if len(fitted) <= args.max_figures:
-        _force_figures(fitted, args, outdir)
+        _force_figures(fitted, args, half_angle, outdir)
     write_json(outdir / "results.json", {
         "model": args.model, "tip_radius_m": args.tip_radius, "poisson": args.poisson,
         "setpoint_n": args.setpoint, "rows": table.astype(object).where(pd.notna(table), None)
@@ -97,17 +101,7 @@ def _cmd_force(args) -> int:
     return EXIT_DATA if len(failed) else EXIT_OK
 
 
-def _progress_bar(label):
-    def show(done, total):
-        width = 30 * done // max(total, 1)
-        sys.stderr.write(f"\r{label} [{'#' * width}{'.' * (30 - width)}] {done}/{total}")
-        if done == total:
-            sys.stderr.write("\n")
-        sys.stderr.flush()
-    return show
-
-
-def _force_figures(fitted, args, outdir):
+def _force_figures(fitted, args, half_angle, outdir):
     """A figure per fitted single-curve file (refitted here: the batch keeps no arrays)."""
     import matplotlib
 
@@ -122,7 +116,6 @@ def _force_figures(fitted, args, outdir):
                                    invols=args.invols)
         if len(curves) != 1:
             continue
-        half_angle = None if args.half_angle is None else math.radians(args.half_angle)
         fit = fit_contact(curves[0], args.model, tip_radius=args.tip_radius,
                           poisson=args.poisson, half_angle=half_angle)
         fig = plt.figure(figsize=(6.4, 5.5))
