@@ -333,7 +333,9 @@ def locate_contact(z, deflection_corrected, *, noise=None, source=None,
     sigma = max(sigma, 1e-15 * max(float(np.max(np.abs(d))), 1e-300))
     threshold = CONTACT_SIGMAS * sigma
     deepest = int(np.argmax(d))
-    if d[deepest] < 2.0 * threshold:
+    # 6.5 sigma: white noise on a few thousand points peaks near 4 sigma, and short QI
+    # curves (300 points, 4 nm of deflection) peak at 7-9 sigma
+    if d[deepest] < 1.3 * threshold:
         raise DataError(f"no contact found: the curve never leaves the baseline (its highest "
                         f"point is {d[deepest] / sigma:.1f} noise sigmas above it)", source=source)
     low = np.flatnonzero(d[: deepest + 1] <= threshold)
