@@ -3,7 +3,6 @@ rows, the streamed results file and resume, thread/process/dask executors."""
 
 import sys
 from concurrent.futures import ThreadPoolExecutor
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -12,7 +11,7 @@ import pytest
 import afmid
 from afmid.data import ForceCurve, Segment
 from afmid.errors import AfmidError, DataError
-from afmid.force import batch, fit_contact, fit_many, plot_map
+from afmid.force import fit_contact, fit_many, plot_map
 from afmid.io import read_force_curve, read_force_curves
 from afmid.models.contact import ContactLaw
 from afmid.models.quasistatic import simulate_force_curve, to_force_curve

@@ -13,7 +13,7 @@ from ..data import (APPROACH, MIN_POINTS, RETRACT, CreepTrace, ForceCurve,
 from ..errors import DataError
 from ..units import parse_unit
 from .columns import (Role, column_values, list_columns, map_columns, name_matches,
-                      normalise_name, segment_prefix)
+                      segment_prefix)
 from .metadata import recognise
 from .table import Block, Table
 
