@@ -18,6 +18,12 @@ _LAZY = {
     "fit_many": "afmid.force",
     "plot_map": "afmid.force",
     "FitResult": "afmid.fitting",
+    "save": "afmid.fitting",
+    "load": "afmid.fitting",
+    "estimate_frf": "afmid.frf",
+    "read_sweep": "afmid.frf",
+    "fit_frf": "afmid.frf",
+    "ModalModel": "afmid.frf",
 }
 
 __all__ = [

@@ -268,6 +268,7 @@ class LeastSquaresOutcome:
     message: str
     units: dict
     warnings: list = field(default_factory=list)
+    status: int = 1                 # scipy least_squares status: <= 0 means not converged
 
     @property
     def reduced_chi_square(self) -> float:
@@ -346,7 +347,8 @@ def least_squares_fit(residual, jacobian, specs, *, source=None, what="fit",
         _check_solution(solution, chi_square, source, what)
     values = si(solution.x)
     dof = max(n_data - len(varied), 1)
-    J_si = solution.jac / derivative(solution.x)
+    with np.errstate(all="ignore"):
+        J_si = solution.jac / derivative(solution.x)
     covariance = covariance_from_jacobian(J_si, chi_square / dof)
     at_bound = [specs[i].name for k, i in enumerate(varied) if solution.active_mask[k] != 0]
     if at_bound:
@@ -362,7 +364,7 @@ def least_squares_fit(residual, jacobian, specs, *, source=None, what="fit",
                                n_varys=len(varied),
                                nfev=int(solution.nfev), message=str(solution.message),
                                units={s.name: s.unit for s in specs},
-                               warnings=outcome_warnings)
+                               warnings=outcome_warnings, status=int(solution.status))
 
 
 def _inside(x0, bounds):
@@ -608,3 +610,37 @@ def _describe(value):
     if isinstance(value, (list, tuple)):
         return "[" + ", ".join(_describe(v) for v in value) + "]"
     return str(value)
+
+
+def save(result: FitResult, path, *, overwrite: bool = False):
+    """Write any afmid result (a ModalModel, a ContactFit, ...) as JSON, atomically.
+
+    An existing file is kept unless ``overwrite``: a saved model is never lost.
+    """
+    from pathlib import Path
+
+    from .errors import DataError
+    if Path(path).exists() and not overwrite:
+        raise DataError("would overwrite an existing file; pass overwrite=True", source=path)
+    return result.save(path)
+
+
+def load(path) -> FitResult:
+    """Read a result written by :func:`save`, as the class it was saved from."""
+    from .errors import DataError
+    try:
+        with open(path, encoding="utf-8") as fh:
+            data = json.load(fh)
+    except (OSError, ValueError) as exc:
+        raise DataError(f"cannot read a saved result: {exc}", source=path) from None
+    if not isinstance(data, dict) or "kind" not in data or "params" not in data:
+        raise DataError("not a saved afmid result (no kind/params)", source=path)
+    _import_result_classes()
+    return FitResult.from_dict(data)
+
+
+def _import_result_classes():
+    """Register every job's result class, so ``load`` finds the saved kind."""
+    from importlib import import_module
+    for module in ("afmid.force", "afmid.frf"):
+        import_module(module)

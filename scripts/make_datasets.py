@@ -32,6 +32,7 @@ OUT = Path(__file__).resolve().parent.parent / "datasets" / "sim"
 TEMPERATURE = 298.15
 FRF_DELAY = 20e-6
 FRF_NOISE = 0.01
+FRF_AVERAGES = 10
 
 PAIRS = {
     "A_glass": dict(spring_constant=0.08, f0=13e3, Q=30.0, invols=52e-9, stale_invols=47e-9,
@@ -140,12 +141,14 @@ def write_frfs(name, pair, rng, truth):
             ratio = k_s / k_c
             h = zdynamics.frequency_response(freq, ratio, params) * np.exp(
                 -2j * np.pi * freq * FRF_DELAY)
-            coherence = np.clip(1 - (FRF_NOISE ** 2) * 2 * 10, 0, 1) * np.ones_like(freq)
+            # the coherence 10 averages leave for complex noise E|n|^2 = (level |H|)^2:
+            # E|H1 - H|^2 = (1 - gamma^2) / (n gamma^2) |H|^2 (Bendat & Piersol)
+            coherence = np.full_like(freq, 1.0 / (1.0 + FRF_AVERAGES * FRF_NOISE ** 2))
             measured = noise.add_frf_noise(h, FRF_NOISE, rng)
             frf = FrequencyResponse(freq, measured, coherence)
             tag = f"{name}_frf_{setpoint * 1e9:.0f}nN_{amplitude * 1e9:.0f}nm.csv"
             meta = {"set-point": f"{setpoint * 1e9:g} nN", "drive amplitude":
-                    f"{amplitude * 1e9:g} nm", "averages": 10}
+                    f"{amplitude * 1e9:g} nm", "averages": FRF_AVERAGES}
             if name.startswith("A"):
                 layouts.frf_csv(OUT / tag, frf, style="dbdeg", meta=meta)
             else:

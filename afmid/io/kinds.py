@@ -76,6 +76,20 @@ THERMAL_ROLES = [
 ]
 
 
+# a time-domain excitation/response record (chirp, noise or stepped sine) for FRF
+# estimation; not in READERS, so kind detection of the other files is unchanged
+SWEEP_ROLES = [
+    Role("t", (r"t", r"time", r"seconds", r"elapsed time", r"time stamp"), ("time",),
+         by_unit=("time",), required=False),
+    Role("u", (r"u", r"in", r"input", r"excitation", r"drive", r"command", r"reference",
+               r"ref", r"source", r"stimulus", r"actuator", r"v ?in", r"(input|excitation|"
+               r"drive|command|piezo) (voltage|signal)", r"piezo", r"piezo voltage"), ("*",)),
+    Role("y", (r"y", r"out", r"output", r"response", r"deflection", r"v?deflection", r"defl",
+               r"psd", r"photodiode", r"vertical deflection", r"measured", r"sensor",
+               r"(output|response|sensor|psd) (voltage|signal)", r"v ?out"), ("*",)),
+]
+
+
 # ----------------------------------------------------------------- shared
 def base_meta(table: Table, kind: str, mapping: dict, extra_warnings=()) -> dict:
     constants, header, warnings = recognise(table.meta)
@@ -379,3 +393,24 @@ def detect_kind(table: Table) -> tuple[str | None, str]:
     return None, first_reason
 
 
+# ----------------------------------------------------------------- sweep records
+def sweep_from_table(table: Table, *, columns=None, units=None):
+    """(t or None, u, y, meta) of an excitation/response record, in SI.
+
+    ``t`` is None when the file has no time column; the caller then needs the
+    header's sample rate (``meta['sample_rate']``, Hz).
+    """
+    block = _single_block(table, "sweep-record")
+    mapping = map_columns(block.columns, SWEEP_ROLES, source=table.source, overrides=columns,
+                          units=units, kind="sweep-record")
+    warnings: list[str] = []
+    data = block.data
+    t = (column_values(mapping["t"], data,
+                       default_unit=_unit_warning(mapping["t"], "s", warnings))
+         if "t" in mapping else None)
+    u = column_values(mapping["u"], data, default_unit=_unit_warning(mapping["u"], "V", warnings))
+    y = column_values(mapping["y"], data, default_unit=_unit_warning(mapping["y"], "V", warnings))
+    meta = base_meta(table, "sweep", mapping, warnings)
+    meta["units"] = {"u": mapping["u"].unit.si_symbol, "y": mapping["y"].unit.si_symbol}
+    meta["data_lines"] = (block.first_line, block.last_line)
+    return t, u, y, meta

@@ -1,0 +1,9 @@
+"""Frequency responses of the Z loop: estimation from time records, modal identification
+(poles, zeros, DC gain, delay at the Cramer-Rao bound), tracking across set-points and
+export as python-control systems."""
+
+from .estimate import estimate_frf, frf_noise_std, read_sweep
+from .fit import fit_frf
+from .model import ModalModel
+
+__all__ = ["estimate_frf", "frf_noise_std", "read_sweep", "fit_frf", "ModalModel"]

@@ -1,0 +1,493 @@
+"""Estimate a frequency response from a time record of input u and output y.
+
+Three estimators, one function (:func:`estimate_frf`):
+
+* ``"h1"``: H1 = S_uy / S_uu from Welch-averaged spectra.  Unbiased by output
+  noise; biased low by noise on the measured input.
+* ``"h2"``: H2 = S_yy / S_yu.  Unbiased by input noise; biased high by output noise.
+* ``"stepped"``: lock-in (least-squares sine/cosine) demodulation of a
+  stepped-sine record, one dwell per frequency.
+
+Convention: H is the engineering H(j w) of y = H u for signals e^{+j w t}, so a
+pure delay tau has phase -w tau.  numpy's forward FFT uses e^{-j w t}, so with
+U, Y the segment DFTs Y = H U, and ``scipy.signal.csd(u, y)`` averages
+conj(U) Y: that is S_uy, and H1 = csd(u, y) / welch(u) needs no conjugation.
+
+Each estimate records in ``.meta`` what a fitter needs for weights:
+``n_averages`` (Welch segments) and ``n_effective`` (the number of independent
+averages the overlap is worth); :func:`frf_noise_std` turns them and the
+coherence into a per-point standard deviation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Mapping
+
+import numpy as np
+from scipy import signal
+
+from ..data import MIN_POINTS, FrequencyResponse
+from ..errors import DataError
+
+METHODS = ("h1", "h2", "stepped")
+CONVENTION = "H(jw) for e^{+jwt}: a delay tau has phase -w tau"
+UNIFORM_TOLERANCE = 1e-3    # tolerated jitter of the sampling step, relative to the step
+TARGET_AVERAGES = 8         # default nperseg: the longest worth >= 8 independent averages
+MIN_SEGMENT = 16            # shortest Welch segment (samples) worth a spectrum
+DEFAULT_MIN_INPUT = 1e-4    # bins with S_uu below this fraction of its maximum: unexcited
+DEFAULT_SETTLE = 0.2        # fraction of each stepped-sine dwell discarded as transient
+
+
+# ----------------------------------------------------------------- public API
+def estimate_frf(t, u, y, *, method="h1", nperseg=None, band=None, frequencies=None,
+                 window="hann", overlap=0.75, settle=DEFAULT_SETTLE,
+                 min_input=DEFAULT_MIN_INPUT, source=None) -> FrequencyResponse:
+    """Frequency response H(j 2 pi f) = Y/U of a uniformly sampled record.
+
+    t (s), u (input), y (output) are equal-length 1-D arrays.  ``method`` is
+    "h1" (default), "h2" or "stepped".  Welch options (h1/h2): ``nperseg``
+    (default: the longest power of two worth >= 8 independent averages, see
+    :func:`default_nperseg`), ``window``, ``overlap`` (fraction of a segment;
+    0.75 by default, which also removes the window bias of chirp records), ``min_input``
+    (bins whose input power is below this fraction of the maximum are dropped:
+    a chirp excites only its band).  Stepped sine: ``frequencies`` (Hz, one per
+    equal dwell in record order) and ``settle`` (fraction of each dwell
+    discarded).  ``band=(lo, hi)`` (Hz) keeps the frequencies inside it.
+    ``source`` names the record in errors and in ``.meta``.
+
+    The DC bin and the Nyquist bin (whose DFT is real, so its phase is lost)
+    are always dropped.  Raises :class:`~afmid.errors.DataError` with the reason.
+    """
+    method = _check_method(method, source)
+    t, u, y = _check_record(t, u, y, source)
+    fs = sample_rate_of(t, source=source)
+    band = _check_band(band, source)
+    if method == "stepped":
+        if nperseg is not None:
+            raise DataError("nperseg= is a Welch option; method='stepped' demodulates each "
+                            "dwell as a whole", source=source)
+        return _stepped_sine(t, u, y, fs, frequencies, settle, band, source)
+    if frequencies is not None:
+        raise DataError(f"frequencies= is for method='stepped' (a stepped-sine record); "
+                        f"method={method!r} estimates every Welch bin", source=source)
+    return _welch_frf(u, y, fs, method, nperseg, window, overlap, band, min_input, source)
+
+
+def frf_noise_std(frf: FrequencyResponse) -> np.ndarray:
+    """Per-point standard deviation of an estimated complex response.
+
+    sigma_k^2 = E|H_est - H|^2 = (1 - gamma^2) / (n gamma^2) |H|^2, with gamma^2
+    the coherence and n ``meta['n_effective']`` (else ``meta['n_averages']``).
+    This is the complex variance: the real and the imaginary part each carry
+    sigma^2 / 2, and so does |H| (Bendat & Piersol's random error of |H1|,
+    (1 - gamma^2) / (2 n gamma^2) |H|^2, is that half).  Weights for a complex
+    least-squares fit are 1 / sigma^2; for stacked real/imag residuals use
+    2 / sigma^2.  Points of zero coherence get an infinite sigma (zero weight).
+    """
+    if frf.coherence is None:
+        raise DataError("the frequency response has no coherence, so its noise is unknown; "
+                        "estimate it with afmid.frf.estimate_frf or give a noise level",
+                        source=frf.source)
+    n = frf.meta.get("n_effective", frf.meta.get("n_averages"))
+    if n is None:
+        raise DataError("the frequency response's meta has no 'n_averages' (number of "
+                        "averages behind the coherence), so its noise is unknown",
+                        source=frf.source)
+    return coherence_noise_std(frf.response, frf.coherence, n)
+
+
+def coherence_noise_std(response, coherence, n_averages) -> np.ndarray:
+    """sqrt((1 - gamma^2) / (n gamma^2)) |H|: the complex noise std behind a coherence
+    (infinite where the coherence is zero)."""
+    gamma2 = np.clip(np.asarray(coherence, float), 0.0, 1.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        variance = (1.0 - gamma2) / (np.asarray(n_averages, float) * gamma2) * np.abs(response) ** 2
+    return np.sqrt(np.where(gamma2 > 0, variance, np.inf))
+
+
+def sample_rate_of(t, *, source=None) -> float:
+    """Sample rate (Hz) of a strictly increasing, uniformly sampled time axis (s)."""
+    t = np.asarray(t, dtype=float)
+    steps = np.diff(t)
+    if np.any(steps <= 0):
+        i = int(np.flatnonzero(steps <= 0)[0]) + 1
+        raise DataError(f"time is not strictly increasing at index {i} "
+                        f"({t[i - 1]:.9g} s then {t[i]:.9g} s)", source=source)
+    step = (t[-1] - t[0]) / (len(t) - 1)
+    deviation = np.abs(steps - step) / step
+    if deviation.max() > UNIFORM_TOLERANCE:
+        i = int(np.argmax(deviation))
+        raise DataError(f"time is not uniformly sampled: the step at index {i + 1} is "
+                        f"{steps[i]:.6g} s against a mean of {step:.6g} s "
+                        f"({deviation[i]:.1%} off); resample the record first", source=source)
+    return 1.0 / step
+
+
+@dataclass(frozen=True, eq=False)
+class SweepRecord:
+    """A time-domain excitation/response record: t (s), input u, output y, meta."""
+
+    t: np.ndarray
+    u: np.ndarray
+    y: np.ndarray
+    meta: Mapping = field(default_factory=dict)
+
+    def __post_init__(self):
+        meta = MappingProxyType(dict(self.meta))
+        object.__setattr__(self, "meta", meta)
+        t, u, y = _check_record(self.t, self.u, self.y, meta.get("source"))
+        for name, values in (("t", t), ("u", u), ("y", y)):
+            values.setflags(write=False)
+            object.__setattr__(self, name, values)
+        sample_rate_of(t, source=meta.get("source"))
+
+    @property
+    def source(self):
+        return self.meta.get("source")
+
+    @property
+    def sample_rate(self) -> float:
+        return sample_rate_of(self.t, source=self.source)
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    def __repr__(self) -> str:
+        src = f" from {self.source}" if self.source else ""
+        return f"<SweepRecord {len(self)} samples at {self.sample_rate:g} Hz{src}>"
+
+    def estimate_frf(self, **options) -> FrequencyResponse:
+        """:func:`estimate_frf` of this record (same options); units taken from the file."""
+        options.setdefault("source", self.source)
+        frf = estimate_frf(self.t, self.u, self.y, **options)
+        units = self.meta.get("units") or {}
+        extra = {"record_columns": dict(self.meta.get("columns", {}))}
+        if units.get("u") and units.get("y"):
+            extra["response_unit"] = (units["y"] if units["u"] == units["y"] == "1"
+                                      else f"{units['y']}/{units['u']}")
+        return frf.with_meta(**extra)
+
+
+def read_sweep(path, *, columns=None, units=None, sample_rate=None) -> SweepRecord:
+    """Read a time-domain record of input and output (chirp, noise or stepped sine).
+
+    Columns are found by name (t/time; u/input/excitation/drive/command;
+    y/output/response/deflection/PSD) and unit, as for the other readers;
+    ``columns=`` and ``units=`` override detection.  Without a time column the
+    header's sample rate ("# sample rate: 100000 Hz") or ``sample_rate=`` (Hz)
+    gives the time axis; an explicit ``sample_rate=`` wins over the file.
+    """
+    from ..io.kinds import sweep_from_table
+    from ..io.table import sniff
+
+    table = sniff(path)
+    t, u, y, meta = sweep_from_table(table, columns=columns, units=units)
+    warnings = meta.setdefault("warnings", [])
+    header_rate = meta.get("sample_rate")
+    if sample_rate is not None:
+        rate = _positive(sample_rate, "sample_rate", path)
+        if t is not None:
+            warnings.append(f"time column replaced by sample_rate={rate:g} Hz")
+        t = np.arange(len(u)) / rate
+        meta["time_from"] = "sample_rate argument"
+    elif t is None:
+        if header_rate is None:
+            raise DataError("no time column and no sample rate in the header (e.g. "
+                            "'# sample rate: 100000 Hz'); pass sample_rate= (Hz) or "
+                            "columns={'t': NAME_OR_INDEX}", source=path)
+        t = np.arange(len(u)) / header_rate
+        meta["time_from"] = "header sample rate"
+    else:
+        meta["time_from"] = "time column"
+        _check_rate_agrees(t, header_rate, warnings, path)
+    return SweepRecord(t, u, y, meta)
+
+
+# ----------------------------------------------------------------- validation
+def _check_method(method, source) -> str:
+    key = str(method).lower()
+    if key not in METHODS:
+        raise DataError(f"unknown method {method!r}; one of {METHODS}", source=source)
+    return key
+
+
+def _as_signal(values, name, source) -> np.ndarray:
+    try:
+        arr = np.array(values, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise DataError(f"{name} is not numeric ({exc})", source=source) from None
+    if arr.ndim != 1:
+        raise DataError(f"{name} must be one-dimensional, got shape {arr.shape}", source=source)
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        raise DataError(f"{name} has a non-finite value ({arr[bad[0]]}) at index {bad[0]}",
+                        source=source)
+    return arr
+
+
+def _check_record(t, u, y, source):
+    t, u, y = (_as_signal(v, name, source) for v, name in
+               ((t, "time t"), (u, "input u"), (y, "output y")))
+    lengths = {"t": len(t), "u": len(u), "y": len(y)}
+    if len(set(lengths.values())) > 1:
+        raise DataError(f"t, u and y differ in length: {lengths}", source=source)
+    if len(t) < 2 * MIN_SEGMENT:
+        raise DataError(f"only {len(t)} samples; at least {2 * MIN_SEGMENT} are needed",
+                        source=source)
+    if np.ptp(u) == 0:
+        raise DataError(f"the input u is constant ({u[0]:g}): no excitation, so no "
+                        "frequency response", source=source)
+    if np.ptp(y) == 0:
+        raise DataError(f"the output y is constant ({y[0]:g}): nothing responded (is the "
+                        "right column read?)", source=source)
+    return t, u, y
+
+
+def _check_band(band, source):
+    if band is None:
+        return None
+    try:
+        lo, hi = (float(b) for b in band)
+    except (TypeError, ValueError):
+        raise DataError(f"band must be (lo, hi) in Hz, got {band!r}", source=source) from None
+    if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo < hi):
+        raise DataError(f"band must satisfy 0 <= lo < hi (Hz, finite), got ({lo:g}, {hi:g})",
+                        source=source)
+    return lo, hi
+
+
+def _positive(value, name, source) -> float:
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        raise DataError(f"{name} must be a number, got {value!r}", source=source) from None
+    if not (np.isfinite(value) and value > 0):
+        raise DataError(f"{name} must be positive and finite, got {value:g}", source=source)
+    return value
+
+
+def _check_rate_agrees(t, header_rate, warnings, source):
+    if header_rate is None:
+        return
+    rate = sample_rate_of(t, source=source)
+    if abs(rate - header_rate) > UNIFORM_TOLERANCE * header_rate:
+        warnings.append(f"the header's sample rate {header_rate:g} Hz disagrees with the "
+                        f"time column's {rate:g} Hz; the time column is used")
+
+
+def _in_band(freq, band) -> np.ndarray:
+    if band is None:
+        return np.ones(len(freq), bool)
+    return (freq >= band[0]) & (freq <= band[1])
+
+
+# ----------------------------------------------------------------- Welch H1 / H2
+def default_nperseg(n_samples: int, overlap: float = 0.75, window="hann") -> int:
+    """Longest power-of-two segment whose Welch average is worth >= 8 independent
+    averages (:func:`effective_averages`), at least MIN_SEGMENT samples.
+
+    8 averages give a usable coherence and noise estimate (the coherence's own
+    bias ~ (1 - gamma^2)^2 / n stays small) at the finest resolution the record
+    allows: 4096 samples (24 Hz) for 0.2 s at 100 kHz with Hann at 75 %.
+    """
+    length = 2 ** int(np.floor(np.log2(n_samples)))
+    while length > MIN_SEGMENT:
+        noverlap = _noverlap(overlap, length)
+        n_segments = (n_samples - noverlap) // (length - noverlap)
+        if effective_averages(window, length, noverlap, n_segments) >= TARGET_AVERAGES:
+            break
+        length //= 2
+    return length
+
+
+def _noverlap(overlap, nperseg) -> int:
+    return min(int(round(overlap * nperseg)), nperseg - 1)
+
+
+def _segment_length(nperseg, n_samples, overlap, window, source) -> int:
+    if not (0 <= overlap < 1):
+        raise DataError(f"overlap must be a fraction in [0, 1), got {overlap!r}", source=source)
+    if nperseg is None:
+        try:
+            nperseg = default_nperseg(n_samples, overlap, window)
+        except ValueError as exc:
+            raise DataError(f"unusable window {window!r} ({exc})", source=source) from None
+    if int(nperseg) != nperseg or nperseg < MIN_SEGMENT:
+        raise DataError(f"nperseg must be an integer >= {MIN_SEGMENT}, got {nperseg!r}",
+                        source=source)
+    nperseg = int(nperseg)
+    if nperseg > n_samples:
+        raise DataError(f"nperseg={nperseg} exceeds the record's {n_samples} samples",
+                        source=source)
+    return nperseg
+
+
+def effective_averages(window, nperseg: int, noverlap: int, n_segments: int) -> float:
+    """Independent averages equivalent to ``n_segments`` overlapping windowed segments.
+
+    Welch (1967): overlapping segments are correlated, so the variance of their
+    average falls slower than 1/n; with rho_k the window's overlap correlation at
+    lag k steps, var = (1/n) (1 + 2 sum_k (1 - k/n) rho_k^2).  Hann at 50 % gives
+    n / 1.056.
+    """
+    win = signal.get_window(window, nperseg)
+    energy = np.sum(win ** 2)
+    step = nperseg - noverlap
+    inflation = 1.0
+    for k in range(1, n_segments):
+        lag = k * step
+        if lag >= nperseg:
+            break
+        rho = np.sum(win[:-lag] * win[lag:]) / energy
+        inflation += 2 * (1 - k / n_segments) * rho ** 2
+    return n_segments / inflation
+
+
+def _spectra(u, y, fs, nperseg, noverlap, window):
+    options = dict(fs=fs, window=window, nperseg=nperseg, noverlap=noverlap,
+                   detrend="constant")
+    freq, s_uu = signal.welch(u, **options)
+    _, s_yy = signal.welch(y, **options)
+    _, s_uy = signal.csd(u, y, **options)     # mean of conj(U) Y: S_uy, no conjugation
+    return freq, s_uu, s_yy, s_uy
+
+
+def _welch_frf(u, y, fs, method, nperseg, window, overlap, band, min_input, source):
+    nperseg = _segment_length(nperseg, len(u), overlap, window, source)
+    noverlap = _noverlap(overlap, nperseg)
+    try:
+        freq, s_uu, s_yy, s_uy = _spectra(u, y, fs, nperseg, noverlap, window)
+    except ValueError as exc:
+        raise DataError(f"cannot compute the spectra ({exc})", source=source) from None
+    n_segments = (len(u) - noverlap) // (nperseg - noverlap)
+    # scipy drops the samples after the last full segment: say how many (a chirp's end)
+    unused = len(u) - ((n_segments - 1) * (nperseg - noverlap) + nperseg)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        response = s_uy / s_uu if method == "h1" else s_yy / np.conj(s_uy)
+        coherence = np.clip(np.abs(s_uy) ** 2 / (s_uu * s_yy), 0.0, 1.0)
+    keep, dropped = _welch_bins(freq, s_uu, response, coherence, band, min_input, fs, source)
+    meta = {"source": source, "kind": "frf", "estimator": f"Welch {method.upper()}",
+            "method": method, "convention": CONVENTION, "sample_rate": float(fs),
+            "nperseg": nperseg, "noverlap": noverlap, "overlap": noverlap / nperseg,
+            "window": window if isinstance(window, (str, tuple)) else "custom",
+            "n_averages": n_segments,
+            "n_effective": float(effective_averages(window, nperseg, noverlap, n_segments)),
+            "resolution_hz": float(fs / nperseg), "band": band, "min_input": min_input,
+            "unused_samples": int(unused),
+            "dropped_bins": dropped, "response_unit": "y/u", "warnings": []}
+    if dropped["unexcited"]:
+        meta["warnings"].append(
+            f"{dropped['unexcited']} bin(s) with input power below {min_input:g} of the "
+            "maximum (not excited) dropped")
+    return FrequencyResponse(freq[keep], response[keep], coherence[keep], meta=meta)
+
+
+def _welch_bins(freq, s_uu, response, coherence, band, min_input, fs, source):
+    """Mask of the bins to keep, and how many of each kind were dropped."""
+    interior = (freq > 0) & (freq < fs / 2)     # DC and Nyquist carry no phase
+    in_band = interior & _in_band(freq, band)
+    if not np.any(in_band):
+        raise DataError(f"band ({band[0]:g}, {band[1]:g}) Hz holds no frequency bin: bins run "
+                        f"{freq[1]:g}-{freq[-2]:g} Hz in steps of {freq[1]:g} Hz",
+                        source=source)
+    min_input = float(min_input)
+    excited = s_uu >= min_input * np.max(s_uu[interior])
+    finite = np.isfinite(response) & np.isfinite(coherence)
+    keep = in_band & excited & finite
+    dropped = {"dc_nyquist": int(np.sum(~interior)),
+               "out_of_band": int(np.sum(interior & ~in_band)),
+               "unexcited": int(np.sum(in_band & ~excited)),
+               "non_finite": int(np.sum(in_band & excited & ~finite))}
+    if keep.sum() < MIN_POINTS:
+        raise DataError(f"only {int(keep.sum())} frequency bin(s) in the band have input power "
+                        f"above {min_input:g} of its maximum; at least {MIN_POINTS} are needed "
+                        "(check the excitation or lower min_input=)", source=source)
+    return keep, dropped
+
+
+# ----------------------------------------------------------------- stepped sine
+def _step_frequencies(frequencies, fs, source) -> np.ndarray:
+    if frequencies is None:
+        raise DataError("method='stepped' needs frequencies= (Hz, one per dwell, in record "
+                        "order)", source=source)
+    freqs = _as_signal(np.atleast_1d(frequencies), "frequencies", source)
+    if np.any(freqs <= 0) or np.any(freqs >= fs / 2):
+        bad = freqs[(freqs <= 0) | (freqs >= fs / 2)][0]
+        raise DataError(f"step frequency {bad:g} Hz is outside (0, {fs / 2:g}) Hz "
+                        "(the Nyquist range)", source=source)
+    repeated = np.flatnonzero(np.diff(np.sort(freqs)) == 0)
+    if repeated.size:
+        raise DataError(f"step frequency {np.sort(freqs)[repeated[0]]:g} Hz is repeated",
+                        source=source)
+    if len(freqs) < MIN_POINTS:
+        raise DataError(f"only {len(freqs)} step frequencies; a frequency response needs "
+                        f"at least {MIN_POINTS}", source=source)
+    return freqs
+
+
+def _dwell_layout(n_samples, n_steps, settle, source):
+    """(samples per dwell, samples discarded at the start of each)."""
+    if not (0 <= settle < 1):
+        raise DataError(f"settle must be a fraction in [0, 1), got {settle!r}", source=source)
+    dwell = n_samples // n_steps
+    skip = int(round(settle * dwell))
+    if dwell - skip < 8:
+        raise DataError(f"{n_samples} samples for {n_steps} step frequencies leave "
+                        f"{dwell - skip} samples per dwell after settling; at least 8 are "
+                        "needed", source=source)
+    return dwell, skip
+
+
+def _demodulate(t, signals, freq):
+    """Least-squares [cos, sin, offset] fit at ``freq``: complex phasors and the
+    residual variance of each signal (columns of ``signals``)."""
+    w = 2 * np.pi * freq
+    tt = t - t[0]                                 # the common reference cancels in Y/U
+    design = np.column_stack([np.cos(w * tt), np.sin(w * tt), np.ones_like(tt)])
+    coef, *_ = np.linalg.lstsq(design, signals, rcond=None)
+    residual = signals - design @ coef
+    variance = np.sum(residual ** 2, axis=0) / (len(tt) - 3)
+    # x = Re(X e^{jwt}) = Re(X) cos - Im(X) sin, so X = a - j b
+    return coef[0] - 1j * coef[1], variance
+
+
+def _stepped_sine(t, u, y, fs, frequencies, settle, band, source):
+    freqs = _step_frequencies(frequencies, fs, source)
+    dwell, skip = _dwell_layout(len(t), len(freqs), settle, source)
+    used = dwell - skip
+    periods = freqs * used / fs
+    if periods.min() < 2:
+        i = int(np.argmin(periods))
+        raise DataError(f"the dwell at {freqs[i]:g} Hz holds only {periods[i]:.2g} periods "
+                        "after settling; at least 2 are needed", source=source)
+    response = np.empty(len(freqs), complex)
+    coherence = np.empty(len(freqs))
+    for i, f in enumerate(freqs):
+        part = slice(i * dwell + skip, (i + 1) * dwell)
+        (pu, py), (var_u, var_y) = _demodulate(t[part], np.column_stack([u[part], y[part]]), f)
+        if abs(pu) == 0 or not np.isfinite(abs(pu)):
+            raise DataError(f"no input at {f:g} Hz in dwell {i + 1}", source=source)
+        response[i] = py / pu
+        coherence[i] = _explained_power(pu, var_u, py, var_y)
+    order = np.argsort(freqs)
+    keep = order[_in_band(freqs[order], band)]
+    if len(keep) < MIN_POINTS:
+        raise DataError(f"band {band} keeps {len(keep)} of the step frequencies; at least "
+                        f"{MIN_POINTS} are needed", source=source)
+    meta = {"source": source, "kind": "frf", "estimator": "stepped-sine lock-in",
+            "method": "stepped", "convention": CONVENTION, "sample_rate": float(fs),
+            "dwell_samples": dwell, "settle_samples": skip, "settle": settle,
+            "n_periods": periods[keep].tolist(), "n_averages": used / 2,
+            "band": band, "response_unit": "y/u",
+            "unused_samples": len(t) - dwell * len(freqs), "warnings": []}
+    return FrequencyResponse(freqs[keep], response[keep], coherence[keep], meta=meta)
+
+
+def _explained_power(pu, var_u, py, var_y) -> float:
+    """Coherence of one dwell: 1 / (1 + N_u/S_u + N_y/S_y), the noise-to-signal
+    power ratios of the fits.  With n = samples / 2 it makes frf_noise_std's
+    (1 - g) / (n g) |H|^2 the least-squares variance of Y/U (white residuals)."""
+    ratio = var_u / (abs(pu) ** 2 / 2) + var_y / max(abs(py) ** 2 / 2, 1e-300)
+    return 1.0 / (1.0 + ratio)

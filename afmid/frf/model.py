@@ -1,0 +1,241 @@
+"""ModalModel: the identified FRF model, its tables, exports and figures."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from afmid.errors import FitError
+from afmid.fitting import FitResult
+from afmid.plotting import get_axes
+
+from . import rational
+from .rational import TWO_PI, Structure
+
+
+class ModalModel(FitResult):
+    """H(s) = K e^{-s tau} prod(zero factors) / prod(pole factors), fitted to an FRF.
+
+    ``params`` (lmfit) hold ``dc_gain``, ``delay`` (s), ``mode<i>_freq`` (Hz) and
+    ``mode<i>_zeta`` for every pole pair, ``zero<i>_freq``/``zero<i>_zeta`` for
+    every zero pair, ``real_pole<i>_freq``/``real_zero<i>_freq`` for real roots
+    (a real zero with a negative frequency lies in the right half plane), each
+    with its stderr from the Fisher information at the estimate.  ``.modes`` and
+    ``.zeros`` tabulate them; ``.selection`` lists the information criterion of
+    every order tried and the elements pruned, so the choice of order can be
+    checked.
+    """
+
+    kind = "frf_modal"
+    title = "Modal FRF fit"
+
+    def __init__(self, params, *, structure: Structure, freq=(), data=(), sigma=(),
+                 coherence=None, selection=None, noise_basis="", **base):
+        super().__init__(params, **base)
+        self.structure = structure
+        self.freq = np.asarray(freq, float)
+        self.data = np.asarray(data, complex)
+        self.sigma = np.asarray(sigma, float)
+        self.coherence = None if coherence is None else np.asarray(coherence, float)
+        self.selection = dict(selection or {})
+        self.noise_basis = noise_basis
+
+    # ------------------------------------------------------------------ numbers
+
+    @property
+    def theta(self) -> np.ndarray:
+        return np.array([self.params[name].value for name in self.structure.names()])
+
+    @property
+    def dc_gain(self) -> float:
+        return float(self.params["dc_gain"].value)
+
+    @property
+    def delay(self) -> float:
+        return float(self.params["delay"].value)
+
+    @property
+    def poles(self) -> np.ndarray:
+        """Every pole (rad/s), both members of each pair."""
+        return rational.roots(self.structure, self.theta)[0]
+
+    @property
+    def zeros_s(self) -> np.ndarray:
+        """Every finite zero (rad/s), both members of each pair."""
+        return rational.roots(self.structure, self.theta)[1]
+
+    def response(self, freq) -> np.ndarray:
+        """The model's complex response at ``freq`` (Hz), delay included."""
+        return rational.response(self.structure, self.theta, np.asarray(freq, float))
+
+    @property
+    def error(self) -> np.ndarray:
+        """Data minus model (complex) at the fitted frequencies."""
+        return self.data - self.response(self.freq)
+
+    @property
+    def band(self) -> tuple:
+        return (float(self.freq[0]), float(self.freq[-1])) if len(self.freq) else ()
+
+    def _value(self, name):
+        p = self.params[name]
+        return p.value, (np.nan if p.stderr is None else p.stderr)
+
+    @property
+    def modes(self) -> pd.DataFrame:
+        """One row per pole pair: freq_hz, zeta and their stderr, Q, whether in band."""
+        rows = []
+        for i in range(1, self.structure.pole_pairs + 1):
+            f, sf = self._value(f"mode{i}_freq")
+            z, sz = self._value(f"mode{i}_zeta")
+            rows.append({"mode": i, "freq_hz": f, "zeta": z, "freq_hz_stderr": sf,
+                         "zeta_stderr": sz, "q_factor": 1.0 / (2.0 * z),
+                         "in_band": self._in_band(f)})
+        return pd.DataFrame(rows, columns=["mode", "freq_hz", "zeta", "freq_hz_stderr",
+                                           "zeta_stderr", "q_factor", "in_band"])
+
+    @property
+    def zeros(self) -> pd.DataFrame:
+        """One row per zero pair, with the nearest pole pair and the side it lies on."""
+        modes = self.modes
+        rows = []
+        for i in range(1, self.structure.zero_pairs + 1):
+            f, sf = self._value(f"zero{i}_freq")
+            z, sz = self._value(f"zero{i}_zeta")
+            row = {"zero": i, "freq_hz": f, "zeta": z, "freq_hz_stderr": sf,
+                   "zeta_stderr": sz, "nearest_mode": None, "side": None,
+                   "separation_hz": np.nan, "in_band": self._in_band(f)}
+            if len(modes):
+                k = int(np.argmin(np.abs(np.log(modes["freq_hz"].to_numpy() / f))))
+                pole = modes.iloc[k]
+                row.update(nearest_mode=int(pole["mode"]),
+                           side="above" if f > pole["freq_hz"] else "below",
+                           separation_hz=f - pole["freq_hz"])
+            rows.append(row)
+        return pd.DataFrame(rows, columns=["zero", "freq_hz", "zeta", "freq_hz_stderr",
+                                           "zeta_stderr", "nearest_mode", "side",
+                                           "separation_hz", "in_band"])
+
+    @property
+    def real_roots(self) -> pd.DataFrame:
+        """Real poles and zeros: corner frequency (Hz; a negative zero is in the RHP)."""
+        rows = []
+        for kind, count in (("pole", self.structure.real_poles),
+                            ("zero", self.structure.real_zeros)):
+            for i in range(1, count + 1):
+                f, sf = self._value(f"real_{kind}{i}_freq")
+                rows.append({"kind": kind, "index": i, "freq_hz": f, "freq_hz_stderr": sf})
+        return pd.DataFrame(rows, columns=["kind", "index", "freq_hz", "freq_hz_stderr"])
+
+    def _in_band(self, f):
+        return bool(len(self.freq) and self.freq[0] <= f <= self.freq[-1])
+
+    # ------------------------------------------------------------------ exports
+
+    def to_tf(self, pade=None):
+        """python-control TransferFunction in s (rad/s); the delay left out or as a
+        Pade approximant of order ``pade``."""
+        import control
+        _, _, pp, rp, zp, rz = self.structure.split(self.theta)
+        numerator = self.dc_gain * rational.polynomial(zp, rz)
+        denominator = rational.polynomial(pp, rp)
+        scale = denominator[0]          # monic denominator: the usual form for design
+        system = control.tf(numerator / scale, denominator / scale)
+        if pade:
+            system = system * control.tf(*control.pade(self.delay, int(pade)))
+        return system
+
+    def to_ss(self, pade=None):
+        """python-control StateSpace, realised in scaled frequency (well conditioned
+        where the raw polynomials of a 10th-order model are not)."""
+        from afmid.models.scan import frequency_scaled_state_space
+        if self.structure.n_zeros > self.structure.n_poles:
+            raise FitError("the model has more zeros than poles (improper): no state-space "
+                           "realisation", source=self.source)
+        return frequency_scaled_state_space(self.to_tf(pade))
+
+    def _extra_to_dict(self, data) -> dict:
+        out = {"structure": vars(self.structure), "selection": self.selection,
+               "noise_basis": self.noise_basis}
+        if data:
+            out.update(freq=self.freq, data_real=self.data.real, data_imag=self.data.imag,
+                       sigma=self.sigma, coherence=self.coherence)
+        return out
+
+    @classmethod
+    def _extra_from_dict(cls, params, base, data):
+        response = np.asarray(data.get("data_real") or [], float) + 1j * np.asarray(
+            data.get("data_imag") or [], float)
+        return cls(params, structure=Structure(**data["structure"]),
+                   freq=data.get("freq") or (), data=response, sigma=data.get("sigma") or (),
+                   coherence=data.get("coherence"), selection=data.get("selection"),
+                   noise_basis=data.get("noise_basis", ""), **base)
+
+    # ------------------------------------------------------------------ text
+
+    def _header_items(self):
+        items = super()._header_items()
+        items.append(("structure", f"{self.structure.pole_pairs} pole pairs, "
+                                   f"{self.structure.real_poles} real poles, "
+                                   f"{self.structure.zero_pairs} zero pairs, "
+                                   f"{self.structure.real_zeros} real zeros"))
+        items.append(("noise", self.noise_basis))
+        return items
+
+    def _extra_report_lines(self):
+        lines = ["[[Modes]]", _indent(self.modes.to_string(index=False))]
+        if self.structure.zero_pairs:
+            lines += ["[[Zeros]]", _indent(self.zeros.to_string(index=False))]
+        if len(self.real_roots):
+            lines += ["[[Real roots]]", _indent(self.real_roots.to_string(index=False))]
+        orders = self.selection.get("orders")
+        if orders:
+            lines += ["[[Order selection]] " + self.selection.get("criterion", ""),
+                      _indent(pd.DataFrame(orders).to_string(index=False))]
+        pruned = [p["dropped"] for p in self.selection.get("pruned", ()) if p["accepted"]]
+        if pruned:
+            lines.append("    dropped by the criterion: " + ", ".join(pruned))
+        return lines
+
+    # ------------------------------------------------------------------ figures
+
+    def plot(self, ax=None):
+        """Bode magnitude and phase of data and fit, the residual and the coherence."""
+        axes = get_axes(ax, nrows=4, sharex=True)
+        ax_mag, ax_phase, ax_res, ax_coh = axes
+        model = self.response(self.freq)
+        ax_mag.loglog(self.freq, np.abs(self.data), ".", ms=2, label="data")
+        ax_mag.loglog(self.freq, np.abs(model), "-", lw=1, label="fit")
+        ax_mag.set_ylabel("|H|")
+        ax_mag.legend(loc="best", fontsize="small")
+        ax_phase.semilogx(self.freq, np.degrees(np.unwrap(np.angle(self.data))), ".", ms=2)
+        ax_phase.semilogx(self.freq, np.degrees(np.unwrap(np.angle(model))), "-", lw=1)
+        ax_phase.set_ylabel("phase (deg)")
+        normalised = self.error / self.sigma
+        ax_res.semilogx(self.freq, normalised.real, ".", ms=2, label="Re")
+        ax_res.semilogx(self.freq, normalised.imag, ".", ms=2, label="Im")
+        ax_res.set_ylabel("residual / sigma")
+        if self.coherence is not None:
+            ax_coh.semilogx(self.freq, self.coherence)
+        ax_coh.set_ylabel("coherence")
+        ax_coh.set_xlabel("frequency (Hz)")
+        for f in self.modes["freq_hz"]:
+            if self._in_band(f):
+                ax_mag.axvline(f, color="0.8", lw=0.6, zorder=0)
+        return axes
+
+    def plot_pz(self, ax=None):
+        """Pole-zero map in Hz (x: -Re/2pi, y: Im/2pi)."""
+        ax = get_axes(ax)
+        poles, zeros = self.poles / TWO_PI, self.zeros_s / TWO_PI
+        ax.plot(poles.real, poles.imag, "x", ms=8, label="poles")
+        ax.plot(zeros.real, zeros.imag, "o", mfc="none", ms=8, label="zeros")
+        ax.axvline(0.0, color="k", lw=0.6)
+        ax.set_xlabel("real part (Hz)")
+        ax.set_ylabel("imaginary part (Hz)")
+        ax.legend(loc="best", fontsize="small")
+        return ax
+
+
+def _indent(text):
+    return "\n".join("    " + line for line in text.splitlines())

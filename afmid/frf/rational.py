@@ -1,0 +1,178 @@
+r"""The modal rational model of a frequency response, with its analytic Jacobian.
+
+    H(s) = K e^{-s tau} prod_z Q_z(s) / prod_p Q_p(s)
+
+Every factor is normalised to 1 at DC, so that K is the DC gain and each factor
+is described by the numbers an engineer reads off a Bode plot:
+
+* a pair   Q(s) = 1 + 2 zeta (s/w) + (s/w)^2,  w = 2 pi f   (f > 0; for poles
+  zeta > 0, i.e. stable; a zero pair may have zeta < 0: right-half-plane zeros);
+* a real root Q(s) = 1 + s/(2 pi f)   (root at s = -2 pi f; poles need f > 0, a
+  real zero with f < 0 lies in the right half plane).
+
+The parameter vector, in SI, is ``[K, tau, f and zeta of every pole pair, f of
+every real pole, f and zeta of every zero pair, f of every real zero]``;
+:class:`Structure` says how many of each.  ``log_response_gradient`` gives
+d ln H / d theta for every parameter at once (no per-point Python), which is all
+the Gauss-Newton and Fisher-information computations need: dH/d theta = H d ln H.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+TWO_PI = 2.0 * np.pi
+
+
+@dataclass(frozen=True)
+class Structure:
+    """How many of each factor a model has (delay and gain are always parameters)."""
+
+    pole_pairs: int = 0
+    real_poles: int = 0
+    zero_pairs: int = 0
+    real_zeros: int = 0
+
+    @property
+    def n_params(self) -> int:
+        return 2 + 2 * self.pole_pairs + self.real_poles + 2 * self.zero_pairs + self.real_zeros
+
+    @property
+    def n_poles(self) -> int:
+        return 2 * self.pole_pairs + self.real_poles
+
+    @property
+    def n_zeros(self) -> int:
+        return 2 * self.zero_pairs + self.real_zeros
+
+    def names(self) -> list[str]:
+        """Parameter names, in vector order."""
+        names = ["dc_gain", "delay"]
+        for i in range(1, self.pole_pairs + 1):
+            names += [f"mode{i}_freq", f"mode{i}_zeta"]
+        names += [f"real_pole{i}_freq" for i in range(1, self.real_poles + 1)]
+        for i in range(1, self.zero_pairs + 1):
+            names += [f"zero{i}_freq", f"zero{i}_zeta"]
+        names += [f"real_zero{i}_freq" for i in range(1, self.real_zeros + 1)]
+        return names
+
+    def units(self) -> dict:
+        return {name: ("V/V" if name == "dc_gain" else "s" if name == "delay"
+                       else "Hz" if name.endswith("freq") else "") for name in self.names()}
+
+    def split(self, theta):
+        """(K, tau, pole pairs (n,2), real poles, zero pairs (n,2), real zeros) of a vector."""
+        theta = np.asarray(theta, float)
+        i = 2
+        pole_pairs = theta[i:i + 2 * self.pole_pairs].reshape(-1, 2)
+        i += 2 * self.pole_pairs
+        real_poles = theta[i:i + self.real_poles]
+        i += self.real_poles
+        zero_pairs = theta[i:i + 2 * self.zero_pairs].reshape(-1, 2)
+        i += 2 * self.zero_pairs
+        real_zeros = theta[i:i + self.real_zeros]
+        return theta[0], theta[1], pole_pairs, real_poles, zero_pairs, real_zeros
+
+    @staticmethod
+    def join(gain, delay, pole_pairs=(), real_poles=(), zero_pairs=(), real_zeros=()):
+        """(Structure, theta) from the pieces (pairs as rows of (f, zeta))."""
+        pole_pairs = np.asarray(pole_pairs, float).reshape(-1, 2)
+        zero_pairs = np.asarray(zero_pairs, float).reshape(-1, 2)
+        real_poles = np.asarray(real_poles, float).ravel()
+        real_zeros = np.asarray(real_zeros, float).ravel()
+        structure = Structure(len(pole_pairs), len(real_poles), len(zero_pairs), len(real_zeros))
+        theta = np.concatenate([[gain, delay], pole_pairs.ravel(), real_poles,
+                                zero_pairs.ravel(), real_zeros])
+        return structure, theta
+
+
+def _pair_factors(s, pairs):
+    """Q(s) of every pair (rows) at every s, with x = s/w."""
+    if len(pairs) == 0:
+        return np.ones((0, len(s)), complex), np.ones((0, len(s)), complex)
+    x = s[None, :] / (TWO_PI * pairs[:, :1])
+    return 1.0 + 2.0 * pairs[:, 1:2] * x + x * x, x
+
+
+def _real_factors(s, freqs):
+    if len(freqs) == 0:
+        return np.ones((0, len(s)), complex), np.ones((0, len(s)), complex)
+    x = s[None, :] / (TWO_PI * freqs[:, None])
+    return 1.0 + x, x
+
+
+def response(structure, theta, freq):
+    """H(j 2 pi f) of the model at frequencies ``freq`` (Hz)."""
+    s = 1j * TWO_PI * np.asarray(freq, float)
+    gain, delay = theta[0], theta[1]
+    shape = np.ones(len(s), complex)
+    _, _, pp, rp, zp, rz = structure.split(theta)
+    for sign, (q, _) in zip((-1, -1, 1, 1), (_pair_factors(s, pp), _real_factors(s, rp),
+                                             _pair_factors(s, zp), _real_factors(s, rz))):
+        if len(q):
+            product = np.prod(q, axis=0)
+            shape = shape / product if sign < 0 else shape * product
+    return gain * np.exp(-s * delay) * shape
+
+
+def log_response_gradient(structure, theta, freq):
+    """(H, G) with G[:, k] = d ln H / d theta_k, shape (len(freq), n_params)."""
+    s = 1j * TWO_PI * np.asarray(freq, float)
+    h = response(structure, theta, freq)
+    gain = theta[0]
+    _, _, pp, rp, zp, rz = structure.split(theta)
+    columns = [np.full(len(s), 1.0 / gain if gain != 0 else 0.0, complex), -s]
+    columns += _pair_columns(s, pp, -1.0)
+    columns += _real_columns(s, rp, -1.0)
+    columns += _pair_columns(s, zp, 1.0)
+    columns += _real_columns(s, rz, 1.0)
+    return h, np.column_stack(columns)
+
+
+def _pair_columns(s, pairs, sign):
+    """d ln Q / df and d ln Q / d zeta of every pair, interleaved, times sign."""
+    if len(pairs) == 0:
+        return []
+    q, x = _pair_factors(s, pairs)
+    d_freq = -(2.0 * pairs[:, 1:2] * x + 2.0 * x * x) / pairs[:, :1] / q
+    d_zeta = 2.0 * x / q
+    out = []
+    for i in range(len(pairs)):
+        out += [sign * d_freq[i], sign * d_zeta[i]]
+    return out
+
+
+def _real_columns(s, freqs, sign):
+    if len(freqs) == 0:
+        return []
+    q, x = _real_factors(s, freqs)
+    return list(sign * (-x / freqs[:, None]) / q)
+
+
+def roots(structure, theta):
+    """(poles, zeros) in rad/s as complex arrays, upper-half-plane member of each pair first."""
+    _, _, pp, rp, zp, rz = structure.split(theta)
+    return _pair_roots(pp, rp), _pair_roots(zp, rz)
+
+
+def _pair_roots(pairs, reals):
+    out = []
+    for f, zeta in pairs:
+        w = TWO_PI * f
+        disc = np.sqrt(complex(zeta * zeta - 1.0))
+        out += [w * (-zeta + disc), w * (-zeta - disc)]
+    out += [-TWO_PI * f for f in reals]
+    return np.array(out, complex)
+
+
+def polynomial(pairs, reals):
+    """Coefficients (highest power first) of the product of DC-normalised factors."""
+    poly = np.array([1.0])
+    for f, zeta in pairs:
+        w = TWO_PI * f
+        poly = np.polymul(poly, [1.0 / w ** 2, 2.0 * zeta / w, 1.0])
+    for f in reals:
+        poly = np.polymul(poly, [1.0 / (TWO_PI * f), 1.0])
+    return poly

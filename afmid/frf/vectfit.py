@@ -1,0 +1,180 @@
+"""Weighted relaxed vector fitting (Gustavsen & Semlyen 1999, Gustavsen 2006) on numpy.
+
+The linear start of the modal fit: poles are relocated by solving one linear least
+squares problem per iteration for f(s) sigma(s) ~ (sigma f)(s), where sigma has the
+current poles and a free constant (the relaxation, which keeps the iteration from
+locking onto the starting poles); the zeros of sigma are the next poles.  Unstable
+poles are reflected into the left half plane after every relocation, so the model
+is stable by construction.  Real arithmetic throughout: a complex pair p, p* is
+described by the two real basis functions 1/(s-p) + 1/(s-p*) and j/(s-p) - j/(s-p*).
+
+Everything works in normalised frequency (s divided by a reference rad/s chosen
+by the caller) so that the least squares matrices stay well conditioned.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import linalg
+
+# Poles whose imaginary part is below this fraction of their magnitude count as real.
+_REAL_TOLERANCE = 1e-9
+# Smallest pivot^2 / trace of a Gram matrix trusted to Cholesky (else SVD).
+_GRAM_RCOND = 1e-13
+
+
+@dataclass(frozen=True)
+class VectorFit:
+    """A pole-residue model f(s) = sum_k r_k/(s - p_k) + d, in normalised s.
+
+    ``poles`` hold real poles and the upper member of each complex pair;
+    ``coefficients`` are the real basis coefficients (see the module docstring).
+    """
+
+    poles: np.ndarray
+    coefficients: np.ndarray
+    constant: float
+    iterations: int
+    converged: bool
+
+    def basis(self, s):
+        return _basis(s, self.poles)
+
+    def __call__(self, s):
+        return self.basis(s) @ self.coefficients + self.constant
+
+    def zeros(self):
+        """Finite zeros of the model (normalised s), from its state-space realisation."""
+        a, b = _realisation(self.poles)
+        c, d = self.coefficients, self.constant
+        n = len(b)
+        pencil_a = np.block([[a, b[:, None]], [c[None, :], np.array([[d]])]])
+        pencil_b = np.zeros((n + 1, n + 1))
+        pencil_b[:n, :n] = np.eye(n)
+        with np.errstate(all="ignore"):
+            values = linalg.eigvals(pencil_a, pencil_b)
+        return values[np.isfinite(values)]
+
+
+def starting_poles(n_pairs, s_low, s_high):
+    """Complex pairs log-spaced over the band, damping 1 % (Gustavsen's recipe)."""
+    beta = np.geomspace(s_low, s_high, n_pairs) if n_pairs > 1 else np.array([np.sqrt(s_low * s_high)])
+    return -beta / 100.0 + 1j * beta
+
+
+def vector_fit(s, h, weight, poles, *, max_iterations=30, tolerance=1e-7):
+    """Relocate ``poles`` to fit h(s) (weights ``weight`` per point), then fit residues.
+
+    Stops when the poles move by less than ``tolerance`` (relative) or after
+    ``max_iterations``; ``converged`` says which.
+    """
+    poles = _canonical(np.asarray(poles, complex))
+    converged = False
+    iteration = 0
+    for iteration in range(1, max_iterations + 1):
+        moved = _stable(_relocate(s, h, weight, poles))
+        converged = _same_poles(moved, poles, tolerance)
+        poles = moved
+        if converged:
+            break
+    coefficients, constant = fit_residues(s, h, weight, poles)
+    return VectorFit(poles, coefficients, constant, iteration, converged)
+
+
+def fit_residues(s, h, weight, poles):
+    """Basis coefficients and constant minimising the weighted error, poles fixed."""
+    phi = _basis(s, poles)
+    design = np.column_stack([phi, np.ones(len(s))]) * weight[:, None]
+    target = h * weight
+    solution = _real_lstsq(design, target)
+    return solution[:-1], float(solution[-1])
+
+
+def _relocate(s, h, weight, poles):
+    phi = _basis(s, poles)
+    n_basis = phi.shape[1]
+    ones = np.ones((len(s), 1))
+    design = np.column_stack([phi, ones, -h[:, None] * phi, -h[:, None]]) * weight[:, None]
+    real_design = np.vstack([design.real, design.imag])
+    # relaxation: Re sum sigma(s_k) = N, scaled like the data rows
+    scale = np.linalg.norm(weight * h) / len(s)
+    constraint = np.concatenate([np.zeros(n_basis + 1), phi.real.sum(axis=0), [len(s)]]) * scale
+    real_design = np.vstack([real_design, constraint])
+    rhs = np.zeros(real_design.shape[0])
+    rhs[-1] = len(s) * scale
+    solution = _solve(real_design, rhs)
+    sigma_coefficients = solution[n_basis + 1:2 * n_basis + 1]
+    sigma_constant = solution[-1]
+    if abs(sigma_constant) < 1e-8:       # relaxation degenerate: fall back to sigma(inf) = 1
+        sigma_constant = np.copysign(1e-8, sigma_constant) if sigma_constant else 1e-8
+    a, b = _realisation(poles)
+    return _canonical(np.linalg.eigvals(a - np.outer(b, sigma_coefficients) / sigma_constant))
+
+
+def _basis(s, poles):
+    columns = []
+    for p in poles:
+        if p.imag == 0:
+            columns.append(1.0 / (s - p))
+        else:
+            first, second = 1.0 / (s - p), 1.0 / (s - np.conj(p))
+            columns += [first + second, 1j * (first - second)]
+    return np.column_stack(columns) if columns else np.zeros((len(s), 0), complex)
+
+
+def _realisation(poles):
+    """(A, b) of the real block-diagonal state space whose basis is ``_basis``."""
+    blocks, b = [], []
+    for p in poles:
+        if p.imag == 0:
+            blocks.append(np.array([[p.real]]))
+            b.append(1.0)
+        else:
+            blocks.append(np.array([[p.real, p.imag], [-p.imag, p.real]]))
+            b += [2.0, 0.0]
+    return linalg.block_diag(*blocks) if blocks else np.zeros((0, 0)), np.array(b)
+
+
+def _canonical(values):
+    """Real poles and the upper member of each complex pair, sorted by magnitude."""
+    values = np.asarray(values, complex)
+    real = np.abs(values.imag) <= _REAL_TOLERANCE * np.abs(values)
+    upper = values[~real & (values.imag > 0)]
+    out = np.concatenate([values[real].real.astype(complex), upper])
+    return out[np.argsort(np.abs(out))]
+
+
+def _stable(poles):
+    return -np.abs(poles.real) + 1j * poles.imag
+
+
+def _same_poles(new, old, tolerance):
+    if len(new) != len(old):
+        return False
+    return bool(np.all(np.abs(new - old) <= tolerance * np.abs(old)))
+
+
+def _real_lstsq(design, target):
+    real_design = np.vstack([design.real, design.imag])
+    return _solve(real_design, np.concatenate([target.real, target.imag]))
+
+
+def _solve(design, rhs):
+    """Least squares through the normal equations of the column-scaled matrix.
+
+    Six times faster than an SVD for these tall matrices; when the scaled Gram
+    matrix is too ill conditioned for Cholesky, an SVD solve takes over.
+    """
+    norms = np.linalg.norm(design, axis=0)
+    norms[norms == 0] = 1.0
+    scaled = design / norms
+    gram = scaled.T @ scaled
+    try:
+        factor = linalg.cho_factor(gram, check_finite=False)
+        if np.min(np.abs(np.diag(factor[0]))) ** 2 > _GRAM_RCOND * np.trace(gram):
+            return linalg.cho_solve(factor, scaled.T @ rhs, check_finite=False) / norms
+    except linalg.LinAlgError:
+        pass
+    return np.linalg.lstsq(scaled, rhs, rcond=None)[0] / norms
