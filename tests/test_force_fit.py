@@ -155,6 +155,29 @@ def test_hertz_stderr_covers_the_truth_about_95_percent_of_the_time():
     assert np.all((coverage >= 0.85) & (coverage <= 0.99)), coverage
 
 
+def test_dmt_stderr_covers_the_truth_despite_a_van_der_waals_tail():
+    # the attraction before contact (1/s^2, still 1 noise sigma 8 nm before the snap-in)
+    # used to enter the approach baseline and tilt it: E* came out +0.2 % (1.8 of its
+    # sigmas) high and was covered 60 % of the time; the baseline now fits the tail
+    contact = ContactLaw("dmt", E_STAR, R, w=W, hamaker=1e-19)
+    span = (-60e-9, 60e-9)
+    sim = simulate_force_curve(contact, 0.2, np.linspace(*span, 2000), contact_z=CONTACT_Z)
+    rng = np.random.default_rng(7)
+    z_scores = []
+    for _ in range(40):
+        clean = to_force_curve(sim, noise=0.05e-9, rng=rng)
+        curve = ForceCurve(*[Segment(s.z, deflection=s.deflection + OFFSET
+                                     + TILT * (s.z - span[0]), name=s.name)
+                             for s in clean.segments], spring_constant=0.2)
+        p = fit_contact(curve, "dmt", tip_radius=R).params
+        z_scores.append([(p["E_star"].value - E_STAR) / p["E_star"].stderr,
+                         (p["work_of_adhesion"].value - W) / p["work_of_adhesion"].stderr])
+    z_scores = np.array(z_scores)
+    coverage = np.mean(np.abs(z_scores) < 2, axis=0)
+    assert np.all(coverage >= 0.85), coverage
+    assert np.all(np.abs(z_scores.mean(axis=0)) < 0.7), z_scores.mean(axis=0)
+
+
 def test_range_sensitivity_flags_a_model_that_does_not_fit():
     # a cone curve fitted as a sphere: the modulus depends on how deep one fits
     angle = np.radians(35)

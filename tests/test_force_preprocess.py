@@ -111,6 +111,8 @@ def test_baseline_offset_and_tilt_recovered_within_noise():
         assert isinstance(base, Baseline) and base.z_start == a.z[0]
         # the tilt of n points over L: sigma sqrt(12/n)/L; the robust fit costs ~5 %
         expected = NOISE * np.sqrt(12 / base.n_points) / (base.z_end - base.z_start)
+        # these tails are too weak to bias the line: it is fitted alone
+        assert base.tail == 0.0
         assert base.tilt_stderr == pytest.approx(expected, rel=0.25)
         assert abs(base.tilt - tilt) < 4 * base.tilt_stderr, law_name
         assert abs(base.offset - offset) < 4 * base.offset_stderr, law_name

@@ -158,6 +158,7 @@ class _PowerLaw:
         self.model, self.R, self.half_angle = model, R, half_angle
         self.exponent = 1.5 if model == "hertz" else 2.0
         self.coefficient = float(self.unit_force(np.array([1.0]))[0])   # c: g at 1 m
+        self._last = None       # the last equilibrium: the Newton start of the next one
 
     def unit_force(self, delta):
         """g(delta) = F / E*, from the package's force laws (zero for delta <= 0)."""
@@ -176,6 +177,28 @@ class _PowerLaw:
         slope = np.where(delta > 0, self.exponent * g / positive, 0.0)   # g ~ delta^n
         return p[0] * g + self.load_offset(p), p[0] * slope, self.columns(g)
 
+    def linear_start(self, z, d, k, noise):
+        """(E*, z0) in closed form, or None: F^(1/n) = (c E*)^(1/n) ((z - d) - z0) is a line in
+        the tip position z - d, fitted by weighted least squares (weights F^(2 - 2/n), the
+        inverse variance of F^(1/n) for white deflection noise) on the points pushed
+        clearly into contact (F above 3 noise sigmas)."""
+        force = k * d
+        pick = force > max(3.0 * k * noise, 0.02 * float(np.max(force, initial=0.0)))
+        if np.count_nonzero(pick) < MIN_CONTACT_POINTS:
+            return None
+        n = self.exponent
+        y = force[pick] ** (1.0 / n)
+        x = z[pick] - d[pick]
+        w = force[pick] ** (2.0 - 2.0 / n)
+        sw, x_mean = w.sum(), (w @ x) / w.sum()
+        y_mean = (w @ y) / sw
+        dx = x - x_mean
+        sxx = w @ (dx * dx)
+        slope = (w @ (dx * (y - y_mean))) / sxx if sxx > 0 else 0.0
+        if not (np.isfinite(slope) and slope > 0):
+            return None
+        return slope ** n / self.coefficient, float(x_mean - y_mean / slope)
+
     def columns(self, g):
         return g[:, None]
 
@@ -185,20 +208,29 @@ class _PowerLaw:
         Out of contact the free tip has delta = u.  DMT's branch ends at delta = 0, at
         u_fold = F0/k: points beyond (``beyond``) have no contact equilibrium and are held
         at the end of the branch (see :class:`_Problem`)."""
-        delta = self._solve_power_law(p, u, k)
+        delta = self._solve_power_law(p, u, k, self._last)
+        self._last = delta
         if self.model != "dmt":
             return delta, np.zeros(len(u), bool), -np.inf
         fold = self.load_offset(p) / k
         return delta, u < fold, fold
 
-    def _solve_power_law(self, p, u, k):
+    def _solve_power_law(self, p, u, k, guess=None):
+        """Newton steps on h(delta) = delta + alpha delta^n - v, convex and increasing:
+        from any start >= 0 the first step lands above the root and the next ones
+        descend to it, so ``guess`` (the solution at nearby parameters, as an optimiser
+        asks for) saves most of them; without it the start is the smaller of two upper
+        bounds."""
         v = u - self.load_offset(p) / k
         alpha, n = p[0] * self.coefficient / k, self.exponent
         inside = v > 0
         target = v[inside]
-        # both are upper bounds of the root: h(v) = alpha v^n >= 0, h((v/alpha)^(1/n)) >= 0
-        ratio = target / alpha
-        delta = np.minimum(target, np.cbrt(ratio * ratio) if n == 1.5 else np.sqrt(ratio))
+        if guess is not None and len(guess) == len(u):
+            delta = np.maximum(guess[inside], 0.0)
+        else:
+            # both are upper bounds of the root: h(v) = alpha v^n >= 0, h((v/alpha)^(1/n)) >= 0
+            ratio = target / alpha
+            delta = np.minimum(target, np.cbrt(ratio * ratio) if n == 1.5 else np.sqrt(ratio))
         tolerance = 1e-13 * max(float(np.max(target, initial=0.0)), 1e-300)
         for _ in range(60):
             power = np.sqrt(delta) if n == 1.5 else delta        # delta^(n - 1)
@@ -543,6 +575,106 @@ def _solve(problem, specs, source, what):
         specs = _restart(specs, first.values)
     return least_squares_fit(problem.residual, problem.jacobian, specs, source=source,
                              what=what, n_points=problem.n_points)
+
+
+def _levenberg_marquardt(problem, specs, *, tolerance=0.01, max_iterations=40):
+    """Least squares of a smooth problem (no fold, no penalty rows) by damped Gauss-Newton
+    steps in the optimiser's O(1) variables, or None when it does not settle.
+
+    For the power laws from their closed-form start this needs a handful of steps, each
+    one equilibrium solve and the analytic Jacobian: far less than a general solver's
+    bookkeeping.  Where the model misses the data (real curves) Gauss-Newton converges
+    only linearly, each step a near-constant fraction rho of the last one along the same
+    direction; the step is then stretched by 1/(1 - rho) (Aitken), kept only when it
+    lowers the chi-square more than the plain step would have to.  Convergence: no
+    parameter moves by more than ``tolerance`` of its own standard error.  The outcome
+    is what :func:`~afmid.fitting.least_squares_fit` returns (covariance from the
+    Jacobian, scaled by the reduced chi-square); None sends the caller to that general
+    solver.
+    """
+    varied = [i for i, sp in enumerate(specs) if sp.vary]
+    chosen = [specs[i] for i in varied]
+    if any(np.isfinite(sp.min) or np.isfinite(sp.max) for sp in chosen if not sp.log) or \
+            any(np.isfinite(sp.max) or sp.min > 0 for sp in chosen if sp.log):
+        return None                     # bounded: the general solver handles bounds
+    values = np.array([sp.value for sp in specs], float)
+    x = np.array([sp.to_internal(sp.value) for sp in chosen], float)
+    dof = max(problem.n_points - len(varied), 1)
+
+    def si(x):
+        out = values.copy()
+        out[varied] = [sp.to_si(v) for sp, v in zip(chosen, x)]
+        return out
+
+    def chi(v):
+        r = problem.residual(v)
+        return (float(r @ r) if np.all(np.isfinite(r)) else np.inf), r
+
+    with np.errstate(all="ignore"):
+        current = si(x)
+        chi2, r = chi(current)
+        if not np.isfinite(chi2):
+            return None
+        damping, previous = 0.0, None
+        for iteration in range(max_iterations):
+            J = problem.jacobian(current)[:, varied] * np.array(
+                [sp.derivative(v) for sp, v in zip(chosen, x)])
+            norms = np.linalg.norm(J, axis=0)
+            if not (np.all(np.isfinite(J)) and np.all(norms > 0)):
+                return None
+            A = J / norms
+            AtA, Atr = A.T @ A, A.T @ r
+            try:
+                spread = np.sqrt(np.diag(np.linalg.inv(AtA)) * max(chi2 / dof, 1e-300))
+            except np.linalg.LinAlgError:
+                return None
+            accepted = None
+            for attempt in range(12):
+                try:
+                    step = -np.linalg.solve(AtA + damping * np.diag(np.diag(AtA)), Atr)
+                except np.linalg.LinAlgError:
+                    return None
+                if attempt == 0 and damping == 0.0 and previous is not None:
+                    ratio = float(step @ previous) / max(float(previous @ previous), 1e-300)
+                    aligned = (float(step @ previous) > 0.95 * np.linalg.norm(step)
+                               * np.linalg.norm(previous))
+                    if aligned and 0.05 < ratio < 0.95:          # linear convergence
+                        stretched = x + step / (1.0 - ratio) / norms
+                        trial = si(stretched)
+                        trial_chi2, trial_r = chi(trial)
+                        # the plain step lowers chi-square by at most Atr.step (its
+                        # linear prediction); keep the stretch if it does as well
+                        if trial_chi2 <= chi2 + 0.5 * float(Atr @ step):
+                            accepted = (stretched, trial, trial_chi2, trial_r,
+                                        step / (1.0 - ratio))
+                            break
+                trial_x = x + step / norms
+                trial = si(trial_x)
+                trial_chi2, trial_r = chi(trial)
+                if trial_chi2 <= chi2:
+                    accepted = (trial_x, trial, trial_chi2, trial_r, step)
+                    break
+                damping = max(10.0 * damping, 1e-3)
+            if accepted is None:
+                return None
+            x, current, chi2, r, taken = accepted
+            previous = taken if damping == 0.0 else None
+            damping *= 0.1
+            if damping < 1e-6:
+                damping = 0.0
+            if np.all(np.abs(taken) <= tolerance * spread):
+                break
+        else:
+            return None
+        J = problem.jacobian(current)[:, varied]
+    if not np.all(np.isfinite(current)):
+        return None
+    covariance = covariance_from_jacobian(J, chi2 / dof)
+    return LeastSquaresOutcome(specs=list(specs), values=current, covariance=covariance,
+                               residual=r[:problem.n_points], chi_square=chi2,
+                               n_points=problem.n_points, n_varys=len(varied),
+                               nfev=iteration + 2, message="damped Gauss-Newton converged",
+                               units={sp.name: sp.unit for sp in specs})
 
 
 # --------------------------------------------------------------------------- windows
@@ -944,9 +1076,22 @@ def _length_scale(problem, z0):
 
 
 def _fit_model(problem, law, z0, pull_off, source, model):
+    what = f"{model} fit"
+    if not law.adhesive:
+        # closed-form start and a few damped Gauss-Newton steps; the general solver only
+        # when they do not settle
+        linear = law.linear_start(problem.z, problem.d, problem.k, problem.noise)
+        start_z0 = z0 if linear is None else linear[1]
+        start = (_start_values(problem, law, start_z0, pull_off) if linear is None
+                 else [linear[0]])
+        specs = _specs(law, start, start_z0, _length_scale(problem, start_z0))
+        outcome = _levenberg_marquardt(problem, specs)
+        if outcome is None:
+            outcome = _solve(problem, _specs(law, _start_values(problem, law, z0, pull_off), z0,
+                                             _length_scale(problem, z0)), source, what)
+        return {"outcome": outcome, "warnings": []}
     start = _start_values(problem, law, z0, pull_off)
     length = _length_scale(problem, z0)
-    what = f"{model} fit"
     if model != "maugis":
         return {"outcome": _solve(problem, _specs(law, start, z0, length), source, what),
                 "warnings": []}
@@ -1217,7 +1362,8 @@ def _range_sensitivity(problem, outcome, model, source, warnings):
         return {}
     sub = problem.subset(keep)
     try:
-        refit = _gauss_newton(sub, outcome)
+        refit = (_levenberg_marquardt(sub, _restart(outcome.specs, values), tolerance=0.05)
+                 if not problem.law.adhesive else _gauss_newton(sub, outcome))
     except FitError:
         refit = None
     if refit is None:

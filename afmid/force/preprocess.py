@@ -40,7 +40,8 @@ MIN_CONTACT_POINTS = 10
 BASELINE_FRACTION = 0.9     # part of the non-contact span the final baseline fit uses
 HUBER_K = 1.345             # 95 % efficiency on Gaussian noise
 _MAD_TO_SIGMA = 1.4826
-_THEIL_SEN_POINTS = 100     # subsample for the starting line: 4,950 pairwise slopes
+_THEIL_SEN_POINTS = 64      # subsample for the starting line: 2,016 pairwise slopes
+_SCALE_POINTS = 1024        # subsample for the scale inside the IRLS iterations
 
 
 # --------------------------------------------------------------------------- statistics
@@ -97,54 +98,97 @@ class _Line:
     intercept_stderr: float
     slope_stderr: float
     residual: np.ndarray
+    weights: np.ndarray | None = None   # final Huber weights (1 inside, k sigma/|r| beyond)
+    inflation: float = 1.0              # autocorrelation widening of the stderr
+    cov: np.ndarray | None = None       # covariance of (a, b) in the unit abscissa u
+    x_mid: float = 0.0                  # u = (x - x_mid)/x_half
+    x_half: float = 1.0
+    tail: float = 0.0                   # coefficient of the extra column, if any
+
+    def value_stderr(self, x0) -> float:
+        """Stderr of the line's value at x0."""
+        g = np.array([1.0, (x0 - self.x_mid) / self.x_half])
+        return float(np.sqrt(max(g @ self.cov @ g, 0.0)))
 
 
-def robust_line(x, y, *, iterations=30) -> _Line:
+def _subsample_scale(r) -> float:
+    """Robust std of ``r`` from an even subsample of at most _SCALE_POINTS points: the IRLS
+    only needs the scale to set its Huber threshold, not to 1 % precision."""
+    if len(r) > 2 * _SCALE_POINTS:
+        r = r[:: len(r) // _SCALE_POINTS]
+    return robust_std(r)
+
+
+def robust_line(x, y, *, iterations=30, start=None, tail=None) -> _Line:
     """Huber M-estimate of y = a + b x by iteratively reweighted least squares.
 
-    Starts from a Theil-Sen line, so snap-in dips, spikes and the start of a contact
-    branch in the fitted range pull it little.  Standard errors are Huber's asymptotic
-    ones, sum(psi^2)/(n-2) / mean(psi')^2 (X'X)^-1, inflated for correlated residuals.
+    Starts from a Theil-Sen line (or from ``start`` = (intercept, slope), a line already
+    close, e.g. the fit of an overlapping range), so snap-in dips, spikes and the start
+    of a contact branch in the fitted range pull it little.  The iterations stop when
+    the line moves by less than 1 % of its own standard error.  ``tail``: an extra
+    column t(x) fitted with the line, y = a + b x + c t(x) (a long-range force before
+    the contact); the line's stderr then include its correlation with c.  Standard
+    errors are Huber's asymptotic ones, sum(psi^2)/(n-p) / mean(psi')^2 (X'X)^-1,
+    inflated for correlated residuals.
     """
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     x_mid, x_half = 0.5 * (x[0] + x[-1]), max(0.5 * abs(x[-1] - x[0]), 1e-300)
     u = (x - x_mid) / x_half                   # O(1) abscissa: well-conditioned sums
-    a, b = _theil_sen(u, y)
-    uu, uy = u * u, u * y
+    n = len(u)
+    if start is None:
+        a, b = _theil_sen(u, y)
+    else:
+        b = float(start[1]) * x_half
+        a = float(start[0]) + float(start[1]) * x_mid
+    X = (np.column_stack([np.ones(n), u]) if tail is None else
+         np.column_stack([np.ones(n), u, np.asarray(tail, dtype=float)]))
+    theta = np.array([a, b] + ([] if tail is None else [0.0]))
     sigma = 0.0
+    tolerance = 0.01 / np.sqrt(n)               # of sigma: 1 % of the stderr scale
+    uu, uy = u * u, u * y
     for iteration in range(iterations):
-        r = y - a - b * u
-        if iteration < 3:       # the scale settles with the line; medians are the cost here
-            sigma = robust_std(r) or float(np.std(r)) or 1e-300
+        r = y - X @ theta if tail is not None else y - theta[0] - theta[1] * u
+        if iteration < 2:       # the scale settles with the line (an even subsample suffices)
+            sigma = _subsample_scale(r) or float(np.std(r)) or 1e-300
         w = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
-        sw, swu, swuu = w.sum(), w @ u, w @ uu
-        swy, swuy = w @ y, w @ uy
-        det = sw * swuu - swu * swu
-        a_new, b_new = (swuu * swy - swu * swuy) / det, (sw * swuy - swu * swy) / det
-        converged = abs(a_new - a) + abs(b_new - b) < 1e-6 * sigma
-        a, b = a_new, b_new
-        if converged and iteration >= 3:
+        if tail is None:        # two columns: the normal equations in closed form
+            sw, swu, swuu = w.sum(), w @ u, w @ uu
+            swy, swuy = w @ y, w @ uy
+            det = sw * swuu - swu * swu
+            new = np.array([(swuu * swy - swu * swuy) / det, (sw * swuy - swu * swy) / det])
+        else:
+            Xw = X * w[:, None]
+            try:
+                new = np.linalg.solve(Xw.T @ X, Xw.T @ y)
+            except np.linalg.LinAlgError:
+                break
+        converged = float(np.sum(np.abs(new - theta))) < tolerance * sigma
+        theta = new
+        if converged and iteration >= 1:
             break
-    r = y - a - b * u
+    r = y - X @ theta
     sigma = robust_std(r) or sigma
     psi = np.clip(r, -HUBER_K * sigma, HUBER_K * sigma)
+    weights = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
     inside = max(float(np.mean(np.abs(r) <= HUBER_K * sigma)), 0.5)
-    scale2 = float(psi @ psi) / max(len(r) - 2, 1) / inside ** 2
+    p = X.shape[1]
+    scale2 = float(psi @ psi) / max(n - p, 1) / inside ** 2
     factor = autocorrelation_inflation(r)[0]
-    n, su, suu = len(u), u.sum(), u @ u
-    det = n * suu - su * su
-    var_b = scale2 * n / det * factor ** 2
-    var_a = scale2 * suu / det * factor ** 2
-    cov_ab = -scale2 * su / det * factor ** 2
+    try:
+        cov = np.linalg.inv(X.T @ X)[:2, :2] * scale2 * factor ** 2
+    except np.linalg.LinAlgError:
+        cov = np.full((2, 2), np.inf)
+    a, b = float(theta[0]), float(theta[1])
     # back to x: y = (a - b x_mid/x_half) + (b/x_half) x
     slope = b / x_half
     intercept = a - slope * x_mid
-    slope_var = var_b / x_half ** 2
+    slope_var = cov[1, 1] / x_half ** 2
     # intercept at x = 0 is a - b x_mid/x_half: propagate with the covariance
     g = -x_mid / x_half
-    intercept_var = var_a + g * g * var_b + 2 * g * cov_ab
+    intercept_var = cov[0, 0] + g * g * cov[1, 1] + 2 * g * cov[0, 1]
     return _Line(intercept, slope, sigma, float(np.sqrt(intercept_var)),
-                 float(np.sqrt(slope_var)), r)
+                 float(np.sqrt(slope_var)), r, weights, float(factor), cov, x_mid, x_half,
+                 0.0 if tail is None else float(theta[2]))
 
 
 # --------------------------------------------------------------------------- baseline
@@ -159,7 +203,9 @@ class Baseline:
     robust std of the residual, ``n_points`` the number fitted.  Units follow the
     deflection it was fitted to (m, or V inside the InvOLS calibration).
     ``offset_stderr``/``tilt_stderr`` are the fit's standard errors: the tilt error
-    enters every slope measured in contact (InvOLS, contact stiffness).
+    enters every slope measured in contact (InvOLS, contact stiffness).  ``tail``: on an
+    adhesive approach, the van der Waals attraction fitted with the line (its
+    deflection at ``z_end``; a real force, so :meth:`evaluate` leaves it out).
     """
 
     offset: float
@@ -170,6 +216,7 @@ class Baseline:
     n_points: int
     offset_stderr: float = 0.0
     tilt_stderr: float = 0.0
+    tail: float = 0.0
 
     def evaluate(self, z) -> np.ndarray:
         """Baseline deflection at ``z``: offset + tilt (z - z_start)."""
@@ -214,12 +261,21 @@ def _baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, s
         contact = locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise,
                                  source=source, refine=False)
         if contact.index != fitted_before:      # else the same fit again: settled
-            baseline = _baseline_before(z, d, contact.index, fraction, source)
+            # warm start: the previous line is close, the IRLS needs a few steps only
+            baseline = _baseline_before(z, d, contact.index, fraction, source, start=baseline,
+                                        surface=_surface(contact))
             fitted_before = contact.index
     if not refine:
         return baseline, None
     return baseline, locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise,
                                     source=source)
+
+
+def _surface(contact):
+    """(Z0, index where the tip landed) of a snap-in contact, else None."""
+    if contact.kind != "snap-in":
+        return None
+    return float(contact.z), int(contact.index)
 
 
 def _arrays(z, deflection, source):
@@ -242,7 +298,18 @@ def _rough_contact_index(z, d) -> int:
     return int(near[-1]) if near.size else deepest
 
 
-def _baseline_before(z, d, contact_index, fraction, source) -> Baseline:
+def _baseline_before(z, d, contact_index, fraction, source, *, start=None,
+                     surface=None) -> Baseline:
+    """Robust line on the first ``fraction`` of the z span before ``contact_index``.
+
+    ``surface`` = (Z0, landing index): the contact of an approach with a snap-in.  The
+    deflection just before the jump says how strong the van der Waals attraction is, and
+    when its 1/s^2 tail would tilt the line by more than a quarter of its stderr
+    (:func:`_tail_column`; two of them on a typical DMT curve, +0.2-0.5 % on E*) the
+    line is fitted together with a tail c/(Z0 - z)^2: too long-ranged to leave out.  The
+    tail is a real force and stays in the corrected deflection.  ``start``: a Baseline
+    close to the answer (warm start of the IRLS).
+    """
     contact_index = int(np.clip(contact_index, 1, len(z) - 1))
     z_stop = z[0] + fraction * (z[contact_index] - z[0])
     n_fit = int(np.searchsorted(z[:contact_index], z_stop, side="right"))
@@ -250,21 +317,48 @@ def _baseline_before(z, d, contact_index, fraction, source) -> Baseline:
         raise DataError(f"only {n_fit} points before the contact point at z = "
                         f"{z[contact_index]:.4g} m: too few for a baseline (the sweep starts "
                         "in contact or too close to it)", source=source)
-    line = robust_line(z[:n_fit], d[:n_fit])
+    guess = None if start is None else (start.offset - start.tilt * start.z_start, start.tilt)
+    line = robust_line(z[:n_fit], d[:n_fit], start=guess)
+    tail = None
+    if surface is not None and 1 <= surface[1] < len(z):
+        before = surface[1] - 1         # the last point before the jump
+        pulled = -(d[before] - line.intercept - line.slope * z[before])
+        tail = _tail_column(z[:n_fit], line, surface[0], 2.0 * pulled)
+    if tail is not None:
+        line = robust_line(z[:n_fit], d[:n_fit], start=(line.intercept, line.slope), tail=tail)
     z_start = float(z[0])
     return Baseline(offset=float(line.intercept + line.slope * z_start), tilt=float(line.slope),
                     z_start=z_start, z_end=float(z[n_fit - 1]), noise=float(line.sigma),
-                    n_points=n_fit, offset_stderr=_value_stderr_at(z[:n_fit], z_start, line),
-                    tilt_stderr=float(line.slope_stderr))
+                    n_points=n_fit, offset_stderr=line.value_stderr(z_start),
+                    tilt_stderr=float(line.slope_stderr), tail=float(line.tail))
 
 
-def _value_stderr_at(x, x0, line: _Line) -> float:
-    """Stderr of the fitted line's value at x0 (design-based, slope stderr reused)."""
-    mean = float(np.mean(x))
-    # var(a + b x0) = var(mean level) + (x0 - mean)^2 var(b); var(mean level) = var(b) Sxx/n
-    sxx = float(np.sum((x - mean) ** 2))
-    var_b = line.slope_stderr ** 2
-    return float(np.sqrt(var_b * sxx / len(x) + (x0 - mean) ** 2 * var_b))
+def _tail_column(x, line: _Line, surface_z, jump):
+    """The tail column (1 at the end of the fit, ~1/s^2 before) when the van der Waals
+    attraction that made the tip jump would bias the plain line, else None.
+
+    A sphere-plane attraction F = H R/(6 s^2) pulls the tip in where its gradient
+    reaches k_c, at the separation s_j = ``jump``, where the lever is pulled by
+    F/k_c = s_j/2 (so s_j is twice the deflection before the jump); before contact the
+    lever then reads t(s) = s_j^3/(2 s^2).  That tail, fitted by the plain line with
+    its weights, moves the tilt by b_t; the column is returned when |b_t| exceeds a
+    quarter of the tilt stderr (fitting it costs 20-50 % of that stderr).  A surface
+    farther than half the fitted span (a jump in volts, not metres) never qualifies.
+    """
+    gap = surface_z - x
+    span = x[-1] - x[0]
+    if not (jump > 0 and gap[-1] > 0 and gap[-1] < 0.5 * span
+            and len(x) >= 4 * MIN_CONTACT_POINTS):
+        return None
+    column = (gap[-1] / gap) ** 2
+    predicted = 0.5 * jump ** 3 / gap[-1] ** 2 * column
+    w = line.weights if line.weights is not None else np.ones(len(x))
+    u = (x - line.x_mid) / line.x_half
+    sw, swu, swuu = w.sum(), w @ u, w @ (u * u)
+    swt, swut = w @ predicted, w @ (u * predicted)
+    det = sw * swuu - swu * swu
+    tilt_shift = (sw * swut - swu * swt) / det / line.x_half
+    return column if abs(tilt_shift) > 0.25 * line.slope_stderr else None
 
 
 # --------------------------------------------------------------------------- contact point
@@ -447,15 +541,21 @@ def _best_foot(x, y, candidates, exponents):
 def _sign_excursion(z, deflection):
     """(sign, excursion, noise): the deepest push relative to the far baseline, extrapolated."""
     z, d = np.asarray(z, dtype=float), np.asarray(deflection, dtype=float)
-    order = np.argsort(z, kind="stable")
-    z, d = z[order], d[order]
+    if np.any(z[1:] < z[:-1]):
+        order = np.argsort(z, kind="stable")
+        z, d = z[order], d[order]
     far = z <= z[0] + 0.2 * (z[-1] - z[0])
     if far.sum() < 5:
         far[:5] = True
-    line = robust_line(z[far], d[far])
+    # a Theil-Sen line is enough to tell the sign (no IRLS)
+    zf, df = z[far], d[far]
+    z_mid, z_half = 0.5 * (zf[0] + zf[-1]), max(0.5 * abs(zf[-1] - zf[0]), 1e-300)
+    intercept, slope = _theil_sen((zf - z_mid) / z_half, df)
+    slope /= z_half
+    intercept -= slope * z_mid
     deep = slice(len(z) - max(len(z) // 50, 3), len(z))
-    excursion = float(np.median(d[deep] - line.intercept - line.slope * z[deep]))
-    noise = line.sigma or difference_noise(d)
+    excursion = float(np.median(d[deep] - intercept - slope * z[deep]))
+    noise = robust_std(df - intercept - slope * zf) or difference_noise(d)
     if abs(excursion) < 2 * CONTACT_SIGMAS * noise:
         return 1, excursion, noise           # no clear contact: nothing to decide here
     return (1 if excursion > 0 else -1), excursion, noise
@@ -487,6 +587,8 @@ def check_sweep(z, name, *, source=None) -> None:
         raise DataError(f"the {name} segment's z runs {wrong} the sample; an {name} must move "
                         f"{right} it (z is the extension toward the sample)", source=source)
     forward = direction * z
+    if not np.any(forward[1:] < forward[:-1]):
+        return                      # monotonic: no back-step at all
     back = np.maximum.accumulate(forward) - forward
     tolerance = max(10.0 * float(np.median(np.abs(np.diff(z)))), 0.01 * abs(travel))
     worst = int(np.argmax(back))
@@ -673,19 +775,23 @@ def prepare(curve, segment="approach", *, contact_z=None, flip_sign=False) -> Pr
 def prepare_with_companion(curve, segment="approach", *, contact_z=None,
                            require_force=False):
     """(prepared, companion): ``prepare(curve, segment, contact_z=contact_z)`` and the other
-    segment prepared with the contact point found for the first (None when the curve has
-    no other segment).  The same as two :func:`prepare` calls, with the reference sweep
-    checked once.  ``require_force``: DataError for a missing spring constant before the
-    companion is prepared (see :meth:`PreparedSegment.require_force`)."""
+    segment prepared with the same baseline and contact point (None when the curve has
+    no other segment), as :func:`prepare` of that segment with the same ``contact_z``
+    gives them; the reference sweep is checked and its baseline fitted once.
+    ``require_force``: DataError for a missing spring constant before the companion is
+    prepared (see :meth:`PreparedSegment.require_force`)."""
     seg = _segment(curve, segment)
     sweep = _reference_sweep(curve, False)
-    prepared = _prepared(curve, seg, _reference(sweep, contact_z))
+    reference = _reference(sweep, contact_z)
+    prepared = _prepared(curve, seg, reference)
     if require_force:
         prepared.require_force()
     other = curve.retract if segment == "approach" else curve.approach
     if other is None:
         return prepared, None
-    return prepared, _prepared(curve, other, _reference(sweep, prepared.contact_z))
+    # the same baseline and contact point, without detecting them again
+    shared = _Reference(reference.sign, reference.baseline, None, reference.contact_z)
+    return prepared, _prepared(curve, other, shared)
 
 
 def _segment(curve, segment):
