@@ -24,6 +24,8 @@ _LAZY = {
     "read_sweep": "afmid.frf",
     "fit_frf": "afmid.frf",
     "ModalModel": "afmid.frf",
+    "track_modes": "afmid.frf",
+    "plot_flipping": "afmid.frf",
 }
 
 __all__ = [

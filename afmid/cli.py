@@ -149,6 +149,100 @@ def _force_summary(row) -> str:
     return text
 
 
+def _cmd_frf(args) -> int:
+    from .export import prepare_outdir, write_json
+
+    stems = [_stem(path) for path in args.files]
+    protected = ["results.json", "tracking.csv", "flipping.png"] + [
+        f"{s}_{suffix}" for s in stems for suffix in ("model.json", "report.txt", "bode.png")]
+    outdir = prepare_outdir(args.output, protected, overwrite=args.overwrite)
+    models, labels, summary, failures = [], [], [], 0
+    for path, stem in zip(progress(args.files, "frf"), stems):
+        try:
+            frf, model = _fit_frf_file(path, args)
+        except AfmidError as exc:
+            print(f"afmid: {exc}", file=sys.stderr)
+            summary.append({"file": str(path), "error": str(exc)})
+            failures += 1
+            continue
+        failures += not model.converged
+        _write_frf_outputs(model, outdir, stem, args.overwrite)
+        print(_frf_summary(path, model))
+        models.append(model)
+        labels.append(_frf_label(frf, stem))
+        summary.append({"file": str(path), **model.to_dict(data=False)})
+    if len(models) > 1:
+        _write_tracking(models, labels, outdir)
+    write_json(outdir / "results.json", summary)
+    print(f"{len(models)} response(s) fitted, {failures} failed or not converged; "
+          f"results in {outdir}")
+    return EXIT_DATA if failures else EXIT_OK
+
+
+def _fit_frf_file(path, args):
+    """A measured FRF file, or a time record (t, u, y) estimated into one first."""
+    from .errors import DataError
+    from .frf import fit_frf, read_sweep
+    from .io import read_frf
+
+    try:
+        frf = read_frf(path)
+    except DataError as frf_error:
+        try:
+            frf = read_sweep(path).estimate_frf()
+        except DataError:
+            raise frf_error from None
+    return frf, fit_frf(frf, n_modes=args.modes, band=args.band, delay=args.delay)
+
+
+def _write_frf_outputs(model, outdir, stem, overwrite):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .export import atomic_write_text
+    from .fitting import save
+
+    save(model, outdir / f"{stem}_model.json", overwrite=overwrite)
+    atomic_write_text(outdir / f"{stem}_report.txt", model.report() + "\n")
+    axes = model.plot()
+    _save_figure(axes[0].figure, outdir / f"{stem}_bode.png")
+    plt.close(axes[0].figure)
+
+
+def _write_tracking(models, labels, outdir):
+    import matplotlib.pyplot as plt
+
+    from .export import atomic_write_text
+    from .frf import plot_flipping, track_modes
+
+    table = track_modes(models, labels)
+    atomic_write_text(outdir / "tracking.csv", table.to_csv(index=False))
+    axes = plot_flipping(models, labels, table=table)
+    _save_figure(axes[0].figure, outdir / "flipping.png")
+    plt.close(axes[0].figure)
+
+
+def _frf_label(frf, stem):
+    """The set-point in the file header when there is one (what a tracking plot wants
+    on its axis), else the file name."""
+    header = frf.meta.get("header") or {}
+    for key, value in header.items():
+        if key.lower().replace("-", "").replace(" ", "") in ("setpoint", "setpointforce"):
+            return str(value)
+    return stem
+
+
+def _frf_summary(path, model) -> str:
+    status = "" if model.converged else "  NOT CONVERGED"
+    modes = ", ".join(f"{r.freq_hz:.5g} Hz (zeta {r.zeta:.3g})"
+                      for r in model.modes.itertuples() if r.in_band)
+    return (f"{path}: {model.structure.pole_pairs} mode(s) [{modes}], "
+            f"{model.structure.zero_pairs} zero pair(s), DC gain {model.dc_gain:.4g}, "
+            f"delay {model.delay * 1e6:.3g} us{status}")
+
+
 def _pairs(text, *, numbers=False):
     """'t=0,u=Command' -> {'t': 0, 'u': 'Command'} (None when not given)."""
     if not text:
@@ -211,7 +305,31 @@ def build_parser() -> argparse.ArgumentParser:
                        "fit the rest, rewrite results.json")
     _add_output(force, required=True)
     force.set_defaults(run=_cmd_force)
+
+    frf = sub.add_parser("frf", help="identify modes, zeros and delay from frequency responses",
+                         description="Fit a modal model (poles, zeros, DC gain, delay) to each "
+                         "FRF file (or time record t,u,y, estimated first); writes per file "
+                         "the model (JSON, loadable with afmid.load), a report and a Bode "
+                         "figure, and for several files the mode tracking table and plot.")
+    frf.add_argument("files", nargs="+", metavar="FILE")
+    frf.add_argument("--modes", type=int, metavar="N",
+                     help="number of complex pole pairs (default: chosen automatically)")
+    frf.add_argument("--band", type=float, nargs=2, metavar=("LO", "HI"),
+                     help="frequency band to fit, Hz")
+    frf.add_argument("--delay", default="auto", type=_delay_argument, metavar="auto|0|SECONDS",
+                     help="loop delay: estimated (auto, the default), none (0) or fixed")
+    _add_output(frf, required=True)
+    frf.set_defaults(run=_cmd_frf)
     return parser
+
+
+def _delay_argument(text):
+    if text.lower() == "auto":
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected auto, 0 or seconds, got {text!r}") from None
 
 
 def _add_output(parser, *, required: bool) -> None:

@@ -33,8 +33,9 @@ from .rational import TWO_PI, Structure
 from .vectfit import fit_residues, starting_poles, vector_fit
 
 # Zeros above this multiple of the band's top frequency only shape the phase in
-# band like a delay does; they are left to the delay parameter.
-ZERO_KEEP_FACTOR = 2.0
+# band like a delay does; they are left to the delay parameter.  Those between the
+# band and this limit are kept for pruning to judge (their phase handed to the delay).
+ZERO_KEEP_FACTOR = 3.0
 MIN_POINTS_PER_PARAMETER = 3
 # Pole frequencies and damping ratios are fitted as logarithms; one that underflowed
 # to zero restarts from here.
@@ -233,6 +234,8 @@ def modal_start(data, fit, delay, *, pole_pairs=None):
     poles = fit.poles * w0
     zeros = fit.zeros() * w0
     zeros = zeros[np.abs(zeros) <= ZERO_KEEP_FACTOR * TWO_PI * data.freq[-1]]
+    # a physical response is proper: no more zeros than poles (the highest go first)
+    zeros = zeros[np.argsort(np.abs(zeros))][:len(poles) + np.count_nonzero(poles.imag != 0)]
     pairs, real_poles = _factors(poles, stable=True)
     if pole_pairs is not None:
         pairs, real_poles = _join_real_poles(pairs, real_poles, pole_pairs)
@@ -374,11 +377,38 @@ def removals(candidate, data, *, keep_pole_pairs=False):
     for _, drop, label in options:
         kept = {k: np.delete(v, [i for kk, i in drop if kk == k], axis=0)
                 for k, v in pieces.items()}
+        if _n_zeros(kept) > _n_poles(kept):
+            continue                    # improper: no physical response looks like it
         new_structure, new_theta = Structure.join(gain, delay, kept["pole_pairs"],
                                                   kept["real_poles"], kept["zero_pairs"],
                                                   kept["real_zeros"])
-        out.append((label, new_structure, new_theta))
+        starts = [new_theta]
+        shift = sum(_delay_equivalent(kind, pieces[kind][i], data) for kind, i in drop)
+        if shift and candidate.fit_delay:   # also start with its phase handed to the delay
+            shifted = new_theta.copy()
+            shifted[1] += shift
+            starts.append(shifted)
+        out.append((label, new_structure, starts))
     return out
+
+
+def _n_poles(pieces):
+    return 2 * len(pieces["pole_pairs"]) + len(pieces["real_poles"])
+
+
+def _n_zeros(pieces):
+    return 2 * len(pieces["zero_pairs"]) + len(pieces["real_zeros"])
+
+
+def _delay_equivalent(kind, value, data):
+    """The low-frequency group delay of a factor above the band, which the delay takes
+    over when the factor is dropped (2 zeta / w for a pole pair, 1 / (2 pi f) for a
+    real pole, the negative for zeros); 0 for a factor in the band."""
+    freq, zeta = (value[0], value[1]) if np.ndim(value) else (value, 0.5)
+    if abs(freq) <= data.freq[-1]:
+        return 0.0
+    delay = 2.0 * zeta / (TWO_PI * freq)
+    return delay if kind in ("pole_pairs", "real_poles") else -delay
 
 
 def _far_from_band(freq, data, factor=100.0):
@@ -409,6 +439,19 @@ def _dipoles(pole_freqs, zero_freqs, ratio=1.5):
     return pairs
 
 
+def _best_trial(data, structure, starts, fit_delay, max_nfev, kind):
+    """The best of short refinements of ``structure`` from each start (gain refitted)."""
+    best, best_score = None, np.inf
+    for theta in starts:
+        theta = theta.copy()
+        theta[0] = best_gain(data, structure, theta)
+        trial = refine(data, structure, theta, fit_delay=fit_delay, max_nfev=max_nfev)
+        trial_score = score(trial, data, kind)
+        if trial_score < best_score:
+            best, best_score = trial, trial_score
+    return best, best_score
+
+
 def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
           trial_nfev=TRIAL_NFEV):
     """Drop elements while the information criterion improves (weakest first)."""
@@ -417,12 +460,10 @@ def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
     while True:
         improved = False
         failures = 0
-        for label, structure, theta in removals(candidate, data, keep_pole_pairs=keep_pole_pairs):
-            theta = theta.copy()
-            theta[0] = best_gain(data, structure, theta)
-            trial = refine(data, structure, theta, fit_delay=candidate.fit_delay,
-                           max_nfev=trial_nfev)
-            trial_score = score(trial, data, kind)
+        for label, structure, starts in removals(candidate, data,
+                                                 keep_pole_pairs=keep_pole_pairs):
+            trial, trial_score = _best_trial(data, structure, starts, candidate.fit_delay,
+                                             trial_nfev, kind)
             log.append({"dropped": label, "criterion": trial_score, "accepted": trial_score < best})
             if trial_score < best:
                 candidate, best, improved = trial, trial_score, True
@@ -444,10 +485,8 @@ def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV):
         accepted = None
         for label, extra_zero in (("pole pair", False), ("pole and zero pairs", True)):
             structure, theta = _with_pair(candidate, f, extra_zero)
-            theta[0] = best_gain(data, structure, theta)
-            trial = refine(data, structure, theta, fit_delay=candidate.fit_delay,
-                           max_nfev=trial_nfev)
-            trial_score = score(trial, data, kind)
+            trial, trial_score = _best_trial(data, structure, [theta], candidate.fit_delay,
+                                             trial_nfev, kind)
             kept = _near_band(trial.theta[2 * trial.structure.pole_pairs], data)
             log.append({"added": f"{label} at {f:.6g} Hz", "criterion": trial_score,
                         "accepted": kept and trial_score < best})

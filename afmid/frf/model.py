@@ -89,7 +89,7 @@ class ModalModel(FitResult):
             f, sf = self._value(f"mode{i}_freq")
             z, sz = self._value(f"mode{i}_zeta")
             rows.append({"mode": i, "freq_hz": f, "zeta": z, "freq_hz_stderr": sf,
-                         "zeta_stderr": sz, "q_factor": 1.0 / (2.0 * z),
+                         "zeta_stderr": sz, "q_factor": 1.0 / (2.0 * z) if z > 0 else np.inf,
                          "in_band": self._in_band(f)})
         return pd.DataFrame(rows, columns=["mode", "freq_hz", "zeta", "freq_hz_stderr",
                                            "zeta_stderr", "q_factor", "in_band"])
