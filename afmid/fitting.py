@@ -345,7 +345,8 @@ def least_squares_fit(residual, jacobian, specs, *, source=None, what="fit",
     outcome_warnings = []
     if check:
         _check_solution(solution, chi_square, source, what)
-    values = si(solution.x)
+    with np.errstate(over="ignore"):
+        values = si(solution.x)
     dof = max(n_data - len(varied), 1)
     with np.errstate(all="ignore"):
         J_si = solution.jac / derivative(solution.x)

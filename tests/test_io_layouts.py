@@ -313,3 +313,12 @@ def test_explicit_columns_comment_wins_over_key_value_line(write):
     trace = afmid.read_creep(write("c.txt", text))
     assert trace.meta["columns"]["u"]["column"] == "u (V)"
     assert trace.meta["header"]["Scan rate (Hz)"] == "0.5"
+
+
+def test_long_table_without_final_newline_keeps_last_row_once(tmp_path):
+    # runs of >= 50 rows go through the C parser; the last line has no newline
+    rows = "\n".join(f"{f:.6g},{1.0 / f:.6g},0" for f in range(1, 81))
+    path = tmp_path / "no_newline.csv"
+    path.write_text("frequency (Hz),real,imag\n" + rows)
+    frf = afmid.read_frf(path)
+    assert len(frf) == 80 and frf.freq[-1] == 80.0

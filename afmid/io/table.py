@@ -350,6 +350,8 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
         if stripped[0] in _NUMBER_CHARS:
             end = _run_end(text, line_offset)
             n_lines = text.count("\n", line_offset, end)
+            if end == len(text) and not text.endswith("\n"):
+                n_lines += 1        # the last line of a file without a final newline
             data = (_fast_rows(text[line_offset:end], delimiter, decimal)
                     if n_lines >= _FAST_MIN_ROWS else None)
             if data is not None and (not chunks or data.shape[1] == ncols):
