@@ -30,7 +30,8 @@ from .errors import FitError
 from .export import jsonable, write_json
 from .plotting import get_axes
 
-__all__ = ["ParameterSpec", "LeastSquaresOutcome", "least_squares_fit", "covariance_from_jacobian",
+__all__ = ["ParameterSpec", "LeastSquaresOutcome", "least_squares_fit",
+           "damped_gauss_newton_fit", "covariance_from_jacobian",
            "covariance_from_perturbations", "autocorrelation_inflation",
            "stderr_from_covariance", "build_parameters", "propagate_derived",
            "check_finite_parameters", "FitResult"]
@@ -366,6 +367,97 @@ def least_squares_fit(residual, jacobian, specs, *, source=None, what="fit",
                                nfev=int(solution.nfev), message=str(solution.message),
                                units={s.name: s.unit for s in specs},
                                warnings=outcome_warnings, status=int(solution.status))
+
+
+def damped_gauss_newton_fit(evaluate, specs, *, source=None, what="fit", max_nfev=200,
+                            ftol=1e-9, xtol=1e-9):
+    """Levenberg-Marquardt on the normal equations, for unbounded smooth problems.
+
+    ``evaluate(values)`` returns (residual, jacobian) at the SI values of every spec
+    (one call: they usually share most of the work).  The same optimiser variables
+    as :func:`least_squares_fit`; the normal equations of the column-scaled Jacobian
+    are a few small BLAS products per step, several times cheaper than MINPACK's QR
+    for tall problems.  ``status`` 0 in the outcome: the evaluation limit was hit.
+    """
+    specs = list(specs)
+    varied = np.array([i for i, s in enumerate(specs) if s.vary], int)
+    if len(varied) == 0:
+        raise FitError(f"the {what} has no free parameter", source=source)
+    to_si, derivative = _internal_map(specs, varied)
+    x = np.array([specs[i].to_internal(specs[i].value) for i in varied], float)
+    with np.errstate(all="ignore"):
+        r, J = _evaluate_internal(evaluate, to_si, derivative, x, varied)
+        if not (np.all(np.isfinite(r)) and np.all(np.isfinite(J))):
+            raise FitError(f"the {what} cannot start: non-finite residuals", source=source)
+        x, r, J, nfev, status = _marquardt_loop(evaluate, to_si, derivative, varied, x, r, J,
+                                                max_nfev, ftol, xtol)
+        values = to_si(x)
+        J_si = J / derivative(x)
+    chi_square = float(r @ r)
+    covariance = covariance_from_jacobian(J_si, chi_square / max(len(r) - len(varied), 1))
+    return LeastSquaresOutcome(specs=specs, values=values, covariance=covariance, residual=r,
+                               chi_square=chi_square, n_points=len(r), n_varys=len(varied),
+                               nfev=nfev, message=_MARQUARDT_MESSAGES[status],
+                               units={s.name: s.unit for s in specs}, status=status)
+
+
+_MARQUARDT_MESSAGES = {0: "the maximum number of evaluations was reached",
+                       1: "the chi-square stopped decreasing (ftol)",
+                       2: "the step became negligible (xtol)"}
+
+
+def _internal_map(specs, varied):
+    base = np.array([s.value for s in specs], float)
+    step = np.array([specs[i].step for i in varied])
+    offset = np.array([specs[i].offset for i in varied])
+    log = np.array([specs[i].log for i in varied])
+
+    def to_si(x):
+        values = base.copy()
+        values[varied] = np.where(log, step * np.exp(np.where(log, x, 0.0)), offset + step * x)
+        return values
+
+    def derivative(x):
+        return np.where(log, step * np.exp(np.where(log, x, 0.0)), step)
+
+    return to_si, derivative
+
+
+def _evaluate_internal(evaluate, to_si, derivative, x, varied):
+    r, J = evaluate(to_si(x))
+    return np.asarray(r, float), np.asarray(J, float)[:, varied] * derivative(x)
+
+
+def _marquardt_loop(evaluate, to_si, derivative, varied, x, r, J, max_nfev, ftol, xtol):
+    """Damped Gauss-Newton steps; returns (x, r, J, evaluations, status)."""
+    chi, damping, nfev = float(r @ r), 1e-3, 1
+    while nfev < max_nfev:
+        norms = np.linalg.norm(J, axis=0)
+        norms[norms == 0] = 1.0
+        A = J / norms
+        gram, gradient = A.T @ A, A.T @ r
+        try:
+            step = -np.linalg.solve(gram + damping * np.eye(len(x)), gradient) / norms
+        except np.linalg.LinAlgError:
+            damping *= 10.0
+            continue
+        trial_r, trial_J = _evaluate_internal(evaluate, to_si, derivative, x + step, varied)
+        nfev += 1
+        trial_chi = float(trial_r @ trial_r)
+        if np.isfinite(trial_chi) and np.all(np.isfinite(trial_J)) and trial_chi <= chi:
+            small_step = np.all(np.abs(step) <= xtol * (xtol + np.abs(x)))
+            x, r, J = x + step, trial_r, trial_J
+            drop, chi = chi - trial_chi, trial_chi
+            damping = max(damping / 10.0, 1e-12)
+            if drop <= ftol * chi:
+                return x, r, J, nfev, 1
+            if small_step:
+                return x, r, J, nfev, 2
+        else:
+            damping *= 10.0
+            if damping > 1e12:
+                return x, r, J, nfev, 2
+    return x, r, J, nfev, 0
 
 
 def _inside(x0, bounds):

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from afmid.errors import DataError, FitError
-from afmid.fitting import ParameterSpec, least_squares_fit
+from afmid.fitting import ParameterSpec, damped_gauss_newton_fit
 
 from . import rational
 from .estimate import coherence_noise_std
@@ -43,6 +43,8 @@ MIN_POLE_VALUE = 1e-9
 # Evaluations allowed to a trial structure (pruning, growing): a trial that helps
 # converges in a handful; one that does not is dropped rather than polished.
 TRIAL_NFEV = 15
+# Pruning tries elements outside the band before those inside (rank offset).
+OUTSIDE_RANK = 1e12
 
 
 @dataclass(frozen=True)
@@ -234,13 +236,12 @@ def modal_start(data, fit, delay, *, pole_pairs=None):
     poles = fit.poles * w0
     zeros = fit.zeros() * w0
     zeros = zeros[np.abs(zeros) <= ZERO_KEEP_FACTOR * TWO_PI * data.freq[-1]]
-    # a physical response is proper: no more zeros than poles (the highest go first)
-    zeros = zeros[np.argsort(np.abs(zeros))][:len(poles) + np.count_nonzero(poles.imag != 0)]
     pairs, real_poles = _factors(poles, stable=True)
     if pole_pairs is not None:
         pairs, real_poles = _join_real_poles(pairs, real_poles, pole_pairs)
     pole_pairs = pairs
-    zero_pairs, real_zeros = _factors(zeros, stable=False)
+    zero_pairs, real_zeros = _proper(*_factors(zeros, stable=False),
+                                     2 * len(pole_pairs) + len(real_poles))
     structure, theta = Structure.join(1.0, delay, pole_pairs, real_poles, zero_pairs, real_zeros)
     theta[0] = best_gain(data, structure, theta)
     return structure, theta
@@ -259,6 +260,20 @@ def _factors(values, *, stable):
         zeta = -v.real / w
         pairs.append((w / TWO_PI, max(zeta, 1e-7) if stable else zeta))
     return pairs, reals
+
+
+def _proper(pairs, reals, n_poles):
+    """Zero factors without the highest ones beyond the number of poles: a physical
+    response is proper."""
+    factors = sorted([(f, "pair", (f, z)) for f, z in pairs] + [(abs(f), "real", f)
+                                                               for f in reals])
+    kept_pairs, kept_reals, order = [], [], 0
+    for _, kind, value in factors:
+        order += 2 if kind == "pair" else 1
+        if order > n_poles:
+            break
+        (kept_pairs if kind == "pair" else kept_reals).append(value)
+    return kept_pairs, kept_reals
 
 
 def _join_real_poles(pairs, reals, wanted):
@@ -315,19 +330,15 @@ def refine(data, structure, theta, *, fit_delay=True, max_nfev=200):
     """Maximum-likelihood refinement of every modal parameter (and the delay)."""
     root_two_over_sigma = np.sqrt(2.0) / data.sigma
 
-    def residual(values):
-        r = (rational.response(structure, values, data.freq) - data.h) * root_two_over_sigma
-        return np.concatenate([r.real, r.imag])
-
-    def jacobian(values):
+    def evaluate(values):
         h, gradient = rational.log_response_gradient(structure, values, data.freq)
+        r = (h - data.h) * root_two_over_sigma
         j = (h * root_two_over_sigma)[:, None] * gradient
-        return np.vstack([j.real, j.imag])
+        return np.concatenate([r.real, r.imag]), np.concatenate([j.real, j.imag])
 
     specs = specs_for(structure, theta, data, fit_delay=fit_delay)
-    outcome = least_squares_fit(residual, jacobian, specs, source=data.source,
-                                what="modal FRF fit", max_nfev=max_nfev, check=False,
-                                x_scale="jac")
+    outcome = damped_gauss_newton_fit(evaluate, specs, source=data.source,
+                                      what="modal FRF fit", max_nfev=max_nfev)
     return Candidate(structure, np.asarray(outcome.values, float), outcome.chi_square,
                      outcome, fit_delay)
 
@@ -348,12 +359,15 @@ def removals(candidate, data, *, keep_pole_pairs=False):
     names = structure.names()
 
     def weakness(name):
-        """Elements far outside the band first (ran away: worth nothing), then by
-        relative stderr (an undetermined one counts as 1e6)."""
+        """Elements far outside the band first (ran away: worth nothing), then the
+        others outside it, then those inside; each group by relative stderr (an
+        undetermined one counts as 1e6)."""
         p = params[name]
         if _far_from_band(abs(p.value), data):
             return np.inf
-        return 1e6 if p.stderr is None or p.value == 0 else abs(p.stderr / p.value)
+        relative = 1e6 if p.stderr is None or p.value == 0 else abs(p.stderr / p.value)
+        inside = data.freq[0] <= abs(p.value) <= data.freq[-1]
+        return relative if inside else OUTSIDE_RANK + relative
 
     elements = ([("pole_pairs", i, f"mode{i + 1}_freq") for i in range(len(pp))]
                 + [("real_poles", i, f"real_pole{i + 1}_freq") for i in range(len(rp))]
@@ -374,7 +388,7 @@ def removals(candidate, data, *, keep_pole_pairs=False):
                             [(pole_kind, i), (zero_kind, j)], label))
     options.sort(key=lambda item: -item[0])
     out = []
-    for _, drop, label in options:
+    for rank, drop, label in options:
         kept = {k: np.delete(v, [i for kk, i in drop if kk == k], axis=0)
                 for k, v in pieces.items()}
         if _n_zeros(kept) > _n_poles(kept):
@@ -388,7 +402,7 @@ def removals(candidate, data, *, keep_pole_pairs=False):
             shifted = new_theta.copy()
             shifted[1] += shift
             starts.append(shifted)
-        out.append((label, new_structure, starts))
+        out.append((label, new_structure, starts, rank >= OUTSIDE_RANK))
     return out
 
 
@@ -454,21 +468,22 @@ def _best_trial(data, structure, starts, fit_delay, max_nfev, kind):
 
 def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
           trial_nfev=TRIAL_NFEV):
-    """Drop elements while the information criterion improves (weakest first)."""
+    """Drop elements while the information criterion improves: every element outside
+    the band, then the weakest inside until ``max_failures`` trials did not help."""
     best = score(candidate, data, kind)
     log = []
     while True:
         improved = False
         failures = 0
-        for label, structure, starts in removals(candidate, data,
-                                                 keep_pole_pairs=keep_pole_pairs):
+        for label, structure, starts, outside in removals(candidate, data,
+                                                          keep_pole_pairs=keep_pole_pairs):
             trial, trial_score = _best_trial(data, structure, starts, candidate.fit_delay,
                                              trial_nfev, kind)
             log.append({"dropped": label, "criterion": trial_score, "accepted": trial_score < best})
             if trial_score < best:
                 candidate, best, improved = trial, trial_score, True
                 break
-            failures += 1
+            failures += not outside     # every element outside the band gets its trial
             if failures >= max_failures:
                 break
         if not improved:

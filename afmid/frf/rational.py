@@ -105,50 +105,51 @@ def _real_factors(s, freqs):
 
 def response(structure, theta, freq):
     """H(j 2 pi f) of the model at frequencies ``freq`` (Hz)."""
-    s = 1j * TWO_PI * np.asarray(freq, float)
-    gain, delay = theta[0], theta[1]
-    shape = np.ones(len(s), complex)
-    _, _, pp, rp, zp, rz = structure.split(theta)
-    for sign, (q, _) in zip((-1, -1, 1, 1), (_pair_factors(s, pp), _real_factors(s, rp),
-                                             _pair_factors(s, zp), _real_factors(s, rz))):
-        if len(q):
-            product = np.prod(q, axis=0)
-            shape = shape / product if sign < 0 else shape * product
-    return gain * np.exp(-s * delay) * shape
+    return _evaluate(structure, theta, freq, gradient=False)[0]
 
 
 def log_response_gradient(structure, theta, freq):
     """(H, G) with G[:, k] = d ln H / d theta_k, shape (len(freq), n_params)."""
+    return _evaluate(structure, theta, freq, gradient=True)
+
+
+def _evaluate(structure, theta, freq, *, gradient):
+    """H and, when asked, d ln H / d theta, from one pass over the factors."""
     s = 1j * TWO_PI * np.asarray(freq, float)
-    h = response(structure, theta, freq)
-    gain = theta[0]
-    _, _, pp, rp, zp, rz = structure.split(theta)
-    columns = [np.full(len(s), 1.0 / gain if gain != 0 else 0.0, complex), -s]
-    columns += _pair_columns(s, pp, -1.0)
-    columns += _real_columns(s, rp, -1.0)
-    columns += _pair_columns(s, zp, 1.0)
-    columns += _real_columns(s, rz, 1.0)
-    return h, np.column_stack(columns)
+    theta = np.asarray(theta, float)
+    gain, delay, pp, rp, zp, rz = structure.split(theta)
+    # rows of the transpose: each factor's derivatives are contiguous arrays
+    G = np.empty((structure.n_params, len(s)), complex) if gradient else None
+    shape = np.ones(len(s), complex)
+    column = 2
+    for sign, values, paired in ((-1.0, pp, True), (-1.0, rp, False),
+                                 (1.0, zp, True), (1.0, rz, False)):
+        if len(values) == 0:
+            continue
+        q, x = _pair_factors(s, values) if paired else _real_factors(s, values)
+        product = np.prod(q, axis=0)
+        shape = shape / product if sign < 0 else shape * product
+        if gradient:
+            column = _fill_columns(G, column, sign, values, q, x, paired)
+    h = gain * np.exp(-s * delay) * shape
+    if gradient:
+        G[0] = 1.0 / gain if gain != 0 else 0.0
+        G[1] = -s
+        G = G.T
+    return h, G
 
 
-def _pair_columns(s, pairs, sign):
-    """d ln Q / df and d ln Q / d zeta of every pair, interleaved, times sign."""
-    if len(pairs) == 0:
-        return []
-    q, x = _pair_factors(s, pairs)
-    d_freq = -(2.0 * pairs[:, 1:2] * x + 2.0 * x * x) / pairs[:, :1] / q
-    d_zeta = 2.0 * x / q
-    out = []
-    for i in range(len(pairs)):
-        out += [sign * d_freq[i], sign * d_zeta[i]]
-    return out
-
-
-def _real_columns(s, freqs, sign):
-    if len(freqs) == 0:
-        return []
-    q, x = _real_factors(s, freqs)
-    return list(sign * (-x / freqs[:, None]) / q)
+def _fill_columns(G, row, sign, values, q, x, paired):
+    """d ln Q/d theta of each factor into rows of G (the transposed gradient) from
+    ``row`` on; returns the next row."""
+    if paired:
+        freq, zeta = values[:, :1], values[:, 1:2]
+        n = len(values)
+        G[row:row + 2 * n:2] = sign * -(2.0 * zeta * x + 2.0 * x * x) / freq / q
+        G[row + 1:row + 2 * n:2] = sign * 2.0 * x / q
+        return row + 2 * n
+    G[row:row + len(values)] = sign * (-x / values[:, None]) / q
+    return row + len(values)
 
 
 def roots(structure, theta):
