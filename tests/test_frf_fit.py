@@ -211,3 +211,18 @@ def test_real_nanonis_sweep_against_instrument_fit():
     # the instrument's own fit: f_res 30281.52 Hz, Q 1161
     assert abs(mode["freq_hz"] - float(header["f_res (Hz)"])) < 1.0
     assert abs(mode["q_factor"] / float(header["Q"]) - 1) < 0.1
+
+
+def test_analytic_gradient_matches_finite_differences():
+    from afmid.frf.rational import log_response_gradient
+    structure, theta = Structure.join(0.3, 1e-5, [(380.0, 0.003), (4500.0, 0.1)], [3000.0],
+                                      [(400.0, -0.004)], [-9000.0])
+    freq = np.geomspace(50.0, 2e4, 300)
+    h, gradient = log_response_gradient(structure, theta, freq)
+    for k in range(len(theta)):
+        step = 1e-6 * max(abs(theta[k]), 1e-9)
+        shifted = theta.copy()
+        shifted[k] += step
+        numeric = (np.log(response(structure, shifted, freq)) - np.log(h)) / step
+        np.testing.assert_allclose(gradient[:, k], numeric, rtol=1e-3,
+                                   atol=1e-6 * np.abs(gradient[:, k]).max())
