@@ -13,7 +13,11 @@ the project's own environment stays clean::
                                                              # prints afmid's column only
 
 What is measured, on one core (OMP/OpenBLAS/MKL threads set to 1 before numpy is
-imported, and the process pinned to one CPU where the OS allows it):
+imported, and the process pinned to one CPU where the OS allows it).  The thread
+setting matters beyond fairness: on a machine shared with other jobs, OpenBLAS's
+thread pool oversubscribes the cores and makes every small LAPACK call (solve, SVD
+of a 2-column Jacobian, as both tools make thousands of) 50-100x slower.  Both afmid
+and nanite then run on one thread, which is what "one core" means here:
 
 * ``fit``: afmid.fit_contact(curve, 'hertz', ...) on a curve already in memory (this
   one call includes afmid's own preprocessing: baseline offset and tilt, contact-point
@@ -188,7 +192,7 @@ def run_case(name, curves, R, *, raw_nanite=None, path=None, truth=None):
     ok = [i for i, f in enumerate(fits) if not isinstance(f, Exception)]
     e_afmid = np.full(n, np.nan)
     for i in ok:
-        e_afmid[i] = fits[i].params["youngs_modulus"].value
+        e_afmid[i] = fits[i].values["youngs_modulus"]      # no lmfit Parameters needed
     t_fit_a = best_of(lambda _: afmid_fit_all(curves, R), REPEAT_FIT) / n
 
     misfit = sum(any("shallower half" in w for w in getattr(fits[i], "warnings", ()))

@@ -241,6 +241,20 @@ def test_result_round_trips_through_json(tmp_path):
     assert FitResult.from_dict(compact).params["E_star"].value == result.params["E_star"].value
 
 
+def test_values_and_stderr_match_the_lazily_built_parameters():
+    _, curve = simulated("dmt", w=W, hamaker=1e-19)
+    result = fit_contact(curve, "dmt", tip_radius=R, poisson=0.5)
+    values, stderr = result.values, result.stderr          # no lmfit needed for these
+    assert isinstance(result._params, force_fit._LazyParameters)
+    params = result.params
+    assert list(values) == list(params) == ["E_star", "youngs_modulus", "work_of_adhesion",
+                                            "contact_point"]
+    for name, p in params.items():
+        assert values[name] == p.value and stderr[name] == p.stderr
+    assert params["E_star"].correl and result.params is params        # built once
+    assert result.values == values and result.contact_point == values["contact_point"]
+
+
 def test_maugis_result_keeps_its_profile_through_json():
     _, curve = simulated("maugis", k=1.0, noise=0.1e-9, w=W, lam=0.8, hamaker=1e-19)
     result = fit_contact(curve, "maugis", tip_radius=R)

@@ -33,9 +33,10 @@ def _result_row(path, index, curve, fit, stiffness) -> dict:
     for key in ("position_x", "position_y", "grid_index_x", "grid_index_y"):
         if curve.meta.get(key) is not None:
             row[key] = curve.meta[key]
-    for name, param in fit.params.items():
-        row[name] = param.value
-        row[f"{name}_stderr"] = param.stderr
+    stderr = fit.stderr         # values and stderr without building lmfit Parameters
+    for name, value in fit.values.items():
+        row[name] = value
+        row[f"{name}_stderr"] = stderr[name]
     row["adhesion_force"] = fit.adhesion_force
     row["pull_off_force"] = fit.pull_off.force if fit.pull_off else None
     for segment, result in (stiffness or {}).items():

@@ -44,6 +44,7 @@ warns that the range can matter 100x more than the noise.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -52,7 +53,7 @@ from scipy.special import expit
 from ..errors import DataError, FitError
 from ..fitting import (FitResult, LeastSquaresOutcome, ParameterSpec, autocorrelation_inflation,
                        build_parameters, covariance_from_jacobian, least_squares_fit,
-                       propagate_derived)
+                       propagate_derived, stderr_from_covariance)
 from ..models.contact import (MODELS, ContactLaw, cone_force, contact_stiffness, hertz_force,
                               jkr_branch, maugis_dimensionless,
                               maugis_dimensionless_stiffness, maugis_scales, pull_off_force,
@@ -172,9 +173,13 @@ class _PowerLaw:
         return 0.0
 
     def evaluate(self, p, delta):
-        g = self.unit_force(delta)
-        positive = np.where(delta > 0, delta, 1.0)
-        slope = np.where(delta > 0, self.exponent * g / positive, 0.0)   # g ~ delta^n
+        """F, dF/d delta and dF/d p at ``delta``: g = c delta^n (the same law as
+        :meth:`unit_force`, with c taken from it) and its slope n c delta^(n - 1), both
+        from one power delta^(n - 1) (zero for delta <= 0)."""
+        positive = np.maximum(delta, 0.0)
+        power = np.sqrt(positive) if self.exponent == 1.5 else positive     # delta^(n - 1)
+        g = self.coefficient * positive * power
+        slope = (self.exponent * self.coefficient) * power
         return p[0] * g + self.load_offset(p), p[0] * slope, self.columns(g)
 
     def linear_start(self, z, d, k, noise):
@@ -209,7 +214,8 @@ class _PowerLaw:
         u_fold = F0/k: points beyond (``beyond``) have no contact equilibrium and are held
         at the end of the branch (see :class:`_Problem`)."""
         delta = self._solve_power_law(p, u, k, self._last)
-        self._last = delta
+        # a trial the optimiser rejects as non-finite must not poison the next start
+        self._last = delta if math.isfinite(float(delta[-1] + delta[0])) else None
         if self.model != "dmt":
             return delta, np.zeros(len(u), bool), -np.inf
         fold = self.load_offset(p) / k
@@ -232,12 +238,24 @@ class _PowerLaw:
             ratio = target / alpha
             delta = np.minimum(target, np.cbrt(ratio * ratio) if n == 1.5 else np.sqrt(ratio))
         tolerance = 1e-13 * max(float(np.max(target, initial=0.0)), 1e-300)
+        # Newton's error contracts as e' = h''/(2 h') e^2: once the next correction is
+        # predicted below the tolerance (twice over, h'' taken where the step ends), the
+        # step just taken is the last one needed
+        curvature = alpha * (0.75 if n == 1.5 else 2.0)        # h'' times delta^(2 - n)
         for _ in range(60):
             power = np.sqrt(delta) if n == 1.5 else delta        # delta^(n - 1)
-            step = (delta + alpha * delta * power - target) / (1.0 + n * alpha * power)
+            slope = 1.0 + (n * alpha) * power                     # h'
+            step = (delta * (1.0 + alpha * power) - target) / slope
             delta = np.maximum(delta - step, 0.0)
-            if float(np.max(np.abs(step), initial=0.0)) <= tolerance:
+            largest = float(np.max(np.abs(step), initial=0.0))
+            if largest <= tolerance:
                 break
+            if largest <= 1e7 * tolerance:      # near enough for the prediction to pass
+                ends = np.sqrt(delta) if n == 1.5 else np.ones_like(delta)
+                with np.errstate(divide="ignore"):
+                    predicted = np.max(step * step * curvature / (ends * slope), initial=0.0)
+                if 2.0 * predicted <= tolerance:
+                    break
         out = u.copy() if self.model != "dmt" else np.zeros_like(u)
         out[inside] = delta
         return out
@@ -585,95 +603,185 @@ def _levenberg_marquardt(problem, specs, *, tolerance=0.01, max_iterations=40):
     one equilibrium solve and the analytic Jacobian: far less than a general solver's
     bookkeeping.  Where the model misses the data (real curves) Gauss-Newton converges
     only linearly, each step a near-constant fraction rho of the last one along the same
-    direction; the step is then stretched by 1/(1 - rho) (Aitken), kept only when it
-    lowers the chi-square more than the plain step would have to.  Convergence: no
-    parameter moves by more than ``tolerance`` of its own standard error.  The outcome
-    is what :func:`~afmid.fitting.least_squares_fit` returns (covariance from the
-    Jacobian, scaled by the reduced chi-square); None sends the caller to that general
-    solver.
+    direction; the step is then stretched by 1/(1 - rho) (Aitken, :func:`_stretched`),
+    kept only when it lowers the chi-square more than the plain step would have to.
+    Convergence: no parameter moves by more than ``tolerance`` of its own standard
+    error.  The outcome is what :func:`~afmid.fitting.least_squares_fit` returns
+    (covariance from the Jacobian, scaled by the reduced chi-square); None sends the
+    caller to that general solver.
     """
-    varied = [i for i, sp in enumerate(specs) if sp.vary]
-    chosen = [specs[i] for i in varied]
-    if any(np.isfinite(sp.min) or np.isfinite(sp.max) for sp in chosen if not sp.log) or \
-            any(np.isfinite(sp.max) or sp.min > 0 for sp in chosen if sp.log):
-        return None                     # bounded: the general solver handles bounds
-    values = np.array([sp.value for sp in specs], float)
-    x = np.array([sp.to_internal(sp.value) for sp in chosen], float)
-    dof = max(problem.n_points - len(varied), 1)
-
-    def si(x):
-        out = values.copy()
-        out[varied] = [sp.to_si(v) for sp, v in zip(chosen, x)]
-        return out
-
-    def chi(v):
-        r = problem.residual(v)
-        return (float(r @ r) if np.all(np.isfinite(r)) else np.inf), r
-
+    if _bounded(specs):
+        return None                     # the general solver handles bounds
+    scaling = _Scaling(specs)
+    dof = max(problem.n_points - len(scaling.varied), 1)
     with np.errstate(all="ignore"):
-        current = si(x)
-        chi2, r = chi(current)
-        if not np.isfinite(chi2):
+        point = _Point.at(problem, scaling, scaling.start)
+        if point is None:
             return None
         damping, previous = 0.0, None
         for iteration in range(max_iterations):
-            J = problem.jacobian(current)[:, varied] * np.array(
-                [sp.derivative(v) for sp, v in zip(chosen, x)])
-            norms = np.linalg.norm(J, axis=0)
-            if not (np.all(np.isfinite(J)) and np.all(norms > 0)):
+            system = _NormalEquations.at(problem, scaling, point, dof)
+            if system is None:
                 return None
-            A = J / norms
-            AtA, Atr = A.T @ A, A.T @ r
-            try:
-                spread = np.sqrt(np.diag(np.linalg.inv(AtA)) * max(chi2 / dof, 1e-300))
-            except np.linalg.LinAlgError:
+            found = _damped_step(problem, scaling, point, system, damping, previous)
+            if found is None:
                 return None
-            accepted = None
-            for attempt in range(12):
-                try:
-                    step = -np.linalg.solve(AtA + damping * np.diag(np.diag(AtA)), Atr)
-                except np.linalg.LinAlgError:
-                    return None
-                if attempt == 0 and damping == 0.0 and previous is not None:
-                    ratio = float(step @ previous) / max(float(previous @ previous), 1e-300)
-                    aligned = (float(step @ previous) > 0.95 * np.linalg.norm(step)
-                               * np.linalg.norm(previous))
-                    if aligned and 0.05 < ratio < 0.95:          # linear convergence
-                        stretched = x + step / (1.0 - ratio) / norms
-                        trial = si(stretched)
-                        trial_chi2, trial_r = chi(trial)
-                        # the plain step lowers chi-square by at most Atr.step (its
-                        # linear prediction); keep the stretch if it does as well
-                        if trial_chi2 <= chi2 + 0.5 * float(Atr @ step):
-                            accepted = (stretched, trial, trial_chi2, trial_r,
-                                        step / (1.0 - ratio))
-                            break
-                trial_x = x + step / norms
-                trial = si(trial_x)
-                trial_chi2, trial_r = chi(trial)
-                if trial_chi2 <= chi2:
-                    accepted = (trial_x, trial, trial_chi2, trial_r, step)
-                    break
-                damping = max(10.0 * damping, 1e-3)
-            if accepted is None:
-                return None
-            x, current, chi2, r, taken = accepted
+            point, taken, damping = found
             previous = taken if damping == 0.0 else None
-            damping *= 0.1
-            if damping < 1e-6:
-                damping = 0.0
-            if np.all(np.abs(taken) <= tolerance * spread):
+            damping = 0.0 if damping * 0.1 < 1e-6 else damping * 0.1
+            if np.all(np.abs(taken) <= tolerance * system.spread):
                 break
         else:
             return None
-        J = problem.jacobian(current)[:, varied]
-    if not np.all(np.isfinite(current)):
+        J = problem.jacobian(point.values)[:, scaling.varied]
+    if not np.all(np.isfinite(point.values)):
         return None
-    covariance = covariance_from_jacobian(J, chi2 / dof)
-    return LeastSquaresOutcome(specs=list(specs), values=current, covariance=covariance,
-                               residual=r[:problem.n_points], chi_square=chi2,
-                               n_points=problem.n_points, n_varys=len(varied),
-                               nfev=iteration + 2, message="damped Gauss-Newton converged",
+    return _gauss_newton_outcome(problem, specs, scaling, point, J, dof,
+                                 nfev=iteration + 2, message="damped Gauss-Newton converged")
+
+
+def _bounded(specs):
+    """Whether a varied spec has a bound the unconstrained steps could cross."""
+    return any((np.isfinite(sp.max) or sp.min > 0) if sp.log else
+               (np.isfinite(sp.min) or np.isfinite(sp.max)) for sp in specs if sp.vary)
+
+
+class _Scaling:
+    """The map between SI values of every spec and the optimiser's variables x of the
+    varied ones (:class:`~afmid.fitting.ParameterSpec`): SI = offset + step x, or
+    step exp(x) for a log spec.  Few parameters: plain floats beat tiny arrays."""
+
+    def __init__(self, specs):
+        self.base = np.array([sp.value for sp in specs], float)
+        self.varied = np.array([i for i, sp in enumerate(specs) if sp.vary], int)
+        chosen = [specs[i] for i in self.varied]
+        self._plan = [(int(i), sp.step, sp.offset, sp.log) for i, sp in zip(self.varied, chosen)]
+        self.start = np.array([float(sp.to_internal(sp.value)) for sp in chosen], float)
+
+    def derivative(self, x):
+        """dSI/dx of the varied parameters."""
+        return np.array([step * math.exp(v) if log else step
+                         for (_, step, _, log), v in zip(self._plan, x.tolist())])
+
+    def si(self, x):
+        values = self.base.copy()
+        for (i, step, offset, log), v in zip(self._plan, x.tolist()):
+            values[i] = step * math.exp(v) if log else offset + step * v
+        return values
+
+
+class _Point:
+    """One trial point: variables x, SI values, residual r and its chi-square."""
+
+    __slots__ = ("x", "values", "r", "chi2")
+
+    def __init__(self, x, values, r, chi2):
+        self.x, self.values, self.r, self.chi2 = x, values, r, chi2
+
+    @classmethod
+    def at(cls, problem, scaling, x):
+        """The point at x, or None where the residual is not finite."""
+        values = scaling.si(x)
+        r = problem.residual(values)
+        chi2 = float(r @ r)                 # NaN or inf if any element is
+        return cls(x, values, r, chi2) if np.isfinite(chi2) else None
+
+
+class _NormalEquations:
+    """Gauss-Newton system at a point, columns normalised: A = J/norms, A^T A, A^T r, and
+    the standard error ``spread`` of each normalised variable (the convergence scale)."""
+
+    __slots__ = ("norms", "AtA", "Atr", "spread")
+
+    @classmethod
+    def at(cls, problem, scaling, point, dof):
+        J = problem.jacobian(point.values)[:, scaling.varied] * scaling.derivative(point.x)
+        JtJ = J.T @ J
+        norms = np.sqrt(np.diag(JtJ))
+        if not (np.all(np.isfinite(norms)) and np.all(norms > 0)):
+            return None
+        self = cls()
+        self.norms, self.AtA, self.Atr = norms, JtJ / np.outer(norms, norms), (point.r @ J) / norms
+        inverse_diagonal = _inverse_diagonal(self.AtA)
+        if inverse_diagonal is None:
+            return None
+        self.spread = np.sqrt(inverse_diagonal * max(point.chi2 / dof, 1e-300))
+        return self
+
+
+def _damped_step(problem, scaling, point, system, damping, previous):
+    """(new point, step taken in normalised variables, damping) of the first accepted
+    trial, raising the damping tenfold after each rejected one; None when twelve fail."""
+    for attempt in range(12):
+        step = _solve_small(system.AtA * (1.0 + damping * _IDENTITY[len(system.Atr)]),
+                            -system.Atr)
+        if step is None:
+            return None
+        if attempt == 0 and damping == 0.0 and previous is not None:
+            found = _stretched(problem, scaling, point, system, step, previous)
+            if found is not None:
+                return found + (damping,)
+        trial = _Point.at(problem, scaling, point.x + step / system.norms)
+        if trial is not None and trial.chi2 <= point.chi2:
+            return trial, step, damping
+        damping = max(10.0 * damping, 1e-3)
+    return None
+
+
+def _stretched(problem, scaling, point, system, step, previous):
+    """(point, step) of the Aitken-stretched step, step/(1 - rho), when Gauss-Newton
+    converges linearly (this step a fraction 0.05 < rho < 0.95 of the previous one,
+    along it), kept if it lowers the chi-square at least half as much as the plain
+    step's linear prediction A^T r . step; else None."""
+    along, length2 = float(step @ previous), float(previous @ previous)
+    ratio = along / max(length2, 1e-300)
+    aligned = along > 0.95 * math.sqrt(float(step @ step) * length2)
+    if not (aligned and 0.05 < ratio < 0.95):
+        return None
+    longer = step / (1.0 - ratio)
+    trial = _Point.at(problem, scaling, point.x + longer / system.norms)
+    if trial is not None and trial.chi2 <= point.chi2 + 0.5 * float(system.Atr @ step):
+        return trial, longer
+    return None
+
+
+_IDENTITY = {n: np.eye(n) for n in range(1, 9)}   # damping: AtA (1 + mu I) scales the diagonal
+
+
+def _solve_small(M, b):
+    """M^-1 b for a small square system (closed form for 2 x 2), None when singular."""
+    if len(b) == 2:
+        det = M[0, 0] * M[1, 1] - M[0, 1] * M[1, 0]
+        if not det != 0.0:
+            return None
+        return np.array([M[1, 1] * b[0] - M[0, 1] * b[1],
+                         M[0, 0] * b[1] - M[1, 0] * b[0]]) / det
+    try:
+        return np.linalg.solve(M, b)
+    except np.linalg.LinAlgError:
+        return None
+
+
+def _inverse_diagonal(M):
+    """diag(M^-1) of a small square matrix (closed form for 2 x 2), None when singular."""
+    if len(M) == 2:
+        det = M[0, 0] * M[1, 1] - M[0, 1] * M[1, 0]
+        if not det != 0.0:
+            return None
+        return np.array([M[1, 1], M[0, 0]]) / det
+    try:
+        return np.diag(np.linalg.inv(M))
+    except np.linalg.LinAlgError:
+        return None
+
+
+def _gauss_newton_outcome(problem, specs, scaling, point, J, dof, *, nfev, message):
+    """The LeastSquaresOutcome of a converged point, covariance from the SI Jacobian J."""
+    return LeastSquaresOutcome(specs=list(specs), values=point.values,
+                               covariance=covariance_from_jacobian(J, point.chi2 / dof),
+                               residual=point.r[:problem.n_points], chi_square=point.chi2,
+                               n_points=problem.n_points, n_varys=len(scaling.varied),
+                               nfev=nfev, message=message,
                                units={sp.name: sp.unit for sp in specs})
 
 
@@ -746,16 +854,41 @@ class ContactFit(FitResult):
         self.curve_data = {k: np.asarray(v, float) for k, v in (curve_data or {}).items()}
 
     @property
+    def params(self):
+        """lmfit Parameters in SI with stderr and correlations (built on first read: a
+        batch reads :attr:`values` and :attr:`stderr`, which need no lmfit)."""
+        if isinstance(self._params, _LazyParameters):
+            self._params = self._params.build()
+        return self._params
+
+    @params.setter
+    def params(self, params):
+        self._params = params
+
+    @property
+    def values(self) -> dict:
+        """{name: value} in SI (the same numbers as ``params``, without building them)."""
+        if isinstance(self._params, _LazyParameters):
+            return dict(self._params.values)
+        return super().values
+
+    @property
+    def stderr(self) -> dict:
+        """{name: stderr or None} in SI (as ``params`` holds them)."""
+        if isinstance(self._params, _LazyParameters):
+            return dict(self._params.stderr)
+        return super().stderr
+
+    @property
     def contact_point(self) -> float:
-        return self.params["contact_point"].value
+        return self.values["contact_point"]
 
     @property
     def law(self) -> ContactLaw:
         """The fitted interaction as an :class:`afmid.models.contact.ContactLaw`."""
-        p = self.params
-        w = p["work_of_adhesion"].value if "work_of_adhesion" in p else 0.0
-        lam = p["lam"].value if "lam" in p else None
-        return ContactLaw(self.model, p["E_star"].value, self.tip_radius, w=w, lam=lam,
+        p = self.values
+        return ContactLaw(self.model, p["E_star"], self.tip_radius,
+                          w=p.get("work_of_adhesion", 0.0), lam=p.get("lam"),
                           half_angle=self.half_angle)
 
     @property
@@ -968,7 +1101,7 @@ def _result(params, seen, problem, index, fit, sensitivity, warnings, **settings
         lam_interval=fit.get("interval"), range_sensitivity=sensitivity,
         curve_data={"z": prepared.z, "force": prepared.force, "fit_z": problem.z,
                     "fit_force": measured, "model_force": model_force},
-        units={name: UNITS[name] for name in params}, converged=True,
+        units={name: UNITS[name] for name in params.values}, converged=True,
         residual=measured - model_force, n_points=outcome.n_points,
         n_varys=outcome.n_varys, chi_square=outcome.chi_square,
         chi_square_unit="(baseline noise)^2", residual_unit="N", warnings=_unique(warnings),
@@ -1124,23 +1257,38 @@ def _baseline_covariance(problem, outcome, baseline, shares_baseline):
     varied = [i for i, s in enumerate(outcome.specs) if s.vary]
     J = problem.jacobian(outcome.values)[:problem.n_points, varied]
     norms = np.linalg.norm(J, axis=0)     # SI columns differ by 1e20: normalise first
+    A = J / norms
+    design = np.column_stack([np.ones_like(problem.z), problem.z - middle]) / problem.noise
+    # J^+ M = (A^T A)^-1 A^T M / norms: the normal equations of a well-posed fit (p x 2
+    # products, no SVD of the n x p Jacobian); pinv only when they are ill-conditioned
+    AtA = A.T @ A
     try:
-        pseudo_inverse = np.linalg.pinv(J / norms) / norms[:, None]
+        well_posed = np.linalg.cond(AtA) < 1e8
+        inverse = np.linalg.inv(AtA) if well_posed else None
+    except np.linalg.LinAlgError:
+        inverse, well_posed = None, False
+
+    def project(rows):
+        if well_posed:
+            return inverse @ (A[rows].T @ design[rows]) / norms[:, None]
+        return np.linalg.pinv(A)[:, rows] @ design[rows] / norms[:, None]
+
+    try:
+        Q = project(slice(None))
+        extra = Q @ C @ Q.T
+        if shares_baseline:
+            Y = project((problem.z >= baseline.z_start) & (problem.z <= baseline.z_end))
+            extra -= Y @ C @ Q.T + Q @ C @ Y.T
     except np.linalg.LinAlgError:
         return None
-    design = np.column_stack([np.ones_like(problem.z), problem.z - middle]) / problem.noise
-    Q = pseudo_inverse @ design
-    extra = Q @ C @ Q.T
-    if shares_baseline:
-        shared = (problem.z >= baseline.z_start) & (problem.z <= baseline.z_end)
-        Y = pseudo_inverse[:, shared] @ design[shared]
-        extra -= Y @ C @ Q.T + Q @ C @ Y.T
     return extra if np.all(np.isfinite(extra)) else None
 
 
 def _parameters(outcome, profile_stderr, baseline_part, derived=()):
-    """lmfit Parameters with stderr = fit (or profile) and baseline parts in quadrature,
-    and the ``derived`` ones (see :func:`~afmid.fitting.build_parameters`).
+    """(:class:`_LazyParameters`, warnings): values and stderr = fit (or profile) and
+    baseline parts in quadrature, and the ``derived`` ones (see
+    :func:`~afmid.fitting.build_parameters`), with the lmfit Parameters built only when
+    someone reads them.
 
     The fit's part is widened when its residuals are correlated (the model misses
     the shape of the data: the points then count for fewer independent ones).
@@ -1153,23 +1301,62 @@ def _parameters(outcome, profile_stderr, baseline_part, derived=()):
                         f"stderr are widened by {factor:.2f} for the fewer independent points")
     if covariance is not None and baseline_part is not None:
         covariance = covariance + baseline_part
-    params = build_parameters(outcome.specs, outcome.values, covariance, warnings=warnings,
-                              derived=derived)
+    varied = [s.name for s in outcome.specs if s.vary]
+    stderr = dict.fromkeys((s.name for s in outcome.specs), None)
+    stderr.update(stderr_from_covariance(covariance, varied, warnings=warnings))
     if profile_stderr:
-        varied = [s.name for s in outcome.specs if s.vary]
         extra = ({} if baseline_part is None else
                  dict(zip(varied, np.sqrt(np.clip(np.diag(baseline_part), 0.0, None)))))
         for name, value in profile_stderr.items():
-            params[name].stderr = (None if value is None else
-                                   float(np.hypot(value * factor, extra.get(name, 0.0)
-                                                  if name != "lam" else 0.0)))
-        propagate_derived(params, derived)
+            stderr[name] = (None if value is None else
+                            float(np.hypot(value * factor, extra.get(name, 0.0)
+                                           if name != "lam" else 0.0)))
         missing = [name for name, value in profile_stderr.items() if value is None]
         warnings = [w for w in warnings if "could not be estimated" not in w]
         if missing:
             warnings.append("the uncertainties of " + ", ".join(missing) + " could not be "
                             "estimated even at fixed lam; treat these values as unconstrained")
-    return params, warnings
+    return _LazyParameters(outcome.specs, outcome.values, covariance, stderr, derived), warnings
+
+
+class _LazyParameters:
+    """What a contact fit knows of its parameters: ``values`` and ``stderr`` ({name: SI},
+    derived ones right after their source, as in the Parameters), and the lmfit
+    Parameters with correlations built from them on first use (:meth:`build`): a map of
+    thousands of curves reads two dicts per curve and never pays for lmfit."""
+
+    def __init__(self, specs, values, covariance, stderr, derived):
+        self._specs, self._covariance, self._derived = specs, covariance, derived
+        after = {source: (name, factor) for name, source, factor in derived}
+        self.values, self.stderr = {}, {}
+        for spec, value in zip(specs, values):
+            self.values[spec.name] = float(value)
+            self.stderr[spec.name] = stderr[spec.name]
+            if spec.name in after:
+                name, factor = after[spec.name]
+                self.values[name] = float(value) * factor
+                sd = stderr[spec.name]
+                self.stderr[name] = None if sd is None else sd * factor
+
+    def items(self):
+        """(name, object with ``.value``): enough for check_finite_parameters."""
+        return ((name, _Value(value)) for name, value in self.values.items())
+
+    def build(self):
+        params = build_parameters(self._specs, [self.values[s.name] for s in self._specs],
+                                  self._covariance, warnings=[], derived=self._derived)
+        for spec in self._specs:            # the profile's stderr replace the linearised
+            if spec.vary:
+                params[spec.name].stderr = self.stderr[spec.name]
+        propagate_derived(params, self._derived)
+        return params
+
+
+class _Value:
+    __slots__ = ("value",)
+
+    def __init__(self, value):
+        self.value = value
 
 
 # --------------------------------------------------------------------------- Maugis-Dugdale
@@ -1354,37 +1541,30 @@ def _range_sensitivity(problem, outcome, model, source, warnings):
     The stderr covers noise and baseline only; physics.md warns that fit-range
     systematics can be 100x larger.  A change beyond 3 sigma of the difference
     (var_sub - var_full for nested windows) and 2 % is reported as a warning.
+
+    The change comes first from one Gauss-Newton step on the shallower points from the
+    full fit (:func:`_first_order_refit`: their residual and Jacobian rows are already
+    known, so it costs no model evaluation), exact to first order.  Only when that
+    estimate comes within a factor 2 of the warning (1.5 sigma and 1 %), or moves a
+    parameter by more than 10 %, is the half refitted to convergence, so that a
+    warning, and the number it quotes, are those of the real refit.
     """
     values = outcome.values
     delta = problem.z - values[-1] - problem.d
     keep = np.flatnonzero(delta <= 0.5 * float(np.max(delta)))
     if np.count_nonzero(delta[keep] > 0) < max(MIN_CONTACT_POINTS, 3 * len(values)):
         return {}
-    sub = problem.subset(keep)
-    try:
-        refit = (_levenberg_marquardt(sub, _restart(outcome.specs, values), tolerance=0.05)
-                 if not problem.law.adhesive else _gauss_newton(sub, outcome))
-    except FitError:
-        refit = None
-    if refit is None:
-        try:
-            refit = _solve(sub, _restart(outcome.specs, values), source,
-                           f"{model} fit (shallower half)")
-        except FitError:
+    refit = _first_order_refit(problem, outcome, keep)
+    if refit is None or _beyond(outcome, refit, 0.5):
+        refit = _refit_shallower(problem.subset(keep), outcome, refit, model, source)
+        if refit is None:
             warnings.append("the fit to the shallower half of the indentation failed: the "
                             "fit-range sensitivity is unknown")
             return {}
     changes = {}
-    for k, spec in enumerate(outcome.specs):
-        if not spec.vary or spec.name == "contact_point":
-            continue
-        change = refit.values[k] / values[k] - 1.0
-        changes[spec.name] = float(change)
-        full, part = _variance(outcome, k), _variance(refit, k)
-        if full is None or part is None:
-            continue
-        sigma = np.sqrt(max(part - full, full))
-        if abs(refit.values[k] - values[k]) > 3.0 * sigma and abs(change) > 0.02:
+    for k, spec, change, beyond in _changes(outcome, refit):
+        changes[spec.name] = change
+        if beyond:
             warnings.append(f"{spec.name} changes by {100 * change:+.1f} % when only the "
                             "shallower half of the indentation is fitted, beyond its noise "
                             "stderr: the model does not describe the whole range, and the "
@@ -1392,12 +1572,96 @@ def _range_sensitivity(problem, outcome, model, source, warnings):
     return changes
 
 
-def _gauss_newton(problem, outcome, steps=6):
-    """Refit ``problem`` from ``outcome`` by plain Gauss-Newton steps (no solver overhead:
-    the start is close), or None if they do not settle; the result carries what
-    :func:`_variance` needs."""
+def _changes(outcome, refit, share=1.0):
+    """(k, spec, relative change, beyond) for each reported parameter; ``beyond``: the
+    change exceeds ``share`` times the warning thresholds (3 sigma of the difference and
+    2 %)."""
+    values = outcome.values
+    for k, spec in enumerate(outcome.specs):
+        if not spec.vary or spec.name == "contact_point":
+            continue
+        change = float(refit.values[k] / values[k] - 1.0)
+        full, part = _variance(outcome, k), _variance(refit, k)
+        beyond = False
+        if full is not None and part is not None:
+            sigma = np.sqrt(max(part - full, full))
+            beyond = bool(abs(refit.values[k] - values[k]) > share * 3.0 * sigma
+                          and abs(change) > share * 0.02)
+        yield k, spec, change, beyond
+
+
+def _beyond(outcome, refit, share):
+    """Whether a first-order estimate needs the real refit: a change within ``share`` of
+    the warning, beyond 10 % (where the linearisation is no longer to be trusted, e.g.
+    along Maugis-Dugdale's curved lambda valley), or without a variance."""
+    return any(beyond or abs(change) > 0.1 or _variance(refit, k) is None
+               for k, _, change, beyond in _changes(outcome, refit, share))
+
+
+def _first_order_refit(problem, outcome, keep):
+    """The fit of the rows ``keep`` one Gauss-Newton step from ``outcome``: the shift
+    -(J^T J)^-1 J^T r of those rows at the full solution, with the covariance of the
+    subset; None when the rows are not smooth there (a point held at a fold)."""
+    values = outcome.values
+    n = problem.n_points
+    if problem.law.adhesive and np.any(problem.evaluate(values)[3]):
+        return None
+    varied = np.array([i for i, s in enumerate(outcome.specs) if s.vary], int)
+    r = problem.residual(values)[:n][keep]
+    J = problem.jacobian(values)[:n][keep][:, varied]
+    JtJ = J.T @ J
+    norms = np.sqrt(np.diag(JtJ))
+    if not (np.all(np.isfinite(norms)) and np.all(norms > 0)):
+        return None
+    Atr = (r @ J) / norms
+    step = _solve_small(JtJ / np.outer(norms, norms), -Atr)
+    if step is None or not np.all(np.isfinite(step)):
+        return None
+    shifted = values.copy()
+    for i, change in zip(varied, step / norms):      # positive parameters stay positive
+        spec = outcome.specs[i]
+        shifted[i] = values[i] * math.exp(change / values[i]) if spec.log else values[i] + change
+    if not np.all(np.isfinite(shifted)):
+        return None
+    chi_square = max(float(r @ r) + float(Atr @ step), 0.0)     # its linear prediction
+    dof = max(len(keep) - len(varied), 1)
+    return LeastSquaresOutcome(specs=outcome.specs, values=shifted,
+                               covariance=covariance_from_jacobian(J, chi_square / dof),
+                               residual=r, chi_square=chi_square, n_points=len(keep),
+                               n_varys=len(varied), nfev=0, message="first order",
+                               units=outcome.units)
+
+
+def _refit_shallower(sub, outcome, first_order, model, source):
+    """The shallower half refitted to convergence (from the first-order estimate when
+    there is one, else from the full fit), or None when no solver manages."""
+    starts = [outcome.values]
+    if first_order is not None:         # the power laws' valley is simple: start closer
+        starts.insert(0 if not sub.law.adhesive else 1, first_order.values)
+    for start in starts:
+        try:
+            if not sub.law.adhesive:
+                refit = _levenberg_marquardt(sub, _restart(outcome.specs, start),
+                                             tolerance=0.05)
+            else:
+                refit = _gauss_newton(sub, outcome, start=start)
+        except FitError:
+            refit = None
+        if refit is not None:
+            return refit
+    try:
+        return _solve(sub, _restart(outcome.specs, outcome.values), source,
+                      f"{model} fit (shallower half)")
+    except FitError:
+        return None
+
+
+def _gauss_newton(problem, outcome, steps=6, start=None):
+    """Refit ``problem`` from ``outcome`` (or the SI values ``start``) by plain
+    Gauss-Newton steps (no solver overhead: the start is close), or None if they do not
+    settle; the result carries what :func:`_variance` needs."""
     varied = np.array([i for i, s in enumerate(outcome.specs) if s.vary])
-    values = outcome.values.copy()
+    values = np.array(outcome.values if start is None else start, float)
     for _ in range(steps):
         r = problem.residual(values)
         J = problem.jacobian(values)[:, varied]
@@ -1435,20 +1699,20 @@ def _check_modulus_determined(params, problem, model, source):
     Typically a contact far stiffer than the lever: the deflection follows z, the
     indentation is lost in the noise and E_star runs away to infinity.
     """
-    E = params["E_star"]
-    if E.stderr is not None and E.stderr < E.value:
+    value, stderr = params.values["E_star"], params.stderr["E_star"]
+    if stderr is not None and stderr < value:
         return
     force = float(np.max(problem.k * problem.d))
-    depth = float(np.max(problem.z - params["contact_point"].value - problem.d))
-    raise FitError(f"E_star is not determined by this curve ({E.value:.3g} Pa +/- "
-                   f"{'unknown' if E.stderr is None else f'{E.stderr:.3g}'}): the largest "
+    depth = float(np.max(problem.z - params.values["contact_point"] - problem.d))
+    raise FitError(f"E_star is not determined by this curve ({value:.3g} Pa +/- "
+                   f"{'unknown' if stderr is None else f'{stderr:.3g}'}): the largest "
                    f"force {force:.3g} N comes with an indentation of only {depth:.3g} m "
                    f"(deflection noise {problem.noise:.2g} m); the sample is too stiff for "
                    f"this lever, or {model} does not describe the curve", source=source)
 
 
 def _check_contact_inside(params, problem, warnings):
-    z0 = params["contact_point"].value
+    z0 = params.values["contact_point"]
     if not problem.z.min() <= z0 <= problem.z.max():
         warnings.append(f"the fitted contact point {z0:.6g} m lies outside the fitted z range "
                         f"[{problem.z.min():.6g}, {problem.z.max():.6g}] m")

@@ -119,17 +119,22 @@ def _subsample_scale(r) -> float:
     return robust_std(r)
 
 
-def robust_line(x, y, *, iterations=30, start=None, tail=None) -> _Line:
-    """Huber M-estimate of y = a + b x by iteratively reweighted least squares.
+def robust_line(x, y, *, iterations=30, start=None, tail=None, statistics=True) -> _Line:
+    """Huber M-estimate of y = a + b x by Newton steps on the Huber equations.
 
     Starts from a Theil-Sen line (or from ``start`` = (intercept, slope), a line already
     close, e.g. the fit of an overlapping range), so snap-in dips, spikes and the start
-    of a contact branch in the fitted range pull it little.  The iterations stop when
+    of a contact branch in the fitted range pull it little.  The estimate solves
+    sum psi(r_i) x_i = 0 (psi the residual clipped at k sigma); the Newton step on
+    these equations (Hessian from the points inside the clip) reaches it in two or
+    three steps where reweighted least squares crawls linearly, and after five steps
+    the iterations fall back to reweighting, which always converges.  They stop when
     the line moves by less than 1 % of its own standard error.  ``tail``: an extra
     column t(x) fitted with the line, y = a + b x + c t(x) (a long-range force before
     the contact); the line's stderr then include its correlation with c.  Standard
     errors are Huber's asymptotic ones, sum(psi^2)/(n-p) / mean(psi')^2 (X'X)^-1,
-    inflated for correlated residuals.
+    inflated for correlated residuals; ``statistics=False`` leaves them out (NaN) for
+    a line that only guides the next step (see :func:`_with_statistics`).
     """
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     x_mid, x_half = 0.5 * (x[0] + x[-1]), max(0.5 * abs(x[-1] - x[0]), 1e-300)
@@ -145,50 +150,90 @@ def robust_line(x, y, *, iterations=30, start=None, tail=None) -> _Line:
     theta = np.array([a, b] + ([] if tail is None else [0.0]))
     sigma = 0.0
     tolerance = 0.01 / np.sqrt(n)               # of sigma: 1 % of the stderr scale
-    uu, uy = u * u, u * y
     for iteration in range(iterations):
-        r = y - X @ theta if tail is not None else y - theta[0] - theta[1] * u
+        r = y - X @ theta
         if iteration < 2:       # the scale settles with the line (an even subsample suffices)
             sigma = _subsample_scale(r) or float(np.std(r)) or 1e-300
-        w = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
-        if tail is None:        # two columns: the normal equations in closed form
-            sw, swu, swuu = w.sum(), w @ u, w @ uu
-            swy, swuy = w @ y, w @ uy
-            det = sw * swuu - swu * swu
-            new = np.array([(swuu * swy - swu * swuy) / det, (sw * swuy - swu * swy) / det])
-        else:
-            Xw = X * w[:, None]
-            try:
-                new = np.linalg.solve(Xw.T @ X, Xw.T @ y)
-            except np.linalg.LinAlgError:
-                break
+        new = _huber_step(X, r, theta, HUBER_K * sigma, newton=iteration < 5)
+        if new is None:
+            break
         converged = float(np.sum(np.abs(new - theta))) < tolerance * sigma
         theta = new
         if converged and iteration >= 1:
             break
     r = y - X @ theta
     sigma = robust_std(r) or sigma
+    line = _Line(float(theta[0]), float(theta[1]), sigma, np.nan, np.nan, r, None, 1.0, None,
+                 x_mid, x_half, 0.0 if tail is None else float(theta[2]))
+    return _with_statistics(line, X) if statistics else _in_x(line)
+
+
+def _huber_step(X, r, theta, clip, newton):
+    """The next parameters: theta + H^-1 X^T psi(r), H = X^T X over the points inside the
+    clip (Newton; ``newton=False`` or too few such points: reweighted least squares,
+    weights min(1, clip/|r|)); None when the system is singular."""
+    size = np.abs(r)
+    if newton:
+        inside = (size <= clip).astype(float)
+        if inside.sum() >= 2 * X.shape[1]:
+            psi = np.clip(r, -clip, clip)
+            Xi = X * inside[:, None]
+            try:
+                return theta + np.linalg.solve(Xi.T @ X, psi @ X)
+            except np.linalg.LinAlgError:
+                pass
+    w = np.minimum(1.0, clip / np.maximum(size, 1e-300))
+    Xw = X * w[:, None]
+    try:
+        return np.linalg.solve(Xw.T @ X, Xw.T @ (r + X @ theta))
+    except np.linalg.LinAlgError:
+        return None
+
+
+def _in_x(line: _Line) -> _Line:
+    """The line's unit-abscissa coefficients (a, b at u = 0) turned into intercept (at
+    x = 0) and slope, with the stderr when its covariance is known."""
+    a, b = line.intercept, line.slope
+    # back to x: y = (a - b x_mid/x_half) + (b/x_half) x
+    slope = b / line.x_half
+    intercept = a - slope * line.x_mid
+    if line.cov is None:
+        return replace(line, intercept=intercept, slope=slope)
+    cov = line.cov
+    slope_var = cov[1, 1] / line.x_half ** 2
+    # intercept at x = 0 is a - b x_mid/x_half: propagate with the covariance
+    g = -line.x_mid / line.x_half
+    intercept_var = cov[0, 0] + g * g * cov[1, 1] + 2 * g * cov[0, 1]
+    return replace(line, intercept=intercept, slope=slope,
+                   intercept_stderr=float(np.sqrt(intercept_var)),
+                   slope_stderr=float(np.sqrt(slope_var)))
+
+
+def _with_statistics(line: _Line, X) -> _Line:
+    """A line in unit-abscissa coefficients (as :func:`robust_line` iterates it) with
+    Huber's asymptotic covariance, final weights and autocorrelation widening, in x."""
+    r, sigma = line.residual, line.sigma
+    n, p = X.shape
     psi = np.clip(r, -HUBER_K * sigma, HUBER_K * sigma)
     weights = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
     inside = max(float(np.mean(np.abs(r) <= HUBER_K * sigma)), 0.5)
-    p = X.shape[1]
     scale2 = float(psi @ psi) / max(n - p, 1) / inside ** 2
     factor = autocorrelation_inflation(r)[0]
     try:
         cov = np.linalg.inv(X.T @ X)[:2, :2] * scale2 * factor ** 2
     except np.linalg.LinAlgError:
         cov = np.full((2, 2), np.inf)
-    a, b = float(theta[0]), float(theta[1])
-    # back to x: y = (a - b x_mid/x_half) + (b/x_half) x
-    slope = b / x_half
-    intercept = a - slope * x_mid
-    slope_var = cov[1, 1] / x_half ** 2
-    # intercept at x = 0 is a - b x_mid/x_half: propagate with the covariance
-    g = -x_mid / x_half
-    intercept_var = cov[0, 0] + g * g * cov[1, 1] + 2 * g * cov[0, 1]
-    return _Line(intercept, slope, sigma, float(np.sqrt(intercept_var)),
-                 float(np.sqrt(slope_var)), r, weights, float(factor), cov, x_mid, x_half,
-                 0.0 if tail is None else float(theta[2]))
+    return _in_x(replace(line, weights=weights, inflation=float(factor), cov=cov))
+
+
+def _finish(line: _Line, x, tail=None) -> _Line:
+    """The statistics of a line fitted with ``statistics=False`` on (x, its y)."""
+    u = (np.asarray(x, dtype=float) - line.x_mid) / line.x_half
+    X = (np.column_stack([np.ones(len(u)), u]) if tail is None else
+         np.column_stack([np.ones(len(u)), u, np.asarray(tail, dtype=float)]))
+    b = line.slope * line.x_half
+    a = line.intercept + line.slope * line.x_mid
+    return _with_statistics(replace(line, intercept=a, slope=b), X)
 
 
 # --------------------------------------------------------------------------- baseline
@@ -255,16 +300,20 @@ def _baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, s
         raise DataError(f"fraction must lie in (0, 1], got {fraction}", source=source)
     if contact_index is not None:
         return _baseline_before(z, d, int(contact_index), fraction, source), None
-    baseline = _baseline_before(z, d, _rough_contact_index(z, d), 0.5, source)
-    fitted_before = None            # the contact index of the current baseline's fit
+    # a rough line (no statistics: it only finds the contact), then the final range,
+    # refitted only if the contact moved the range by more than 2 % of its points
+    fit = _BaselineFit(z, d, _rough_contact_index(z, d), 0.5, source)
+    fitted = None                   # (contact index, snap-in surface) of the current fit
     for _ in range(2):
-        contact = locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise,
+        contact = locate_contact(z, d - fit.baseline.evaluate(z), noise=fit.baseline.noise,
                                  source=source, refine=False)
-        if contact.index != fitted_before:      # else the same fit again: settled
-            # warm start: the previous line is close, the IRLS needs a few steps only
-            baseline = _baseline_before(z, d, contact.index, fraction, source, start=baseline,
-                                        surface=_surface(contact))
-            fitted_before = contact.index
+        if fitted is None or (contact.index != fitted[0]
+                              and not fit.covers(contact.index, _surface(contact))):
+            # warm start: the previous line is close, the Newton steps need one or two
+            fit = _BaselineFit(z, d, contact.index, fraction, source, start=fit.baseline,
+                               surface=_surface(contact))
+            fitted = (contact.index, _surface(contact))
+    baseline = fit.final()
     if not refine:
         return baseline, None
     return baseline, locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise,
@@ -308,29 +357,71 @@ def _baseline_before(z, d, contact_index, fraction, source, *, start=None,
     (:func:`_tail_column`; two of them on a typical DMT curve, +0.2-0.5 % on E*) the
     line is fitted together with a tail c/(Z0 - z)^2: too long-ranged to leave out.  The
     tail is a real force and stays in the corrected deflection.  ``start``: a Baseline
-    close to the answer (warm start of the IRLS).
+    close to the answer (warm start of the fit).
     """
+    return _BaselineFit(z, d, contact_index, fraction, source, start=start,
+                        surface=surface).final()
+
+
+def _fit_length(z, contact_index, fraction):
+    """(clipped contact index, number of points in the first ``fraction`` of the span)."""
     contact_index = int(np.clip(contact_index, 1, len(z) - 1))
     z_stop = z[0] + fraction * (z[contact_index] - z[0])
-    n_fit = int(np.searchsorted(z[:contact_index], z_stop, side="right"))
-    if n_fit < MIN_CONTACT_POINTS:
-        raise DataError(f"only {n_fit} points before the contact point at z = "
-                        f"{z[contact_index]:.4g} m: too few for a baseline (the sweep starts "
-                        "in contact or too close to it)", source=source)
-    guess = None if start is None else (start.offset - start.tilt * start.z_start, start.tilt)
-    line = robust_line(z[:n_fit], d[:n_fit], start=guess)
-    tail = None
-    if surface is not None and 1 <= surface[1] < len(z):
-        before = surface[1] - 1         # the last point before the jump
-        pulled = -(d[before] - line.intercept - line.slope * z[before])
-        tail = _tail_column(z[:n_fit], line, surface[0], 2.0 * pulled)
-    if tail is not None:
-        line = robust_line(z[:n_fit], d[:n_fit], start=(line.intercept, line.slope), tail=tail)
-    z_start = float(z[0])
-    return Baseline(offset=float(line.intercept + line.slope * z_start), tilt=float(line.slope),
-                    z_start=z_start, z_end=float(z[n_fit - 1]), noise=float(line.sigma),
-                    n_points=n_fit, offset_stderr=line.value_stderr(z_start),
-                    tilt_stderr=float(line.slope_stderr), tail=float(line.tail))
+    return contact_index, int(np.searchsorted(z[:contact_index], z_stop, side="right"))
+
+
+class _BaselineFit:
+    """The line of :func:`_baseline_before`, its statistics left for :meth:`final`: the
+    baseline iterations fit two or three ranges, and only the last one's stderr count."""
+
+    def __init__(self, z, d, contact_index, fraction, source, *, start=None, surface=None):
+        self.z, self.d, self.fraction, self.surface = z, d, fraction, surface
+        contact_index, n_fit = _fit_length(z, contact_index, fraction)
+        if n_fit < MIN_CONTACT_POINTS:
+            raise DataError(f"only {n_fit} points before the contact point at z = "
+                            f"{z[contact_index]:.4g} m: too few for a baseline (the sweep "
+                            "starts in contact or too close to it)", source=source)
+        guess = None if start is None else (start.offset - start.tilt * start.z_start,
+                                            start.tilt)
+        zf, df = z[:n_fit], d[:n_fit]
+        snap = surface is not None and 1 <= surface[1] < len(z)
+        line = robust_line(zf, df, start=guess, statistics=snap)   # the tail test needs them
+        tail = None
+        if snap:
+            before = surface[1] - 1         # the last point before the jump
+            pulled = -(d[before] - line.intercept - line.slope * z[before])
+            tail = _tail_column(zf, line, surface[0], 2.0 * pulled)
+        if tail is not None:
+            line = robust_line(zf, df, start=(line.intercept, line.slope), tail=tail,
+                               statistics=False)
+        self.n_fit, self.line, self.tail = n_fit, line, tail
+        self.baseline = self._baseline(line)
+
+    def covers(self, contact_index, surface) -> bool:
+        """Whether a fit for ``contact_index`` would take the same snap-in surface and a
+        range within 2 % of this one's points: adding or leaving out a share f of the
+        points at the end of a line fit moves its slope by about sqrt(3 f) of its stderr
+        at random (0.25 here), and the range itself is only a rule (``fraction``)."""
+        n_fit = _fit_length(self.z, contact_index, self.fraction)[1]
+        return surface == self.surface and abs(n_fit - self.n_fit) <= 0.02 * self.n_fit
+
+    def final(self) -> Baseline:
+        """The Baseline with the stderr of its offset and tilt."""
+        line = self.line
+        if line.cov is None:
+            line = _finish(line, self.z[:self.n_fit], self.tail)
+        return self._baseline(line)
+
+    def _baseline(self, line) -> Baseline:
+        z_start = float(self.z[0])
+        stderr = line.cov is not None
+        return Baseline(offset=float(line.intercept + line.slope * z_start),
+                        tilt=float(line.slope), z_start=z_start,
+                        z_end=float(self.z[self.n_fit - 1]), noise=float(line.sigma),
+                        n_points=self.n_fit,
+                        offset_stderr=line.value_stderr(z_start) if stderr else 0.0,
+                        tilt_stderr=float(line.slope_stderr) if stderr else 0.0,
+                        tail=float(line.tail))
 
 
 def _tail_column(x, line: _Line, surface_z, jump):
