@@ -370,14 +370,18 @@ def least_squares_fit(residual, jacobian, specs, *, source=None, what="fit",
 
 
 def damped_gauss_newton_fit(evaluate, specs, *, source=None, what="fit", max_nfev=200,
-                            ftol=1e-9, xtol=1e-9):
+                            ftol=1e-9, xtol=1e-9, abandon=None):
     """Levenberg-Marquardt on the normal equations, for unbounded smooth problems.
 
     ``evaluate(values)`` returns (residual, jacobian) at the SI values of every spec
-    (one call: they usually share most of the work).  The same optimiser variables
-    as :func:`least_squares_fit`; the normal equations of the column-scaled Jacobian
+    (one call: they usually share most of the work).  A complex residual counts its
+    real and imaginary parts as separate residuals (chi-square sum |r|^2, normal
+    matrix Re J^H J), without stacking them.  The same optimiser variables as
+    :func:`least_squares_fit`; the normal equations of the column-scaled Jacobian
     are a few small BLAS products per step, several times cheaper than MINPACK's QR
-    for tall problems.  ``status`` 0 in the outcome: the evaluation limit was hit.
+    for tall problems.  ``abandon=(n, chi_square)``: stop after n evaluations while
+    the chi-square is still above that (a trial that cannot win).  ``status`` 0 in
+    the outcome: stopped by ``max_nfev`` or ``abandon``.
     """
     specs = list(specs)
     varied = np.array([i for i, s in enumerate(specs) if s.vary], int)
@@ -386,24 +390,29 @@ def damped_gauss_newton_fit(evaluate, specs, *, source=None, what="fit", max_nfe
     to_si, derivative = _internal_map(specs, varied)
     x = np.array([specs[i].to_internal(specs[i].value) for i in varied], float)
     with np.errstate(all="ignore"):
-        r, J = _evaluate_internal(evaluate, to_si, derivative, x, varied)
-        if not (np.all(np.isfinite(r)) and np.all(np.isfinite(J))):
+        point = _Evaluation(evaluate, to_si, derivative, varied, x)
+        if not point.finite:
             raise FitError(f"the {what} cannot start: non-finite residuals", source=source)
-        x, r, J, nfev, status = _marquardt_loop(evaluate, to_si, derivative, varied, x, r, J,
-                                                max_nfev, ftol, xtol)
-        values = to_si(x)
-        J_si = J / derivative(x)
-    chi_square = float(r @ r)
-    covariance = covariance_from_jacobian(J_si, chi_square / max(len(r) - len(varied), 1))
-    return LeastSquaresOutcome(specs=specs, values=values, covariance=covariance, residual=r,
-                               chi_square=chi_square, n_points=len(r), n_varys=len(varied),
-                               nfev=nfev, message=_MARQUARDT_MESSAGES[status],
+        point, nfev, status = _marquardt_loop(point, max_nfev, ftol, xtol, abandon)
+        values = to_si(point.x)
+        J_si = _real_stack(point.J) / derivative(point.x)
+    residual = _real_stack(point.r)
+    covariance = covariance_from_jacobian(J_si, point.chi / max(len(residual) - len(varied), 1))
+    return LeastSquaresOutcome(specs=specs, values=values, covariance=covariance,
+                               residual=residual, chi_square=point.chi,
+                               n_points=len(residual), n_varys=len(varied), nfev=nfev,
+                               message=_MARQUARDT_MESSAGES[status],
                                units={s.name: s.unit for s in specs}, status=status)
 
 
-_MARQUARDT_MESSAGES = {0: "the maximum number of evaluations was reached",
+_MARQUARDT_MESSAGES = {0: "stopped before converging (evaluation limit)",
                        1: "the chi-square stopped decreasing (ftol)",
                        2: "the step became negligible (xtol)"}
+
+
+def _real_stack(a):
+    a = np.asarray(a)
+    return np.concatenate([a.real, a.imag]) if np.iscomplexobj(a) else a
 
 
 def _internal_map(specs, varied):
@@ -423,41 +432,61 @@ def _internal_map(specs, varied):
     return to_si, derivative
 
 
-def _evaluate_internal(evaluate, to_si, derivative, x, varied):
-    r, J = evaluate(to_si(x))
-    return np.asarray(r, float), np.asarray(J, float)[:, varied] * derivative(x)
+class _Evaluation:
+    """Residual, Jacobian (in optimiser variables) and chi-square at one point."""
 
+    def __init__(self, evaluate, to_si, derivative, varied, x):
+        self.args = (evaluate, to_si, derivative, varied)
+        self.x = x
+        r, J = evaluate(to_si(x))
+        self.r = np.asarray(r)
+        self.J = np.asarray(J)[:, varied] * derivative(x)
+        self.chi = float(np.vdot(self.r, self.r).real)
 
-def _marquardt_loop(evaluate, to_si, derivative, varied, x, r, J, max_nfev, ftol, xtol):
-    """Damped Gauss-Newton steps; returns (x, r, J, evaluations, status)."""
-    chi, damping, nfev = float(r @ r), 1e-3, 1
-    while nfev < max_nfev:
-        norms = np.linalg.norm(J, axis=0)
+    @property
+    def finite(self):
+        return bool(np.isfinite(self.chi) and np.all(np.isfinite(self.J)))
+
+    def moved(self, step):
+        return _Evaluation(*self.args, self.x + step)
+
+    def normal_equations(self):
+        """(scaled Gram matrix, scaled gradient, column norms)."""
+        norms = np.sqrt(np.sum(np.abs(self.J) ** 2, axis=0))
         norms[norms == 0] = 1.0
-        A = J / norms
-        gram, gradient = A.T @ A, A.T @ r
+        A = self.J / norms
+        return (A.conj().T @ A).real, (A.conj().T @ self.r).real, norms
+
+
+def _marquardt_loop(point, max_nfev, ftol, xtol, abandon):
+    """Damped Gauss-Newton steps; returns (point, evaluations, status)."""
+    damping, nfev = 1e-3, 1
+    gram, gradient, norms = point.normal_equations()
+    while nfev < max_nfev:
+        if abandon is not None and nfev >= abandon[0] and point.chi > abandon[1]:
+            return point, nfev, 0
         try:
-            step = -np.linalg.solve(gram + damping * np.eye(len(x)), gradient) / norms
+            step = -np.linalg.solve(gram + damping * np.eye(len(point.x)), gradient) / norms
         except np.linalg.LinAlgError:
             damping *= 10.0
             continue
-        trial_r, trial_J = _evaluate_internal(evaluate, to_si, derivative, x + step, varied)
+        trial = point.moved(step)
         nfev += 1
-        trial_chi = float(trial_r @ trial_r)
-        if np.isfinite(trial_chi) and np.all(np.isfinite(trial_J)) and trial_chi <= chi:
-            small_step = np.all(np.abs(step) <= xtol * (xtol + np.abs(x)))
-            x, r, J = x + step, trial_r, trial_J
-            drop, chi = chi - trial_chi, trial_chi
+        if trial.finite and trial.chi <= point.chi:
+            small_step = np.all(np.abs(step) <= xtol * (xtol + np.abs(point.x)))
+            drop = point.chi - trial.chi
+            point = trial
+            gram, gradient, norms = point.normal_equations()
             damping = max(damping / 10.0, 1e-12)
-            if drop <= ftol * chi:
-                return x, r, J, nfev, 1
+            if drop <= ftol * point.chi:
+                return point, nfev, 1
             if small_step:
-                return x, r, J, nfev, 2
+                return point, nfev, 2
         else:
             damping *= 10.0
             if damping > 1e12:
-                return x, r, J, nfev, 2
-    return x, r, J, nfev, 0
+                return point, nfev, 2
+    return point, nfev, 0
 
 
 def _inside(x0, bounds):

@@ -7,7 +7,7 @@ import numpy as np
 from afmid.data import FrequencyResponse
 from afmid.errors import DataError, FitError
 
-from . import identify
+from . import identify, rational
 from .identify import MIN_POINTS_PER_PARAMETER, TWO_PI
 from .model import ModalModel
 
@@ -42,6 +42,10 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     if n_modes is None:     # a converged start, so that growing is judged fairly
         best = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay)
         best, selection["grown"] = identify.grow(data, best, kind=criterion)
+    best, dipoles = identify.drop_cancelling_dipoles(data, best)
+    selection["pruned"] += dipoles
+    model_h = rational.response(best.structure, best.theta, data.freq)
+    data = identify.with_model_magnitude(data, model_h)
     final = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay,
                             max_nfev=500)
     return _result(frf, data, final, selection, criterion)

@@ -20,7 +20,7 @@ The pipeline of :func:`afmid.fit_frf`:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -43,6 +43,12 @@ MIN_POLE_VALUE = 1e-9
 # Evaluations allowed to a trial structure (pruning, growing): a trial that helps
 # converges in a handful; one that does not is dropped rather than polished.
 TRIAL_NFEV = 15
+# A trial still above this multiple of the chi-square it needs after this many
+# evaluations is given up (one that helps is close within a few steps).
+ABANDON_AFTER, ABANDON_FACTOR = 5, 2.0
+# A pole pair and its zero pair whose difference (f, zeta) has a Wald statistic
+# below this (2 degrees of freedom: p = 0.05 at 5.99) cancel: the mode is dropped.
+DIPOLE_WALD_LIMIT = 5.99
 # Pruning tries elements outside the band before those inside (rank offset).
 OUTSIDE_RANK = 1e12
 
@@ -57,6 +63,7 @@ class Prepared:
     noise_known: bool
     noise_basis: str
     source: str | None
+    proportional: bool = False      # sigma scales with |H| (coherence, relative)
 
     @property
     def omega_ref(self) -> float:
@@ -110,7 +117,8 @@ def prepare(frf, *, band=None, weights=None, noise_std=None, n_averages=None):
         freq, h, sigma = freq[good], h[good], sigma[good]
     if len(freq) < 5:
         raise DataError(f"only {len(freq)} usable points in the band", source=source)
-    return Prepared(freq, h, sigma, known, basis, source)
+    proportional = basis.startswith(("coherence", "relative"))
+    return Prepared(freq, h, sigma, known, basis, source, proportional)
 
 
 def _noise(h, coherence, weights, noise_std, n_averages, meta, source):
@@ -159,6 +167,16 @@ def _averages(meta):
 
 # --------------------------------------------------------------------------- linear start
 
+def with_model_magnitude(data, model_h):
+    """The data with a noise level proportional to |H| taken from the model instead
+    of the measurement: 1/|measured| weights favour points where the noise happened
+    to lower |H|, which biases the gain low by about the relative noise squared."""
+    if not data.proportional:
+        return data
+    scale = np.abs(model_h) / np.abs(data.h)
+    return replace(data, sigma=data.sigma * np.where(np.isfinite(scale) & (scale > 0), scale, 1.0))
+
+
 def vf_weight(data, delay):
     """The data with the delay taken out, and the vector-fit weights."""
     return data.h * np.exp(1j * TWO_PI * data.freq * delay), data.weight
@@ -185,6 +203,14 @@ def criterion(chi_square, n_free, n_points, *, noise_known, kind="bic"):
     fit_term = chi_square if noise_known else n_real * np.log(chi_square / n_real)
     penalty = np.log(n_real) if kind == "bic" else 2.0
     return float(fit_term + penalty * n_free)
+
+
+def chi_square_for(score_value, n_free, n_points, *, noise_known, kind="bic"):
+    """The chi-square at which a model with ``n_free`` parameters has criterion
+    ``score_value`` (the inverse of :func:`criterion`)."""
+    n_real = 2 * n_points
+    rest = score_value - (np.log(n_real) if kind == "bic" else 2.0) * n_free
+    return float(rest if noise_known else n_real * np.exp(rest / n_real))
 
 
 def scan_orders(data, delay, max_pairs, *, kind="bic", patience=2):
@@ -326,19 +352,18 @@ def specs_for(structure, theta, data, *, fit_delay=True):
     return specs
 
 
-def refine(data, structure, theta, *, fit_delay=True, max_nfev=200):
+def refine(data, structure, theta, *, fit_delay=True, max_nfev=200, abandon=None):
     """Maximum-likelihood refinement of every modal parameter (and the delay)."""
     root_two_over_sigma = np.sqrt(2.0) / data.sigma
 
-    def evaluate(values):
+    def evaluate(values):       # complex: real and imaginary parts are the residuals
         h, gradient = rational.log_response_gradient(structure, values, data.freq)
-        r = (h - data.h) * root_two_over_sigma
-        j = (h * root_two_over_sigma)[:, None] * gradient
-        return np.concatenate([r.real, r.imag]), np.concatenate([j.real, j.imag])
+        return (h - data.h) * root_two_over_sigma, (h * root_two_over_sigma)[:, None] * gradient
 
     specs = specs_for(structure, theta, data, fit_delay=fit_delay)
     outcome = damped_gauss_newton_fit(evaluate, specs, source=data.source,
-                                      what="modal FRF fit", max_nfev=max_nfev)
+                                      what="modal FRF fit", max_nfev=max_nfev,
+                                      abandon=abandon)
     return Candidate(structure, np.asarray(outcome.values, float), outcome.chi_square,
                      outcome, fit_delay)
 
@@ -391,8 +416,7 @@ def removals(candidate, data, *, keep_pole_pairs=False):
     for rank, drop, label in options:
         kept = {k: np.delete(v, [i for kk, i in drop if kk == k], axis=0)
                 for k, v in pieces.items()}
-        if _n_zeros(kept) > _n_poles(kept):
-            continue                    # improper: no physical response looks like it
+        kept, label = _keep_proper(kept, label)
         new_structure, new_theta = Structure.join(gain, delay, kept["pole_pairs"],
                                                   kept["real_poles"], kept["zero_pairs"],
                                                   kept["real_zeros"])
@@ -404,6 +428,22 @@ def removals(candidate, data, *, keep_pole_pairs=False):
             starts.append(shifted)
         out.append((label, new_structure, starts, rank >= OUTSIDE_RANK))
     return out
+
+
+def _keep_proper(kept, label):
+    """Drop the highest zero factors while there are more zeros than poles: a
+    physical response is proper."""
+    while _n_zeros(kept) > _n_poles(kept):
+        pair_top = np.max(kept["zero_pairs"][:, 0]) if len(kept["zero_pairs"]) else -np.inf
+        real_top = np.max(np.abs(kept["real_zeros"])) if len(kept["real_zeros"]) else -np.inf
+        if real_top >= pair_top:
+            i = int(np.argmax(np.abs(kept["real_zeros"])))
+            kept["real_zeros"] = np.delete(kept["real_zeros"], i)
+        else:
+            i = int(np.argmax(kept["zero_pairs"][:, 0]))
+            kept["zero_pairs"] = np.delete(kept["zero_pairs"], i, axis=0)
+        label += "+highest zero"
+    return kept, label
 
 
 def _n_poles(pieces):
@@ -453,13 +493,18 @@ def _dipoles(pole_freqs, zero_freqs, ratio=1.5):
     return pairs
 
 
-def _best_trial(data, structure, starts, fit_delay, max_nfev, kind):
-    """The best of short refinements of ``structure`` from each start (gain refitted)."""
+def _best_trial(data, structure, starts, fit_delay, max_nfev, kind, to_beat):
+    """The best of short refinements of ``structure`` from each start (gain refitted);
+    a start still far from beating ``to_beat`` after a few steps is given up."""
+    n_free = structure.n_params - (0 if fit_delay else 1)
+    needed = chi_square_for(to_beat, n_free, len(data.freq), noise_known=data.noise_known,
+                            kind=kind)
     best, best_score = None, np.inf
     for theta in starts:
         theta = theta.copy()
         theta[0] = best_gain(data, structure, theta)
-        trial = refine(data, structure, theta, fit_delay=fit_delay, max_nfev=max_nfev)
+        trial = refine(data, structure, theta, fit_delay=fit_delay, max_nfev=max_nfev,
+                       abandon=(ABANDON_AFTER, ABANDON_FACTOR * needed))
         trial_score = score(trial, data, kind)
         if trial_score < best_score:
             best, best_score = trial, trial_score
@@ -478,7 +523,7 @@ def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
         for label, structure, starts, outside in removals(candidate, data,
                                                           keep_pole_pairs=keep_pole_pairs):
             trial, trial_score = _best_trial(data, structure, starts, candidate.fit_delay,
-                                             trial_nfev, kind)
+                                             trial_nfev, kind, best)
             log.append({"dropped": label, "criterion": trial_score, "accepted": trial_score < best})
             if trial_score < best:
                 candidate, best, improved = trial, trial_score, True
@@ -488,6 +533,56 @@ def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
                 break
         if not improved:
             return candidate, log
+
+
+def drop_cancelling_dipoles(data, candidate):
+    """Remove pole pairs whose nearest zero pair does not differ from them
+    significantly (frequency and damping jointly, see ``DIPOLE_WALD_LIMIT``): such
+    a mode is not observable, whatever the criterion says about the noise it fits."""
+    log = []
+    while True:
+        dipole = _cancelling_dipole(candidate)
+        if dipole is None:
+            return candidate, log
+        i, j = dipole
+        gain, delay, pp, rp, zp, rz = candidate.structure.split(candidate.theta)
+        structure, theta = Structure.join(gain, delay, np.delete(pp, i, axis=0), rp,
+                                          np.delete(zp, j, axis=0), rz)
+        theta[0] = best_gain(data, structure, theta)
+        candidate = refine(data, structure, theta, fit_delay=candidate.fit_delay)
+        log.append({"dropped": f"mode{i + 1}+zero{j + 1} (indistinguishable: they cancel)",
+                    "criterion": score(candidate, data), "accepted": True})
+
+
+def _cancelling_dipole(candidate):
+    outcome = candidate.outcome
+    if outcome.covariance is None:
+        return None
+    _, _, pp, _, zp, _ = candidate.structure.split(candidate.theta)
+    for i, j in _dipoles(_freqs(pp), _freqs(zp)):
+        if _coincidence_statistic(outcome, f"mode{i + 1}", f"zero{j + 1}") < DIPOLE_WALD_LIMIT:
+            return i, j
+    return None
+
+
+def _coincidence_statistic(outcome, pole, zero):
+    """Wald statistic of 'pole pair = zero pair' (frequency and damping), with the
+    full covariance: pole and zero estimates are strongly correlated, so their
+    separate stderr say little about their difference."""
+    names = [s.name for s in outcome.specs if s.vary]
+    try:
+        rows = [names.index(pole + "_freq"), names.index(pole + "_zeta"),
+                names.index(zero + "_freq"), names.index(zero + "_zeta")]
+    except ValueError:
+        return np.inf
+    values = np.asarray(outcome.values)[[s.vary for s in outcome.specs]][rows]
+    contrast = np.array([[1.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, -1.0]])
+    difference = contrast @ values
+    covariance = contrast @ outcome.covariance[np.ix_(rows, rows)] @ contrast.T
+    try:
+        return float(difference @ np.linalg.solve(covariance, difference))
+    except np.linalg.LinAlgError:
+        return np.inf
 
 
 def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV):
@@ -501,7 +596,7 @@ def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV):
         for label, extra_zero in (("pole pair", False), ("pole and zero pairs", True)):
             structure, theta = _with_pair(candidate, f, extra_zero)
             trial, trial_score = _best_trial(data, structure, [theta], candidate.fit_delay,
-                                             trial_nfev, kind)
+                                             trial_nfev, kind, best)
             kept = _near_band(trial.theta[2 * trial.structure.pole_pairs], data)
             log.append({"added": f"{label} at {f:.6g} Hz", "criterion": trial_score,
                         "accepted": kept and trial_score < best})
