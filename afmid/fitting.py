@@ -370,7 +370,7 @@ def least_squares_fit(residual, jacobian, specs, *, source=None, what="fit",
 
 
 def damped_gauss_newton_fit(evaluate, specs, *, source=None, what="fit", max_nfev=200,
-                            ftol=1e-9, xtol=1e-9, abandon=None):
+                            ftol=1e-9, xtol=1e-9, abandon=None, covariance=True):
     """Levenberg-Marquardt on the normal equations, for unbounded smooth problems.
 
     ``evaluate(values)`` returns (residual, jacobian) at the SI values of every spec
@@ -381,7 +381,8 @@ def damped_gauss_newton_fit(evaluate, specs, *, source=None, what="fit", max_nfe
     are a few small BLAS products per step, several times cheaper than MINPACK's QR
     for tall problems.  ``abandon=(n, chi_square)``: stop after n evaluations while
     the chi-square is still above that (a trial that cannot win).  ``status`` 0 in
-    the outcome: stopped by ``max_nfev`` or ``abandon``.
+    the outcome: stopped by ``max_nfev`` or ``abandon``.  ``covariance=False`` skips
+    the covariance (None) for trial fits that only need the chi-square.
     """
     specs = list(specs)
     varied = np.array([i for i, s in enumerate(specs) if s.vary], int)
@@ -397,8 +398,10 @@ def damped_gauss_newton_fit(evaluate, specs, *, source=None, what="fit", max_nfe
         values = to_si(point.x)
         J_si = _real_stack(point.J) / derivative(point.x)
     residual = _real_stack(point.r)
-    covariance = covariance_from_jacobian(J_si, point.chi / max(len(residual) - len(varied), 1))
-    return LeastSquaresOutcome(specs=specs, values=values, covariance=covariance,
+    dof = max(len(residual) - len(varied), 1)
+    return LeastSquaresOutcome(specs=specs, values=values,
+                               covariance=(covariance_from_jacobian(J_si, point.chi / dof)
+                                           if covariance else None),
                                residual=residual, chi_square=point.chi,
                                n_points=len(residual), n_varys=len(varied), nfev=nfev,
                                message=_MARQUARDT_MESSAGES[status],
@@ -452,10 +455,11 @@ class _Evaluation:
 
     def normal_equations(self):
         """(scaled Gram matrix, scaled gradient, column norms)."""
-        norms = np.sqrt(np.sum(np.abs(self.J) ** 2, axis=0))
+        J, r = _real_stack(self.J), _real_stack(self.r)    # real BLAS: half the flops
+        norms = np.linalg.norm(J, axis=0)
         norms[norms == 0] = 1.0
-        A = self.J / norms
-        return (A.conj().T @ A).real, (A.conj().T @ self.r).real, norms
+        A = J / norms
+        return A.T @ A, A.T @ r, norms
 
 
 def _marquardt_loop(point, max_nfev, ftol, xtol, abandon):

@@ -14,7 +14,7 @@ from .model import ModalModel
 DEFAULT_MAX_MODES = 12
 # Evaluations allowed to the first refinement of a vector-fit start: spurious
 # elements make it crawl, and pruning them is what speeds it up.
-START_NFEV = 60
+START_NFEV = 30
 
 
 def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std=None,
@@ -47,7 +47,7 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     model_h = rational.response(best.structure, best.theta, data.freq)
     data = identify.with_model_magnitude(data, model_h)
     final = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay,
-                            max_nfev=500)
+                            max_nfev=500, ftol=identify.FINAL_FTOL)
     return _result(frf, data, final, selection, criterion)
 
 

@@ -43,6 +43,10 @@ MIN_POLE_VALUE = 1e-9
 # Evaluations allowed to a trial structure (pruning, growing): a trial that helps
 # converges in a handful; one that does not is dropped rather than polished.
 TRIAL_NFEV = 15
+# Relative chi-square change that ends a refinement while the structure is searched
+# (a change of ~1e-3 in a chi-square of thousands: parameters within 0.03 sigma);
+# the final fit converges to FINAL_FTOL.
+SEARCH_FTOL, FINAL_FTOL = 1e-7, 1e-10
 # A trial still above this multiple of the chi-square it needs after this many
 # evaluations is given up (one that helps is close within a few steps).
 ABANDON_AFTER, ABANDON_FACTOR = 5, 2.0
@@ -352,7 +356,8 @@ def specs_for(structure, theta, data, *, fit_delay=True):
     return specs
 
 
-def refine(data, structure, theta, *, fit_delay=True, max_nfev=200, abandon=None):
+def refine(data, structure, theta, *, fit_delay=True, max_nfev=200, abandon=None,
+           covariance=True, ftol=SEARCH_FTOL):
     """Maximum-likelihood refinement of every modal parameter (and the delay)."""
     root_two_over_sigma = np.sqrt(2.0) / data.sigma
 
@@ -363,7 +368,7 @@ def refine(data, structure, theta, *, fit_delay=True, max_nfev=200, abandon=None
     specs = specs_for(structure, theta, data, fit_delay=fit_delay)
     outcome = damped_gauss_newton_fit(evaluate, specs, source=data.source,
                                       what="modal FRF fit", max_nfev=max_nfev,
-                                      abandon=abandon)
+                                      abandon=abandon, covariance=covariance, ftol=ftol)
     return Candidate(structure, np.asarray(outcome.values, float), outcome.chi_square,
                      outcome, fit_delay)
 
@@ -411,6 +416,10 @@ def removals(candidate, data, *, keep_pole_pairs=False):
             options.append((max(weakness(names_of(pole_kind, i)),
                                 weakness(names_of(zero_kind, j))),
                             [(pole_kind, i), (zero_kind, j)], label))
+    above = [(kind, i) for kind, i, name in elements if kind in ("zero_pairs", "real_zeros")
+             and abs(params[name].value) > data.freq[-1]]
+    if len(above) > 1:      # zeros above the band trade with the delay together
+        options.append((np.inf, above, "every zero above the band"))
     options.sort(key=lambda item: -item[0])
     out = []
     for rank, drop, label in options:
@@ -493,6 +502,13 @@ def _dipoles(pole_freqs, zero_freqs, ratio=1.5):
     return pairs
 
 
+def _settled(data, trial):
+    """A trial that won, refined further, with the covariance that ranks what to try
+    next (the final refinement converges it fully)."""
+    return refine(data, trial.structure, trial.theta, fit_delay=trial.fit_delay,
+                  max_nfev=2 * TRIAL_NFEV)
+
+
 def _best_trial(data, structure, starts, fit_delay, max_nfev, kind, to_beat):
     """The best of short refinements of ``structure`` from each start (gain refitted);
     a start still far from beating ``to_beat`` after a few steps is given up."""
@@ -504,10 +520,12 @@ def _best_trial(data, structure, starts, fit_delay, max_nfev, kind, to_beat):
         theta = theta.copy()
         theta[0] = best_gain(data, structure, theta)
         trial = refine(data, structure, theta, fit_delay=fit_delay, max_nfev=max_nfev,
-                       abandon=(ABANDON_AFTER, ABANDON_FACTOR * needed))
+                       abandon=(ABANDON_AFTER, ABANDON_FACTOR * needed), covariance=False)
         trial_score = score(trial, data, kind)
         if trial_score < best_score:
             best, best_score = trial, trial_score
+        if best_score < to_beat:
+            break                           # the next start is for when this one fails
     return best, best_score
 
 
@@ -526,7 +544,8 @@ def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
                                              trial_nfev, kind, best)
             log.append({"dropped": label, "criterion": trial_score, "accepted": trial_score < best})
             if trial_score < best:
-                candidate, best, improved = trial, trial_score, True
+                candidate, improved = _settled(data, trial), True
+                best = score(candidate, data, kind)
                 break
             failures += not outside     # every element outside the band gets its trial
             if failures >= max_failures:
@@ -604,7 +623,8 @@ def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV):
                 accepted, best = trial, trial_score
         if accepted is None:
             return candidate, log
-        candidate = accepted
+        candidate = _settled(data, accepted)
+        best = score(candidate, data, kind)
     return candidate, log
 
 

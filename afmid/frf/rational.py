@@ -142,13 +142,14 @@ def _evaluate(structure, theta, freq, *, gradient):
 def _fill_columns(G, row, sign, values, q, x, paired):
     """d ln Q/d theta of each factor into rows of G (the transposed gradient) from
     ``row`` on; returns the next row."""
+    x_over_q = x / q
     if paired:
         freq, zeta = values[:, :1], values[:, 1:2]
         n = len(values)
-        G[row:row + 2 * n:2] = sign * -(2.0 * zeta * x + 2.0 * x * x) / freq / q
-        G[row + 1:row + 2 * n:2] = sign * 2.0 * x / q
+        G[row:row + 2 * n:2] = (-2.0 * sign / freq) * (zeta + x) * x_over_q
+        G[row + 1:row + 2 * n:2] = (2.0 * sign) * x_over_q
         return row + 2 * n
-    G[row:row + len(values)] = sign * (-x / values[:, None]) / q
+    G[row:row + len(values)] = (-sign / values[:, None]) * x_over_q
     return row + len(values)
 
 

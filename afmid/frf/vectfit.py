@@ -93,18 +93,23 @@ def fit_residues(s, h, weight, poles):
 
 
 def _relocate(s, h, weight, poles):
-    phi = _basis(s, poles)
-    n_basis = phi.shape[1]
-    ones = np.ones((len(s), 1))
-    design = np.column_stack([phi, ones, -h[:, None] * phi, -h[:, None]]) * weight[:, None]
-    real_design = np.vstack([design.real, design.imag])
-    # relaxation: Re sum sigma(s_k) = N, scaled like the data rows
-    scale = np.linalg.norm(weight * h) / len(s)
-    constraint = np.concatenate([np.zeros(n_basis + 1), phi.real.sum(axis=0), [len(s)]]) * scale
-    real_design = np.vstack([real_design, constraint])
-    rhs = np.zeros(real_design.shape[0])
-    rhs[-1] = len(s) * scale
-    solution = _solve(real_design, rhs)
+    phi = _basis(s, poles) * weight[:, None]
+    n, n_basis = len(s), phi.shape[1]
+    weighted_h = weight * h
+    # real rows [Re; Im; relaxation] x columns [c, d, c~, d~] of
+    # w (phi c + d) - w h (phi c~ + d~) = 0 and Re sum sigma(s_k) = N
+    design = np.zeros((2 * n + 1, 2 * n_basis + 2))
+    h_phi = -h[:, None] * phi
+    design[:n, :n_basis], design[n:2 * n, :n_basis] = phi.real, phi.imag
+    design[:n, n_basis] = weight
+    design[:n, n_basis + 1:-1], design[n:2 * n, n_basis + 1:-1] = h_phi.real, h_phi.imag
+    design[:n, -1], design[n:2 * n, -1] = -weighted_h.real, -weighted_h.imag
+    scale = np.linalg.norm(weighted_h) / n       # the relaxation row, scaled like the data
+    design[-1, n_basis + 1:-1] = (phi.real / weight[:, None]).sum(axis=0) * scale
+    design[-1, -1] = n * scale
+    rhs = np.zeros(2 * n + 1)
+    rhs[-1] = n * scale
+    solution = _solve(design, rhs)
     sigma_coefficients = solution[n_basis + 1:2 * n_basis + 1]
     sigma_constant = solution[-1]
     if abs(sigma_constant) < 1e-8:       # relaxation degenerate: fall back to sigma(inf) = 1
@@ -114,14 +119,19 @@ def _relocate(s, h, weight, poles):
 
 
 def _basis(s, poles):
-    columns = []
-    for p in poles:
-        if p.imag == 0:
-            columns.append(1.0 / (s - p))
-        else:
-            first, second = 1.0 / (s - p), 1.0 / (s - np.conj(p))
-            columns += [first + second, 1j * (first - second)]
-    return np.column_stack(columns) if columns else np.zeros((len(s), 0), complex)
+    """Columns 1/(s-p) for real poles, and 1/(s-p) + 1/(s-p*), j/(s-p) - j/(s-p*) for
+    each complex pair, in pole order."""
+    poles = np.asarray(poles, complex)
+    real = poles.imag == 0
+    widths = np.where(real, 1, 2)
+    starts = np.concatenate([[0], np.cumsum(widths)[:-1]]).astype(int)
+    out = np.empty((len(s), int(widths.sum())), complex)
+    first = 1.0 / (s[:, None] - poles[None, :])
+    second = 1.0 / (s[:, None] - poles.conj()[None, :])
+    out[:, starts[real]] = first[:, real]
+    out[:, starts[~real]] = first[:, ~real] + second[:, ~real]
+    out[:, starts[~real] + 1] = 1j * (first[:, ~real] - second[:, ~real])
+    return out
 
 
 def _realisation(poles):
