@@ -117,6 +117,8 @@ F_LOW, F_HIGH, N_POINTS = 50.0, 20e3, 2000
 NOISE = 0.01
 MATCH_TOL = np.log(1.1)
 
+GOAL_TIME = 0.2            # s per automatic-order fit of 2,000 points (issue 5)
+GOAL_TIME_RATIO = 1.5      # afmid time / scikit-rf vector-fit time at equal order
 GOAL_RMSE_RATIO = 1.2
 GOAL_STDERR = 0.2
 GOAL_DELAY = 1e-6
@@ -654,9 +656,9 @@ def main(argv=None):
         rows.append([f"delay max |error| < 1 us ({label})",
                      f"{d['max_abs'] * 1e9:.3g} ns" if "max_abs" in d else "-",
                      passfail(d.get("max_abs", np.inf) < GOAL_DELAY)])
-        rows.append([f"time per fit, one core ({label}; no goal)",
+        rows.append([f"time per fit < 0.2 s, one core, automatic order ({label})",
                      f"median {np.median(res['times']):.3f} s, max {np.max(res['times']):.3f} s",
-                     "info"])
+                     passfail(np.median(res["times"]) < GOAL_TIME)])
     if peer is not None:
         for label, per in peer["summary"].items():
             ratios = [known["stats"][n]["rmse"] / rm for n, (rm, k) in per.items()
@@ -667,9 +669,10 @@ def main(argv=None):
                          f"{max(ratios):.3g}" + (f"; skrf never matched "
                                                  f"{', '.join(missed)}" if missed else ""),
                          "info"])
-        rows.append(["time afmid/skrf per fit, best of repeats (no goal)",
+        rows.append(["time afmid/skrf per fit within 1.5x, best of repeats (raw data)",
                      f"{peer['t_afmid'] / peer['t_skrf']:.1f}x (raw), "
-                     f"{peer['t_afmid'] / peer['t_skrf_nd']:.1f}x (no delay)", "info"])
+                     f"{peer['t_afmid'] / peer['t_skrf_nd']:.1f}x (no delay)",
+                     passfail(peer["t_afmid"] / peer["t_skrf"] <= GOAL_TIME_RATIO)])
     rows.append(["memory grows linearly: log-log slope 2k->32k <= 1.2", f"{slope:.3f}",
                  passfail(slope <= GOAL_MEMORY_SLOPE)])
     print(table(["goal", "measured", "result"], rows))

@@ -8,7 +8,7 @@ from afmid.data import FrequencyResponse
 from afmid.errors import DataError, FitError
 
 from . import identify, rational
-from .identify import MIN_POINTS_PER_PARAMETER, TWO_PI
+from .identify import MIN_POINTS_PER_PARAMETER
 from .model import ModalModel
 
 DEFAULT_MAX_MODES = 12

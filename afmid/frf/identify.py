@@ -30,7 +30,7 @@ from afmid.fitting import ParameterSpec, damped_gauss_newton_fit
 from . import rational
 from .estimate import coherence_noise_std
 from .rational import TWO_PI, Structure
-from .vectfit import fit_residues, starting_poles, vector_fit
+from .vectfit import starting_poles, vector_fit
 
 # Zeros above this multiple of the band's top frequency only shape the phase in
 # band like a delay does; they are left to the delay parameter.  Those between the
@@ -386,7 +386,6 @@ def removals(candidate, data, *, keep_pole_pairs=False):
     structure, theta = candidate.structure, candidate.theta
     params = candidate.outcome.params
     gain, delay, pp, rp, zp, rz = structure.split(theta)
-    names = structure.names()
 
     def weakness(name):
         """Elements far outside the band first (ran away: worth nothing), then the
