@@ -308,19 +308,7 @@ def least_squares_fit(residual, jacobian, specs, *, source=None, what="fit",
     varied = np.array([i for i, s in enumerate(specs) if s.vary], int)
     if len(varied) == 0:
         raise FitError(f"the {what} has no free parameter", source=source)
-    base = np.array([s.value for s in specs], float)
-    # the map x -> SI of the varied parameters, vectorised (it runs at every evaluation)
-    step = np.array([specs[i].step for i in varied])
-    offset = np.array([specs[i].offset for i in varied])
-    log = np.array([specs[i].log for i in varied])
-
-    def si(x):
-        values = base.copy()
-        values[varied] = np.where(log, step * np.exp(np.where(log, x, 0.0)), offset + step * x)
-        return values
-
-    def derivative(x):
-        return np.where(log, step * np.exp(np.where(log, x, 0.0)), step)
+    si, derivative = _internal_map(specs, varied)
 
     def fun(x):
         return residual(si(x))
@@ -419,6 +407,8 @@ def _real_stack(a):
 
 
 def _internal_map(specs, varied):
+    """(x -> SI values of every spec, x -> dSI/dx of the varied ones), vectorised:
+    they run at every evaluation."""
     base = np.array([s.value for s in specs], float)
     step = np.array([specs[i].step for i in varied])
     offset = np.array([specs[i].offset for i in varied])
