@@ -211,10 +211,10 @@ class ModalModel(FitResult):
         ax_phase.semilogx(self.freq, np.degrees(np.unwrap(np.angle(self.data))), ".", ms=2)
         ax_phase.semilogx(self.freq, np.degrees(np.unwrap(np.angle(model))), "-", lw=1)
         ax_phase.set_ylabel("phase (deg)")
-        normalised = self.error / self.sigma
+        normalised = self.error * np.sqrt(2.0) / self.sigma     # unit variance per part
         ax_res.semilogx(self.freq, normalised.real, ".", ms=2, label="Re")
         ax_res.semilogx(self.freq, normalised.imag, ".", ms=2, label="Im")
-        ax_res.set_ylabel("residual / sigma")
+        ax_res.set_ylabel("normalised residual")
         if self.coherence is not None:
             ax_coh.semilogx(self.freq, self.coherence)
         ax_coh.set_ylabel("coherence")
