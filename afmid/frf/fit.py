@@ -7,7 +7,8 @@ import numpy as np
 from afmid.data import FrequencyResponse
 from afmid.errors import DataError, FitError
 
-from . import identify, rational
+from . import identify, rational, search
+from .weights import prepare, with_model_magnitude
 from .identify import MIN_POINTS_PER_PARAMETER
 from .model import ModalModel
 
@@ -32,7 +33,7 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     """
     if not isinstance(frf, FrequencyResponse):
         raise DataError(f"fit_frf needs a FrequencyResponse, got {type(frf).__name__}")
-    data = identify.prepare(frf, band=band, weights=weights, noise_std=noise_std,
+    data = prepare(frf, band=band, weights=weights, noise_std=noise_std,
                             n_averages=n_averages)
     fit_delay, tau = _delay_setting(delay, data)
     max_pairs = _max_pairs(data, n_modes, max_modes)
@@ -41,11 +42,11 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     best, selection = _identify(data, tau, fit_delay, n_modes, max_pairs, criterion)
     if n_modes is None:     # a converged start, so that growing is judged fairly
         best = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay)
-        best, selection["grown"] = identify.grow(data, best, kind=criterion)
-    best, dipoles = identify.drop_cancelling_dipoles(data, best)
+        best, selection["grown"] = search.grow(data, best, kind=criterion)
+    best, dipoles = search.drop_cancelling_dipoles(data, best)
     selection["pruned"] += dipoles
     model_h = rational.response(best.structure, best.theta, data.freq)
-    data = identify.with_model_magnitude(data, model_h)
+    data = with_model_magnitude(data, model_h)
     final = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay,
                             max_nfev=500, ftol=identify.FINAL_FTOL)
     return _result(frf, data, final, selection, criterion)
@@ -90,7 +91,7 @@ def _identify(data, tau, fit_delay, n_modes, max_pairs, criterion):
         best_index = len(fits) - 1
     structure, theta = identify.modal_start(data, fits[best_index], tau, pole_pairs=n_modes)
     candidate = identify.refine(data, structure, theta, fit_delay=fit_delay, max_nfev=START_NFEV)
-    candidate, pruned = identify.prune(data, candidate, kind=criterion,
+    candidate, pruned = search.prune(data, candidate, kind=criterion,
                                        keep_pole_pairs=n_modes is not None)
     selection = {"criterion": criterion, "orders": orders, "pruned": pruned,
                  "delay_start_s": tau}
@@ -105,7 +106,7 @@ def _result(frf, data, candidate, selection, criterion):
         warnings.append(f"the maximum-likelihood fit did not converge ({outcome.message})")
     params = outcome.params
     warnings += [w for w in outcome.warnings if w not in warnings]
-    selection = {**selection, "final_criterion": identify.score(candidate, data, criterion)}
+    selection = {**selection, "final_criterion": search.score(candidate, data, criterion)}
     if not data.noise_known:
         warnings.append("noise level not known (no coherence with a number of averages, "
                         "no noise_std): the stderr follow the scatter of the residual")

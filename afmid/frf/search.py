@@ -1,0 +1,301 @@
+"""The structure search after the first maximum-likelihood fit: prune, grow, cancel.
+
+Elements the likelihood does not need are dropped while the information criterion
+improves (every zero above the band at once, then elements outside the band, then
+inside, weakest first), a pole pair is tried where the residual is largest, and a
+pole pair that its zero pair cancels within the uncertainties is removed.  Trials
+are short refinements; only a winner is refined further.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import rational
+from .identify import best_gain, criterion, chi_square_for, refine
+from .rational import TWO_PI, Structure
+
+# Evaluations allowed to a trial structure (pruning, growing): a trial that helps
+# converges in a handful; one that does not is dropped rather than polished.
+TRIAL_NFEV = 15
+# A trial still above this multiple of the chi-square it needs after this many
+# evaluations is given up (one that helps is close within a few steps).
+ABANDON_AFTER, ABANDON_FACTOR = 5, 2.0
+# A pole pair and its zero pair whose difference (f, zeta) has a Wald statistic
+# below this (2 degrees of freedom: p = 0.05 at 5.99) cancel: the mode is dropped.
+DIPOLE_WALD_LIMIT = 5.99
+# Pruning tries elements outside the band before those inside (rank offset).
+OUTSIDE_RANK = 1e12
+
+
+def score(candidate, data, kind="bic"):
+    return criterion(candidate.chi_square, candidate.n_free(), len(data.freq),
+                     noise_known=data.noise_known, kind=kind)
+
+
+def removals(candidate, data, *, keep_pole_pairs=False):
+    """(label, structure, theta) for every element or pole-zero dipole one could drop,
+    weakest first (largest relative stderr of its frequency)."""
+    structure, theta = candidate.structure, candidate.theta
+    params = candidate.outcome.params
+    gain, delay, pp, rp, zp, rz = structure.split(theta)
+
+    def weakness(name):
+        """Elements far outside the band first (ran away: worth nothing), then the
+        others outside it, then those inside; each group by relative stderr (an
+        undetermined one counts as 1e6)."""
+        p = params[name]
+        if _far_from_band(abs(p.value), data):
+            return np.inf
+        relative = 1e6 if p.stderr is None or p.value == 0 else abs(p.stderr / p.value)
+        inside = data.freq[0] <= abs(p.value) <= data.freq[-1]
+        return relative if inside else OUTSIDE_RANK + relative
+
+    elements = ([("pole_pairs", i, f"mode{i + 1}_freq") for i in range(len(pp))]
+                + [("real_poles", i, f"real_pole{i + 1}_freq") for i in range(len(rp))]
+                + [("zero_pairs", i, f"zero{i + 1}_freq") for i in range(len(zp))]
+                + [("real_zeros", i, f"real_zero{i + 1}_freq") for i in range(len(rz))])
+    pieces = {"pole_pairs": pp, "real_poles": rp, "zero_pairs": zp, "real_zeros": rz}
+    options = []
+    for kind, i, name in elements:
+        if not (keep_pole_pairs and kind == "pole_pairs"):
+            options.append((weakness(name), [(kind, i)], name))
+    for pole_kind, zero_kind in (("pole_pairs", "zero_pairs"), ("real_poles", "real_zeros")):
+        if keep_pole_pairs and pole_kind == "pole_pairs":
+            continue
+        for i, j in _dipoles(_freqs(pieces[pole_kind]), _freqs(pieces[zero_kind])):
+            label = f"{names_of(pole_kind, i)}+{names_of(zero_kind, j)}"
+            options.append((max(weakness(names_of(pole_kind, i)),
+                                weakness(names_of(zero_kind, j))),
+                            [(pole_kind, i), (zero_kind, j)], label))
+    above = [(kind, i) for kind, i, name in elements if kind in ("zero_pairs", "real_zeros")
+             and abs(params[name].value) > data.freq[-1]]
+    if len(above) > 1:      # zeros above the band trade with the delay together
+        options.append((np.inf, above, "every zero above the band"))
+    options.sort(key=lambda item: -item[0])
+    out = []
+    for rank, drop, label in options:
+        kept = {k: np.delete(v, [i for kk, i in drop if kk == k], axis=0)
+                for k, v in pieces.items()}
+        kept, label = _keep_proper(kept, label)
+        new_structure, new_theta = Structure.join(gain, delay, kept["pole_pairs"],
+                                                  kept["real_poles"], kept["zero_pairs"],
+                                                  kept["real_zeros"])
+        starts = [new_theta]
+        shift = sum(_delay_equivalent(kind, pieces[kind][i], data) for kind, i in drop)
+        if shift and candidate.fit_delay:   # also start with its phase handed to the delay
+            shifted = new_theta.copy()
+            shifted[1] += shift
+            starts.append(shifted)
+        out.append((label, new_structure, starts, rank >= OUTSIDE_RANK))
+    return out
+
+
+def _keep_proper(kept, label):
+    """Drop the highest zero factors while there are more zeros than poles: a
+    physical response is proper."""
+    while _n_zeros(kept) > _n_poles(kept):
+        pair_top = np.max(kept["zero_pairs"][:, 0]) if len(kept["zero_pairs"]) else -np.inf
+        real_top = np.max(np.abs(kept["real_zeros"])) if len(kept["real_zeros"]) else -np.inf
+        if real_top >= pair_top:
+            i = int(np.argmax(np.abs(kept["real_zeros"])))
+            kept["real_zeros"] = np.delete(kept["real_zeros"], i)
+        else:
+            i = int(np.argmax(kept["zero_pairs"][:, 0]))
+            kept["zero_pairs"] = np.delete(kept["zero_pairs"], i, axis=0)
+        label += "+highest zero"
+    return kept, label
+
+
+def _n_poles(pieces):
+    return 2 * len(pieces["pole_pairs"]) + len(pieces["real_poles"])
+
+
+def _n_zeros(pieces):
+    return 2 * len(pieces["zero_pairs"]) + len(pieces["real_zeros"])
+
+
+def _delay_equivalent(kind, value, data):
+    """The low-frequency group delay of a factor above the band, which the delay takes
+    over when the factor is dropped (2 zeta / w for a pole pair, 1 / (2 pi f) for a
+    real pole, the negative for zeros); 0 for a factor in the band."""
+    freq, zeta = (value[0], value[1]) if np.ndim(value) else (value, 0.5)
+    if abs(freq) <= data.freq[-1]:
+        return 0.0
+    delay = 2.0 * zeta / (TWO_PI * freq)
+    return delay if kind in ("pole_pairs", "real_poles") else -delay
+
+
+def _far_from_band(freq, data, factor=100.0):
+    return not data.freq[0] / factor <= freq <= factor * data.freq[-1]
+
+
+def names_of(kind, i):
+    return {"pole_pairs": f"mode{i + 1}", "real_poles": f"real_pole{i + 1}",
+            "zero_pairs": f"zero{i + 1}", "real_zeros": f"real_zero{i + 1}"}[kind] + "_freq"
+
+
+def _freqs(piece):
+    piece = np.asarray(piece, float)
+    return np.abs(piece[:, 0] if piece.ndim == 2 else piece)
+
+
+def _dipoles(pole_freqs, zero_freqs, ratio=1.5):
+    """(pole, zero) index pairs whose frequencies lie within ``ratio`` of each other,
+    each pole with its nearest zero."""
+    pairs = []
+    for i, f in enumerate(pole_freqs):
+        if len(zero_freqs) == 0:
+            break
+        distance = np.abs(np.log(zero_freqs / f))
+        j = int(np.argmin(distance))
+        if distance[j] < np.log(ratio):
+            pairs.append((i, j))
+    return pairs
+
+
+def _settled(data, trial):
+    """A trial that won, refined further, with the covariance that ranks what to try
+    next (the final refinement converges it fully)."""
+    return refine(data, trial.structure, trial.theta, fit_delay=trial.fit_delay,
+                  max_nfev=2 * TRIAL_NFEV)
+
+
+def _best_trial(data, structure, starts, fit_delay, max_nfev, kind, to_beat):
+    """The best of short refinements of ``structure`` from each start (gain refitted);
+    a start still far from beating ``to_beat`` after a few steps is given up."""
+    n_free = structure.n_params - (0 if fit_delay else 1)
+    needed = chi_square_for(to_beat, n_free, len(data.freq), noise_known=data.noise_known,
+                            kind=kind)
+    best, best_score = None, np.inf
+    for theta in starts:
+        theta = theta.copy()
+        theta[0] = best_gain(data, structure, theta)
+        trial = refine(data, structure, theta, fit_delay=fit_delay, max_nfev=max_nfev,
+                       abandon=(ABANDON_AFTER, ABANDON_FACTOR * needed), covariance=False)
+        trial_score = score(trial, data, kind)
+        if trial_score < best_score:
+            best, best_score = trial, trial_score
+        if best_score < to_beat:
+            break                           # the next start is for when this one fails
+    return best, best_score
+
+
+def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
+          trial_nfev=TRIAL_NFEV):
+    """Drop elements while the information criterion improves: every element outside
+    the band, then the weakest inside until ``max_failures`` trials did not help."""
+    best = score(candidate, data, kind)
+    log = []
+    while True:
+        improved = False
+        failures = 0
+        for label, structure, starts, outside in removals(candidate, data,
+                                                          keep_pole_pairs=keep_pole_pairs):
+            trial, trial_score = _best_trial(data, structure, starts, candidate.fit_delay,
+                                             trial_nfev, kind, best)
+            log.append({"dropped": label, "criterion": trial_score, "accepted": trial_score < best})
+            if trial_score < best:
+                candidate, improved = _settled(data, trial), True
+                best = score(candidate, data, kind)
+                break
+            failures += not outside     # every element outside the band gets its trial
+            if failures >= max_failures:
+                break
+        if not improved:
+            return candidate, log
+
+
+def drop_cancelling_dipoles(data, candidate):
+    """Remove pole pairs whose nearest zero pair does not differ from them
+    significantly (frequency and damping jointly, see ``DIPOLE_WALD_LIMIT``): such
+    a mode is not observable, whatever the criterion says about the noise it fits."""
+    log = []
+    while True:
+        dipole = _cancelling_dipole(candidate)
+        if dipole is None:
+            return candidate, log
+        i, j = dipole
+        gain, delay, pp, rp, zp, rz = candidate.structure.split(candidate.theta)
+        structure, theta = Structure.join(gain, delay, np.delete(pp, i, axis=0), rp,
+                                          np.delete(zp, j, axis=0), rz)
+        theta[0] = best_gain(data, structure, theta)
+        candidate = refine(data, structure, theta, fit_delay=candidate.fit_delay)
+        log.append({"dropped": f"mode{i + 1}+zero{j + 1} (indistinguishable: they cancel)",
+                    "criterion": score(candidate, data), "accepted": True})
+
+
+def _cancelling_dipole(candidate):
+    outcome = candidate.outcome
+    if outcome.covariance is None:
+        return None
+    _, _, pp, _, zp, _ = candidate.structure.split(candidate.theta)
+    for i, j in _dipoles(_freqs(pp), _freqs(zp)):
+        if _coincidence_statistic(outcome, f"mode{i + 1}", f"zero{j + 1}") < DIPOLE_WALD_LIMIT:
+            return i, j
+    return None
+
+
+def _coincidence_statistic(outcome, pole, zero):
+    """Wald statistic of 'pole pair = zero pair' (frequency and damping), with the
+    full covariance: pole and zero estimates are strongly correlated, so their
+    separate stderr say little about their difference."""
+    names = [s.name for s in outcome.specs if s.vary]
+    try:
+        rows = [names.index(pole + "_freq"), names.index(pole + "_zeta"),
+                names.index(zero + "_freq"), names.index(zero + "_zeta")]
+    except ValueError:
+        return np.inf
+    values = np.asarray(outcome.values)[[s.vary for s in outcome.specs]][rows]
+    contrast = np.array([[1.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, -1.0]])
+    difference = contrast @ values
+    covariance = contrast @ outcome.covariance[np.ix_(rows, rows)] @ contrast.T
+    try:
+        return float(difference @ np.linalg.solve(covariance, difference))
+    except np.linalg.LinAlgError:
+        return np.inf
+
+
+def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV):
+    """Add a pole pair where the residual is largest (alone, and with a zero pair
+    beside it) while the criterion improves: modes a poor start missed."""
+    best = score(candidate, data, kind)
+    log = []
+    for _ in range(max_rounds):
+        f = _worst_frequency(data, candidate)
+        accepted = None
+        for label, extra_zero in (("pole pair", False), ("pole and zero pairs", True)):
+            structure, theta = _with_pair(candidate, f, extra_zero)
+            trial, trial_score = _best_trial(data, structure, [theta], candidate.fit_delay,
+                                             trial_nfev, kind, best)
+            kept = _near_band(trial.theta[2 * trial.structure.pole_pairs], data)
+            log.append({"added": f"{label} at {f:.6g} Hz", "criterion": trial_score,
+                        "accepted": kept and trial_score < best})
+            if kept and trial_score < best:
+                accepted, best = trial, trial_score
+        if accepted is None:
+            return candidate, log
+        candidate = _settled(data, accepted)
+        best = score(candidate, data, kind)
+    return candidate, log
+
+
+def _near_band(freq, data):
+    """A grown pole pair counts only if it stays near the band (one that runs away
+    to 0 or infinity just removes itself)."""
+    return data.freq[0] / 2.0 <= freq <= 2.0 * data.freq[-1]
+
+
+def _worst_frequency(data, candidate):
+    error = np.abs((rational.response(candidate.structure, candidate.theta, data.freq)
+                    - data.h) / data.sigma)
+    smooth = np.convolve(error ** 2, np.ones(9) / 9.0, mode="same")
+    return float(data.freq[int(np.argmax(smooth))])
+
+
+def _with_pair(candidate, freq, with_zero, zeta=0.01):
+    gain, delay, pp, rp, zp, rz = candidate.structure.split(candidate.theta)
+    pp = np.vstack([pp, [[freq, zeta]]])
+    if with_zero:
+        zp = np.vstack([zp, [[freq * (1.0 + zeta), zeta]]])
+    return Structure.join(gain, delay, pp, rp, zp, rz)
