@@ -97,6 +97,7 @@ from scipy.optimize import linear_sum_assignment   # noqa: E402
 
 import afmid                   # noqa: E402
 from afmid.frf import fit_frf  # noqa: E402
+from benchtools import best_of, pin_one_core   # noqa: E402
 from afmid.frf.crlb import crlb_std                  # noqa: E402
 from afmid.frf.rational import TWO_PI, Structure, response   # noqa: E402
 from afmid.models.noise import add_frf_noise         # noqa: E402
@@ -156,14 +157,6 @@ def true_values():
 
 
 # ----------------------------------------------------------------------------- helpers
-
-def pin_one_core():
-    try:
-        cpus = sorted(os.sched_getaffinity(0))
-        os.sched_setaffinity(0, {cpus[0]})
-        return f"pinned to CPU {cpus[0]}"
-    except (AttributeError, OSError):
-        return "not pinned (no sched_setaffinity)"
 
 
 def match(est_freqs, true_freqs):
@@ -456,14 +449,6 @@ def run_autofit(seed, remove_delay):
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def best_time(fn, repeat):
-    best = np.inf
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best
-
 
 def skrf_section(h, freq, n_draws, seed, bound, afmid_stats, repeat, quick):
     print(f"\n== 3. Peer: scikit-rf {skrf.__version__} VectorFitting, 5 complex pole pairs, "
@@ -509,10 +494,10 @@ def skrf_section(h, freq, n_draws, seed, bound, afmid_stats, repeat, quick):
     y0 = noisy(h, seed, 0)
     frf0 = afmid.FrequencyResponse(freq, y0)
     sigma = NOISE * np.abs(h)
-    t_afmid = best_time(lambda: fit_frf(frf0, noise_std=sigma), repeat)
-    t_afmid_def = best_time(lambda: fit_frf(frf0), repeat)
-    t_skrf = best_time(lambda: skrf_fit(freq, y0), repeat)
-    t_skrf_nd = best_time(lambda: skrf_fit(freq, y0 * np.exp(1j * TWO_PI * freq * DELAY)),
+    t_afmid = best_of(lambda: fit_frf(frf0, noise_std=sigma), repeat)
+    t_afmid_def = best_of(lambda: fit_frf(frf0), repeat)
+    t_skrf = best_of(lambda: skrf_fit(freq, y0), repeat)
+    t_skrf_nd = best_of(lambda: skrf_fit(freq, y0 * np.exp(1j * TWO_PI * freq * DELAY)),
                           repeat)
     print(f"time per fit, best of {repeat} on draw 0: afmid (noise given) {t_afmid:.3f} s, "
           f"afmid (default) {t_afmid_def:.3f} s, skrf raw {t_skrf:.4f} s, skrf no-delay "

@@ -11,22 +11,14 @@ forced_response of the linear closed loop (no contact loss) for the scan.
 
 from __future__ import annotations
 
-import time
 
 import control
 import numpy as np
 from scipy.optimize import brentq
 
 from afmid.models import contact, quasistatic, scan, zdynamics
+from benchtools import best_of
 
-
-def best_of(fn, repeat=7):
-    best = np.inf
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best
 
 
 def per_point_dmt_curve(law, k_c, z):
