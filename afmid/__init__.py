@@ -26,6 +26,11 @@ _LAZY = {
     "ModalModel": "afmid.frf",
     "track_modes": "afmid.frf",
     "plot_flipping": "afmid.frf",
+    "advise": "afmid.advise",
+    "fit_creep": "afmid.creep",
+    "CreepModel": "afmid.creep",
+    "calibrate_thermal": "afmid.thermal",
+    "ThermalCalibration": "afmid.thermal",
 }
 
 __all__ = [

@@ -9,13 +9,16 @@ from afmid.errors import DataError, FitError
 
 from . import identify, rational, search
 from .weights import prepare, with_model_magnitude
-from .identify import MIN_POINTS_PER_PARAMETER
+from .identify import MIN_POINTS_PER_PARAMETER, TWO_PI
 from .model import ModalModel
 
 DEFAULT_MAX_MODES = 12
 # Evaluations allowed to the first refinement of a vector-fit start: spurious
 # elements make it crawl, and pruning them is what speeds it up.
 START_NFEV = 30
+# Right-half-plane zeros above the band whose group delay exceeds this phase at the
+# top of the band (rad) mean the delay start was poor: the search restarts from it.
+HIDDEN_DELAY_PHASE = 0.3
 
 
 def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std=None,
@@ -39,10 +42,14 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     max_pairs = _max_pairs(data, n_modes, max_modes)
     if fit_delay:
         tau = identify.initial_delay(data, min(max_pairs, 6))
-    best, selection = _identify(data, tau, fit_delay, n_modes, max_pairs, criterion)
-    if n_modes is None:     # a converged start, so that growing is judged fairly
-        best = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay)
-        best, selection["grown"] = search.grow(data, best, kind=criterion)
+    best, selection = _search(data, tau, fit_delay, n_modes, max_pairs, criterion)
+    hidden = identify.hidden_delay(data, best) if fit_delay else 0.0
+    if hidden * TWO_PI * data.freq[-1] > HIDDEN_DELAY_PHASE:
+        # right-half-plane zeros above the band carry delay the start missed: restart
+        again, again_selection = _search(data, best.theta[1] + hidden, fit_delay, n_modes,
+                                         max_pairs, criterion)
+        if search.score(again, data, criterion) < search.score(best, data, criterion):
+            best, selection = again, again_selection
     best, dipoles = search.drop_cancelling_dipoles(data, best)
     selection["pruned"] += dipoles
     model_h = rational.response(best.structure, best.theta, data.freq)
@@ -79,6 +86,15 @@ def _max_pairs(data, n_modes, max_modes):
         raise DataError(f"{len(data.freq)} points are too few for even one mode",
                         source=data.source)
     return max(1, min(int(max_modes), affordable))
+
+
+def _search(data, tau, fit_delay, n_modes, max_pairs, criterion):
+    """Identify from the delay start ``tau``, then grow (automatic order only)."""
+    best, selection = _identify(data, tau, fit_delay, n_modes, max_pairs, criterion)
+    if n_modes is None:     # a converged start, so that growing is judged fairly
+        best = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay)
+        best, selection["grown"] = search.grow(data, best, kind=criterion)
+    return best, selection
 
 
 def _identify(data, tau, fit_delay, n_modes, max_pairs, criterion):

@@ -74,6 +74,14 @@ def initial_delay(data, n_pairs):
     return float(np.sum(2.0 * rhp.real / np.abs(rhp) ** 2))
 
 
+def hidden_delay(data, candidate):
+    """Group delay at low frequency of the candidate's right-half-plane zeros above the
+    band (sum 2 Re z / |z|^2): delay a rational model absorbed into zeros."""
+    zeros = rational.roots(candidate.structure, candidate.theta)[1]
+    above = zeros[(zeros.real > 0) & (np.abs(zeros) > TWO_PI * data.freq[-1])]
+    return float(np.sum(2.0 * above.real / np.abs(above) ** 2))
+
+
 def weighted_chi_square(data, model_h):
     """sum |H_model - H|^2 / (sigma^2 / 2): real and imaginary parts each carry sigma^2/2."""
     return float(np.sum(np.abs((model_h - data.h) / data.sigma) ** 2) * 2.0)

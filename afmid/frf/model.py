@@ -142,6 +142,9 @@ class ModalModel(FitResult):
         scale = denominator[0]          # monic denominator: the usual form for design
         system = control.tf(numerator / scale, denominator / scale)
         if pade:
+            if self.delay < 0:
+                raise FitError(f"the fitted delay is negative ({self.delay:.3g} s, a lead): "
+                               "no Pade approximant; refit with delay=0.0", source=self.source)
             system = system * control.tf(*control.pade(self.delay, int(pade)))
         return system
 

@@ -1,0 +1,444 @@
+"""Controller and scan settings from identified Z models (seed paper's stated goal).
+
+``advise(models, ...)`` designs the PI gains of the Z loop on the FRF models
+:func:`afmid.fit_frf` identified (one per set-point, so that the design is robust
+to the pole-zero flipping between them), with stated gain and phase margins on
+every model, and derives what they allow: the closed-loop bandwidth, the highest
+line rate for a number of pixels (the pixel rate 2 x line rate x pixels, trace
+and retrace, must stay inside the bandwidth), the mode that limits the gains, and
+the set-point at which the bending mode is least observable.  Each recommendation
+is checked by simulating a scan of calibration steps (afmid.models.scan) on every
+model (on the user's contact when its constants are given, else on a nominal stiff
+contact); gains the simulation does not confirm are lowered until it does, or the
+advice says it could not confirm them.
+
+Conventions: the models map V_z (V) to the PSD signal (V); the controller acts
+on the PSD error, V_z = kp e + ki int e (kp in V/V, ki in V/(V s)).  Margins are
+computed on the exact frequency responses (the delay included, no Pade); the
+closed-loop stability check and the simulations use a Pade approximant of the
+delay.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .errors import DataError, FitError
+from .export import jsonable
+from .plotting import get_axes
+
+__all__ = ["advise", "Advice", "loop_margins"]
+
+TWO_PI = 2.0 * np.pi
+# Proportional gains tried, as fractions of 1/|G(0)|; the integral gain is then the
+# largest that keeps the margins (bisection).
+KP_FRACTIONS = (0.0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4)
+PADE_ORDER = 4
+BACKOFF = 0.7            # gains are multiplied by this while a simulation fails
+MAX_BACKOFFS = 6
+
+
+def advise(models, *, labels=None, line_rate=None, pixels=None, gain_margin_db=6.0,
+           phase_margin_deg=45.0, invols=None, spring_constant=None, contact_stiffness=None,
+           setpoint_force=None, step_height=50e-9, line_length=None, sample_rate=100e3,
+           max_overshoot=0.1) -> "Advice":
+    """PI gains, bandwidth, line rate, limiting mode and best set-point for ``models``.
+
+    ``models``: one ModalModel or several (e.g. one per set-point, ``labels``).
+    ``line_rate`` (lines/s) or ``pixels`` (per line): give one to get the other's
+    limit; both to check them.  The scan simulation that confirms the advice needs
+    ``invols`` (m/V), ``spring_constant`` k_c (N/m), ``contact_stiffness`` k_s (N/m,
+    one per model or one for all) and ``setpoint_force`` (N); without them a
+    closed-loop step response stands in, and the advice says so.
+    """
+    models = _as_list(models)
+    labels = list(range(len(models))) if labels is None else list(labels)
+    if len(labels) != len(models):
+        raise DataError(f"{len(labels)} labels for {len(models)} models")
+    loops = [_Loop(m) for m in models]
+    margins = (10.0 ** (gain_margin_db / 20.0), phase_margin_deg)
+    kp, ki = _design(loops, margins)
+    physics = _physics(len(models), invols, spring_constant, contact_stiffness, setpoint_force)
+    settings = _ScanSettings(line_rate, pixels, step_height, line_length, sample_rate)
+    checks, backoffs = _confirm(loops, kp, ki, physics, settings, max_overshoot)
+    while not _all_pass(checks) and backoffs < MAX_BACKOFFS:
+        kp, ki, backoffs = kp * BACKOFF, ki * BACKOFF, backoffs + 1
+        checks, _ = _confirm(loops, kp, ki, physics, settings, max_overshoot)
+    return Advice(models, labels, loops, kp, ki, margins, settings, checks, backoffs,
+                  _least_observable(models, labels))
+
+
+def _as_list(models):
+    from .frf import ModalModel
+    models = [models] if isinstance(models, ModalModel) else list(models)
+    if not models:
+        raise DataError("advise needs at least one fitted Z model")
+    for m in models:
+        if not isinstance(m, ModalModel):
+            raise DataError(f"advise needs ModalModel objects (afmid.fit_frf), got "
+                            f"{type(m).__name__}")
+        if not m.converged:
+            raise FitError("a Z model that did not converge cannot be designed on",
+                           source=m.source)
+    return models
+
+
+# --------------------------------------------------------------------------- loops
+
+class _Loop:
+    """One plant's frequency response on a dense grid, for margins and bandwidth."""
+
+    def __init__(self, model):
+        self.model = model
+        low, high = model.band
+        self.freq = np.geomspace(low / 10.0, high, 6000)
+        self.plant = model.response(self.freq)
+        self.dc = float(model.dc_gain)
+        if self.dc <= 0:
+            raise FitError("the Z model's DC gain is not positive: a positive V_z must press "
+                           "the tip on (flip the sign of the measured response)",
+                           source=model.source)
+        self._pade = None
+
+    def loop(self, kp, ki):
+        return (kp + ki / (1j * TWO_PI * self.freq)) * self.plant
+
+    @property
+    def pade_plant(self):
+        if self._pade is None:
+            self._pade = self.model.to_ss(pade=PADE_ORDER)
+        return self._pade
+
+    def stable(self, kp, ki):
+        from .models.scan import closed_loop_poles
+        return bool(np.all(closed_loop_poles(self.pade_plant, kp, ki).real < 0))
+
+
+def loop_margins(freq, loop):
+    """(gain margin (factor), phase margin (deg), gain-crossover Hz, phase-crossover Hz)
+    of an open-loop response sampled on ``freq``; inf where there is no crossing."""
+    magnitude = np.abs(loop)
+    phase = np.degrees(np.unwrap(np.angle(loop)))
+    above = magnitude >= 1.0
+    # every gain crossing counts: a resonance can lift |L| above 1 again past crossover
+    crossings = np.flatnonzero(above[:-1] != above[1:])
+    if len(crossings):
+        margins = [np.mod(180.0 + _interpolate(magnitude, phase, k, 1.0, log=True), 360.0)
+                   for k in crossings]
+        k = int(np.argmin(margins))
+        phase_margin = float(margins[k])
+        f_gain = _interpolate(magnitude, freq, crossings[k], 1.0, log=True)
+    else:
+        phase_margin, f_gain = np.inf, np.nan
+    # every crossing of -180 - 360 n counts: lightly damped modes cross repeatedly
+    shifted = np.mod(phase, 360.0) - 180.0          # zero where the phase is -180 (mod 360)
+    wraps = np.flatnonzero((np.sign(shifted[:-1]) != np.sign(shifted[1:]))
+                           & (np.abs(shifted[:-1] - shifted[1:]) < 180.0))
+    if len(wraps):
+        gains = magnitude[wraps]
+        k = int(np.argmax(gains))
+        gain_margin, f_phase = 1.0 / gains[k], float(freq[wraps[k]])
+    else:
+        gain_margin, f_phase = np.inf, np.nan
+    return float(gain_margin), float(phase_margin), float(f_gain), f_phase
+
+
+def _interpolate(x, y, k, target, *, log):
+    xa, xb = (np.log(x[k]), np.log(x[k + 1])) if log else (x[k], x[k + 1])
+    t = (np.log(target) - xa) / (xb - xa) if log else (target - xa) / (xb - xa)
+    return float(y[k] + t * (y[k + 1] - y[k]))
+
+
+def _meets(loops, kp, ki, margins):
+    for loop in loops:
+        gm, pm, _, _ = loop_margins(loop.freq, loop.loop(kp, ki))
+        if gm < margins[0] or pm < margins[1]:
+            return False
+    return all(loop.stable(kp, ki) for loop in loops)
+
+
+def _design(loops, margins):
+    """The PI pair with the highest worst-case bandwidth that keeps the margins."""
+    dc = min(loop.dc for loop in loops)
+    f_low = min(loop.freq[0] for loop in loops)
+    best = None
+    for fraction in KP_FRACTIONS:
+        kp = fraction / dc
+        ki = _largest_ki(loops, kp, margins, TWO_PI * f_low / dc)
+        if ki is None:
+            continue
+        bandwidth = min(closed_loop_bandwidth(loop, kp, ki) for loop in loops)
+        if best is None or bandwidth > best[0]:
+            best = (bandwidth, kp, ki)
+    if best is None:
+        raise FitError("no PI gains keep the asked margins on every model (lower "
+                       "gain_margin_db / phase_margin_deg, or check the models)")
+    return best[1], best[2]
+
+
+def _largest_ki(loops, kp, margins, ki_floor, steps=40):
+    """Bisection (in log ki) for the largest ki meeting the margins, or None."""
+    low, high = ki_floor * 1e-3, ki_floor * 1e6
+    if not _meets(loops, kp, low, margins):
+        return None
+    for _ in range(steps):
+        middle = np.sqrt(low * high)
+        low, high = (middle, high) if _meets(loops, kp, middle, margins) else (low, middle)
+        if high / low < 1.01:
+            break
+    return low
+
+
+def closed_loop_bandwidth(loop, kp, ki):
+    """The -3 dB frequency (Hz) of the complementary sensitivity L/(1+L)."""
+    response = loop.loop(kp, ki)
+    closed = np.abs(response / (1.0 + response))
+    below = np.flatnonzero(closed < 1.0 / np.sqrt(2.0))
+    return float(loop.freq[below[0]]) if len(below) else float(loop.freq[-1])
+
+
+# --------------------------------------------------------------------------- confirmation
+
+class _ScanSettings:
+    def __init__(self, line_rate, pixels, step_height, line_length, sample_rate):
+        for name, value in (("line_rate", line_rate), ("pixels", pixels)):
+            if value is not None and not value > 0:
+                raise DataError(f"{name} must be > 0, got {value}")
+        self.line_rate, self.pixels = line_rate, pixels
+        self.step_height, self.line_length = step_height, line_length
+        self.sample_rate = sample_rate
+
+    def resolve(self, bandwidth):
+        """(line rate, pixels) to simulate: the asked ones, or the limit the bandwidth
+        sets (pixel rate 2 x line rate x pixels = bandwidth)."""
+        pixels = int(self.pixels or 256)
+        line_rate = self.line_rate or bandwidth / (2.0 * pixels)
+        if self.pixels is None and self.line_rate is not None:
+            pixels = max(16, int(bandwidth / (2.0 * self.line_rate)))
+        return line_rate, pixels
+
+
+def _physics(n, invols, spring_constant, contact_stiffness, setpoint_force):
+    if None in (invols, spring_constant, contact_stiffness, setpoint_force):
+        return None
+    stiffness = np.broadcast_to(np.asarray(contact_stiffness, float), (n,))
+    if not (invols > 0 and spring_constant > 0 and np.all(stiffness > 0)):
+        raise DataError("invols, spring_constant and contact_stiffness must be > 0")
+    return {"invols": float(invols), "k_c": float(spring_constant),
+            "k_s": [float(k) for k in stiffness], "setpoint": float(setpoint_force)}
+
+
+def _nominal(n, settings):
+    """A stiff contact (k_s = 1000 k_c) on a unit lever, pressed hard enough to stay on
+    across the steps: the loop's own tracking, in PSD volts."""
+    return {"invols": 1.0, "k_c": 1.0, "k_s": [1e3] * n, "setpoint": 3.0 * settings.step_height}
+
+
+def _confirm(loops, kp, ki, physics, settings, max_overshoot):
+    checks = []
+    for i, loop in enumerate(loops):
+        bandwidth = closed_loop_bandwidth(loop, kp, ki)
+        line_rate, pixels = settings.resolve(bandwidth)
+        check = _scan_check(loop, kp, ki, physics or _nominal(len(loops), settings), i,
+                            line_rate, pixels, settings)
+        if physics is None:
+            check["method"] += ", nominal stiff contact (no invols/k_c/k_s/set-point given)"
+        # a sharp step down deeper than the set-point deflection lifts the tip whatever
+        # the gains: contact loss is reported, the ringing (overshoot) decides
+        check["passed"] = bool(check["stable"] and check["overshoot"] <= max_overshoot)
+        checks.append(check)
+    return checks, 0
+
+
+def _all_pass(checks):
+    return all(c["passed"] for c in checks)
+
+
+def _sharp_steps(pixels, pixel, period, height):
+    """Calibration steps whose edges rise within a thousandth of a pixel (a grating's
+    edge passes the tip in no time), so the loop's ringing is excited as on the
+    instrument: heights at the pixel centres plus two points around every edge."""
+    from .models import scan
+    x, profile = scan.step_profile(pixels, pixel, period, height, offset=0.25 * period)
+    edges = x[1:][np.diff(profile) != 0] - 0.5 * pixel
+    near = np.concatenate([edges - 1e-3 * pixel, edges + 1e-3 * pixel])
+    fine = np.union1d(x, near)
+    levels = np.interp(fine, x, profile)
+    levels[np.isin(fine, edges - 1e-3 * pixel)] = profile[np.searchsorted(x, edges) - 1]
+    levels[np.isin(fine, edges + 1e-3 * pixel)] = profile[np.searchsorted(x, edges)]
+    return fine, levels
+
+
+def _scan_check(loop, kp, ki, physics, i, line_rate, pixels, settings):
+    """Scan calibration steps (4 periods per line) at the advised line rate."""
+    from .models import scan
+    invols, k_c, k_s = physics["invols"], physics["k_c"], physics["k_s"][i]
+    length = settings.line_length or 2e-6 * pixels / 256.0 * 10.0
+    pixel = length / pixels
+    # half the line (two grating periods, starting on the low level: up, down, up,
+    # down edges) is simulated: enough for the ringing, half the cost
+    x, profile = _sharp_steps(max(pixels // 2, 16), pixel, length / 4.0, settings.step_height)
+    speed = 2.0 * length * line_rate
+    plant = loop.pade_plant * invols                  # V_z to deflection (m)
+    result = scan.simulate_scan(profile, None, speed, plant, kp / invols, ki / invols,
+                                physics["setpoint"], k_c, k_s, x=x,
+                                sample_rate=settings.sample_rate)
+    # judged on every sample, not the pixel averages: ringing faster than a pixel
+    # still hammers the sample
+    error = result.recorded_height - result.height
+    high = result.height > 0.5 * settings.step_height
+    overshoot = (float(np.max(result.recorded_height[high]) - settings.step_height)
+                 / settings.step_height) if high.any() else 0.0
+    return {"method": "scan simulation", "stable": bool(np.all(np.isfinite(result.vz))),
+            "contact_lost_ms": 1e3 * result.contact_loss_samples / result.sample_rate,
+            "overshoot": max(overshoot, 0.0),
+            "tracking_error_rms_m": float(np.sqrt(np.mean(error ** 2))),
+            "tracking_error_relative": float(np.sqrt(np.mean(error ** 2)) / settings.step_height),
+            "line_rate_hz": float(line_rate), "pixels": int(pixels), "line_length_m": length}
+
+
+# --------------------------------------------------------------------------- set-points
+
+def _least_observable(models, labels):
+    """The label where the bending mode's zero lies closest to its pole (in half-power
+    bandwidths), or where the mode vanished: the safest set-point to scan at."""
+    if len(models) < 2:
+        return None
+    from .frf import track_modes
+    table = track_modes(models, labels)
+    bending = table.groupby("track")["zero_freq_hz"].transform(lambda z: z.notna().any())
+    rows = table[bending.astype(bool)]
+    if rows.empty:
+        return None
+    width = rows["pole_zeta"] * rows["pole_freq_hz"]
+    closeness = (rows["separation_hz"].abs() / width).fillna(0.0)   # missing: cancelled
+    best = rows.loc[closeness.idxmin()]
+    return {"label": best["label"], "track": best["track"],
+            "separation_bandwidths": float(closeness.min())}
+
+
+# --------------------------------------------------------------------------- result
+
+class Advice:
+    """The advised PI gains and what they allow, with the simulations that confirm them."""
+
+    def __init__(self, models, labels, loops, kp, ki, margins, settings, checks, backoffs,
+                 least_observable):
+        self.models, self.labels, self._loops = models, labels, loops
+        self.kp, self.ki = float(kp), float(ki)
+        self.required_gain_margin, self.required_phase_margin = margins
+        self.checks, self.backoffs = checks, backoffs
+        self.least_observable_setpoint = least_observable
+        self.table = self._table()
+        self.bandwidth_hz = float(self.table["bandwidth_hz"].min())
+        self.pixels = settings.pixels
+        self.line_rate = settings.line_rate
+        self.max_line_rate = (self.bandwidth_hz / (2.0 * settings.pixels)
+                              if settings.pixels else None)
+        self.max_pixels = (int(self.bandwidth_hz / (2.0 * settings.line_rate))
+                           if settings.line_rate else None)
+        self.limiting_mode = self._limiting_mode()
+        self.confirmed = _all_pass(checks)
+        self.warnings = self._warnings()
+
+    def _table(self):
+        rows = []
+        for label, loop, check in zip(self.labels, self._loops, self.checks):
+            gm, pm, f_gain, f_phase = loop_margins(loop.freq, loop.loop(self.kp, self.ki))
+            rows.append({"label": label, "gain_margin_db": 20 * np.log10(gm),
+                         "phase_margin_deg": pm, "gain_crossover_hz": f_gain,
+                         "phase_crossover_hz": f_phase,
+                         "bandwidth_hz": closed_loop_bandwidth(loop, self.kp, self.ki),
+                         **{k: v for k, v in check.items() if k != "method"},
+                         "check": check["method"]})
+        return pd.DataFrame(rows)
+
+    def _limiting_mode(self):
+        """The in-band mode nearest the frequency where the tightest margin is set."""
+        worst = self.table.loc[self.table["gain_margin_db"].idxmin()]
+        frequency = worst["phase_crossover_hz"]
+        if not np.isfinite(frequency):
+            frequency = worst["gain_crossover_hz"]
+        modes = self.models[int(self.table["gain_margin_db"].idxmin())].modes
+        modes = modes[modes["in_band"]]
+        if modes.empty or not np.isfinite(frequency):
+            return None
+        k = int(np.argmin(np.abs(np.log(modes["freq_hz"].to_numpy() / frequency))))
+        row = modes.iloc[k]
+        return {"freq_hz": float(row["freq_hz"]), "zeta": float(row["zeta"]),
+                "margin_frequency_hz": float(frequency), "label": worst["label"]}
+
+    def _warnings(self):
+        out = []
+        if not self.confirmed:
+            out.append(f"the simulation did not confirm the gains even after {self.backoffs} "
+                       "reductions: do not use them without checking the loop on the instrument")
+        elif self.backoffs:
+            out.append(f"gains lowered {self.backoffs} time(s) by {BACKOFF} until the "
+                       "simulation confirmed them")
+        top = min(m.band[1] for m in self.models)
+        if np.nanmax(self.table["gain_crossover_hz"]) > 0.5 * top:
+            out.append("the loop crosses over above half the measured band: the models are "
+                       "extrapolated there; measure the FRF to higher frequency")
+        if self.line_rate and self.pixels and self.max_line_rate < self.line_rate:
+            out.append(f"{self.line_rate:g} lines/s at {self.pixels} pixels needs a "
+                       f"{2 * self.line_rate * self.pixels:.4g} Hz bandwidth; the loop has "
+                       f"{self.bandwidth_hz:.4g} Hz")
+        return out
+
+    def to_dict(self) -> dict:
+        return jsonable({"kind": "advice", "kp": self.kp, "ki": self.ki,
+                         "kp_unit": "V/V", "ki_unit": "V/(V s)",
+                         "required_gain_margin_db": 20 * np.log10(self.required_gain_margin),
+                         "required_phase_margin_deg": self.required_phase_margin,
+                         "bandwidth_hz": self.bandwidth_hz, "max_line_rate_hz": self.max_line_rate,
+                         "max_pixels": self.max_pixels, "limiting_mode": self.limiting_mode,
+                         "least_observable_setpoint": self.least_observable_setpoint,
+                         "confirmed": self.confirmed, "backoffs": self.backoffs,
+                         "per_model": self.table.to_dict(orient="records"),
+                         "warnings": self.warnings})
+
+    def report(self) -> str:
+        lines = ["[[Z-loop advice]]",
+                 f"    PI gains: kp = {self.kp:.4g} V/V, ki = {self.ki:.4g} V/(V s) "
+                 f"(integral corner {self.ki / max(self.kp, 1e-300) / TWO_PI:.4g} Hz)"
+                 if self.kp else f"    I gain: ki = {self.ki:.4g} V/(V s), kp = 0",
+                 f"    margins asked: {20 * np.log10(self.required_gain_margin):.3g} dB, "
+                 f"{self.required_phase_margin:.3g} deg on every model",
+                 f"    closed-loop bandwidth (worst model): {self.bandwidth_hz:.4g} Hz"]
+        if self.max_line_rate is not None:
+            lines.append(f"    highest line rate at {self.pixels} pixels: "
+                         f"{self.max_line_rate:.3g} lines/s")
+        if self.max_pixels is not None:
+            lines.append(f"    most pixels at {self.line_rate:g} lines/s: {self.max_pixels}")
+        if self.limiting_mode:
+            lines.append(f"    limiting mode: {self.limiting_mode['freq_hz']:.4g} Hz (zeta "
+                         f"{self.limiting_mode['zeta']:.3g}), margin set at "
+                         f"{self.limiting_mode['margin_frequency_hz']:.4g} Hz")
+        if self.least_observable_setpoint:
+            s = self.least_observable_setpoint
+            lines.append(f"    bending mode least observable at set-point {s['label']} "
+                         f"({s['track']}: zero {s['separation_bandwidths']:.2g} half-bandwidths "
+                         "from its pole)")
+        lines.append(f"    confirmed by simulation: {'yes' if self.confirmed else 'NO'}")
+        lines += ["[[Per model]]", "    " + self.table.to_string(index=False).replace("\n", "\n    ")]
+        lines.append("[[Warnings]]")
+        lines += [f"    - {w}" for w in self.warnings] or ["    none"]
+        return "\n".join(lines)
+
+    def plot(self, ax=None):
+        """Open-loop magnitude and closed-loop response of every model with the gains."""
+        ax_open, ax_closed = get_axes(ax, nrows=2)
+        for label, loop in zip(self.labels, self._loops):
+            response = loop.loop(self.kp, self.ki)
+            ax_open.loglog(loop.freq, np.abs(response), lw=1, label=str(label))
+            ax_closed.loglog(loop.freq, np.abs(response / (1 + response)), lw=1)
+        ax_open.axhline(1.0, color="k", lw=0.6)
+        ax_open.set_ylabel("|L| = |C G|")
+        ax_open.legend(fontsize="small", title="model")
+        ax_closed.axhline(1 / np.sqrt(2), color="k", lw=0.6, ls="--")
+        ax_closed.axvline(self.bandwidth_hz, color="0.6", lw=0.8)
+        ax_closed.set_ylabel("|T| = |L/(1+L)|")
+        ax_closed.set_xlabel("frequency (Hz)")
+        return [ax_open, ax_closed]

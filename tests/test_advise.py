@@ -1,0 +1,104 @@
+"""advise(): PI gains on identified Z models, their margins, and the confirming scan."""
+
+import numpy as np
+import pytest
+
+import afmid
+from afmid.advise import advise, loop_margins
+from afmid.frf import fit_frf
+from afmid.models import zdynamics
+from test_frf_fit import simulated
+
+PARAMS = zdynamics.ZDynamicsParams()
+RATIOS = [1.0, zdynamics.cancellation_ratio(), 8.0]
+
+
+@pytest.fixture(scope="module")
+def models():
+    out = []
+    for i, ratio in enumerate(RATIOS):
+        frf, sigma = simulated(ratio, 60 + i)
+        out.append(fit_frf(frf, noise_std=sigma))
+    return out
+
+
+@pytest.fixture(scope="module")
+def advice(models):
+    k_c = PARAMS.cantilever_stiffness_n_per_m
+    return advise(models, labels=[round(r, 2) for r in RATIOS], pixels=256,
+                  invols=PARAMS.deflection_sensitivity_m_per_v, spring_constant=k_c,
+                  contact_stiffness=[r * k_c for r in RATIOS], setpoint_force=5e-9)
+
+
+def test_margins_hold_on_every_model_and_one_is_tight(advice):
+    table = advice.table
+    assert (table["gain_margin_db"] >= 6.0 - 1e-6).all()
+    assert (table["phase_margin_deg"] >= 45.0 - 1e-6).all()
+    # the design is not needlessly timid: the tightest model sits at the asked margin
+    assert table["gain_margin_db"].min() < 6.3 or table["phase_margin_deg"].min() < 47.0
+
+
+def test_gain_margin_is_the_true_stability_limit(advice):
+    """Scaling the loop by the reported gain margin crosses into instability."""
+    worst = int(advice.table["gain_margin_db"].idxmin())
+    loop = advice._loops[worst]
+    factor = 10 ** (advice.table["gain_margin_db"][worst] / 20)
+    assert loop.stable(advice.kp * factor * 0.97, advice.ki * factor * 0.97)
+    assert not loop.stable(advice.kp * factor * 1.03, advice.ki * factor * 1.03)
+
+
+def test_margins_match_python_control(models):
+    import control
+    model = models[0]
+    freq = np.geomspace(model.band[0] / 10, model.band[1], 20000)
+    response = (0.05 + 3000.0 / (2j * np.pi * freq)) * model.response(freq)
+    gm, pm, _, _ = loop_margins(freq, response)
+    gm_control, pm_control, _, _ = control.margin(control.frd(response, 2 * np.pi * freq))
+    assert abs(pm - pm_control) < 0.5
+    assert abs(20 * np.log10(gm / gm_control)) < 0.3
+
+
+def test_limiting_mode_and_cancellation_set_point_found(advice):
+    limit = advice.limiting_mode
+    assert abs(np.log(limit["freq_hz"] / limit["margin_frequency_hz"])) < 0.15
+    assert any(abs(limit["freq_hz"] / f - 1) < 0.01 for f in (380.0, 2000.0, 4500.0, 7500.0))
+    assert advice.least_observable_setpoint["label"] == round(RATIOS[1], 2)
+
+
+def test_line_rate_follows_the_bandwidth_and_the_scan_confirms(advice):
+    assert advice.confirmed
+    assert advice.max_line_rate == pytest.approx(advice.bandwidth_hz / (2 * 256))
+    assert (advice.table["contact_lost_ms"] >= 0).all()
+    assert (advice.table["overshoot"] <= 0.1).all()
+
+
+def test_gains_the_scan_refutes_are_lowered(models):
+    """Asking for almost no margin gives gains the scan simulation rejects (ringing at
+    the bending mode); the advice backs off until a scan confirms, and says so."""
+    loose = advise(models, pixels=256, gain_margin_db=0.5, phase_margin_deg=5.0,
+                   max_overshoot=0.02)
+    assert loose.backoffs > 0
+    assert loose.ki < advise(models, pixels=256, gain_margin_db=0.5,
+                             phase_margin_deg=5.0, max_overshoot=10.0).ki
+    assert any("lowered" in w or "did not confirm" in w for w in loose.warnings)
+
+
+def test_report_dict_and_plot(advice):
+    text = advice.report()
+    assert "PI gains" in text or "I gain" in text
+    data = advice.to_dict()
+    assert data["confirmed"] is True and len(data["per_model"]) == 3
+    import matplotlib
+    matplotlib.use("Agg")
+    assert len(advice.plot()) == 2
+
+
+def test_bad_input(models):
+    with pytest.raises(afmid.DataError):
+        advise([])
+    with pytest.raises(afmid.DataError):
+        advise(models, labels=[1, 2])
+    with pytest.raises(afmid.DataError):
+        advise(models, pixels=0)
+    with pytest.raises(afmid.FitError, match="margins"):
+        advise(models, gain_margin_db=80.0)
