@@ -28,6 +28,15 @@ and nanite then run on one thread, which is what "one core" means here:
 * ``load+prep+fit``: from the file on disk (afmid.read_force_curves, nanite.load_group)
   to the fitted modulus, per curve.
 
+* batch rows (second table): afmid.fit_many on the curves of a map (in memory, and from
+  the file, read inside fit_many) and on a batch of simulated curves, on one worker
+  thread of this pinned process: fit_many stacks the curves of a task
+  (afmid.force.vectorised, the same results as fit_contact) and its rate per curve is
+  set against nanite's per-curve rate from the first table (prep+fit in memory,
+  load+prep+fit from the file) and against afmid's own per-curve fit_contact; the largest
+  differences of fit_many's E and contact point from fit_contact's are printed in
+  units of fit_contact's stderr.
+
 Times are the best of several repeats (time.perf_counter) of a loop over all curves of
 a case, divided by the number of curves.  The machine may be shared and noisy: compare
 the ratios within one run, not absolute numbers between runs.  nanite caches a fit by the
@@ -55,12 +64,14 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
 
 import copy                    # noqa: E402
 import time                    # noqa: E402
+from concurrent.futures import ThreadPoolExecutor    # noqa: E402
 import warnings                # noqa: E402
 from pathlib import Path       # noqa: E402
 
 import numpy as np             # noqa: E402
 
 import afmid                   # noqa: E402
+from afmid.force import batch  # noqa: E402
 from afmid.models.contact import ContactLaw                                # noqa: E402
 from afmid.models.quasistatic import simulate_force_curve, to_force_curve  # noqa: E402
 
@@ -89,6 +100,7 @@ SIM_CASES = [(1000, 8), (5000, 8)]
 SIM_K = 0.05                   # N/m
 SIM_NOISE = 0.5e-9             # m of deflection
 SIM_SPAN = (-2.0e-6, 1.0e-6)   # m of Z around the contact point
+BATCH_SIM = (1000, 128)        # the batch rows' simulated case: points per segment, curves
 
 
 def pin_one_core():
@@ -268,6 +280,73 @@ def simulated_curves(points, count, seed):
     return curves, np.array(truth)
 
 
+# --------------------------------------------------------------------------- batch
+
+def afmid_batch(curves_or_paths, R):
+    """afmid.fit_many on one worker thread of this (pinned) process: the stacked fits."""
+    with ThreadPoolExecutor(1) as pool:
+        return afmid.fit_many(curves_or_paths, "hertz", tip_radius=R, poisson=POISSON,
+                              executor=pool)
+
+
+def run_batch(case, curves, R, *, path=None):
+    """fit_many rows next to the per-curve rows of ``case`` (run_case's result on the
+    same curves): curves/s in memory and from the file, and how far fit_many's E and
+    contact point are from fit_contact's, in their stderr."""
+    n = len(curves)
+    table = afmid_batch(curves, R)                       # warm-up and the values
+    rows = {"in memory": [best_of(lambda _: afmid_batch(curves, R), REPEAT_FIT) / n,
+                          case["rows"]["prep+fit"][0], case["rows"]["prep+fit"][1]]}
+    if path is not None:
+        def from_file(_):
+            batch._CACHE.clear()        # a worker's cache of the last file read: read it anew
+            afmid_batch([str(path)], R)
+        rows["from file"] = [best_of(from_file, REPEAT_LOAD) / n,
+                             case["rows"]["load+prep+fit"][0],
+                             case["rows"]["load+prep+fit"][1]]
+    fits = afmid_fit_all(curves, R)
+    worst = {"youngs_modulus": 0.0, "contact_point": 0.0, "stderr": 0.0}
+    same_warnings = failed_alike = 0
+    for (_, row), fit in zip(table.iterrows(), fits):
+        if isinstance(fit, Exception):
+            failed_alike += row["error"] == str(fit)
+            continue
+        for name in ("youngs_modulus", "contact_point"):
+            sd = fit.stderr[name]
+            worst[name] = max(worst[name], abs(row[name] - fit.values[name]) / sd)
+            worst["stderr"] = max(worst["stderr"], abs(row[f"{name}_stderr"] / sd - 1))
+        same_warnings += row["warnings"] == " | ".join(fit.warnings)
+    ok = sum(not isinstance(f, Exception) for f in fits)
+    return {"name": case["name"], "n": n, "rows": rows, "worst": worst,
+            "warnings": (same_warnings, ok), "errors": (failed_alike, n - ok)}
+
+
+def print_batch(batches):
+    head = ("case", "fit_many curves/s", "fit_contact curves/s", "nanite curves/s",
+            "fit_many/nanite", "fit_many/fit_contact")
+    lines = []
+    for b in batches:
+        for mode, (tb, ta, tn) in b["rows"].items():
+            nanite_rate = fmt_rate(tn) if nanite is not None else "nanite not installed"
+            vs_nanite = f"{tn / tb:.2f}x" if tb and tn else "-"
+            lines.append((f"{b['name']} [{b['n']}] {mode}", fmt_rate(tb), fmt_rate(ta),
+                          nanite_rate, vs_nanite, f"{ta / tb:.2f}x"))
+    widths = [max(len(str(r[i])) for r in [head] + lines) for i in range(len(head))]
+    row = "  ".join("{:<%d}" % w for w in widths)
+    print(row.format(*head))
+    print("  ".join("-" * w for w in widths))
+    for line in lines:
+        print(row.format(*line))
+    print("\nfit_many (stacked) against fit_contact on the same curves, largest difference "
+          "in units of fit_contact's stderr:")
+    for b in batches:
+        w = b["worst"]
+        print(f"  {b['name']}: E {w['youngs_modulus']:.1e}, contact point "
+              f"{w['contact_point']:.1e}, stderr (relative) {w['stderr']:.1e}; warnings "
+              f"identical on {b['warnings'][0]}/{b['warnings'][1]} fitted curves, error "
+              f"texts on {b['errors'][0]}/{b['errors'][1]} failed ones")
+
+
 # --------------------------------------------------------------------------- output
 
 def fmt_rate(t):
@@ -334,7 +413,7 @@ def print_truth(results):
 def main():
     pinned = pin_one_core()
     warnings.simplefilter("ignore")
-    results = []
+    results, batches = [], []
     for name, path in REAL:
         if not path.exists():
             print(f"skipped (missing): {path}")
@@ -353,12 +432,16 @@ def main():
                           f"({len(h)} vs {len(c.approach.z)} points)")
                     break
         results.append(run_case(name, curves, TIP_RADIUS, raw_nanite=raw, path=path))
+        if len(curves) > 1:
+            batches.append(run_batch(results[-1], curves, TIP_RADIUS, path=path))
 
-    for seed, (points, count) in enumerate(SIM_CASES, start=1):
+    for seed, (points, count) in enumerate(SIM_CASES + [BATCH_SIM], start=1):
         curves, truth = simulated_curves(points, count, seed)
         raw = [nanite_from_curve(c) for c in curves] if nanite is not None else None
         results.append(run_case(f"sim Hertz {2 * points} pts", curves, TIP_RADIUS,
                                 raw_nanite=raw, truth=truth))
+        if (points, count) == BATCH_SIM:
+            batches.append(run_batch(results[-1], curves, TIP_RADIUS))
 
     version = getattr(nanite, "__version__", "not installed") if nanite else "not installed"
     print(f"Hertz (paraboloid) fit, one core ({pinned}; OMP/OpenBLAS/MKL threads = 1); "
@@ -369,6 +452,12 @@ def main():
           "per curve\n")
     print_table(results)
     print_truth(results)
+
+    print("\nBatches: afmid.fit_many (curves stacked per task, afmid.force.vectorised) on one "
+          "worker thread of this pinned process, per curve; fit_contact and nanite columns "
+          "from the table above (prep+fit in memory, load+prep+fit from the file); "
+          "ratios > 1: fit_many faster\n")
+    print_batch(batches)
 
     print("\nNotes:")
     fails = [f"{r['name']}: {r['afmid_failed']}" for r in results if r["afmid_failed"]]

@@ -22,6 +22,7 @@ __all__ = ["fit_many", "plot_map"]
 
 _GRID = ("position_x", "position_y", "grid_index_x", "grid_index_y")
 _FSYNC_INTERVAL = 1.0     # s between fsyncs of the results file (every row is flushed)
+_CHUNK = 128              # curves per task at most for the stacked fits (force.vectorised)
 
 
 # --------------------------------------------------------------------------- worker side
@@ -64,12 +65,22 @@ def _error_row(file, index, exc, curve=None) -> dict:
 
 def _fit_curve(file, index, curve, opts) -> dict:
     """Fit one curve; any exception becomes an error row (one bad curve never stops a batch)."""
-    from .calibration import contact_stiffness
     from .fit import fit_contact
 
     try:
         fit = fit_contact(curve, opts["model"], tip_radius=opts["tip_radius"],
                           poisson=opts["poisson"], half_angle=opts["half_angle"])
+    except Exception as exc:   # noqa: BLE001 - reported in the row
+        return _error_row(file, index, exc, curve)
+    return _fitted_row(file, index, curve, fit, opts)
+
+
+def _fitted_row(file, index, curve, fit, opts) -> dict:
+    """The row of a fit (the contact stiffness added with a set-point); an exception there
+    becomes an error row, as in :func:`_fit_curve`."""
+    from .calibration import contact_stiffness
+
+    try:
         stiffness = None
         if opts["setpoint"] is not None:
             stiffness = contact_stiffness(curve, opts["setpoint"], segment="both")
@@ -78,6 +89,29 @@ def _fit_curve(file, index, curve, opts) -> dict:
         return _result_row(file, index, curve, fit, stiffness)
     except Exception as exc:   # noqa: BLE001 - reported in the row
         return _error_row(file, index, exc, curve)
+
+
+def _stacked(opts) -> bool:
+    """Whether the model's fits run stacked, many curves per call (force.vectorised)."""
+    from .vectorised import VECTORISED_MODELS
+
+    return opts["model"] in VECTORISED_MODELS
+
+
+def _fit_units(units, opts) -> list:
+    """Rows of (file, index, curve) triples: the power laws stacked on one array per
+    chunk (:func:`~afmid.force.vectorised.fit_contact_many`, the same results as
+    fit_contact), the other models curve by curve."""
+    if len(units) < 2 or not _stacked(opts):
+        return [_fit_curve(file, index, curve, opts) for file, index, curve in units]
+    from .vectorised import fit_contact_many
+
+    fits = fit_contact_many([curve for _, _, curve in units], opts["model"],
+                            tip_radius=opts["tip_radius"], poisson=opts["poisson"],
+                            half_angle=opts["half_angle"])
+    return [_error_row(file, index, fit, curve) if isinstance(fit, Exception)
+            else _fitted_row(file, index, curve, fit, opts)
+            for (file, index, curve), fit in zip(units, fits)]
 
 
 # Each worker keeps the curves of the last file it read, so a chunk of a map costs no
@@ -108,20 +142,56 @@ def _scan_task(path, calibration):
         return None, _error_row(path, None, exc)["error"]
 
 
+def _scan_fit(paths, calibration, opts, done):
+    """:func:`_scan_task` of several files, and the rows of the files that hold one curve
+    fitted right here, stacked (a folder of single curves is then read once, not once to
+    count and once to fit): ([(count, error, fitted here)], rows).  ``done``: the (file,
+    curve) pairs already in the results (resume), not fitted again."""
+    done = set(done)
+    found, units, rows = [], [], []
+    for path in paths:
+        count, error = _scan_task(path, calibration)
+        fitted = error is None and count == 1
+        if fitted and (str(path), 0) not in done:
+            units.append((str(path), 0, _load(path, calibration)[0]))
+            if len(units) >= _CHUNK:
+                rows += _fit_units(units, opts)
+                units = []
+        found.append((count, error, fitted))
+    return found, rows + _fit_units(units, opts)
+
+
 def _path_task(path, indices, calibration, opts):
-    try:
-        curves = _load(path, calibration)
-    except Exception as exc:   # noqa: BLE001
-        return [_error_row(path, i, exc) for i in indices]
-    return [_fit_curve(str(path), i, curves[i], opts) for i in indices]
+    return _paths_task([(path, indices)], calibration, opts)
+
+
+def _paths_task(groups, calibration, opts):
+    """Rows of [(path, curve indices), ...]: the curves of every readable file fitted
+    together (stacked for the power laws), an error row per curve of a file that is not."""
+    rows, units = [], []
+    for path, indices in groups:
+        try:
+            curves = _load(path, calibration)
+        except Exception as exc:   # noqa: BLE001
+            rows += [_error_row(path, i, exc) for i in indices]
+            continue
+        units += [(str(path), i, curves[i]) for i in indices]
+    return rows + _fit_units(units, opts)
 
 
 def _curve_task(file, index, packed, opts):
-    try:
-        curve = _unpack(packed)
-    except Exception as exc:   # noqa: BLE001
-        return [_error_row(file, index, exc)]
-    return [_fit_curve(file, index, curve, opts)]
+    return _curves_task([(file, index, packed)], opts)
+
+
+def _curves_task(items, opts):
+    """Rows of [(file, index, packed curve), ...] (see :func:`_pack`)."""
+    rows, units = [], []
+    for file, index, packed in items:
+        try:
+            units.append((file, index, _unpack(packed)))
+        except Exception as exc:   # noqa: BLE001
+            rows.append(_error_row(file, index, exc))
+    return rows + _fit_units(units, opts)
 
 
 # Data objects are immutable (read-only meta mapping) and do not pickle as they are: a
@@ -379,52 +449,144 @@ def fit_many(curves_or_paths, model="hertz", *, tip_radius, poisson=None, half_a
                 progress(len(new_rows), total)
 
     try:
-        # 1. how many curves each file holds (read in the workers, never here)
-        scans = {runner.submit(_scan_task, p, calibration): p for p in dict.fromkeys(paths)}
-        keys = {}        # future -> the (file, curve) pairs it fits, for error rows
+        # 1. how many curves each file holds (read in the workers, never here); a long
+        # list of files is scanned a group of files per task
+        workers = runner.n_workers
+        stacked = _stacked(opts)
 
-        def submit(fn, pairs, *args):
+        def chunk_size(count):
+            """Curves per task: a few tasks per worker for balance; the stacked fits
+            gain from up to _CHUNK curves at once (on one worker: _CHUNK)."""
+            if not stacked:
+                return max(1, min(32, math.ceil(count / (4 * workers))))
+            if workers == 1:
+                return _CHUNK
+            return max(1, min(_CHUNK, math.ceil(count / (2 * workers))))
+
+        unique = list(dict.fromkeys(paths))
+        if stacked:         # a group of files per task, one-curve files fitted right there
+            group = chunk_size(len(unique))
+            scans = {}
+            for i in range(0, len(unique), group):
+                part = unique[i:i + group]
+                mine = set(part)
+                scans[runner.submit(_scan_fit, part, calibration, opts,
+                                    [pair for pair in done if pair[0] in mine])] = part
+        else:
+            scans = {runner.submit(_scan_task, p, calibration): [p] for p in unique}
+        keys = {}        # future -> (the (file, curve) pairs it fits, its one-curve parts)
+
+        def submit(fn, pairs, *args, parts=None):
+            """``parts``: the same work as one-unit tasks, run instead when a task of
+            several units cannot travel or fails as a whole (a lost worker...), so that
+            only the unit at fault becomes an error row, as with one task per unit."""
             try:
                 future = runner.submit(fn, *args)
             except Exception as exc:   # noqa: BLE001 - e.g. an object that cannot travel
+                if parts:
+                    for part in parts:
+                        submit(*part)
+                    return
                 record([_error_row(f, i, exc) for f, i in pairs])
                 return
-            keys[future] = pairs
+            keys[future] = (pairs, parts)
             futures.add(future)
 
         def collect(future):
+            pairs, parts = keys.pop(future)
             try:
                 return future.result()
             except Exception as exc:   # noqa: BLE001 - a worker lost, a pickling error...
-                return [_error_row(f, i, exc) for f, i in keys[future]]
+                if parts:
+                    for part in parts:
+                        submit(*part)
+                    return []
+                return [_error_row(f, i, exc) for f, i in pairs]
 
-        for file, index, curve in curve_units:
-            submit(_curve_task, [(file, index)], file, index, _pack(curve), opts)
+        size = chunk_size(len(curve_units))
+        for start in range(0, len(curve_units), size):
+            chunk = curve_units[start:start + size]
+            singles = [(_curve_task, [(f, i)], f, i, _pack(c), opts) for f, i, c in chunk]
+            if len(chunk) == 1:
+                submit(*singles[0])
+            else:
+                submit(_curves_task, [(f, i) for f, i, _ in chunk],
+                       [(f, i, packed) for (_, _, f, i, packed, _) in singles], opts,
+                       parts=singles)
         todo = []
-        for future in runner.as_completed(list(scans)):
-            path = scans[future]
-            try:
-                count, error = future.result()
-            except Exception as exc:   # noqa: BLE001
-                count, error = None, _error_row(path, None, exc)["error"]
-            if error is not None:
-                total += 1
-                record([{"file": path, "curve": None, "converged": False, "n_warnings": 0,
-                         "warnings": "", "error": error}])
-                continue
-            missing = [i for i in range(count) if (path, i) not in done]
-            total += len(missing)
-            todo.append((path, missing))
-        # 2. chunks of curve indices per file: a few chunks per worker for balance
-        workers = runner.n_workers
-        for path, missing in todo:
-            size = max(1, min(32, math.ceil(len(missing) / (4 * workers))))
-            for start in range(0, len(missing), size):
-                chunk = missing[start:start + size]
-                submit(_path_task, [(path, i) for i in chunk], path, chunk, calibration, opts)
-        for future in runner.as_completed(list(futures)):
-            futures.discard(future)
-            record(collect(future))
+
+        def scanned(group_paths, found, rows):
+            """Record what a scan found: an error row per unreadable file, the files to
+            fit (``todo``) and the rows of those fitted by the scan itself."""
+            nonlocal total
+            for path, (count, error, *fitted) in zip(group_paths, found):
+                if error is not None:
+                    total += 1
+                    record([{"file": path, "curve": None, "converged": False,
+                             "n_warnings": 0, "warnings": "", "error": error}])
+                    continue
+                missing = [i for i in range(count) if (path, i) not in done]
+                total += len(missing)
+                if not (fitted and fitted[0]):
+                    todo.append((path, missing))
+            record(rows)
+
+        while scans:
+            rescan = []
+            for future in runner.as_completed(list(scans)):
+                group_paths = scans.pop(future)
+                try:
+                    result = future.result()
+                except Exception as exc:   # noqa: BLE001
+                    if len(group_paths) > 1:    # a group lost as a whole: file by file
+                        rescan += group_paths
+                        continue
+                    error = _error_row(group_paths[0], None, exc)["error"]
+                    result = ([(None, error, False)], []) if stacked else (None, error)
+                found, rows = result if stacked else ([result], [])
+                scanned(group_paths, found, rows)
+            for path in rescan:
+                mine = [pair for pair in done if pair[0] == path]
+                scans[runner.submit(_scan_fit, [path], calibration, opts, mine)] = [path]
+
+        # 2. chunks of curve indices: per file, a few chunks per worker for balance; the
+        # stacked fits also pack the curves of several small files into one task
+        if not stacked:
+            for path, missing in todo:
+                size = chunk_size(len(missing))
+                for start in range(0, len(missing), size):
+                    chunk = missing[start:start + size]
+                    submit(_path_task, [(path, i) for i in chunk], path, chunk, calibration,
+                           opts)
+        else:
+            size = chunk_size(sum(len(m) for _, m in todo))
+            groups, count = [], 0
+
+            def flush():
+                if not groups:
+                    return
+                pairs = [(p, i) for p, chunk in groups for i in chunk]
+                parts = [(_path_task, [(p, i) for i in chunk], p, chunk, calibration, opts)
+                         for p, chunk in groups]
+                if len(parts) == 1:
+                    submit(*parts[0])
+                else:
+                    submit(_paths_task, pairs, list(groups), calibration, opts, parts=parts)
+                groups.clear()
+
+            for path, missing in todo:
+                for start in range(0, len(missing), size):
+                    chunk = missing[start:start + size]
+                    if count + len(chunk) > size:
+                        flush()
+                        count = 0
+                    groups.append((path, chunk))
+                    count += len(chunk)
+            flush()
+        while futures:
+            for future in runner.as_completed(list(futures)):
+                futures.discard(future)
+                record(collect(future))
     except BaseException:
         runner.cancel(futures)
         raise

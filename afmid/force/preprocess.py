@@ -397,6 +397,17 @@ class _BaselineFit:
         self.n_fit, self.line, self.tail = n_fit, line, tail
         self.baseline = self._baseline(line)
 
+    @classmethod
+    def from_line(cls, z, d, fraction, n_fit, line) -> "_BaselineFit":
+        """The fit of a plain line (no snap-in surface, no tail) already made elsewhere:
+        ``line`` as ``robust_line(z[:n_fit], d[:n_fit], statistics=False)`` returns it
+        (afmid.force.vectorised fits many at once)."""
+        self = cls.__new__(cls)
+        self.z, self.d, self.fraction, self.surface = z, d, fraction, None
+        self.n_fit, self.line, self.tail = n_fit, line, None
+        self.baseline = self._baseline(line)
+        return self
+
     def covers(self, contact_index, surface) -> bool:
         """Whether a fit for ``contact_index`` would take the same snap-in surface and a
         range within 2 % of this one's points: adding or leaving out a share f of the
