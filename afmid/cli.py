@@ -243,6 +243,86 @@ def _frf_summary(path, model) -> str:
             f"delay {model.delay * 1e6:.3g} us{status}")
 
 
+def _cmd_creep(args) -> int:
+    """One creep model from all FILEs (fitted jointly), its filter and figures."""
+    from .creep import fit_creep
+    from .export import prepare_outdir, write_json
+
+    names = ["creep_model.json", "creep_report.txt", "creep.png", "compensator_continuous.json",
+             "compensator_continuous.csv", "compensator_discrete.json",
+             "compensator_discrete.csv", "compensator_sections.csv", "results.json"]
+    outdir = prepare_outdir(args.output, names, overwrite=args.overwrite)
+    traces = [_read_creep_file(path) for path in progress(args.files, "creep")]
+    model = fit_creep(traces, order=args.order, law=args.law, drift=_drift_argument(args.drift))
+    continuous = model.compensator()
+    discrete = model.compensator(args.dt, method=args.method)
+    sections = model.compensator_sections(args.dt, method=args.method)
+    _write_creep_outputs(model, continuous, discrete, sections, outdir, args)
+    for row in model.validation:
+        print(f"{row['source']}: creep {100 * row['uncompensated_creep']:.3f} % -> residual "
+              f"{100 * row['residual_creep']:.3f} % over {row['record_s']:.4g} s")
+    print(f"creep fraction {100 * model.creep_fraction:.3f} %, time constants "
+          + ", ".join(f"{x:.4g}" for x in model.time_constants) + f" s; drift "
+          f"{model.drift['mode']}; filter at dt={args.dt:g} s in {outdir}")
+    return EXIT_OK
+
+
+def _read_creep_file(path):
+    """A creep record; vendor records sampled at several rates are resampled onto the
+    hold's rate (and oriented), since the fit needs one rate."""
+    from .creep import check_uniform, uniform_hold
+    from .errors import DataError
+    from .io import read_creep
+
+    trace = read_creep(path)
+    try:
+        check_uniform(trace.t, path)
+    except DataError:
+        if trace.meta.get("format") is None and trace.meta.get("instrument") is None:
+            raise
+        trace = uniform_hold(trace)
+    return trace
+
+
+def _write_creep_outputs(model, continuous, discrete, sections, outdir, args):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .export import atomic_write_text, write_json
+    from .fitting import save
+
+    save(model, outdir / "creep_model.json", overwrite=args.overwrite)
+    atomic_write_text(outdir / "creep_report.txt", model.report() + "\n")
+    save(continuous, outdir / "compensator_continuous.json", overwrite=args.overwrite,
+         note="creep compensator C(s), high-frequency gain 1, in front of the scanner")
+    save(discrete, outdir / "compensator_discrete.json", overwrite=args.overwrite,
+         note=f"creep compensator C(z) at dt = {args.dt:g} s ({args.method}); run it as "
+              "the first-order sections of compensator_sections.csv (direct form loses "
+              "the creep poles near z = 1)")
+    rows = ["section,b0,b1,a0,a1"] + [f"{i + 1},{b0!r},{b1!r},1.0,{a1!r}"
+                                      for i, (b0, b1, a1) in enumerate(sections)]
+    atomic_write_text(outdir / "compensator_sections.csv", "\n".join(rows) + "\n")
+    axes = model.plot()
+    _save_figure(axes[0].figure, outdir / "creep.png")
+    plt.close(axes[0].figure)
+    write_json(outdir / "results.json", {
+        "files": [str(f) for f in args.files], "dt_s": args.dt, "method": args.method,
+        "model": model.to_dict(data=False), "creep_fraction": model.creep_fraction,
+        "time_constants_s": model.time_constants, "sections": sections,
+        "residual_creep": [{"source": r["source"], "residual_creep": r["residual_creep"],
+                            "uncompensated_creep": r["uncompensated_creep"]}
+                           for r in model.validation]})
+
+
+def _drift_argument(text):
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
 def _pairs(text, *, numbers=False):
     """'t=0,u=Command' -> {'t': 0, 'u': 'Command'} (None when not given)."""
     if not text:
@@ -320,6 +400,24 @@ def build_parser() -> argparse.ArgumentParser:
                      help="loop delay: estimated (auto, the default), none (0) or fixed")
     _add_output(frf, required=True)
     frf.set_defaults(run=_cmd_frf)
+
+    creep = sub.add_parser("creep", help="identify scanner creep and its compensation filter",
+                           description="Fit one creep law to the step records in the files "
+                           "(jointly), and write the model (JSON, loadable with afmid.load), "
+                           "the compensator continuous and discrete (JSON and CSV of b/a "
+                           "coefficients, and first-order sections), a report and a figure "
+                           "of uncompensated vs compensated steps.")
+    creep.add_argument("files", nargs="+", metavar="FILE")
+    creep.add_argument("--order", type=int, default=3, metavar="N",
+                       help="number of creep time constants (default 3)")
+    creep.add_argument("--law", default="lti", choices=["lti", "log"])
+    creep.add_argument("--drift", default="auto", metavar="auto|none|baseline|joint|M_PER_S",
+                       help="linear drift handling (default auto: only where identifiable)")
+    creep.add_argument("--dt", type=float, default=1e-4, metavar="S",
+                       help="sample period of the controller running the filter (s)")
+    creep.add_argument("--method", default="tustin", choices=["tustin", "zoh"])
+    _add_output(creep, required=True)
+    creep.set_defaults(run=_cmd_creep)
     return parser
 
 

@@ -1,0 +1,615 @@
+"""fit_creep: the creep law of a scanner from one or more step records.
+
+Read top to bottom: find the step in every trace (``step.find_step``), average
+the response into log-time bins (so that every decade of time counts alike:
+uniform sampling puts ~90 % of the points in the last decade, physics.md
+section 5), choose how drift is handled, get a start by variable projection
+over the time constants (linear least squares for gains and amounts), refine
+every parameter with ``least_squares_fit``, and give honest uncertainties (a
+sandwich covariance, since the per-decade weights are not the inverse noise
+variances).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares, lsq_linear
+from scipy.stats import chi2
+
+from afmid.data import CreepTrace
+from afmid.errors import DataError, FitError
+from afmid.fitting import ParameterSpec, build_parameters, least_squares_fit
+
+from .model import CreepModel
+from .step import StepInfo, _noise, find_step
+
+BINS_PER_DECADE = 40
+BASELINE_BINS = 10
+DEFAULT_SKIP_S = 0.02       # the fast mechanical transient after the step
+MAX_ORDER = 8
+LOG_T0 = 1.0                # the log law's reference time (s): x0 is the response at 1 s
+DRIFT_MODES = ("auto", "none", "baseline", "joint")
+# A baseline drift is used (single open-loop trace, drift="auto") when it is
+# significant at this many standard errors.
+DRIFT_SIGNIFICANCE = 2.0
+
+
+@dataclass
+class Prepared:
+    """One trace reduced to what the fit needs: binned response after and before the step."""
+    source: str | None
+    step: StepInfo
+    tau: np.ndarray          # mean time since the step of each post-step bin (s)
+    post: np.ndarray         # mean response in the bin (SI)
+    post_n: np.ndarray       # samples per bin
+    pre_t: np.ndarray        # mean time of each baseline bin relative to the step (< 0)
+    pre: np.ndarray
+    pre_n: np.ndarray
+    sigma: float             # per-sample noise of the response
+    dt: float
+    scale: float             # the step of the response, for O(1) residuals
+
+    @property
+    def amplitude(self) -> float:
+        return self.step.command_step
+
+
+def fit_creep(trace_or_traces, *, order=3, law="lti", drift="auto", skip=DEFAULT_SKIP_S,
+              bins_per_decade=BINS_PER_DECADE) -> CreepModel:
+    """Fit a creep law to step record(s) (CreepTrace or a list of them, fitted jointly).
+
+    ``law="lti"``: G(s) = K (1 + sum c_i p_i/(s + p_i)) with ``order`` terms,
+    c_i >= 0 (so its zeros interlace the poles and the compensator is stable
+    and minimum phase), time constants free over [skip/2, 5 x record].
+    ``law="log"``: x0 [1 + gamma log10(t / 1 s)], with an ``order``-term LTI
+    approximation over the record for the filter.  ``drift``: "auto" (see
+    :func:`choose_drift`), "none", "baseline" (each trace's pre-step slope,
+    fixed, its uncertainty propagated), "joint" (one slope shared by all
+    traces, free in the fit) or a number (m/s, fixed).  ``skip``: seconds of
+    fast transient after the step that are left out.
+    """
+    traces = _as_traces(trace_or_traces)
+    order = _check_order(order, law)
+    skip = float(skip)
+    if not skip > 0:
+        raise DataError(f"skip must be > 0 s, got {skip}")
+    prepared = [prepare(trace, skip=skip, bins_per_decade=bins_per_decade) for trace in traces]
+    _check_consistent(prepared)
+    sign = -1.0 if prepared[0].step.closed_loop else 1.0
+    drift_info = choose_drift(prepared, drift)
+    problem = _Problem(prepared, drift_info, sign)
+    if law == "lti":
+        outcome, specs = _fit_lti(problem, order)
+    else:
+        outcome, specs = _fit_log(problem)
+    return _result(problem, outcome, specs, law, order, skip, traces)
+
+
+# --------------------------------------------------------------------------- input
+
+def _as_traces(trace_or_traces):
+    traces = [trace_or_traces] if isinstance(trace_or_traces, CreepTrace) else list(
+        trace_or_traces)
+    if not traces:
+        raise DataError("fit_creep needs at least one CreepTrace")
+    for tr in traces:
+        if not isinstance(tr, CreepTrace):
+            raise DataError(f"fit_creep needs CreepTrace objects, got {type(tr).__name__}")
+    return traces
+
+
+def _check_order(order, law):
+    if law not in ("lti", "log"):
+        raise DataError(f"law must be 'lti' or 'log', got {law!r}")
+    try:
+        order = int(order)
+    except (TypeError, ValueError):
+        raise DataError(f"order must be an integer >= 1, got {order!r}") from None
+    if not 1 <= order <= MAX_ORDER:
+        raise DataError(f"order must be between 1 and {MAX_ORDER}, got {order}")
+    return order
+
+
+def prepare(trace: CreepTrace, *, skip=DEFAULT_SKIP_S, bins_per_decade=BINS_PER_DECADE):
+    """Find the step and average the response into log-time bins (memory linear in length)."""
+    step = find_step(trace, skip=skip)
+    t = trace.t
+    response = trace.u if step.closed_loop else trace.y
+    dt = float(t[1] - t[0])
+    hold = slice(step.i_hold, step.i_stop)
+    tau = t[hold] - step.t_step
+    keep = tau >= skip
+    tau, values = tau[keep], response[hold][keep]
+    decades = np.log10(tau[-1] / tau[0]) if tau[-1] > tau[0] else 0.0
+    n_bins = max(int(np.ceil(decades * bins_per_decade)), 1)
+    edges = np.logspace(np.log10(tau[0]), np.log10(tau[-1]), n_bins + 1)
+    post_tau, post, post_n = _bin_means(tau, values, edges)
+    pre_t_all = t[:step.i_start] - step.t_step
+    pre_edges = np.linspace(pre_t_all[0], pre_t_all[-1], min(BASELINE_BINS, len(pre_t_all)) + 1)
+    pre_t, pre, pre_n = _bin_means(pre_t_all, response[:step.i_start], pre_edges)
+    sigma = _noise(response[hold]) or _noise(response)
+    if not sigma > 0:       # quantised, noiseless records: one quantum as the scale
+        steps = np.abs(np.diff(response))
+        sigma = float(np.min(steps[steps > 0])) / np.sqrt(12) if np.any(steps > 0) else 1e-30
+    return Prepared(source=step.source, step=step, tau=post_tau, post=post, post_n=post_n,
+                    pre_t=pre_t, pre=pre, pre_n=pre_n, sigma=float(sigma), dt=dt,
+                    scale=abs(step.response_step))
+
+
+def _bin_means(x, values, edges):
+    """(mean x, mean value, count) of the non-empty bins of sorted ``x``."""
+    index = np.searchsorted(x, edges[1:-1], side="left")
+    bounds = np.unique(np.concatenate([[0], index, [len(x)]]))
+    starts, counts = bounds[:-1], np.diff(bounds)
+    starts, counts = starts[counts > 0], counts[counts > 0]
+    return (np.add.reduceat(x, starts) / counts, np.add.reduceat(values, starts) / counts,
+            counts.astype(float))
+
+
+def _check_consistent(prepared):
+    loops = {p.step.closed_loop for p in prepared}
+    if len(loops) > 1:
+        raise DataError("the traces mix open-loop steps and closed-loop holds; fit them "
+                        "separately", source=", ".join(str(p.source) for p in prepared))
+
+
+# --------------------------------------------------------------------------- drift
+
+def choose_drift(prepared, drift):
+    """How the linear drift is handled, and why: a dict with mode, values, reason.
+
+    A linear drift cannot be told from a creep term slower than a third of the
+    record (physics.md section 5), so "auto" only estimates it where the
+    record makes it identifiable: jointly, shared by the traces, when several
+    steps of different amplitude are fitted (creep scales with the step, the
+    thermal drift does not); from the pre-step baseline of a single trace when
+    that slope is significant; not at all for a closed-loop hold (the sensor
+    loop holds the position, so there is no positional drift, and a trend of
+    the command before the step is creep of earlier moves).
+    """
+    n = len(prepared)
+    baseline = [_baseline_slope(p) for p in prepared]
+    if isinstance(drift, (int, float)) and not isinstance(drift, bool):
+        if not np.isfinite(drift):
+            raise DataError(f"drift must be finite, got {drift}")
+        return _drift("fixed", [float(drift)] * n, [0.0] * n, "given by the caller")
+    if drift not in DRIFT_MODES:
+        raise DataError(f"drift must be one of {DRIFT_MODES} or a number (m/s), got {drift!r}")
+    if drift == "none":
+        return _drift("none", [0.0] * n, [0.0] * n, "not estimated (drift='none')")
+    if drift == "joint":
+        return _drift("joint", [0.0] * n, [0.0] * n,
+                      "one slope shared by the traces, fitted jointly with the creep")
+    if drift == "baseline":
+        return _drift("baseline", [b[0] for b in baseline], [b[1] for b in baseline],
+                      "each trace's pre-step baseline slope, held fixed")
+    amplitudes = np.array([p.amplitude for p in prepared])
+    if prepared[0].step.closed_loop:
+        return _drift("none", [0.0] * n, [0.0] * n,
+                      "closed-loop hold: the sensor loop holds the position, so there is no "
+                      "positional drift to remove; the command's pre-step trend "
+                      f"({_rates(baseline)}) is creep of earlier moves and was not removed")
+    if n > 1 and amplitudes.max() >= 1.5 * amplitudes.min():
+        return _drift("joint", [0.0] * n, [0.0] * n,
+                      "one slope shared by the traces, identifiable jointly because the "
+                      "steps differ in amplitude (creep scales with the step, drift does not)")
+    significant = [abs(b[0]) > DRIFT_SIGNIFICANCE * b[1] for b in baseline]
+    if all(significant):
+        return _drift("baseline", [b[0] for b in baseline], [b[1] for b in baseline],
+                      "each trace's pre-step baseline slope (significant at "
+                      f"{DRIFT_SIGNIFICANCE:g} sigma), held fixed; a free slope would trade "
+                      "off against the slowest creep term")
+    return _drift("none", [0.0] * n, [0.0] * n,
+                  "not identifiable: the pre-step baseline slope "
+                  f"({_rates(baseline)}) is not significant, and a free slope would trade off "
+                  "against the slowest creep term; record a longer baseline or steps of "
+                  "several amplitudes")
+
+
+def _drift(mode, values, stderr, reason):
+    return {"mode": mode, "values": list(values), "stderr": list(stderr), "reason": reason}
+
+
+def _rates(baseline):
+    return ", ".join(f"{b[0] * 1e9:.3g} +/- {b[1] * 1e9:.2g} nm/s" for b in baseline)
+
+
+def _baseline_slope(p):
+    """(slope, stderr) of the pre-step baseline, from its bins weighted by their counts."""
+    if len(p.pre_t) < 3:
+        return 0.0, np.inf
+    w = p.pre_n
+    x = p.pre_t - np.average(p.pre_t, weights=w)
+    sxx = float(np.sum(w * x * x))
+    slope = float(np.sum(w * x * p.pre)) / sxx
+    return slope, p.sigma / np.sqrt(sxx)
+
+
+# --------------------------------------------------------------------------- the model
+
+class _Problem:
+    """Binned data of every trace and the residual of a law on them (O(1) units)."""
+
+    def __init__(self, prepared, drift_info, sign):
+        self.prepared = prepared
+        self.sign = sign
+        self.drift = drift_info
+        self.free_drift = drift_info["mode"] == "joint"
+        self.m = len(prepared)
+        rows = []
+        for k, p in enumerate(prepared):
+            d = drift_info["values"][k]
+            rows.append(dict(k=k, t=p.pre_t, y=p.pre - d * p.pre_t, n=p.pre_n, post=False))
+            rows.append(dict(k=k, t=p.tau, y=p.post - d * p.tau, n=p.post_n, post=True))
+        self.k = np.concatenate([np.full(len(r["t"]), r["k"]) for r in rows])
+        self.t = np.concatenate([r["t"] for r in rows])
+        self.y = np.concatenate([r["y"] for r in rows])
+        self.n = np.concatenate([r["n"] for r in rows])
+        self.post = np.concatenate([np.full(len(r["t"]), r["post"]) for r in rows])
+        self.amplitude = np.array([p.amplitude for p in prepared])[self.k]
+        self.scale = np.array([p.scale for p in prepared])[self.k]
+        self.variance = (np.array([p.sigma for p in prepared])[self.k] ** 2
+                         / self.n / self.scale ** 2)
+        self.gain0 = float(np.median([p.scale / p.amplitude for p in prepared]))
+        self.record = float(max(p.tau[-1] for p in prepared))
+        self.first = float(min(p.tau[0] for p in prepared))
+        self.one_hot = (self.k[:, None] == np.arange(self.m)[None, :]).astype(float)
+
+    def common_columns(self):
+        """Baseline offsets, and the shared drift when it is free, as design columns."""
+        cols = [self.one_hot / self.scale[:, None]]
+        if self.free_drift:
+            cols.append((self.t / self.scale)[:, None])
+        return np.column_stack(cols)
+
+    def shapes(self, taus):
+        """Columns A (1 - exp(-t/tau_i)) after the step (0 before), in O(1) units."""
+        t = np.where(self.post, self.t, 0.0)
+        return (self.amplitude / self.scale)[:, None] * -np.expm1(-t[:, None] / taus[None, :])
+
+    def unit_column(self):
+        return np.where(self.post, self.amplitude / self.scale, 0.0)
+
+
+def _fit_lti(problem, order):
+    """Variable projection over log time constants for a start, then every parameter."""
+    taus = _varpro_start(problem, order)
+    coefs = _linear_solve(problem, taus)[0]
+    gain = coefs[0] * 1.0
+    amounts = problem.sign * coefs[1:order + 1] / gain
+    common = coefs[order + 1:]
+    specs = _lti_specs(problem, gain, amounts, taus, common)
+    outcome = least_squares_fit(lambda v: _lti_residual(problem, v, order),
+                                lambda v: _lti_jacobian(problem, v, order), specs,
+                                source=_sources(problem), what="creep fit", max_nfev=400)
+    return outcome, specs
+
+
+def _linear_solve(problem, taus):
+    """Gains for fixed time constants: [K, K s c_1.., b_k.., (d)], with s c_i >= 0."""
+    A = np.column_stack([problem.unit_column(), problem.shapes(taus), problem.common_columns()])
+    target = problem.y / problem.scale
+    n = len(taus)
+    low = np.full(A.shape[1], -np.inf)
+    high = np.full(A.shape[1], np.inf)
+    low[0] = 0.0
+    if problem.sign > 0:
+        low[1:n + 1] = 0.0
+    else:
+        high[1:n + 1] = 0.0
+    norms = np.linalg.norm(A, axis=0)
+    norms[norms == 0] = 1.0
+    solution = lsq_linear(A / norms, target, bounds=(low * norms, high * norms),
+                          method="bvls")
+    coefs = solution.x / norms
+    return coefs, A @ coefs - target
+
+
+def _varpro_start(problem, order):
+    """Time constants minimising the projected residual, from a few log-spaced starts."""
+    low, high = _tau_bounds(problem)
+    span_lo, span_hi = np.log10(problem.first), np.log10(problem.record)
+    best = None
+    for shift in (0.0, -0.33, 0.33):
+        centres = (np.arange(order) + 0.5 + shift) / order
+        start = np.clip(span_lo + (span_hi - span_lo) * centres, np.log10(low) + 1e-6,
+                        np.log10(high) - 1e-6)
+        solution = least_squares(lambda lt: _linear_solve(problem, 10.0 ** lt)[1], start,
+                                 bounds=(np.log10(low), np.log10(high)), max_nfev=200)
+        if best is None or solution.cost < best.cost:
+            best = solution
+    return np.sort(10.0 ** best.x)
+
+
+def _tau_bounds(problem):
+    return problem.first / 2.0, 5.0 * problem.record
+
+
+def _lti_specs(problem, gain, amounts, taus, common):
+    low, high = _tau_bounds(problem)
+    unit = "m/V" if problem.sign > 0 else ""
+    specs = [ParameterSpec("fast_gain", gain if gain > 0 else problem.gain0, unit, min=0.0)]
+    specs += [ParameterSpec(f"amount{i + 1}", max(float(c), 1e-6), "", scale=0.05, min=0.0,
+                            max=10.0 if problem.sign > 0 else 1.0)
+              for i, c in enumerate(amounts)]
+    specs += [ParameterSpec(f"tau{i + 1}", float(np.clip(tau, low * 1.0001, high / 1.0001)),
+                            "s", log=True, min=low, max=high) for i, tau in enumerate(taus)]
+    return specs + _common_specs(problem, common)
+
+
+def _common_specs(problem, common):
+    specs = []
+    for k, p in enumerate(problem.prepared):
+        specs.append(ParameterSpec(f"baseline{k + 1}", float(common[k]), "m",
+                                   scale=0.01 * p.scale, offset=float(common[k])))
+    if problem.free_drift:
+        specs.append(ParameterSpec("drift", float(common[problem.m]), "m/s",
+                                   scale=0.01 * np.median(problem.scale) / problem.record))
+    return specs
+
+
+def _unpack(problem, v, n_shape):
+    """(shape parameters, baselines per row, drift)."""
+    shape, rest = v[:n_shape], v[n_shape:]
+    baseline = rest[:problem.m][problem.k]
+    drift = rest[problem.m] if problem.free_drift else 0.0
+    return shape, baseline, drift
+
+
+def _lti_residual(problem, v, order):
+    shape, baseline, drift = _unpack(problem, v, 1 + 2 * order)
+    K, c, tau = shape[0], shape[1:order + 1], shape[order + 1:]
+    t = np.where(problem.post, problem.t, 0.0)
+    creep = -np.expm1(-t[:, None] / tau[None, :]) @ c
+    model = baseline + drift * problem.t + np.where(
+        problem.post, problem.amplitude * K * (1.0 + problem.sign * creep), 0.0)
+    return (problem.y - model) / problem.scale
+
+
+def _lti_jacobian(problem, v, order):
+    shape, baseline, drift = _unpack(problem, v, 1 + 2 * order)
+    K, c, tau = shape[0], shape[1:order + 1], shape[order + 1:]
+    t = np.where(problem.post, problem.t, 0.0)
+    decay = np.exp(-t[:, None] / tau[None, :])
+    settled = 1.0 - decay
+    a = np.where(problem.post, problem.amplitude, 0.0)[:, None]
+    s = problem.sign
+    columns = [a[:, 0] * (1.0 + s * settled @ c)]
+    columns += list((a * K * s * settled).T)
+    columns += list((a * K * s * c[None, :] * (-t[:, None] / tau[None, :] ** 2) * decay).T)
+    columns += list(problem.one_hot.T)
+    if problem.free_drift:
+        columns.append(problem.t)
+    return -np.column_stack(columns) / problem.scale[:, None]
+
+
+def _fit_log(problem):
+    """x0 [1 + gamma log10(t)] per unit step: linear in x0 and x0 gamma, then refined."""
+    t = np.where(problem.post, problem.t, 1.0)
+    unit = problem.unit_column()
+    A = np.column_stack([unit, unit * np.log10(t / LOG_T0), problem.common_columns()])
+    coefs = np.linalg.lstsq(A, problem.y / problem.scale, rcond=None)[0]
+    x0, gamma = coefs[0] * 1.0, coefs[1] / coefs[0]
+    specs = [ParameterSpec("x0", x0 if x0 > 0 else problem.gain0,
+                           "m/V" if problem.sign > 0 else "", min=0.0),
+             ParameterSpec("gamma", float(gamma), "1/decade", scale=0.01)]
+    specs += _common_specs(problem, coefs[2:])
+    outcome = least_squares_fit(lambda v: _log_residual(problem, v),
+                                lambda v: _log_jacobian(problem, v), specs,
+                                source=_sources(problem), what="log-law creep fit")
+    return outcome, specs
+
+
+def _log_residual(problem, v):
+    shape, baseline, drift = _unpack(problem, v, 2)
+    x0, gamma = shape
+    t = np.where(problem.post, problem.t, 1.0)
+    model = baseline + drift * problem.t + np.where(
+        problem.post, problem.amplitude * x0 * (1.0 + gamma * np.log10(t / LOG_T0)), 0.0)
+    return (problem.y - model) / problem.scale
+
+
+def _log_jacobian(problem, v):
+    shape, _, _ = _unpack(problem, v, 2)
+    x0, gamma = shape
+    t = np.where(problem.post, problem.t, 1.0)
+    a = np.where(problem.post, problem.amplitude, 0.0)
+    logt = np.log10(t / LOG_T0)
+    columns = [a * (1.0 + gamma * logt), a * x0 * logt, *problem.one_hot.T]
+    if problem.free_drift:
+        columns.append(problem.t)
+    return -np.column_stack(columns) / problem.scale[:, None]
+
+
+def _sources(problem):
+    return ", ".join(str(p.source) for p in problem.prepared if p.source) or None
+
+
+# --------------------------------------------------------------------------- uncertainty
+
+def sandwich_covariance(jacobian, variance, *, rank_tolerance=1e-10):
+    """(J^T J)^-1 J^T V J (J^T J)^-1: the covariance of an unweighted (or not
+    inverse-variance weighted) least-squares fit with residual variances V.
+    None when J^T J is singular (a parameter the data do not determine)."""
+    J = np.asarray(jacobian, float)
+    norms = np.linalg.norm(J, axis=0)
+    if np.any(norms == 0) or not np.all(np.isfinite(J)):
+        return None
+    A = J / norms
+    _, s, vt = np.linalg.svd(A, full_matrices=False)
+    if s[-1] <= rank_tolerance * s[0]:
+        return None
+    bread = (vt.T / s ** 2) @ vt
+    meat = (A * variance[:, None]).T @ A
+    return bread @ meat @ bread / np.outer(norms, norms)
+
+
+def _covariance(problem, outcome, jacobian, warnings):
+    """Sandwich covariance of the varied parameters, widened for misfit and drift error."""
+    J = jacobian(outcome.values)
+    r = outcome.residual
+    dof = max(len(r) - J.shape[1], 1)
+    ml_chi = float(np.sum(r ** 2 / problem.variance))
+    inflation = max(1.0, ml_chi / dof)
+    if inflation > 4.0:
+        warnings.append(f"the residual is {np.sqrt(inflation):.2g}x the noise: the law does "
+                        "not describe the data to within the noise (try another order or "
+                        "law); the stderr were widened by that factor")
+    cov = sandwich_covariance(J, problem.variance * inflation)
+    if cov is None:
+        return None, ml_chi, dof
+    for k, sd in enumerate(problem.drift["stderr"]):
+        if problem.drift["mode"] == "baseline" and np.isfinite(sd) and sd > 0:
+            # a fixed drift that is off by sd shifts the binned data by sd * t
+            dr = np.where(problem.k == k, -sd * problem.t / problem.scale, 0.0)
+            shift = np.linalg.lstsq(J, dr, rcond=None)[0]
+            cov = cov + np.outer(shift, shift)
+    return cov, ml_chi, dof
+
+
+# --------------------------------------------------------------------------- the result
+
+def _result(problem, outcome, specs, law, order, skip, traces):
+    warnings = list(outcome.warnings)
+    if law == "lti":
+        jac = lambda v: _lti_jacobian(problem, v, order)      # noqa: E731
+    else:
+        jac = lambda v: _log_jacobian(problem, v)              # noqa: E731
+    values, specs, jac = _sorted_by_tau(outcome.values, specs, jac, order, law)
+    outcome.values = values
+    cov, ml_chi, dof = _covariance(problem, outcome, jac, warnings)
+    params = build_parameters(specs, values, cov, warnings=warnings)
+    if problem.drift["mode"] == "baseline":
+        for k, (d, sd) in enumerate(zip(problem.drift["values"], problem.drift["stderr"])):
+            params.add(f"drift{k + 1}", value=d, vary=False)
+            params[f"drift{k + 1}"].stderr = sd
+    scaling = amplitude_scaling(problem, values, order, law)
+    if law == "lti":
+        _warn_identifiability(problem, values, order, warnings)
+    model = CreepModel(
+        params, law=law, order=order, closed_loop=problem.sign < 0,
+        drift=problem.drift, skip=skip, scaling=scaling,
+        traces=[_trace_summary(p, problem, k) for k, p in enumerate(problem.prepared)],
+        curves=_curves(problem), log_range=[problem.first, problem.record],
+        units={s.name: s.unit for s in specs}, residual=outcome.residual,
+        n_points=len(outcome.residual), n_varys=outcome.n_varys,
+        chi_square=ml_chi, chi_square_unit="(noise-weighted)", residual_unit="step",
+        warnings=warnings, method=("variable projection + least squares, log-time bins "
+                                   "weighted alike per decade, sandwich covariance"),
+        message=outcome.message, source=_sources(problem),
+        data_range={"time_since_step_s": [problem.first, problem.record],
+                    "traces": len(problem.prepared)})
+    model.validation = [model.predict_residual(tr) for tr in traces]
+    return model
+
+
+def _sorted_by_tau(values, specs, jac, order, law):
+    """Values, specs and Jacobian with the creep terms in increasing time constant."""
+    if law != "lti":
+        return np.asarray(values, float), specs, jac
+    values = np.asarray(values, float).copy()
+    perm = np.argsort(values[1 + order:1 + 2 * order])
+    index = np.arange(len(values))
+    index[1:1 + order] = 1 + perm
+    index[1 + order:1 + 2 * order] = 1 + order + perm
+    values = values[index]
+    renamed = [specs[0]]
+    renamed += [ParameterSpec(f"amount{i + 1}", specs[1 + j].value, "", scale=0.05,
+                              min=specs[1 + j].min, max=specs[1 + j].max)
+                for i, j in enumerate(perm)]
+    renamed += [ParameterSpec(f"tau{i + 1}", specs[1 + order + j].value, "s", log=True,
+                              min=specs[1 + order + j].min, max=specs[1 + order + j].max)
+                for i, j in enumerate(perm)]
+    renamed += specs[1 + 2 * order:]
+    return values, renamed, jac
+
+
+def _warn_identifiability(problem, values, order, warnings):
+    tau = values[1 + order:1 + 2 * order]
+    amounts = values[1:1 + order]
+    if problem.free_drift and tau.max() > problem.record / 3:
+        warnings.append(f"the slowest time constant ({tau.max():.3g} s) exceeds a third of "
+                        f"the record ({problem.record:.3g} s) while the drift is free: the "
+                        "two trade off")
+    if tau.max() > problem.record:
+        warnings.append(f"the slowest time constant ({tau.max():.3g} s) is longer than the "
+                        f"record ({problem.record:.3g} s): it is an extrapolation")
+    if np.all(amounts < 1e-9):
+        warnings.append("no creep found: every creep amount is zero")
+
+
+def amplitude_scaling(problem, values, order, law):
+    """Does the creep scale with the step?  Per trace, with the time constants held at the
+    joint fit, the fast gain and the creep fraction from a linear fit; then a chi-square
+    test of their equality across traces (the seed's LTI assumption)."""
+    if problem.m < 2 or law != "lti":
+        return {}
+    tau = values[1 + order:1 + 2 * order]
+    rows = []
+    drift = values[-1] if problem.free_drift else 0.0
+    for k in range(problem.m):
+        rows.append(_per_trace_creep(problem, k, tau, drift))
+    out = {"rows": rows}
+    for key in ("fast_gain", "creep_fraction"):
+        v = np.array([r[key] for r in rows])
+        sd = np.array([r[f"{key}_stderr"] for r in rows])
+        w = 1.0 / sd ** 2
+        mean = float(np.sum(w * v) / np.sum(w))
+        statistic = float(np.sum(w * (v - mean) ** 2))
+        out[key] = {"mean": mean, "chi_square": statistic, "dof": len(v) - 1,
+                    "p_value": float(chi2.sf(statistic, len(v) - 1)),
+                    "spread": float((v.max() - v.min()) / abs(mean))}
+    p_min = min(out["fast_gain"]["p_value"], out["creep_fraction"]["p_value"])
+    out["linear"] = bool(p_min > 0.01)
+    out["verdict"] = ("creep scales with the amplitude (consistent with LTI, p = "
+                      f"{p_min:.3g})" if out["linear"] else
+                      "creep does NOT scale with the amplitude (p = "
+                      f"{p_min:.3g}): the LTI law is an approximation")
+    return out
+
+
+def _per_trace_creep(problem, k, tau, drift):
+    """Fast gain and creep fraction of one trace with the time constants (and a shared
+    drift) held at the joint fit: a per-trace drift would not be identifiable."""
+    rows = problem.k == k
+    A = np.column_stack([problem.unit_column(), problem.shapes(tau),
+                         (problem.one_hot[:, k] / problem.scale)])[rows]
+    p = problem.prepared[k]
+    y = ((problem.y - drift * problem.t) / problem.scale)[rows]
+    coefs, *_ = np.linalg.lstsq(A, y, rcond=None)
+    cov = sandwich_covariance(A, problem.variance[rows])
+    K = coefs[0]
+    total = problem.sign * coefs[1:1 + len(tau)].sum() / K
+    fraction = total / (1.0 + total) if problem.sign > 0 else total
+    grad = np.zeros(len(coefs))
+    dfrac = (1.0 / (1.0 + total) ** 2) if problem.sign > 0 else 1.0
+    grad[0] = dfrac * (-total / K)
+    grad[1:1 + len(tau)] = dfrac * problem.sign / K
+    if cov is None:
+        sd_K = sd_f = np.inf
+    else:
+        sd_K = float(np.sqrt(cov[0, 0]))
+        sd_f = float(np.sqrt(grad @ cov @ grad))
+    return {"source": p.source, "amplitude": p.amplitude, "fast_gain": float(K), "fast_gain_stderr": sd_K,
+            "creep_fraction": float(fraction), "creep_fraction_stderr": sd_f}
+
+
+def _trace_summary(p, problem, k):
+    return {"source": p.source, "t_step_s": p.step.t_step, "ramp_s": p.step.ramp_s,
+            "command_step": p.amplitude, "response_step": p.step.response_step,
+            "closed_loop": p.step.closed_loop, "command": p.step.command,
+            "response": p.step.response, "noise": p.sigma, "sample_interval_s": p.dt,
+            "hold_s": float(p.tau[-1]), "drift_m_per_s": problem.drift["values"][k],
+            "drift_stderr_m_per_s": problem.drift["stderr"][k]}
+
+
+def _curves(problem):
+    """The binned data the plots need, per trace (time since step, response, counts)."""
+    out = []
+    for k, p in enumerate(problem.prepared):
+        d = problem.drift["values"][k]
+        out.append({"tau": p.tau, "response": p.post - d * p.tau, "n": p.post_n,
+                    "pre_t": p.pre_t, "pre": p.pre - d * p.pre_t, "amplitude": p.amplitude})
+    return out

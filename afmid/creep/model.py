@@ -1,0 +1,437 @@
+"""CreepModel: the fitted creep law, its compensator (continuous and discrete) and checks."""
+
+from __future__ import annotations
+
+import control
+import numpy as np
+from scipy.optimize import brentq, least_squares, lsq_linear
+
+from afmid.errors import DataError, FitError
+from afmid.fitting import FitResult
+from afmid.models.creep import FirstOrderCascade, creep_zeros
+from afmid.plotting import get_axes
+
+from .validate import RESIDUAL_AFTER_S, foh_cascade, residual_creep
+
+VALIDATION_BINS_PER_DECADE = 20
+
+
+class CreepModel(FitResult):
+    """A creep law fitted to step record(s), as the plant G(s) (command -> displacement).
+
+    ``law='lti'``: ``params`` hold ``fast_gain`` K, ``amount<i>`` c_i and
+    ``tau<i>`` (s) of K [1 + s sum c_i (1 - exp(-t/tau_i))] for the response
+    that was measured, ``baseline<k>`` per trace and the drift (``drift`` when
+    fitted jointly, ``drift<k>`` when taken from the baselines).  s = +1 for
+    an open-loop step (G itself); s = -1 for a closed-loop hold, where the
+    command creeps (its response to a position step is 1/G) and G is its
+    inverse.  ``law='log'``: ``x0`` (response per unit step at 1 s) and
+    ``gamma`` (per decade); its filter comes from an ``order``-term LTI
+    approximation over the fitted time range.
+    """
+
+    kind = "creep_model"
+    title = "Creep fit"
+
+    def __init__(self, params, *, law="lti", order=3, closed_loop=False, drift=None,
+                 skip=0.02, scaling=None, traces=(), curves=(), log_range=(0.1, 100.0),
+                 validation=(), **base):
+        super().__init__(params, **base)
+        self.law = law
+        self.order = int(order)
+        self.closed_loop = bool(closed_loop)
+        self.drift = dict(drift or {})
+        self.skip = float(skip)
+        self.scaling = dict(scaling or {})
+        self.traces = list(traces)
+        self.curves = [{k: (np.asarray(v, float) if isinstance(v, (list, np.ndarray)) else v)
+                        for k, v in c.items()} for c in curves]
+        self.log_range = [float(x) for x in log_range]
+        self.validation = list(validation)
+
+    # ------------------------------------------------------------------ the law
+
+    @property
+    def sign(self) -> float:
+        return -1.0 if self.closed_loop else 1.0
+
+    def measured_law(self):
+        """(K, signed amounts, rates in rad/s) of the measured response's LTI law."""
+        if self.law == "lti":
+            n = self.order
+            K = self.params["fast_gain"].value
+            c = np.array([self.params[f"amount{i + 1}"].value for i in range(n)])
+            tau = np.array([self.params[f"tau{i + 1}"].value for i in range(n)])
+            return K, self.sign * c, 1.0 / tau
+        if not hasattr(self, "_approximation"):
+            self._approximation = _lti_of_log_law(self.params["x0"].value,
+                                                  self.params["gamma"].value,
+                                                  self.log_range, self.order, self.sign)
+        return self._approximation
+
+    def plant_roots(self):
+        """(high-frequency gain, zero rates, pole rates) of G, rad/s, increasing."""
+        K, amounts, rates = self.measured_law()
+        live = np.abs(amounts) > 0
+        if self.sign > 0:
+            zeros = creep_zeros(K, amounts, rates)
+            return K, zeros, np.sort(rates)
+        # closed loop: H = K (1 - sum d q/(s + q)); G = 1/H
+        roots = _shrinking_zeros(-amounts[live], rates[live])
+        poles = np.sort(np.concatenate([roots, rates[~live]]))
+        return 1.0 / K, np.sort(rates), poles
+
+    def to_tf(self) -> control.TransferFunction:
+        """G(s), command (V, or m for a nominal-extension command) to displacement (m)."""
+        K, zeros, poles = self.plant_roots()
+        return control.tf(K * np.poly(-zeros), np.poly(-poles))
+
+    @property
+    def time_constants(self) -> np.ndarray:
+        """Creep time constants of G (s), increasing: 1 / pole rates."""
+        return np.sort(1.0 / self.plant_roots()[2])
+
+    @property
+    def creep_fraction(self) -> float:
+        """(G(0) - G(inf)) / G(0): the slow share of the settled step response."""
+        _, zeros, poles = self.plant_roots()
+        return float(1.0 - np.prod(poles / zeros))
+
+    @property
+    def fast_gain(self) -> float:
+        return float(self.plant_roots()[0])
+
+    # ------------------------------------------------------------------ the filter
+
+    def compensator(self, dt=None, *, method="tustin", prewarp=True):
+        """C(s) = K / G(s): stable, minimum phase, relative degree zero, high-frequency gain
+        1 (so that G C is the fast gain K), continuous (``dt=None``) or discrete at period
+        ``dt`` by ``method`` 'tustin' (prewarped at the fastest compensator pole) or 'zoh'.
+
+        Its ``num``/``den`` are the direct-form coefficients; at kHz rates their creep
+        poles sit 1e-6 from z = 1, so a DSP should run :meth:`compensator_sections`.
+        """
+        _, zeros, poles = self._checked_roots()
+        continuous = control.tf(np.poly(-poles), np.poly(-zeros))
+        if dt is None:
+            return continuous
+        dt = _check_dt(dt, zeros)
+        discrete = control.c2d(continuous, dt, **_c2d_options(method, prewarp, zeros))
+        _check_discrete(discrete, dt, self.source)
+        return discrete
+
+    def compensator_sections(self, dt, *, method="tustin", prewarp=True):
+        """The discrete compensator as first-order sections [(b0, b1, a1)], each
+        (b0 + b1 z^-1)/(1 + a1 z^-1), whose product is :meth:`compensator`."""
+        _, zeros, poles = self._checked_roots()
+        dt = _check_dt(dt, zeros)
+        options = _c2d_options(method, prewarp, zeros)
+        sections = []
+        for p, z in zip(poles, zeros):
+            d = control.c2d(control.tf([1.0, p], [1.0, z]), dt, **options)
+            b, a = np.asarray(d.num[0][0], float), np.asarray(d.den[0][0], float)
+            b = np.pad(b, (2 - len(b), 0))
+            sections.append((float(b[0] / a[0]), float(b[1] / a[0]), float(a[1] / a[0])))
+        return sections
+
+    def _checked_roots(self):
+        """Refuse a filter that would be unstable or non-minimum phase, with the reason."""
+        try:
+            K, zeros, poles = self.plant_roots()
+        except ValueError as exc:       # e.g. a negative creep amount
+            raise FitError(f"the creep law cannot be inverted ({exc}): not exported",
+                           source=self.source) from None
+        if not (np.all(np.isfinite(zeros)) and np.all(np.isfinite(poles)) and np.isfinite(K)):
+            raise FitError("the creep law has non-finite roots: no compensator", source=self.source)
+        if np.any(zeros <= 0):
+            raise FitError(f"the creep law has a zero at {-zeros.min():.3g} rad/s (right half "
+                           "plane or origin): its inverse would be unstable; not exported",
+                           source=self.source)
+        if np.any(poles <= 0):
+            raise FitError(f"the creep law has a pole at {-poles.min():.3g} rad/s: it is not "
+                           "stable, so its inverse would be non-minimum phase; not exported",
+                           source=self.source)
+        if K <= 0:
+            raise FitError(f"the fast gain is {K:.3g}: no positive compensator",
+                           source=self.source)
+        return K, zeros, poles
+
+    # ------------------------------------------------------------------ validation
+
+    def predict_residual(self, trace) -> dict:
+        """Residual creep of ``trace`` with the compensator in front of the scanner.
+
+        Open loop: by linearity G C u = C (G u), so the compensated step is the
+        compensator applied to the measured (baseline- and drift-corrected) response;
+        no model of G enters.  Closed-loop hold: the measured command creep h(t) is
+        the step response of 1/G, and the compensated step is, to first order in the
+        creep, c(t)/h(t) with c the compensator's step response.  Both are averaged
+        in log-time bins (noise) before the max deviation after 0.2 s is taken.
+        """
+        from .fit import _baseline_slope, _bin_means, prepare
+        p = prepare(trace, skip=self.skip)
+        if p.step.closed_loop != self.closed_loop:
+            raise DataError("this trace is " + ("a closed-loop hold" if p.step.closed_loop
+                            else "an open-loop step") + ", unlike the fitted ones",
+                            source=p.source)
+        drift = self._drift_for(p, _baseline_slope)
+        weights = p.pre_n
+        baseline = float(np.sum(weights * (p.pre - drift * p.pre_t)) / np.sum(weights))
+        t = trace.t
+        response = trace.u if p.step.closed_loop else trace.y
+        stop = p.step.i_stop
+        delta = response[:stop] - baseline - drift * (t[:stop] - p.step.t_step)
+        delta[:p.step.i_start] = 0.0
+        _, zeros, poles = self._checked_roots()
+        tau_all = t[:stop] - p.step.t_step
+        keep = (tau_all >= self.skip) & (np.arange(stop) >= p.step.i_hold)
+        if self.closed_loop:
+            # c: the fitted command law per unit step (what the compensator reproduces)
+            K_H, amounts, rates = self.measured_law()
+            c = 1.0 + (-np.expm1(-np.multiply.outer(np.maximum(tau_all, 0.0), rates))) @ amounts
+            with np.errstate(divide="ignore", invalid="ignore"):
+                measured = delta / (p.amplitude * K_H)
+                uncompensated = (1.0 / measured)[keep]
+                compensated = (c / measured)[keep]
+        else:
+            scale = p.amplitude * self.fast_gain
+            uncompensated = (delta / scale)[keep]
+            compensated = (_filter_record(delta, p, poles, zeros) / scale)[keep]
+        tau = tau_all[keep]
+        decades = np.log10(tau[-1] / tau[0])
+        edges = np.logspace(np.log10(tau[0]), np.log10(tau[-1]),
+                            max(int(decades * VALIDATION_BINS_PER_DECADE), 1) + 1)
+        bin_tau, bin_unc, _ = _bin_means(tau, uncompensated, edges)
+        _, bin_comp, _ = _bin_means(tau, compensated, edges)
+        out = {"source": p.source, "record_s": float(tau[-1]),
+               "residual_creep": residual_creep(bin_tau, bin_comp),
+               "uncompensated_creep": residual_creep(bin_tau, bin_unc),
+               "tau": bin_tau, "uncompensated": bin_unc, "compensated": bin_comp}
+        if self.law == "log":
+            out["model_residual_creep"] = self._log_model_residual(p.dt, tau[-1])
+        return out
+
+    def _drift_for(self, p, baseline_slope):
+        mode = self.drift.get("mode", "none")
+        if mode == "joint":
+            return float(self.params["drift"].value)
+        if mode == "baseline":
+            return baseline_slope(p)[0]
+        if mode == "fixed":
+            return float(self.drift["values"][0])
+        return 0.0
+
+    def _log_model_residual(self, dt, record):
+        """The compensator applied to the fitted log law itself (not to data)."""
+        x0, gamma = self.params["x0"].value, self.params["gamma"].value
+        tau = np.arange(0.0, record + dt / 2, dt)
+        law = x0 * (1.0 + gamma * np.log10(np.maximum(tau, self.skip) / 1.0))
+        law[0] = 0.0
+        _, zeros, poles = self._checked_roots()
+        if self.closed_loop:
+            c = foh_cascade(np.where(tau > 0, 1.0, 0.0), dt, poles, zeros)
+            ratio = c[1:] / (law[1:] / self.measured_law()[0])
+            return residual_creep(tau[1:], ratio)
+        out = foh_cascade(law, dt, poles, zeros)
+        return residual_creep(tau[1:], out[1:])
+
+    # ------------------------------------------------------------------ export
+
+    def _extra_to_dict(self, data) -> dict:
+        out = {"law": self.law, "order": self.order, "closed_loop": self.closed_loop,
+               "drift": self.drift, "skip": self.skip, "scaling": self.scaling,
+               "traces": self.traces, "log_range": self.log_range,
+               "validation": [{k: v for k, v in row.items()
+                               if data or not isinstance(v, np.ndarray)}
+                              for row in self.validation]}
+        if data:
+            out["curves"] = self.curves
+        return out
+
+    @classmethod
+    def _extra_from_dict(cls, params, base, data):
+        validation = [{k: (np.asarray(v, float) if isinstance(v, list) else v)
+                       for k, v in row.items()} for row in data.get("validation", ())]
+        return cls(params, law=data["law"], order=data["order"],
+                   closed_loop=data["closed_loop"], drift=data.get("drift"),
+                   skip=data.get("skip", 0.02), scaling=data.get("scaling"),
+                   traces=data.get("traces", ()), curves=data.get("curves") or (),
+                   log_range=data.get("log_range", (0.1, 100.0)), validation=validation,
+                   **base)
+
+    # ------------------------------------------------------------------ text
+
+    def _header_items(self):
+        items = super()._header_items()
+        items.append(("law", f"{self.law}, order {self.order}"
+                      + (" (closed-loop hold: the command's creep was fitted and inverted)"
+                         if self.closed_loop else "")))
+        items.append(("drift", f"{self.drift.get('mode')}: {self.drift.get('reason')}"))
+        return items
+
+    def _extra_report_lines(self):
+        try:
+            K, zeros, poles = self.plant_roots()
+        except (FitError, ValueError) as exc:
+            return [f"[[Plant]] not available: {exc}"]
+        lines = ["[[Plant G(s) = K prod(s + z_i) / prod(s + p_i)]]",
+                 f"    fast gain K: {K:.6g}",
+                 f"    creep fraction: {100 * self.creep_fraction:.3f} %",
+                 "    time constants (s): " + ", ".join(f"{x:.4g}" for x in
+                                                      self.time_constants),
+                 "    poles p_i (rad/s): " + ", ".join(f"{x:.6g}" for x in poles),
+                 "    zeros z_i (rad/s): " + ", ".join(f"{x:.6g}" for x in zeros),
+                 "[[Compensator C(s) = prod(s + p_i) / prod(s + z_i)]]",
+                 "    stable and minimum phase: " + ("yes" if self._filter_ok() else "NO")]
+        if self.scaling:
+            lines.append("[[Amplitude scaling]] " + self.scaling["verdict"])
+            for row in self.scaling["rows"]:
+                lines.append(f"    step {row['amplitude']:.4g}: fast gain "
+                             f"{row['fast_gain']:.5g} +/- {row['fast_gain_stderr']:.2g}, creep "
+                             f"{100 * row['creep_fraction']:.3f} +/- "
+                             f"{100 * row['creep_fraction_stderr']:.2g} %")
+        if self.validation:
+            lines.append(f"[[Residual creep]] (max deviation after {RESIDUAL_AFTER_S:g} s, "
+                         "% of the final value)")
+            for row in self.validation:
+                extra = (f", log law itself {100 * row['model_residual_creep']:.3f} %"
+                         if "model_residual_creep" in row else "")
+                lines.append(f"    {row['source']}: {100 * row['uncompensated_creep']:.3f} % "
+                             f"-> {100 * row['residual_creep']:.3f} % over "
+                             f"{row['record_s']:.4g} s{extra}")
+        return lines
+
+    def _filter_ok(self):
+        try:
+            self._checked_roots()
+        except FitError:
+            return False
+        return True
+
+    # ------------------------------------------------------------------ figures
+
+    def plot(self, ax=None):
+        """Data and fit in log time (top), uncompensated vs compensated steps (bottom)."""
+        axes = get_axes(ax, nrows=2)
+        ax_fit, ax_comp = axes
+        K, amounts, rates = self.measured_law()
+        for k, curve in enumerate(self.curves):
+            tau = np.asarray(curve["tau"], float)
+            b = self.params[f"baseline{k + 1}"].value
+            scale = curve["amplitude"] * K
+            ax_fit.semilogx(tau, (np.asarray(curve["response"]) - b) / scale, ".", ms=3,
+                            label=f"data {k + 1}")
+            ax_fit.semilogx(tau, self._normalised_law(tau), "k-", lw=1)
+        ax_fit.set_xlabel("time since step (s)")
+        ax_fit.set_ylabel("response / fast response")
+        ax_fit.legend(loc="best", fontsize="small")
+        for row in self.validation:
+            tau = np.asarray(row["tau"], float)
+            ax_comp.plot(tau, np.asarray(row["uncompensated"]), "-", lw=1,
+                         label=f"uncompensated ({100 * row['uncompensated_creep']:.2f} %)")
+            ax_comp.plot(tau, np.asarray(row["compensated"]), "-", lw=1.5,
+                         label=f"compensated ({100 * row['residual_creep']:.2f} %)")
+        ax_comp.set_xlabel("time since step (s)")
+        ax_comp.set_ylabel("step response / fast response")
+        ax_comp.legend(loc="best", fontsize="small")
+        return axes
+
+    def _normalised_law(self, tau):
+        if self.law == "log":
+            x0, gamma = self.params["x0"].value, self.params["gamma"].value
+            return x0 * (1.0 + gamma * np.log10(tau)) / self.measured_law()[0]
+        _, amounts, rates = self.measured_law()
+        return 1.0 + (-np.expm1(-np.multiply.outer(tau, rates))) @ amounts
+
+
+# --------------------------------------------------------------------------- helpers
+
+def _filter_record(delta, p, poles, zeros):
+    """C applied to a sampled response.  A one-sample step is a jump at a sample instant
+    (not a ramp between samples): its part is filtered exactly (zero-order hold) and
+    only the smooth rest by the first-order hold."""
+    if p.step.ramp_s > 0:
+        return foh_cascade(delta, p.dt, poles, zeros)
+    jump = np.where(np.arange(len(delta)) >= p.step.i_hold, delta[p.step.i_hold], 0.0)
+    exact = FirstOrderCascade(poles, zeros, 1.0, 1.0 / p.dt).filter(jump, initial=0.0)
+    return exact + foh_cascade(delta - jump, p.dt, poles, zeros)
+
+
+def _shrinking_zeros(weights, rates):
+    """Roots sigma of 1 - sum d_i q_i/(q_i - sigma), d_i > 0: one in (0, q_1) and one in
+    each (q_i, q_{i+1}); they are the poles of G = 1/H for a shrinking H."""
+    d, q = np.asarray(weights, float), np.asarray(rates, float)
+    order = np.argsort(q)
+    d, q = d[order], q[order]
+    if d.sum() >= 1:
+        raise FitError(f"the command creeps by {100 * d.sum():.3g} % (>= 100 %): no inverse")
+
+    def f(sigma):
+        return 1.0 - np.sum(d * q / (q - sigma))
+
+    brackets = [(0.0, q[0])] + list(zip(q[:-1], q[1:]))
+    roots = []
+    for low, high in brackets:
+        lo, hi = np.nextafter(low, np.inf), np.nextafter(high, -np.inf)
+        if high <= low or f(lo) * f(hi) > 0:
+            roots.append(high)
+            continue
+        roots.append(brentq(f, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps))
+    return np.array(roots)
+
+
+def _lti_of_log_law(x0, gamma, log_range, order, sign, n_points=1000):
+    """An order-term LTI law following x0 [1 + gamma log10 t] over log_range, every
+    decade weighted alike (amounts of the sign of gamma)."""
+    t = np.logspace(np.log10(log_range[0]), np.log10(log_range[1]), n_points)
+    target = (1.0 + gamma * np.log10(t)) / abs(gamma)
+
+    def solve(log_tau):
+        basis = np.column_stack([np.ones_like(t)] + [-np.expm1(-t / 10.0 ** lt)
+                                                    for lt in log_tau])
+        low = np.full(order + 1, -np.inf)
+        high = np.full(order + 1, np.inf)
+        (low if sign > 0 else high)[1:] = 0.0
+        coefs = lsq_linear(basis, target, bounds=(low, high), method="bvls").x
+        return coefs, basis @ coefs - target
+
+    lo, hi = np.log10(log_range[0]) - 0.5, np.log10(log_range[1]) + 0.5
+    start = lo + 0.5 + (hi - lo - 1.0) * (np.arange(order) + 0.5) / order
+    fit = least_squares(lambda lt: solve(lt)[1], start, bounds=(lo - 1, hi + 1))
+    coefs = solve(fit.x)[0]
+    gain = coefs[0] * abs(gamma)
+    amounts = coefs[1:] * abs(gamma) / gain
+    order_idx = np.argsort(-fit.x)
+    return x0 * gain, amounts[order_idx], 10.0 ** -fit.x[order_idx]
+
+
+def _check_dt(dt, zeros):
+    try:
+        dt = float(dt)
+    except (TypeError, ValueError):
+        raise DataError(f"dt must be a sample period in seconds, got {dt!r}") from None
+    if not dt > 0 or not np.isfinite(dt):
+        raise DataError(f"dt must be > 0 s, got {dt}")
+    return dt
+
+
+def _c2d_options(method, prewarp, zeros):
+    if method not in ("tustin", "zoh"):
+        raise DataError(f"method must be 'tustin' or 'zoh', got {method!r}")
+    options = {"method": method}
+    if method == "tustin" and prewarp:
+        options["prewarp_frequency"] = float(np.max(zeros))
+    return options
+
+
+def _check_discrete(discrete, dt, source):
+    poles = np.abs(discrete.poles())
+    zeros = np.abs(discrete.zeros())
+    if np.any(poles >= 1.0):
+        raise FitError(f"at dt = {dt:g} s the direct-form filter rounds a pole onto or "
+                       f"outside the unit circle (|z| = {poles.max():.12f}); use "
+                       "compensator_sections", source=source)
+    if np.any(zeros >= 1.0):
+        raise FitError(f"at dt = {dt:g} s the direct-form filter rounds a zero onto or "
+                       f"outside the unit circle (|z| = {zeros.max():.12f}): not minimum "
+                       "phase; use compensator_sections", source=source)
