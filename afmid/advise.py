@@ -48,8 +48,8 @@ def advise(models, *, labels=None, line_rate=None, pixels=None, gain_margin_db=6
     ``models``: one ModalModel or several (e.g. one per set-point, ``labels``).
     ``line_rate`` (lines/s) or ``pixels`` (per line): give one to get the other's
     limit; both to check them.  The scan simulation that confirms the advice needs
-    ``invols`` (m/V), ``spring_constant`` k_c (N/m), ``contact_stiffness`` k_s (N/m,
-    one per model or one for all) and ``setpoint_force`` (N); without them a
+    ``invols`` (m/V), ``spring_constant`` k_c (N/m), ``contact_stiffness`` k_s (N/m)
+    and ``setpoint_force`` (N), each of the last two one per model or one for all; without them a
     closed-loop step response stands in, and the advice says so.
     """
     models = _as_list(models)
@@ -223,16 +223,18 @@ def _physics(n, invols, spring_constant, contact_stiffness, setpoint_force):
     if None in (invols, spring_constant, contact_stiffness, setpoint_force):
         return None
     stiffness = np.broadcast_to(np.asarray(contact_stiffness, float), (n,))
+    setpoints = np.broadcast_to(np.asarray(setpoint_force, float), (n,))
     if not (invols > 0 and spring_constant > 0 and np.all(stiffness > 0)):
         raise DataError("invols, spring_constant and contact_stiffness must be > 0")
     return {"invols": float(invols), "k_c": float(spring_constant),
-            "k_s": [float(k) for k in stiffness], "setpoint": float(setpoint_force)}
+            "k_s": [float(k) for k in stiffness], "setpoint": [float(s) for s in setpoints]}
 
 
 def _nominal(n, settings):
     """A stiff contact (k_s = 1000 k_c) on a unit lever, pressed hard enough to stay on
     across the steps: the loop's own tracking, in PSD volts."""
-    return {"invols": 1.0, "k_c": 1.0, "k_s": [1e3] * n, "setpoint": 3.0 * settings.step_height}
+    return {"invols": 1.0, "k_c": 1.0, "k_s": [1e3] * n,
+            "setpoint": [3.0 * settings.step_height] * n}
 
 
 def _confirm(loops, kp, ki, physics, settings, max_overshoot):
@@ -282,7 +284,7 @@ def _scan_check(loop, kp, ki, physics, i, line_rate, pixels, settings):
     speed = 2.0 * length * line_rate
     plant = loop.pade_plant * invols                  # V_z to deflection (m)
     result = scan.simulate_scan(profile, None, speed, plant, kp / invols, ki / invols,
-                                physics["setpoint"], k_c, k_s, x=x,
+                                physics["setpoint"][i], k_c, k_s, x=x,
                                 sample_rate=settings.sample_rate)
     # judged on every sample, not the pixel averages: ringing faster than a pixel
     # still hammers the sample

@@ -246,7 +246,7 @@ def _frf_summary(path, model) -> str:
 def _cmd_creep(args) -> int:
     """One creep model from all FILEs (fitted jointly), its filter and figures."""
     from .creep import fit_creep
-    from .export import prepare_outdir, write_json
+    from .export import prepare_outdir
 
     names = ["creep_model.json", "creep_report.txt", "creep.png", "compensator_continuous.json",
              "compensator_continuous.csv", "compensator_discrete.json",
@@ -321,6 +321,67 @@ def _drift_argument(text):
         return float(text)
     except ValueError:
         return text
+
+
+def _cmd_thermal(args) -> int:
+    from .export import prepare_outdir, write_json
+
+    stems = [_stem(path) for path in args.files]
+    protected = ["results.json"] + [f"{s}_{suffix}" for s in stems
+                                    for suffix in ("thermal.json", "report.txt", "thermal.png")]
+    outdir = prepare_outdir(args.output, protected, overwrite=args.overwrite)
+    summary, fitted, failures = [], 0, 0
+    for path, stem in zip(progress(args.files, "thermal"), stems):
+        try:
+            result = _calibrate_thermal_file(path, args)
+        except AfmidError as exc:
+            print(f"afmid: {exc}", file=sys.stderr)
+            summary.append({"file": str(path), "error": str(exc)})
+            failures += 1
+            continue
+        _write_thermal_outputs(result, outdir, stem, args.overwrite)
+        print(_thermal_summary(path, result))
+        summary.append({"file": str(path), **result.to_dict(data=False)})
+        fitted += 1
+    write_json(outdir / "results.json", summary)
+    print(f"{fitted} spectrum/spectra calibrated, {failures} failed; results in {outdir}")
+    return EXIT_DATA if failures else EXIT_OK
+
+
+def _calibrate_thermal_file(path, args):
+    from .thermal import calibrate_thermal
+
+    return calibrate_thermal(path, temperature=args.temperature, invols=args.invols,
+                             factor=args.factor, lever=args.lever,
+                             band=tuple(args.band) if args.band else None,
+                             n_averages=args.averages)
+
+
+def _write_thermal_outputs(result, outdir, stem, overwrite):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .export import atomic_write_text
+    from .fitting import save
+
+    save(result, outdir / f"{stem}_thermal.json", overwrite=overwrite)
+    atomic_write_text(outdir / f"{stem}_report.txt", result.report() + "\n")
+    ax = result.plot()
+    _save_figure(ax.figure, outdir / f"{stem}_thermal.png")
+    plt.close(ax.figure)
+
+
+def _thermal_summary(path, result) -> str:
+    k, sk = result.spring_constant, result.spring_constant_stderr
+    err = f" ± {sk:.2g}" if sk else " (no stderr)"
+    vendor = result.vendor.get("spring_constant")
+    versus = f" (file states {vendor:.4g} N/m)" if vendor else ""
+    low_q = "  LOW Q: SHO model poor" if result.Q < 5 else ""
+    return (f"{path}: k = {k:.4g}{err} N/m{versus}, f0 = {result.f0:.5g} Hz, "
+            f"Q = {result.Q:.3g}, band {result.band[0]:.5g}-{result.band[1]:.5g} Hz, "
+            f"{result.n_averages:g} averages ({result.n_averages_origin}){low_q}")
 
 
 def _pairs(text, *, numbers=False):
@@ -400,6 +461,32 @@ def build_parser() -> argparse.ArgumentParser:
                      help="loop delay: estimated (auto, the default), none (0) or fixed")
     _add_output(frf, required=True)
     frf.set_defaults(run=_cmd_frf)
+
+    thermal = sub.add_parser("thermal", help="spring constant from a thermal-noise spectrum",
+                             description="Fit mode 1 of each thermal spectrum (SHO plus white "
+                             "floor, Whittle maximum likelihood) and report k_c = factor "
+                             "k_B T / <z*^2> with its stderr; writes per file the result "
+                             "(JSON, loadable with afmid.load), a report and a figure, and "
+                             "results.json.  Temperature and InvOLS come from the file "
+                             "unless given.")
+    thermal.add_argument("files", nargs="+", metavar="FILE")
+    thermal.add_argument("--temperature", type=float, metavar="K",
+                         help="temperature in kelvin (default: the file's)")
+    thermal.add_argument("--invols", type=float, metavar="M/V",
+                         help="deflection sensitivity in m/V, e.g. 60e-9 (default: the file's)")
+    thermal.add_argument("--lever", default="rectangular",
+                         choices=["rectangular", "v-shaped", "deflection"],
+                         help="lever shape for the optical-lever factor (0.8174, 0.764; "
+                         "'deflection' 0.9707 for an interferometer)")
+    thermal.add_argument("--factor", type=float, metavar="BETA",
+                         help="optical-lever factor in k = BETA k_B T/<z*^2> (overrides --lever)")
+    thermal.add_argument("--band", type=float, nargs=2, metavar=("LO", "HI"),
+                         help="frequency band to fit, Hz (default: around the first mode)")
+    thermal.add_argument("--averages", type=float, metavar="N",
+                         help="periodograms averaged per bin (default: the file's, else "
+                         "estimated from the scatter)")
+    _add_output(thermal, required=True)
+    thermal.set_defaults(run=_cmd_thermal)
 
     creep = sub.add_parser("creep", help="identify scanner creep and its compensation filter",
                            description="Fit one creep law to the step records in the files "

@@ -101,4 +101,4 @@ def test_bad_input(models):
     with pytest.raises(afmid.DataError):
         advise(models, pixels=0)
     with pytest.raises(afmid.FitError, match="margins"):
-        advise(models, gain_margin_db=80.0)
+        advise(models, gain_margin_db=200.0)

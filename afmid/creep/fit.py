@@ -19,7 +19,7 @@ from scipy.optimize import least_squares, lsq_linear
 from scipy.stats import chi2
 
 from afmid.data import CreepTrace
-from afmid.errors import DataError, FitError
+from afmid.errors import DataError
 from afmid.fitting import ParameterSpec, build_parameters, least_squares_fit
 
 from .model import CreepModel

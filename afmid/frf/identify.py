@@ -36,6 +36,9 @@ MIN_POINTS_PER_PARAMETER = 3
 # Pole frequencies and damping ratios are fitted as logarithms; one that underflowed
 # to zero restarts from here.
 MIN_POLE_VALUE = 1e-9
+# Weak prior on the damping of modes above the band (see _damping_prior): centred on
+# zeta 0.01, width ln(100) in ln zeta.
+ZETA_PRIOR, ZETA_PRIOR_WIDTH = 0.01, np.log(100.0)
 # Relative chi-square change that ends a refinement while the structure is searched
 # (a change of ~1e-3 in a chi-square of thousands: parameters within 0.03 sigma);
 # the final fit converges to FINAL_FTOL.
@@ -219,6 +222,28 @@ def best_gain(data, structure, theta):
 
 # --------------------------------------------------------------------------- ML
 
+def _above_band_dampings(structure, theta, data):
+    """Indices in theta of the damping ratios of pole pairs above the band."""
+    pole_pairs = structure.split(theta)[2]
+    return np.array([3 + 2 * i for i, (f, _) in enumerate(pole_pairs) if f > data.freq[-1]],
+                    int)
+
+
+def _damping_prior(values, indices):
+    """Rows (ln zeta - ln ZETA_PRIOR) / ZETA_PRIOR_WIDTH and their Jacobian.
+
+    A mode above the band shows the data only its tail, which hardly depends on its
+    damping; without a prior its zeta drifts to 0 (an undamped pole in the exported
+    model, ringing in every simulation).  The weak prior (a factor ~100 either way)
+    keeps it physical and leaves a determined zeta where the data put it.
+    """
+    zeta = np.maximum(values[indices], 1e-300)
+    rows = (np.log(zeta) - np.log(ZETA_PRIOR)) / ZETA_PRIOR_WIDTH
+    J = np.zeros((len(indices), len(values)))
+    J[np.arange(len(indices)), indices] = 1.0 / (zeta * ZETA_PRIOR_WIDTH)
+    return rows.astype(complex), J.astype(complex)
+
+
 def specs_for(structure, theta, data, *, fit_delay=True):
     names = structure.names()
     f_high = float(data.freq[-1])
@@ -246,10 +271,15 @@ def refine(data, structure, theta, *, fit_delay=True, max_nfev=200, abandon=None
            covariance=True, ftol=SEARCH_FTOL):
     """Maximum-likelihood refinement of every modal parameter (and the delay)."""
     root_two_over_sigma = np.sqrt(2.0) / data.sigma
+    damped = _above_band_dampings(structure, theta, data)
 
     def evaluate(values):       # complex: real and imaginary parts are the residuals
         h, gradient = rational.log_response_gradient(structure, values, data.freq)
-        return (h - data.h) * root_two_over_sigma, (h * root_two_over_sigma)[:, None] * gradient
+        r, J = (h - data.h) * root_two_over_sigma, (h * root_two_over_sigma)[:, None] * gradient
+        if len(damped):
+            prior_r, prior_J = _damping_prior(values, damped)
+            r, J = np.concatenate([r, prior_r]), np.vstack([J, prior_J])
+        return r, J
 
     specs = specs_for(structure, theta, data, fit_delay=fit_delay)
     outcome = damped_gauss_newton_fit(evaluate, specs, source=data.source,

@@ -1,0 +1,379 @@
+"""Calibrating a new cantilever/sample pair end to end (issue 7, seed paper's goal).
+
+The chain a user runs on the day a new lever goes on the instrument:
+
+1. InvOLS from the contact slope of a curve on a hard reference;
+2. k_c from the thermal tune (with that InvOLS when the spectrum is in volts);
+3. per sample curve, k_s and k_s/k_c at every set-point of the FRFs, and the
+   contact-model fit (modulus, adhesion);
+4. per FRF (one per set-point), modes, zeros and delay, and the zero flipping
+   tracked across them;
+5. the creep law and its compensation filter;
+6. PI gains, bandwidth and line rate from the Z models, confirmed by a scan
+   simulation with the calibrated k_c, InvOLS and k_s.
+
+Each step that fails is recorded with its reason and the steps that need its
+result are skipped with theirs: one bad file never loses the rest.  ``write(outdir)``
+produces report.html (self-contained), report.md, results.json and the exported
+models.
+"""
+
+from __future__ import annotations
+
+import json
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import AfmidError, DataError
+from .export import atomic_write_text, jsonable, prepare_outdir
+from .report import Report, format_quantity
+from .units import parse_unit
+
+OUTPUT_NAMES = ("report.html", "report.md", "results.json", "models")
+
+
+@dataclass
+class Step:
+    """One stage of the chain: its result, or why it failed or was skipped."""
+
+    name: str
+    status: str = "pending"          # ok, failed, skipped
+    reason: str = ""
+    result: object = None
+    numbers: dict = field(default_factory=dict)
+
+    def ok(self):
+        return self.status == "ok"
+
+
+def calibrate(*, thermal=None, reference=None, samples=(), frfs=(), creep=(), tip_radius=None,
+              model="hertz", poisson=None, temperature=None, pixels=512, progress=None):
+    """Run the chain on the given files (paths); returns a :class:`Calibration`.
+
+    ``tip_radius`` (m) is needed for the contact-model fits; ``model`` one of
+    fit_contact's models; ``temperature`` (K) when the thermal file does not say;
+    ``pixels`` for the line-rate advice; ``progress(step_name)`` is called as each
+    step starts.
+    """
+    run = Calibration(inputs={"thermal": thermal, "reference": reference,
+                              "samples": list(samples), "frfs": list(frfs),
+                              "creep": list(creep), "tip_radius_m": tip_radius, "model": model,
+                              "poisson": poisson, "temperature_k": temperature,
+                              "pixels": pixels})
+    stages = (("invols", _invols_step, reference), ("thermal", _thermal_step, thermal),
+              ("frf", _frf_step, frfs), ("contact", _contact_step, samples),
+              ("creep", _creep_step, creep), ("advice", _advice_step, frfs))
+    for name, function, given in stages:
+        if progress:
+            progress(name)
+        run.steps[name] = _run_step(name, function, given, run)
+    return run
+
+
+def _run_step(name, function, given, run):
+    step = Step(name)
+    if not given:
+        step.status, step.reason = "skipped", "no input given"
+        return step
+    try:
+        step.result, step.numbers = function(run)
+        step.status = "ok"
+    except _Missing as missing:
+        step.status, step.reason = "skipped", str(missing)
+    except AfmidError as exc:
+        step.status, step.reason = "failed", str(exc)
+    except Exception as exc:        # a bug: record it, keep the other steps
+        step.status = "failed"
+        step.reason = (f"internal error ({type(exc).__name__}: {exc}); "
+                       + traceback.format_exc(limit=1).strip().splitlines()[-1])
+    return step
+
+
+class _Missing(Exception):
+    """A step cannot run because an earlier one did not give what it needs."""
+
+
+def _need(run, name):
+    step = run.steps.get(name)
+    if step is None or not step.ok():
+        raise _Missing(f"needs the {name} step, which "
+                       + ("was not run" if step is None else f"{step.status}: {step.reason}"))
+    return step.result
+
+
+# --------------------------------------------------------------------------- steps
+
+def _invols_step(run):
+    from .force import fit_invols
+    from .io import read_force_curve
+    result = fit_invols(read_force_curve(run.inputs["reference"]))
+    return result, {"invols_m_per_v": (result.value, result.stderr),
+                    "header_invols_m_per_v": result.header_invols}
+
+
+def _thermal_step(run):
+    from .io import read_thermal
+    from .thermal import calibrate_thermal
+    invols = run.steps["invols"].result.value if run.steps["invols"].ok() else None
+    result = calibrate_thermal(read_thermal(run.inputs["thermal"]), invols=invols,
+                               temperature=run.inputs["temperature_k"])
+    return result, {"spring_constant_n_per_m": (result.spring_constant,
+                                                result.spring_constant_stderr),
+                    "f0_hz": _value(result.params["f0"]), "Q": _value(result.params["Q"])}
+
+
+def _frf_step(run):
+    from .frf import fit_frf, track_modes
+    from .io import read_frf
+    models, labels, setpoints = [], [], []
+    for path in run.inputs["frfs"]:
+        frf = read_frf(path)
+        models.append(fit_frf(frf))
+        setpoint = _setpoint_of(frf)
+        setpoints.append(setpoint)
+        labels.append(f"{setpoint * 1e9:.3g} nN" if setpoint is not None else Path(path).name)
+    order = np.argsort([s if s is not None else np.inf for s in setpoints])
+    models = [models[i] for i in order]
+    labels = [labels[i] for i in order]
+    setpoints = [setpoints[i] for i in order]
+    table = track_modes(models, labels) if len(models) > 1 else None
+    numbers = {f"{label}: {row.freq_hz:.4g} Hz mode zeta": row.zeta
+               for label, m in zip(labels, models) for row in m.modes.itertuples()
+               if row.in_band}
+    return {"models": models, "labels": labels, "setpoints": setpoints,
+            "tracking": table}, numbers
+
+
+def _contact_step(run):
+    from .force import contact_stiffness, fit_contact
+    from .io import read_force_curve
+    k_c = _need(run, "thermal").spring_constant
+    invols = _need(run, "invols")
+    frf = run.steps["frf"].result if run.steps["frf"].ok() else None
+    setpoints = [s for s in (frf["setpoints"] if frf else []) if s is not None]
+    out = []
+    for path in run.inputs["samples"]:
+        curve = read_force_curve(path, spring_constant=k_c, invols=invols.value)
+        stiffness = {s: contact_stiffness(curve, s, invols_reference=invols) for s in setpoints}
+        fit = fit_contact(curve, run.inputs["model"], tip_radius=_tip_radius(run),
+                          poisson=run.inputs["poisson"])
+        out.append({"file": str(path), "stiffness": stiffness, "fit": fit})
+    return out, _contact_numbers(out)
+
+
+def _contact_numbers(out):
+    numbers = {}
+    for item in out:
+        name = Path(item["file"]).name
+        for setpoint, both in item["stiffness"].items():
+            for segment, ks in both.items():
+                numbers[f"{name} k_s {segment} at {setpoint * 1e9:.3g} nN (N/m)"] = (
+                    ks.value, ks.stderr)
+                numbers[f"{name} k_s/k_c {segment} at {setpoint * 1e9:.3g} nN"] = (
+                    ks.ratio, ks.ratio_stderr)
+        for name_p, p in item["fit"].params.items():
+            numbers[f"{name} {name_p}"] = _value(p)
+    return numbers
+
+
+def _tip_radius(run):
+    radius = run.inputs["tip_radius_m"]
+    if radius is None:
+        raise DataError("the contact fit needs the tip radius (tip_radius= / --tip-radius)")
+    return radius
+
+
+def _creep_step(run):
+    from .creep import fit_creep
+    from .io import read_creep
+    model = fit_creep([read_creep(p) for p in run.inputs["creep"]])
+    return model, {"creep_fraction": model.creep_fraction,
+                   "time_constants_s": list(model.time_constants)}
+
+
+def _advice_step(run):
+    from .advise import advise
+    frf = _need(run, "frf")
+    contact = _need(run, "contact")
+    k_c = run.steps["thermal"].result.spring_constant
+    invols = run.steps["invols"].result.value
+    first = contact[0]["stiffness"]
+    setpoints = frf["setpoints"]
+    if any(s is None or s not in first for s in setpoints):
+        raise _Missing("needs a set-point in every FRF file's header to pair it with k_s")
+    stiffness = [first[s]["approach"].value for s in setpoints]
+    advice = advise(frf["models"], labels=frf["labels"], pixels=run.inputs["pixels"],
+                    invols=invols, spring_constant=k_c, contact_stiffness=stiffness,
+                    setpoint_force=setpoints)
+    return advice, {"kp": advice.kp, "ki": advice.ki, "bandwidth_hz": advice.bandwidth_hz,
+                    "max_line_rate_hz": advice.max_line_rate, "confirmed": advice.confirmed}
+
+
+def _setpoint_of(frf):
+    header = frf.meta.get("header") or {}
+    for key, value in header.items():
+        if key.lower().replace("-", "").replace(" ", "") in ("setpoint", "setpointforce"):
+            return _force(value)
+    return None
+
+
+def _force(text):
+    """'14 nN' -> 1.4e-08 (N); None when it is not a force."""
+    parts = str(text).split()
+    try:
+        number = float(parts[0].replace(",", "."))
+        unit = parse_unit(parts[1]) if len(parts) > 1 else None
+    except (ValueError, IndexError):     # UnitError is a ValueError
+        return None
+    if unit is None:
+        return number
+    return number * unit.scale if unit.quantity == "force" else None
+
+
+def _value(p):
+    return (p.value, p.stderr)
+
+
+# --------------------------------------------------------------------------- result
+
+@dataclass
+class Calibration:
+    """Every step's result (``steps``) and what the chain was given (``inputs``)."""
+
+    inputs: dict
+    steps: dict = field(default_factory=dict)
+
+    def numbers(self) -> dict:
+        """{step: {quantity: value or (value, stderr)}} for results.json."""
+        return {name: {"status": s.status, "reason": s.reason, **s.numbers}
+                for name, s in self.steps.items()}
+
+    def write(self, outdir, *, overwrite=False) -> dict:
+        outdir = prepare_outdir(outdir, OUTPUT_NAMES, overwrite=overwrite)
+        paths = build_report(self).write(outdir)
+        paths["results"] = atomic_write_text(
+            outdir / "results.json", json.dumps(jsonable({"inputs": self.inputs,
+                                                          "steps": self.numbers()}),
+                                                indent=2, allow_nan=False))
+        paths["models"] = self._export_models(outdir / "models", overwrite)
+        return paths
+
+    def _export_models(self, folder, overwrite):
+        from .fitting import save
+        folder.mkdir(parents=True, exist_ok=True)
+        written = []
+        for name, step in self.steps.items():
+            if not step.ok():
+                continue
+            if name == "frf":
+                for label, model in zip(step.result["labels"], step.result["models"]):
+                    stem = _slug(label)
+                    written.append(save(model, folder / f"z_model_{stem}.json",
+                                        overwrite=overwrite))
+                    written.append(save(model.to_tf(), folder / f"z_tf_{stem}.json",
+                                        overwrite=overwrite))
+            elif name == "creep":
+                written.append(save(step.result, folder / "creep_model.json", overwrite=overwrite))
+                written.append(save(step.result.compensator(), folder / "creep_filter.json",
+                                    overwrite=overwrite))
+            elif name in ("invols", "thermal") and hasattr(step.result, "save"):
+                written.append(save(step.result, folder / f"{name}.json", overwrite=overwrite))
+        return written
+
+    def summary(self) -> str:
+        lines = []
+        for name, step in self.steps.items():
+            note = "" if step.ok() else f": {step.reason}"
+            lines.append(f"{name:8s} {step.status}{note}")
+        return "\n".join(lines)
+
+
+def _slug(text):
+    return "".join(c if c.isalnum() else "_" for c in str(text)).strip("_")
+
+
+# --------------------------------------------------------------------------- report
+
+def build_report(run: Calibration) -> Report:
+    """The calibration as a Report: one section per step, numbers with uncertainties."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    report = Report("afmid calibration report",
+                    "A new cantilever/sample pair calibrated end to end: deflection "
+                    "sensitivity, spring constant, contact stiffness and mechanics, the "
+                    "Z dynamics at every set-point, scanner creep and the controller "
+                    "settings they allow.")
+    for name, step in run.steps.items():
+        section = report.section(_TITLES[name])
+        if not step.ok():
+            section.text(f"{step.status}: {step.reason}")
+            continue
+        rows = [(k, format_quantity(*v) if isinstance(v, tuple) else format_quantity(v))
+                for k, v in step.numbers.items() if not isinstance(v, (list, dict))]
+        section.table("results", rows)
+        _SECTION_DETAIL[name](section, step.result, plt)
+    return report
+
+
+def _detail_invols(section, result, plt):
+    section.text(result.report())
+
+
+def _detail_thermal(section, result, plt):
+    section.warnings += list(result.warnings)
+    fig, ax = plt.subplots(figsize=(6.4, 4))
+    result.plot(ax)
+    section.figure("thermal", "thermal noise spectrum, SHO + floor fit and band", fig)
+
+
+def _detail_frf(section, result, plt):
+    from .frf import plot_flipping
+    for label, model in zip(result["labels"], result["models"]):
+        section.warnings += [f"{label}: {w}" for w in model.warnings]
+        axes = model.plot()
+        section.figure(f"frf_{_slug(label)}", f"Z response at {label}: data, fit, residual",
+                       axes[0].figure)
+    if result["tracking"] is not None:
+        axes = plot_flipping(result["models"], result["labels"], table=result["tracking"])
+        section.figure("flipping", "bending-mode zeros across set-points (seed Figs. 10-11)",
+                       axes[0].figure)
+        section.text(result["tracking"][["label", "track", "observed", "side", "flipped",
+                                         "near_cancellation"]].to_string(index=False))
+
+
+def _detail_contact(section, result, plt):
+    for item in result:
+        fit = item["fit"]
+        section.warnings += [f"{Path(item['file']).name}: {w}" for w in fit.warnings]
+        fig = plt.figure(figsize=(6.4, 5.5))
+        fit.plot(list(fig.subplots(2, 1, sharex=True)))
+        section.figure(f"contact_{_slug(Path(item['file']).name)}",
+                       f"{fit.model if hasattr(fit, 'model') else 'contact'} fit of "
+                       f"{Path(item['file']).name}", fig)
+
+
+def _detail_creep(section, result, plt):
+    section.warnings += list(result.warnings)
+    axes = result.plot()
+    figure = axes[0].figure if isinstance(axes, (list, tuple, np.ndarray)) else axes.figure
+    section.figure("creep", "creep steps, uncompensated and compensated (seed Fig. 21)",
+                   figure)
+
+
+def _detail_advice(section, result, plt):
+    section.warnings += list(result.warnings)
+    section.text(result.report())
+    axes = result.plot()
+    section.figure("advice", "open and closed loop with the advised gains", axes[0].figure)
+
+
+_TITLES = {"invols": "1. Deflection sensitivity (InvOLS)", "thermal": "2. Thermal tune (k_c)",
+           "frf": "3. Z dynamics at each set-point", "contact": "4. Contact stiffness and mechanics",
+           "creep": "5. Scanner creep and its filter", "advice": "6. Controller and scan settings"}
+_SECTION_DETAIL = {"invols": _detail_invols, "thermal": _detail_thermal, "frf": _detail_frf,
+                   "contact": _detail_contact, "creep": _detail_creep, "advice": _detail_advice}

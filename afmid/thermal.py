@@ -1,0 +1,1012 @@
+"""Thermal tune: the spring constant of a cantilever from its thermal-noise spectrum.
+
+The data flow reads top to bottom (physics.md section 6, docs/thermal.md)::
+
+    input  -> one-sided PSD in m^2/Hz       (_as_spectrum: a ThermalSpectrum in V^2/Hz
+                                             or m^2/Hz, a file, (freq, psd) arrays, an
+                                             amplitude density, or a deflection time
+                                             series through Welch)
+           -> band around mode 1            (_find_peak, _auto_band)
+           -> Whittle maximum likelihood    (_whittle_fit: Fisher scoring)
+           -> uncertainties                 (_covariance: inverse Fisher information,
+                                             sandwich form for correlated bins)
+           -> ThermalCalibration            (params, report, to_dict, plot)
+
+Model of the fitted band, in apparent (optical-lever) deflection::
+
+    M(f) = floor + A / ((1 - x^2)^2 + (x/Q)^2),   x = f/f0,
+    A = 2 beta k_B T / (pi k f0 Q)                (the DC level; the peak is A Q^2)
+
+so the SHO area (pi/2) A f0 Q is beta k_B T / k: k = beta k_B T / <z*_1^2> with the
+optical-lever factor beta (0.8174 for a rectangular lever with the spot at its end,
+:data:`afmid.models.noise.RECTANGULAR_MODE1_FACTOR`).  The spring constant is a fit
+parameter, so its stderr comes straight from the Fisher information.
+
+Likelihood: a bin of an average of n periodograms is M chi^2(2n)/(2n), a Gamma(n,
+M/n) variable, so -log L = n sum_k (S_k/M_k + ln M_k) + const (Whittle).  The
+maximum does not depend on n; the information does (n sum_k g_k g_k^T with g_k the
+gradient of ln M_k), so the number of averages must be known: from the argument,
+the file's metadata, the Welch segments (time series), or else estimated from the
+scatter of the bins (with a warning).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+
+from .data import ThermalSpectrum
+from .errors import DataError, FitError
+from .fitting import FitResult, ParameterSpec, build_parameters
+from .models.noise import (BOLTZMANN, RECTANGULAR_MODE1_FACTOR, V_SHAPED_MODE1_FACTOR,
+                           sho_psd)
+from .plotting import get_axes
+
+__all__ = ["calibrate_thermal", "ThermalCalibration", "LEVER_FACTORS", "welch_spectrum",
+           "LOW_Q_WARNING", "BAND_LINEWIDTHS", "MIN_BINS"]
+
+# Optical-lever factor beta in k = beta k_B T / <z*_1^2>, by lever shape (physics.md
+# section 6).  'deflection': a sensor of the true tip deflection (interferometer).
+LEVER_FACTORS = {"rectangular": RECTANGULAR_MODE1_FACTOR, "v-shaped": V_SHAPED_MODE1_FACTOR,
+                 "deflection": 0.9707}
+LOW_Q_WARNING = 5.0         # below this Q (liquid) the SHO model is warned about
+BAND_LINEWIDTHS = 10.0      # auto band: f0 +- this many full widths f0/Q ...
+BAND_MAX_RATIO = 2.0        # ... but inside [f0/2, 2 f0] (1/f below, mode 2 above)
+MIN_BINS = 20               # fewer bins in the band cannot determine 4 parameters
+_NAMES = ("f0", "Q", "spring_constant", "floor")
+
+
+# =========================================================================== input
+
+class _Spectrum:
+    """What the fit needs: freq (Hz, > 0), psd (m^2/Hz) and how they were obtained."""
+
+    def __init__(self, freq, psd, *, source, meta, input_unit, invols, invols_origin,
+                 n_averages=None, n_origin=None, correlation=(), estimation=None,
+                 notes=()):
+        self.freq = np.asarray(freq, float)
+        self.psd = np.asarray(psd, float)
+        self.source = source
+        self.meta = dict(meta or {})
+        self.input_unit = input_unit
+        self.invols = invols
+        self.invols_origin = invols_origin
+        self.n_averages = n_averages
+        self.n_origin = n_origin
+        self.correlation = np.asarray(correlation, float)   # rho_1, rho_2, ... of bins
+        self.estimation = estimation
+        self.notes = list(notes)
+
+
+_SPECTRUM_UNITS = {"V^2/Hz": ("V", 1), "m^2/Hz": ("m", 1), "V/sqrt(Hz)": ("V", 2),
+                   "m/sqrt(Hz)": ("m", 2)}
+_TRACE_UNITS = ("m", "V")
+
+
+def _check_finite(values, what, source):
+    values = np.asarray(values, float)
+    bad = ~np.isfinite(values)
+    if bad.any():
+        first = int(np.argmax(bad))
+        raise DataError(f"the {what} holds {int(bad.sum())} NaN or infinite value(s) "
+                        f"(first at index {first})", source=source)
+    return values
+
+
+def _resolve_invols(kind, meta, invols, source):
+    """(invols in m/V, origin) for data in volts; DataError naming the file otherwise."""
+    if invols is not None:
+        if not (np.isfinite(invols) and invols > 0):
+            raise DataError(f"invols must be a positive number in m/V, got {invols!r}",
+                            source=source)
+        if invols > 1e-3:
+            raise DataError(f"invols {invols:g} m/V is implausible (InvOLS are ~1e-8 m/V: "
+                            "pass metres per volt, e.g. 60e-9)", source=source)
+        return float(invols), "argument"
+    if meta.get("invols"):
+        return float(meta["invols"]), "metadata"
+    raise DataError(f"the {kind} is in volts and no InvOLS (deflection sensitivity) is "
+                    "known: the file states none; pass invols= (m/V, e.g. 60e-9) or "
+                    "--invols", source=source)
+
+
+def _meta_averages(meta):
+    """Number of averages stated by the file (meta['n_averages'] or a header item)."""
+    if meta.get("n_averages"):
+        return float(meta["n_averages"])
+    for key, value in (meta.get("header") or {}).items():
+        name = re.sub(r"[^a-z]", "", str(key).lower().rsplit(".", 1)[-1])
+        if name in ("averages", "numberofaverages", "naverages", "average", "avg",
+                    "averagecount", "nofaverages"):
+            match = re.match(r"\s*([0-9]+(\.[0-9]*)?)", str(value))
+            if match and float(match.group(1)) >= 1:
+                return float(match.group(1))
+    return None
+
+
+def _as_spectrum(data, *, invols, unit, sample_rate, nperseg, source) -> _Spectrum:
+    """Any accepted input -> one-sided PSD in m^2/Hz (DC bin dropped)."""
+    if isinstance(data, (str, Path)):
+        from .io import read_thermal
+        data = read_thermal(data)
+    if isinstance(data, ThermalSpectrum):
+        source = source or data.source
+        meta = dict(data.meta)
+        freq = np.asarray(data.freq, float)
+        psd = np.asarray(data.psd, float)
+        if unit not in (None, data.unit):
+            raise DataError(f"unit={unit!r} given for a spectrum stored in {data.unit}",
+                            source=source)
+        return _spectrum_in_metres(freq, psd, data.unit, meta, invols, source)
+    if isinstance(data, tuple) and len(data) == 2:
+        source = source or "(freq, psd) arrays"
+        if unit not in _SPECTRUM_UNITS:
+            raise DataError("(freq, psd) arrays need unit= one of "
+                            f"{list(_SPECTRUM_UNITS)}", source=source)
+        freq = _check_finite(data[0], "frequency", source)
+        values = _check_finite(data[1], "spectrum", source)
+        if freq.shape != values.shape or freq.ndim != 1:
+            raise DataError(f"frequency and spectrum differ in shape ({freq.shape} vs "
+                            f"{values.shape})", source=source)
+        notes = []
+        if _SPECTRUM_UNITS[unit][1] == 2:
+            values = values ** 2
+            notes.append(f"amplitude density {unit} squared to a PSD")
+        psd_unit = _SPECTRUM_UNITS[unit][0] + "^2/Hz"
+        spectrum = _spectrum_in_metres(freq, values, psd_unit, {"source": source}, invols,
+                                       source)
+        spectrum.notes[:0] = notes
+        return spectrum
+    array = np.asarray(data) if not isinstance(data, (dict, set)) else None
+    if array is not None and array.ndim == 1 and array.dtype.kind in "fiu":
+        return _trace_spectrum(array, sample_rate=sample_rate, unit=unit, invols=invols,
+                               nperseg=nperseg, source=source or "deflection time series")
+    raise DataError("calibrate_thermal takes a ThermalSpectrum, a file path, (freq, psd) "
+                    "arrays with unit=, or a 1-D deflection time series with sample_rate= "
+                    f"and unit=; got {type(data).__name__}"
+                    + (f" of shape {array.shape}" if array is not None else ""),
+                    source=source)
+
+
+def _spectrum_in_metres(freq, psd, psd_unit, meta, invols, source):
+    freq = _check_finite(freq, "frequency", source)
+    psd = _check_finite(psd, "spectrum", source)
+    if np.any(psd < 0):
+        raise DataError("a power spectral density cannot be negative", source=source)
+    keep = freq > 0
+    freq, psd = freq[keep], psd[keep]
+    if len(freq) < MIN_BINS or np.any(np.diff(freq) <= 0):
+        raise DataError(f"a thermal spectrum needs at least {MIN_BINS} bins at increasing "
+                        f"positive frequencies, got {len(freq)}", source=source)
+    notes = []
+    if psd_unit == "V^2/Hz":
+        value, origin = _resolve_invols("spectrum", meta, invols, source)
+        psd = psd * value ** 2
+    else:
+        value, origin = meta.get("invols"), "metadata" if meta.get("invols") else None
+        if invols is not None:
+            if value:
+                psd = psd * (invols / value) ** 2
+                notes.append(f"the spectrum in m^2/Hz was recalibrated from the file's "
+                             f"InvOLS {value * 1e9:.4g} nm/V to {invols * 1e9:.4g} nm/V")
+                value, origin = float(invols), "argument (recalibrated)"
+            else:
+                notes.append("invols was given but the spectrum is already in m^2/Hz with "
+                             "an unknown InvOLS; it was not rescaled")
+    n = _meta_averages(meta)
+    return _Spectrum(freq, psd, source=source, meta=meta, input_unit=psd_unit, invols=value,
+                     invols_origin=origin, n_averages=n, n_origin="metadata" if n else None,
+                     notes=notes)
+
+
+# --------------------------------------------------------------------------- time series
+
+def _window_correlation(window, step, n_segments, lags=3):
+    """(equivalent averages, rho_1..rho_lags) of a Welch average of Gaussian noise.
+
+    Bins k and k+m of segments i and j share sum_n w_n w_{n+d} e^{-2 pi i m n/N}
+    (d = (i-j) step); for a spectrum smooth on the scale of a few bins the
+    covariance of the average is (1/K^2) sum_{i,j} |that|^2 / (sum w^2)^2.  Bin 0 gives
+    the variance, 1/n_eff; the others the correlation of neighbouring bins
+    (4/9 for adjacent Hann bins of one segment).
+    """
+    w = np.asarray(window, float)
+    N = len(w)
+    norm = float(w @ w) ** 2
+    cov = np.zeros(lags + 1)
+    m = np.arange(lags + 1)
+    for d in range(n_segments):
+        shift = d * step
+        if shift >= N:
+            break
+        product = w[:N - shift] * w[shift:]
+        phase = np.exp(-2j * np.pi * np.outer(m, np.arange(N - shift)) / N)
+        c = np.abs(phase @ product) ** 2 / norm
+        cov += (n_segments - d) * c * (1 if d == 0 else 2)
+    cov /= n_segments ** 2
+    return 1.0 / cov[0], cov[1:] / cov[0]
+
+
+def welch_spectrum(trace, sample_rate, *, nperseg, noverlap=None, window="hann"):
+    """One-sided PSD of a time series by Welch (density scaling) and how it was made.
+
+    Returns (freq, psd in trace-unit^2/Hz, record): ``record`` gives the window, segment
+    length and overlap, the number of segments, the resolution and the ENBW (Hz),
+    and the equivalent number of independent averages (``n_averages``, overlap
+    accounted for) with the correlation of neighbouring bins.  Density scaling divides
+    by fs sum(w^2): the ENBW-correct normalisation, so that the PSD integrates to the
+    variance; one-sided bins are doubled except at DC and Nyquist.
+    """
+    from scipy.signal import get_window, welch
+
+    trace = np.asarray(trace, float)
+    nperseg = int(min(nperseg, len(trace)))
+    noverlap = nperseg // 2 if noverlap is None else int(noverlap)
+    step = nperseg - noverlap
+    n_segments = 1 + (len(trace) - nperseg) // step
+    freq, psd = welch(trace, fs=sample_rate, window=window, nperseg=nperseg,
+                      noverlap=noverlap, detrend="constant", scaling="density",
+                      return_onesided=True)
+    w = get_window(window, nperseg)
+    n_eff, rho = _window_correlation(w, step, n_segments)
+    record = {"method": "Welch (scipy.signal.welch)", "window": window, "nperseg": nperseg,
+              "noverlap": noverlap, "n_segments": int(n_segments),
+              "sample_rate_hz": float(sample_rate), "duration_s": len(trace) / sample_rate,
+              "resolution_hz": sample_rate / nperseg,
+              "enbw_hz": float(sample_rate * (w @ w) / w.sum() ** 2),
+              "scaling": "density, one-sided (x2 except DC/Nyquist), divided by fs sum(w^2)",
+              "n_averages": float(n_eff), "bin_correlation": [float(r) for r in rho]}
+    return freq, psd, record
+
+
+def _trace_spectrum(trace, *, sample_rate, unit, invols, nperseg, source):
+    trace = _check_finite(trace, "time series", source)
+    if sample_rate is None or not (np.isfinite(sample_rate) and sample_rate > 0):
+        raise DataError("a deflection time series needs sample_rate= (Hz)", source=source)
+    if unit not in _TRACE_UNITS:
+        raise DataError(f"a deflection time series needs unit='m' or 'V', got {unit!r}",
+                        source=source)
+    if len(trace) < 16 * MIN_BINS:
+        raise DataError(f"the time series has {len(trace)} samples; at least "
+                        f"{16 * MIN_BINS} are needed", source=source)
+    if unit == "V":
+        invols_value, origin = _resolve_invols("time series", {}, invols, source)
+        trace = trace * invols_value
+    else:
+        invols_value, origin = None, None
+    notes = []
+    if nperseg is None:
+        # a first look at a coarse spectrum for the line width, then a resolution of a
+        # tenth of it (coarser bins bias Q and k, physics.md section 6)
+        coarse = 2 ** int(np.clip(np.floor(np.log2(len(trace) / 16)), 8, 20))
+        f, p, _ = welch_spectrum(trace, sample_rate, nperseg=coarse)
+        keep = f > 0
+        try:
+            peak = _find_peak(f[keep], p[keep], 16.0)
+            target = peak["fwhm"] / 10.0
+        except FitError:
+            target = sample_rate / coarse
+        nperseg = int(2 ** np.ceil(np.log2(sample_rate / target)))
+        if nperseg > len(trace):
+            nperseg = len(trace)
+            notes.append(f"the record ({len(trace) / sample_rate:.3g} s) is too short for a "
+                         "resolution of a tenth of the line width: one segment used")
+    freq, psd, record = welch_spectrum(trace, sample_rate, nperseg=nperseg)
+    keep = (freq > 0) & (freq < sample_rate / 2)
+    return _Spectrum(freq[keep], psd[keep], source=source, meta={"source": source},
+                     input_unit=f"time series ({unit})", invols=invols_value,
+                     invols_origin=origin, n_averages=record["n_averages"], n_origin="welch",
+                     correlation=record["bin_correlation"], estimation=record, notes=notes)
+
+
+# =========================================================================== band
+
+def _log_groups(freq, psd, n_averages, per_decade=40):
+    """Means of the PSD in log-spaced groups of at least ~128/n bins (relative noise
+    below 0.09, 0.04 decade): (centres, means)."""
+    minimum = max(1, int(math.ceil(128.0 / max(n_averages, 1.0))))
+    ratio = 10 ** (1.0 / per_decade)
+    starts, i = [], 0
+    while i < len(freq):
+        starts.append(i)
+        j = int(np.searchsorted(freq, freq[i] * ratio))
+        i = max(j, i + minimum)
+    starts = np.array(starts)
+    if len(freq) - starts[-1] < minimum and len(starts) > 1:
+        starts = starts[:-1]
+    sums = np.add.reduceat(psd, starts)
+    counts = np.diff(np.append(starts, len(freq)))
+    centres = np.exp(np.add.reduceat(np.log(freq), starts) / counts)
+    return centres, sums / counts
+
+
+def _find_peak(freq, psd, n_averages):
+    """The first flexural mode: the resonance with the largest excess area.
+
+    The spectrum is averaged in log-spaced groups (enough bins each that the noise of
+    a group is ~0.04 decade), local maxima standing 0.25 decade above both sides are
+    candidates, and the one with the largest (excess x width) wins: mode 1 carries
+    most of the thermal variance, and neither 1/f noise (no maximum) nor narrow
+    electrical lines (little area) compete.  Returns f0, peak level, base level,
+    full width at half height and the frequency below which 1/f noise rises.
+    """
+    from scipy.signal import find_peaks, peak_widths
+
+    centres, means = _log_groups(freq, psd, n_averages)
+    if len(centres) < 5 or np.any(means <= 0):
+        raise FitError("the spectrum is too short or has empty bins: no resonance found")
+    level = np.log10(means)
+    padded = np.concatenate([[level[0] - 10], level, [level[-1] - 10]])
+    peaks, props = find_peaks(padded, prominence=0.25)
+    peaks = peaks - 1
+    inside = (peaks > 0) & (peaks < len(level) - 1)
+    peaks, prominence = peaks[inside], props["prominences"][inside]
+    if len(peaks) == 0:
+        raise FitError("no resonance peak found in the spectrum (no maximum standing "
+                       "0.25 decade above its surroundings): pass band=(lo, hi) around "
+                       "the first mode, or check that the file is a thermal spectrum")
+    widths = peak_widths(level, peaks, rel_height=0.5,
+                         prominence_data=(prominence, np.maximum(peaks - 1, 0),
+                                          np.minimum(peaks + 1, len(level) - 1)))[0]
+    excess = means[peaks] * (1.0 - 10 ** -prominence)
+    area = excess * centres[peaks] * np.maximum(widths, 1.0)
+    best = int(np.argmax(area))
+    coarse = centres[peaks[best]]
+    # refine on the bins: smoothed with a running mean of ~16/n bins (at least 3, so
+    # that one high bin does not set the height); the width from the excess area,
+    # 2 area / (pi height) for a Lorentzian, which noise does not shorten
+    near = (freq > coarse / 1.6) & (freq < coarse * 1.6)
+    f, s = freq[near], psd[near]
+    w = max(3, int(math.ceil(16.0 / max(n_averages, 1.0))))
+    smooth = np.convolve(s, np.ones(w) / w, mode="same") if len(s) > 3 * w else s
+    top = int(np.argmax(smooth[w:-w])) + w if len(smooth) > 2 * w + 1 else int(np.argmax(smooth))
+    f0, height = float(f[top]), float(smooth[top])
+    above = (centres > f0) & (centres < 3 * f0)
+    base = float(means[above].min()) if above.any() else float(means[-1])
+    df = np.gradient(f) if len(f) > 1 else np.ones(1)
+    area = float(np.sum(np.clip(s - base, 0.0, None) * df))
+    fwhm = 2.0 * area / (np.pi * max(height - base, 1e-300))
+    resolution = float(np.median(np.diff(freq)))
+    fwhm = float(np.clip(fwhm, 2.0 * resolution, 2.0 * f0))
+    # 1/f noise: the groups below the peak fall (by more than a factor 2) to a
+    # minimum; its knee is the first group within a factor 2 of that minimum
+    below = centres < f0
+    one_over_f = 0.0
+    if below.sum() >= 2:
+        low = means[below]
+        if low[0] > 2.0 * low.min():
+            one_over_f = float(centres[below][int(np.argmax(low <= 2.0 * low.min()))])
+    return {"f0": f0, "height": height, "base": base, "fwhm": fwhm, "one_over_f": one_over_f}
+
+
+def _auto_band(freq, f0, Q, one_over_f):
+    """f0 +- BAND_LINEWIDTHS f0/Q, kept inside [f0/2, 2 f0] and above twice the 1/f
+    knee (but never closer to f0 than 3 line widths)."""
+    width = BAND_LINEWIDTHS * f0 / Q
+    guard = min(2.0 * one_over_f, f0 - 3.0 * f0 / Q)
+    lo = max(f0 - width, f0 / BAND_MAX_RATIO, guard, freq[0])
+    hi = min(f0 + width, f0 * BAND_MAX_RATIO, freq[-1])
+    return float(lo), float(hi)
+
+
+# =========================================================================== fit
+
+def _model_and_gradient(theta, f, c):
+    """M and d ln M / d(ln f0, ln Q, ln k, floor) at internal theta (floor in SI)."""
+    f0, Q, k = np.exp(theta[:3])
+    floor = theta[3]
+    x = f / f0
+    x2 = x * x
+    D = (1.0 - x2) ** 2 + x2 / Q ** 2
+    A = c / (k * f0 * Q)
+    sho = A / D
+    M = floor + sho
+    G = np.empty((len(f), 4))
+    G[:, 0] = -sho - sho / D * (4.0 * x2 * (1.0 - x2) - 2.0 * x2 / Q ** 2)
+    G[:, 1] = -sho + 2.0 * sho * x2 / (Q ** 2 * D)
+    G[:, 2] = -sho
+    G[:, 3] = 1.0
+    return M, G / M[:, None]
+
+
+def _whittle(theta, f, S, c):
+    M, G = _model_and_gradient(theta, f, c)
+    if not np.all(M > 0) or not np.all(np.isfinite(M)):
+        return np.inf, M, G
+    r = S / M
+    return float(np.sum(r + np.log(M))), M, G
+
+
+def _whittle_fit(f, S, c, start, *, source, max_iter=200):
+    """Minimise sum(S/M + ln M) by Fisher scoring with Levenberg damping.
+
+    The Fisher scoring step solves (G^T G + lambda diag) dtheta = G^T (S/M - 1), with G
+    the gradient of ln M: Gauss-Newton for the Whittle likelihood.  The floor is
+    scaled by the data level; it may go negative as long as M > 0 in the band.
+    """
+    scale = np.array([1.0, 1.0, 1.0, max(float(np.median(S)), 1e-300)])
+    theta = np.asarray(start, float)
+    value, M, G = _whittle(theta, f, S, c)
+    if not np.isfinite(value):
+        raise FitError("the Whittle fit cannot start (model not positive)", source=source)
+    damping, converged = 1e-3, False
+    for iteration in range(max_iter):
+        Gs = G * scale
+        u = S / M - 1.0
+        gram, grad = Gs.T @ Gs, Gs.T @ u
+        diag = np.diag(np.diag(gram))
+        accepted = False
+        while damping < 1e12:
+            try:
+                step = np.linalg.solve(gram + damping * diag, grad) * scale
+            except np.linalg.LinAlgError:
+                damping *= 10
+                continue
+            biggest = np.max(np.abs(step[:3]))
+            if biggest > 0.5:         # at most a factor e^0.5 per step in f0, Q, k
+                step = step * (0.5 / biggest)
+            trial = theta + step
+            with np.errstate(all="ignore"):
+                new, M_new, G_new = _whittle(trial, f, S, c)
+            if np.isfinite(new) and new <= value:
+                accepted = True
+                drop = value - new
+                theta, value, M, G = trial, new, M_new, G_new
+                damping = max(damping / 10, 1e-9)
+                break
+            damping *= 10
+        if not accepted:
+            converged = True        # no descent direction left: at the minimum
+            break
+        if drop < 1e-10 * len(f) and np.all(np.abs(step[:3]) < 1e-9):
+            converged = True
+            break
+        if drop < 1e-12 * len(f):
+            converged = True
+            break
+    if not converged:
+        raise FitError(f"the Whittle fit did not converge in {max_iter} iterations",
+                       source=source)
+    if not np.all(np.isfinite(theta)):
+        raise FitError("the Whittle fit produced non-finite values", source=source)
+    return theta, value, M, G
+
+
+def _banded_sum(G, rho):
+    """sum_{k,l} rho_{|k-l|} g_k g_l^T for rho_0 = 1 and the given rho_1, rho_2, ..."""
+    total = G.T @ G
+    for m, r in enumerate(rho, start=1):
+        if m >= len(G) or r == 0:
+            continue
+        cross = G[:-m].T @ G[m:]
+        total = total + r * (cross + cross.T)
+    return total
+
+
+def _covariance(G, variance, rho):
+    """Sandwich covariance of the internal parameters, H^-1 B H^-1, or None.
+
+    H = G^T G (the Fisher information per unit n), B = variance * sum rho g g^T with
+    variance = Var(S/M) = 1/n for independent bins, when it is exactly the inverse
+    Fisher information H^-1 / n.
+    """
+    H = G.T @ G
+    try:
+        Hinv = np.linalg.inv(H)
+    except np.linalg.LinAlgError:
+        return None
+    if not np.all(np.isfinite(Hinv)):
+        return None
+    cov = variance * Hinv @ _banded_sum(G, rho) @ Hinv
+    return 0.5 * (cov + cov.T)
+
+
+def _empirical_correlation(u, max_lag=50):
+    """rho_1.. of the bin ratios S/M - 1, up to the first lag that is not significant."""
+    u = u - u.mean()
+    norm = float(u @ u)
+    limit = 2.0 / np.sqrt(len(u))
+    rho = []
+    for m in range(1, min(max_lag, len(u) // 4) + 1):
+        r = float(u[:-m] @ u[m:]) / norm
+        if abs(r) < limit:
+            break
+        rho.append(r)
+    return np.array(rho)
+
+
+# =========================================================================== entry point
+
+def calibrate_thermal(spectrum_or_trace, *, temperature=None, invols=None, factor=None,
+                      lever="rectangular", band=None, n_averages=None, sample_rate=None,
+                      unit=None, nperseg=None, source=None) -> "ThermalCalibration":
+    """The spring constant of a cantilever from its thermal noise (mode 1, SHO + floor).
+
+    ``spectrum_or_trace``: a :class:`afmid.ThermalSpectrum` (V^2/Hz or m^2/Hz; the
+    readers square amplitude densities), a path read with :func:`afmid.read_thermal`,
+    a tuple ``(freq, values)`` with ``unit=`` 'V^2/Hz', 'm^2/Hz', 'V/sqrt(Hz)' or
+    'm/sqrt(Hz)', or a 1-D deflection time series with ``sample_rate=`` (Hz) and
+    ``unit=`` 'm' or 'V' (its PSD is estimated by :func:`welch_spectrum` with a
+    resolution of a tenth of the line width unless ``nperseg`` is given).
+
+    ``temperature`` (K) and ``invols`` (m/V, needed for data in volts) come from the
+    argument, else the file's metadata, else a :class:`DataError` naming the file.
+    ``factor``: the optical-lever factor beta of k = beta k_B T/<z*_1^2>; default
+    from ``lever`` ('rectangular' 0.8174, 'v-shaped' 0.764, 'deflection' 0.9707 for a
+    sensor of the true tip deflection).  ``band``: (lo, hi) in Hz, else chosen around
+    the first mode (f0 +- 10 f0/Q within [f0/2, 2 f0], above the 1/f noise; see
+    docs/thermal.md).  ``n_averages``: periodograms averaged per bin; default from
+    the metadata, the Welch segments, or estimated from the scatter (warned).
+
+    Raises :class:`DataError` for unusable input (missing temperature or InvOLS,
+    NaN, too few bins) and :class:`FitError` when no resonance is found or the fit
+    fails.
+    """
+    spectrum = _as_spectrum(spectrum_or_trace, invols=invols, unit=unit,
+                            sample_rate=sample_rate, nperseg=nperseg, source=source)
+    source = spectrum.source
+    warnings = list(spectrum.notes)
+    temperature, temperature_origin = _resolve_temperature(temperature, spectrum.meta, source)
+    factor, lever = _resolve_factor(factor, lever, source)
+    if n_averages is not None:
+        if not (np.isfinite(n_averages) and n_averages > 0):
+            raise DataError(f"n_averages must be positive, got {n_averages!r}", source=source)
+        if spectrum.n_origin == "welch":
+            warnings.append(f"n_averages={n_averages:g} given overrides the Welch estimate "
+                            f"{spectrum.n_averages:.3g}")
+        spectrum.n_averages, spectrum.n_origin = float(n_averages), "argument"
+    c = 2.0 * factor * BOLTZMANN * temperature / np.pi
+    freq, psd = spectrum.freq, spectrum.psd
+    n_guess = spectrum.n_averages or 1.0
+
+    if band is None:
+        peak = _find_peak(freq, psd, n_guess)
+        Q0 = max(peak["f0"] / peak["fwhm"], 0.7)
+        lo, hi = _auto_band(freq, peak["f0"], Q0, peak["one_over_f"])
+        band_origin = "automatic"
+    else:
+        lo, hi = _check_band(band, freq, source)
+        inside = (freq >= lo) & (freq <= hi)
+        if inside.sum() < MIN_BINS:
+            raise DataError(f"the band {lo:g}-{hi:g} Hz holds {int(inside.sum())} bins; at "
+                            f"least {MIN_BINS} are needed", source=source)
+        peak = _band_peak(freq[inside], psd[inside], n_guess, source, (lo, hi))
+        Q0 = max(peak["f0"] / peak["fwhm"], 0.7)
+        band_origin = "given"
+
+    theta = None
+    for attempt in range(3 if band is None else 1):
+        inside = (freq >= lo) & (freq <= hi)
+        f, S = freq[inside], psd[inside]
+        if len(f) < MIN_BINS:
+            raise DataError(f"the band around the peak ({lo:g}-{hi:g} Hz) holds {len(f)} "
+                            f"bins; at least {MIN_BINS} are needed (the spectrum's "
+                            "resolution is too coarse for this resonance)", source=source)
+        if theta is None:
+            theta = _start(peak, Q0, f, S, c)
+        try:
+            theta, value, M, G = _whittle_fit(f, S, c, theta, source=source)
+        except FitError as exc:
+            raise FitError(f"no resonance resolved in the band {lo:.5g}-{hi:.5g} Hz "
+                           f"({exc.reason}); pass band=(lo, hi) around the first mode or "
+                           "check the spectrum", source=source) from None
+        f0, Q = np.exp(theta[:2])
+        if band is None:
+            new = _auto_band(freq, f0, Q, peak["one_over_f"])
+            if np.allclose(new, (lo, hi), rtol=1e-3) or attempt == 2:
+                break
+            lo, hi = new      # refit on the band of the fitted f0 and Q
+    inside = (freq >= lo) & (freq <= hi)
+    f, S = freq[inside], psd[inside]
+    f0, Q, k = np.exp(theta[:3])
+    floor = float(theta[3])
+    relative = _relative_k_error(G, spectrum.n_averages, S, M)
+    if relative > 0.5:
+        raise FitError(f"no resonance resolved: the best SHO ({f0:.4g} Hz, Q {Q:.3g}) "
+                       f"leaves k uncertain by {100 * relative:.0f} %; pass band=(lo, hi) "
+                       "around the first mode or check the spectrum", source=source)
+    if not lo < f0 < hi:
+        raise FitError(f"the fitted resonance {f0:.5g} Hz lies outside the band "
+                       f"{lo:.5g}-{hi:.5g} Hz: no peak in the band", source=source)
+
+    # ---------------------------------------------------------------- uncertainties
+    u = S / M - 1.0
+    n_bins = len(f)
+    if spectrum.n_averages is None:
+        n_est = 1.0 / float(np.mean(u ** 2) * n_bins / (n_bins - 4))
+        spectrum.n_averages = float(max(1, round(n_est))) if n_est > 0.75 else n_est
+        spectrum.n_origin = "estimated"
+        warnings.append(f"the number of averages is not stated: {spectrum.n_averages:g} "
+                        f"assumed from the scatter of the bins about the fit "
+                        f"(1/Var(S/M) = {n_est:.3g}); pass n_averages= if known")
+    n = spectrum.n_averages
+    rho_model = spectrum.correlation
+    cov_int = _covariance(G, 1.0 / n, rho_model)
+    dispersion = float(n * np.mean(u ** 2) * n_bins / (n_bins - 4))
+    rho_data = _empirical_correlation(u)
+    stderr_basis = ("inverse Fisher information of the Whittle likelihood, "
+                    f"{n:.4g} averages, independent bins" if not len(rho_model) else
+                    "Whittle Fisher information in sandwich form for the window's bin "
+                    f"correlation ({', '.join(f'{r:.3f}' for r in rho_model)}), "
+                    f"{n:.4g} equivalent averages")
+    fisher_cov = cov_int
+    tolerance = 3.0 * np.sqrt((2.0 + 6.0 / n) / n_bins)
+    expected = np.zeros(len(rho_data))
+    expected[:min(len(rho_model), len(rho_data))] = rho_model[:len(rho_data)]
+    correlated = bool(len(rho_data)) and np.any(np.abs(rho_data - expected)
+                                                > 3.0 / np.sqrt(n_bins))
+    if dispersion > 1.0 + tolerance or correlated:
+        rho_use = rho_data if correlated else rho_model
+        empirical = _covariance(G, dispersion / n, rho_use)
+        if empirical is not None and cov_int is not None:
+            widen = np.sqrt(np.diag(empirical)[2] / np.diag(cov_int)[2])
+            if widen > 1.0:
+                cov_int = empirical
+                stderr_basis = ("sandwich covariance with the scatter and bin correlation "
+                                "measured about the fit (the data do not follow the assumed "
+                                "chi-square statistics)")
+                warnings.append(
+                    f"the bins scatter {dispersion:.3g}x the variance that {n:g} averages "
+                    f"imply" + (f", and neighbouring bins are correlated (lag-1 "
+                                f"{rho_data[0]:.2f})" if correlated else "") +
+                    f": the model misfits or the averages/window are not as assumed; the "
+                    f"stderr use the measured scatter (k stderr x{widen:.2f})")
+    elif dispersion < 1.0 - tolerance:
+        warnings.append(f"the bins scatter only {dispersion:.3g}x the variance that {n:g} "
+                        "averages imply: more averages (or a smoothed spectrum) than "
+                        "assumed; the stderr may be too large")
+
+    jac = np.array([f0, Q, k, 1.0])
+    cov_si = None if cov_int is None else cov_int * np.outer(jac, jac)
+    fisher_si = None if fisher_cov is None else fisher_cov * np.outer(jac, jac)
+    specs = [ParameterSpec("f0", f0, "Hz", min=0.0), ParameterSpec("Q", Q, "", min=0.0),
+             ParameterSpec("spring_constant", k, "N/m", min=0.0),
+             ParameterSpec("floor", floor, "m^2/Hz")]
+    param_warnings = []
+    params = build_parameters(specs, [f0, Q, k, floor], cov_si, warnings=param_warnings)
+    warnings += param_warnings
+
+    # ---------------------------------------------------------------- diagnostics
+    resolution = float(np.median(np.diff(f)))
+    if resolution > f0 / (5.0 * Q):
+        warnings.append(f"the resolution {resolution:.3g} Hz is coarser than f0/(5Q) = "
+                        f"{f0 / (5 * Q):.3g} Hz: the bins average over the peak, which biases "
+                        "Q and k (physics.md section 6); use a finer spectrum")
+    if Q < LOW_Q_WARNING:
+        warnings.append(f"Q = {Q:.3g} < {LOW_Q_WARNING:g} (liquid?): the simple harmonic "
+                        "oscillator is a poor model of a lever in a viscous fluid (its damping "
+                        "and added mass depend on frequency), so k may be off by 10-30 %; "
+                        "prefer a hydrodynamic (Sader) model or a reference lever")
+    if floor < 0:
+        warnings.append(f"the fitted floor is negative ({floor:.3g} m^2/Hz): the band holds "
+                        "too little of the white background to fix it")
+    vendor = _vendor_values(spectrum.meta)
+    record = n / resolution
+    floor_relative = float(np.sqrt(Q / (np.pi * f0 * record)))
+    estimation = spectrum.estimation
+    model_full_band = (f, S, M)
+    result = ThermalCalibration(
+        params, units={"f0": "Hz", "Q": "", "spring_constant": "N/m", "floor": "m^2/Hz"},
+        residual=np.sqrt(n) * u, n_points=n_bins, n_varys=4,
+        chi_square=float(n * np.sum(u ** 2)), chi_square_unit="",
+        residual_unit="sqrt(n) (S/M - 1)", warnings=warnings,
+        data_range={"band_hz": [float(lo), float(hi)], "bins": n_bins,
+                    "band_origin": band_origin},
+        method="Whittle maximum likelihood (Gamma-distributed bins)",
+        message=f"Whittle -log L / n = {value:.8g}", source=source,
+        temperature=temperature, temperature_origin=temperature_origin,
+        invols=spectrum.invols, invols_origin=spectrum.invols_origin, factor=factor,
+        lever=lever, n_averages=n, n_averages_origin=spectrum.n_origin,
+        input_unit=spectrum.input_unit, estimation=estimation, vendor=vendor,
+        stderr_basis=stderr_basis, dispersion=dispersion,
+        bin_correlation=[float(r) for r in rho_data[:5]],
+        fisher_stderr=_fisher_stderr(fisher_si),
+        precision_floor=floor_relative, freq=model_full_band[0], psd=model_full_band[1],
+        context=_log_groups(freq, psd, n, per_decade=60))
+    return result
+
+
+def _relative_k_error(G, n, S, M):
+    """Relative stderr of k under independent bins (n from the scatter when unknown)."""
+    if n is None:
+        n = 1.0 / max(float(np.mean((S / M - 1.0) ** 2)), 1e-12)
+    cov = _covariance(G, 1.0 / n, ())
+    return np.inf if cov is None or cov[2, 2] <= 0 else float(np.sqrt(cov[2, 2]))
+
+
+def _fisher_stderr(cov):
+    if cov is None:
+        return {}
+    var = np.diag(cov)
+    return {name: (float(np.sqrt(v)) if v > 0 else None) for name, v in zip(_NAMES, var)}
+
+
+def _resolve_temperature(temperature, meta, source):
+    if temperature is not None:
+        if not (np.isfinite(temperature) and 0 < temperature < 1000):
+            raise DataError(f"temperature must be in kelvin (0-1000 K), got {temperature!r}",
+                            source=source)
+        return float(temperature), "argument"
+    if meta.get("temperature"):
+        return float(meta["temperature"]), "metadata"
+    raise DataError("no temperature: the file states none; pass temperature= in kelvin "
+                    "(e.g. 298.15) or --temperature", source=source)
+
+
+def _resolve_factor(factor, lever, source):
+    if factor is not None:
+        if not (np.isfinite(factor) and 0 < factor <= 2):
+            raise DataError(f"the optical-lever factor must be in (0, 2], got {factor!r}",
+                            source=source)
+        return float(factor), lever if _close_to_lever(factor, lever) else "custom"
+    if lever not in LEVER_FACTORS:
+        raise DataError(f"lever must be one of {list(LEVER_FACTORS)}, got {lever!r}",
+                        source=source)
+    return LEVER_FACTORS[lever], lever
+
+
+def _close_to_lever(factor, lever):
+    return lever in LEVER_FACTORS and abs(LEVER_FACTORS[lever] - factor) < 1e-6
+
+
+def _check_band(band, freq, source):
+    try:
+        lo, hi = (float(v) for v in band)
+    except (TypeError, ValueError):
+        raise DataError(f"band must be (lo, hi) in Hz, got {band!r}", source=source) from None
+    if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo < hi):
+        raise DataError(f"band must be 0 <= lo < hi (Hz), got {band!r}", source=source)
+    if hi <= freq[0] or lo >= freq[-1]:
+        raise DataError(f"the band {lo:g}-{hi:g} Hz lies outside the spectrum "
+                        f"({freq[0]:g}-{freq[-1]:g} Hz)", source=source)
+    return lo, hi
+
+
+def _band_peak(f, S, n, source, band):
+    """Start values inside a given band; FitError when the band holds no peak."""
+    w = max(1, int(math.ceil(16.0 / max(n, 1.0))))
+    smooth = np.convolve(S, np.ones(w) / w, mode="same") if w > 1 and len(S) > 3 * w else S
+    edge = max(w, 2)
+    top = int(np.argmax(smooth))
+    interior = smooth[edge:-edge]
+    if top < edge or top >= len(S) - edge or smooth[top] < 1.5 * min(
+            smooth[:edge].mean(), smooth[-edge:].mean()) or len(interior) == 0:
+        raise FitError(f"no resonance peak inside the band {band[0]:g}-{band[1]:g} Hz (the "
+                       "spectrum is highest at an edge or flat there)", source=source)
+    f0, height = float(f[top]), float(smooth[top])
+    base = float(min(smooth[:edge].mean(), smooth[-edge:].mean()))
+    half = base + 0.5 * (height - base)
+    right = np.nonzero(smooth[top:] < half)[0]
+    left = np.nonzero(smooth[:top][::-1] < half)[0]
+    hi = f[top + right[0]] if len(right) else f[-1]
+    lo = f[top - 1 - left[0]] if len(left) else f[0]
+    return {"f0": f0, "height": height, "base": base,
+            "fwhm": float(max(hi - lo, 2 * (f[1] - f[0]))), "one_over_f": 0.0}
+
+
+def _start(peak, Q0, f, S, c):
+    """Start values: f0 at the peak, Q from the half-height width, the floor from the
+    band's edges, k from the peak height above the floor (peak = A Q^2)."""
+    f0 = peak["f0"]
+    edges = np.concatenate([S[:max(3, len(S) // 20)], S[-max(3, len(S) // 20):]])
+    floor = 0.5 * float(min(np.median(edges), peak["base"]))
+    height = max(peak["height"] - floor, 1e-3 * peak["height"])
+    A = height / Q0 ** 2
+    k = c / (A * f0 * Q0)
+    return np.array([np.log(f0), np.log(Q0), np.log(k), floor])
+
+
+def _vendor_values(meta):
+    """The instrument's own fit stated in the header: spring constant, f0, Q."""
+    from .io.metadata import normalise_key
+    from .io.table import split_value_unit
+    from .units import try_parse_unit
+
+    out = {}
+    if meta.get("spring_constant"):
+        out["spring_constant"] = float(meta["spring_constant"])
+    for key, value in (meta.get("header") or {}).items():
+        name, _ = normalise_key(str(key))
+        number, unit_text = split_value_unit(str(value))
+        if number is None:
+            continue
+        if name in ("f", "f0", "frequency", "resonancefrequency", "peakfrequency") \
+                and "f0" not in out:
+            unit = try_parse_unit(unit_text) if unit_text else None
+            if unit is not None and unit.quantity == "frequency":
+                out["f0"] = float(unit.to_si(number))
+        elif name in ("q", "qfactor", "qualityfactor") and "Q" not in out:
+            out["Q"] = float(number)
+        elif name == "correctionfactor" and not unit_text:
+            out["correction_factor"] = float(number)
+    return out
+
+
+# =========================================================================== result
+
+class ThermalCalibration(FitResult):
+    """A thermal-tune calibration: k_c, f0, Q and the floor of mode 1, with stderr.
+
+    ``params`` (lmfit, SI): ``f0`` (Hz), ``Q``, ``spring_constant`` (N/m) and ``floor``
+    (white background, m^2/Hz of apparent deflection), each with its stderr from the
+    Fisher information of the Whittle likelihood (``stderr_basis`` says which form)
+    and their correlations.  Also: ``band`` (Hz), ``n_averages`` and where it came from,
+    ``temperature`` (K), ``invols`` (m/V, None for spectra already in metres),
+    ``factor`` (optical-lever beta) and ``lever``, ``estimation`` (the Welch record
+    for time-series input), ``vendor`` (the instrument's own fit found in the header)
+    and ``warnings``.  ``freq``/``psd`` are the fitted bins (m^2/Hz); ``model(f)``
+    evaluates the fit.
+    """
+
+    kind = "thermal_calibration"
+    title = "Thermal calibration"
+
+    _EXTRA = ("temperature", "temperature_origin", "invols", "invols_origin", "factor",
+              "lever", "n_averages", "n_averages_origin", "input_unit", "estimation",
+              "vendor", "stderr_basis", "dispersion", "bin_correlation", "fisher_stderr",
+              "precision_floor")
+
+    def __init__(self, params, *, temperature, factor, n_averages, temperature_origin="",
+                 invols=None, invols_origin=None, lever="rectangular", n_averages_origin="",
+                 input_unit="", estimation=None, vendor=None, stderr_basis="",
+                 dispersion=None, bin_correlation=(), fisher_stderr=None,
+                 precision_floor=None, freq=(), psd=(), context=((), ()), **base):
+        super().__init__(params, **base)
+        self.temperature = float(temperature)
+        self.temperature_origin = temperature_origin
+        self.invols = None if invols is None else float(invols)
+        self.invols_origin = invols_origin
+        self.factor = float(factor)
+        self.lever = lever
+        self.n_averages = float(n_averages)
+        self.n_averages_origin = n_averages_origin
+        self.input_unit = input_unit
+        self.estimation = None if estimation is None else dict(estimation)
+        self.vendor = dict(vendor or {})
+        self.stderr_basis = stderr_basis
+        self.dispersion = dispersion
+        self.bin_correlation = list(bin_correlation)
+        self.fisher_stderr = dict(fisher_stderr or {})
+        self.precision_floor = precision_floor
+        self.freq = np.asarray(freq, float)
+        self.psd = np.asarray(psd, float)
+        self.context = (np.asarray(context[0], float), np.asarray(context[1], float))
+
+    # ------------------------------------------------------------------ numbers
+
+    @property
+    def spring_constant(self) -> float:
+        return float(self.params["spring_constant"].value)
+
+    @property
+    def spring_constant_stderr(self):
+        return self.params["spring_constant"].stderr
+
+    @property
+    def f0(self) -> float:
+        return float(self.params["f0"].value)
+
+    @property
+    def Q(self) -> float:
+        return float(self.params["Q"].value)
+
+    @property
+    def floor(self) -> float:
+        """White background, m^2/Hz (apparent deflection)."""
+        return float(self.params["floor"].value)
+
+    @property
+    def floor_volts(self):
+        """The floor in V^2/Hz (None without an InvOLS)."""
+        return None if not self.invols else self.floor / self.invols ** 2
+
+    @property
+    def band(self) -> tuple:
+        return tuple(self.data_range.get("band_hz", ()))
+
+    @property
+    def mode_variance(self) -> float:
+        """<z*_1^2> (m^2): the area of the SHO term, factor k_B T / k."""
+        return self.factor * BOLTZMANN * self.temperature / self.spring_constant
+
+    def model(self, freq) -> np.ndarray:
+        """The fitted PSD (m^2/Hz) at ``freq`` (Hz)."""
+        return sho_psd(np.asarray(freq, float), self.f0, self.Q,
+                       self.spring_constant / self.factor, self.temperature, self.floor)
+
+    # ------------------------------------------------------------------ text
+
+    def _header_items(self):
+        items = super()._header_items()
+        lo, hi = self.band
+        items.append(("band", f"{lo:.6g}-{hi:.6g} Hz ({self.data_range.get('band_origin')}, "
+                              f"{self.n_points} bins)"))
+        items.append(("input", self.input_unit))
+        items.append(("averages", f"{self.n_averages:.4g} ({self.n_averages_origin})"))
+        items.append(("temperature", f"{self.temperature:.5g} K ({self.temperature_origin})"))
+        items.append(("invols", "not needed (spectrum in m^2/Hz)" if self.invols is None
+                      else f"{self.invols * 1e9:.5g} nm/V ({self.invols_origin})"))
+        items.append(("optical-lever factor", f"{self.factor:.4g} ({self.lever})"))
+        items.append(("stderr", self.stderr_basis))
+        return items
+
+    def _extra_report_lines(self):
+        k, sk = self.spring_constant, self.spring_constant_stderr
+        lines = ["[[Calibration]]",
+                 f"    k_c = {k:.5g} N/m" + (f" +/- {sk:.3g} ({100 * sk / k:.2g} %)"
+                                             if sk else " (stderr not estimated)"),
+                 f"    f0 = {self.f0:.6g} Hz, Q = {self.Q:.4g}",
+                 f"    floor = {self.floor:.4g} m^2/Hz" + (
+                     f" ({self.floor_volts:.4g} V^2/Hz)" if self.floor_volts else ""),
+                 f"    <z*_1^2> = {self.mode_variance:.4g} m^2 "
+                 f"(k = {self.factor:.4g} k_B T / <z*_1^2>)"]
+        if self.precision_floor:
+            lines.append(f"    expected precision sqrt(Q/(pi f0 T_record)) = "
+                         f"{100 * self.precision_floor:.2g} %")
+        if self.invols:
+            lines.append("    an InvOLS error e gives a k error of about -2e (k ~ 1/InvOLS^2)")
+        if self.estimation:
+            e = self.estimation
+            lines.append(f"[[Spectrum estimate]] {e['method']}, {e['window']} window, "
+                         f"{e['nperseg']} samples/segment, overlap {e['noverlap']}, "
+                         f"{e['n_segments']} segments, resolution {e['resolution_hz']:.4g} Hz, "
+                         f"ENBW {e['enbw_hz']:.4g} Hz, {e['n_averages']:.4g} equivalent "
+                         "averages")
+        if self.vendor:
+            lines.append("[[Instrument's own fit in the header]]")
+            for name, mine, unit in (("spring_constant", k, "N/m"), ("f0", self.f0, "Hz"),
+                                     ("Q", self.Q, "")):
+                if name in self.vendor:
+                    theirs = self.vendor[name]
+                    lines.append(f"    {name}: {theirs:.5g} {unit} (afmid/file = "
+                                 f"{mine / theirs:.4g})")
+            if "correction_factor" in self.vendor:
+                lines.append(f"    correction factor stated: {self.vendor['correction_factor']:.4g}"
+                             f" (afmid's factor {self.factor:.4g}; for a vendor that multiplies "
+                             "k by it, like JPK, the ratio of the factors alone is "
+                             f"{self.factor / self.vendor['correction_factor']:.4g})")
+        return lines
+
+    # ------------------------------------------------------------------ export
+
+    def _extra_to_dict(self, data) -> dict:
+        out = {name: getattr(self, name) for name in self._EXTRA}
+        out["spring_constant_n_per_m"] = self.spring_constant
+        out["spring_constant_stderr_n_per_m"] = self.spring_constant_stderr
+        if data:
+            out.update(freq=self.freq, psd=self.psd, context_freq=self.context[0],
+                       context_psd=self.context[1])
+        return out
+
+    @classmethod
+    def _extra_from_dict(cls, params, base, data):
+        extra = {name: data.get(name) for name in cls._EXTRA}
+        return cls(params, freq=data.get("freq") or (), psd=data.get("psd") or (),
+                   context=(data.get("context_freq") or (), data.get("context_psd") or ()),
+                   **extra, **base)
+
+    # ------------------------------------------------------------------ figure
+
+    def plot(self, ax=None):
+        """Data (the whole spectrum in grey, the fitted bins), fit and band, log axes."""
+        ax = get_axes(ax)
+        if len(self.context[0]):
+            ax.loglog(self.context[0], self.context[1], "-", color="0.7", lw=0.8,
+                      label="spectrum (log-binned)")
+        if len(self.freq):
+            ax.loglog(self.freq, self.psd, ".", ms=2, color="C0", label="fitted bins")
+            lo, hi = self.band
+            grid = np.geomspace(lo, hi, 800)
+            ax.loglog(grid, self.model(grid), "-", color="C1", lw=1.5,
+                      label=f"SHO + floor: k = {self.spring_constant:.4g} N/m, "
+                            f"f0 = {self.f0:.5g} Hz, Q = {self.Q:.3g}")
+            ax.axvspan(lo, hi, color="C1", alpha=0.08, lw=0, label="fit band")
+        ax.set_xlabel("frequency (Hz)")
+        ax.set_ylabel("PSD (m$^2$/Hz)")
+        ax.legend(loc="best", fontsize="small")
+        if self.source:
+            ax.set_title(Path(str(self.source)).name, fontsize="small")
+        return ax
