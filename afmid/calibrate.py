@@ -110,8 +110,8 @@ def _invols_step(run):
     from .force import fit_invols
     from .io import read_force_curve
     result = fit_invols(read_force_curve(run.inputs["reference"]))
-    return result, {"invols_m_per_v": (result.value, result.stderr),
-                    "header_invols_m_per_v": result.header_invols}
+    return result, {"InvOLS (m/V)": (result.value, result.stderr),
+                    "InvOLS in the file header (m/V)": result.header_invols}
 
 
 def _thermal_step(run):
@@ -120,9 +120,10 @@ def _thermal_step(run):
     invols = run.steps["invols"].result.value if run.steps["invols"].ok() else None
     result = calibrate_thermal(read_thermal(run.inputs["thermal"]), invols=invols,
                                temperature=run.inputs["temperature_k"])
-    return result, {"spring_constant_n_per_m": (result.spring_constant,
-                                                result.spring_constant_stderr),
-                    "f0_hz": _value(result.params["f0"]), "Q": _value(result.params["Q"])}
+    return result, {"spring constant k_c (N/m)": (result.spring_constant,
+                                                  result.spring_constant_stderr),
+                    "resonance f0 (Hz)": _value(result.params["f0"]),
+                    "quality factor Q": _value(result.params["Q"])}
 
 
 def _frf_step(run):
@@ -140,11 +141,26 @@ def _frf_step(run):
     labels = [labels[i] for i in order]
     setpoints = [setpoints[i] for i in order]
     table = track_modes(models, labels) if len(models) > 1 else None
-    numbers = {f"{label}: {row.freq_hz:.4g} Hz mode zeta": row.zeta
-               for label, m in zip(labels, models) for row in m.modes.itertuples()
-               if row.in_band}
+    numbers = {}
+    for label, m in zip(labels, models):
+        numbers.update(_frf_numbers(label, m))
     return {"models": models, "labels": labels, "setpoints": setpoints,
             "tracking": table}, numbers
+
+
+def _frf_numbers(label, model):
+    numbers = {f"{label}: DC gain (V/V)": _value(model.params["dc_gain"]),
+               f"{label}: delay (s)": _value(model.params["delay"])}
+    for row in model.modes.itertuples():
+        if row.in_band:
+            name = f"{label}: mode {row.freq_hz:.4g} Hz"
+            numbers[f"{name} frequency (Hz)"] = (row.freq_hz, row.freq_hz_stderr)
+            numbers[f"{name} damping ratio"] = (row.zeta, row.zeta_stderr)
+    for row in model.zeros.itertuples():
+        if row.in_band:
+            numbers[f"{label}: zero pair {row.freq_hz:.4g} Hz ({row.side} its pole) (Hz)"] = (
+                row.freq_hz, row.freq_hz_stderr)
+    return numbers
 
 
 def _contact_step(run):
@@ -190,8 +206,18 @@ def _creep_step(run):
     from .creep import fit_creep
     from .io import read_creep
     model = fit_creep([read_creep(p) for p in run.inputs["creep"]])
-    return model, {"creep_fraction": model.creep_fraction,
-                   "time_constants_s": list(model.time_constants)}
+    residuals = [model.predict_residual(read_creep(p)) for p in run.inputs["creep"]]
+    numbers = {"creep fraction": model.creep_fraction,
+               "time constants (s)": ", ".join(f"{t:.4g}" for t in model.time_constants)}
+    for path, residual in zip(run.inputs["creep"], residuals):
+        numbers[f"{Path(path).name}: residual creep with the filter"] = _percent(residual)
+    return model, numbers
+
+
+def _percent(residual):
+    """'0.016 % (14.1 % without)': the predicted residual creep of one trace."""
+    return (f"{100 * residual['residual_creep']:.3g} % "
+            f"({100 * residual['uncompensated_creep']:.3g} % without)")
 
 
 def _advice_step(run):
@@ -208,8 +234,11 @@ def _advice_step(run):
     advice = advise(frf["models"], labels=frf["labels"], pixels=run.inputs["pixels"],
                     invols=invols, spring_constant=k_c, contact_stiffness=stiffness,
                     setpoint_force=setpoints)
-    return advice, {"kp": advice.kp, "ki": advice.ki, "bandwidth_hz": advice.bandwidth_hz,
-                    "max_line_rate_hz": advice.max_line_rate, "confirmed": advice.confirmed}
+    return advice, {"kp (V/V)": advice.kp, "ki (V/(V s))": advice.ki,
+                    "closed-loop bandwidth, worst set-point (Hz)": advice.bandwidth_hz,
+                    f"highest line rate at {run.inputs['pixels']} pixels (lines/s)":
+                        advice.max_line_rate,
+                    "confirmed by scan simulation": "yes" if advice.confirmed else "NO"}
 
 
 def _setpoint_of(frf):

@@ -384,6 +384,66 @@ def _thermal_summary(path, result) -> str:
             f"{result.n_averages:g} averages ({result.n_averages_origin}){low_q}")
 
 
+def _cmd_calibrate(args) -> int:
+    from .calibrate import OUTPUT_NAMES, calibrate
+    from .export import prepare_outdir
+
+    prepare_outdir(args.output, OUTPUT_NAMES, overwrite=args.overwrite)   # refuse early
+    run = calibrate(thermal=args.thermal, reference=args.reference, samples=args.sample or (),
+                    frfs=args.frf or (), creep=args.creep or (), tip_radius=args.tip_radius,
+                    model=args.model, poisson=args.poisson, temperature=args.temperature,
+                    pixels=args.pixels, progress=_step_printer())
+    paths = run.write(args.output, overwrite=args.overwrite)
+    print(run.summary())
+    print(f"report: {paths['html']}")
+    failed = [s for s in run.steps.values() if s.status == "failed"]
+    return EXIT_DATA if failed else EXIT_OK
+
+
+def _step_printer():
+    """Print each calibration step as it starts (the chain takes tens of seconds)."""
+    import time
+
+    start = time.perf_counter()
+
+    def show(name):
+        print(f"[{time.perf_counter() - start:5.1f} s] {name} ...", file=sys.stderr, flush=True)
+    return show
+
+
+DEMO_PAIR = "B_pdms"      # the bundled pair whose zeros flip across its set-points
+
+
+def _cmd_demo(args) -> int:
+    """calibrate on the bundled datasets/ into ./afmid-demo/ (or -o)."""
+    from pathlib import Path
+
+    data = _bundled_datasets()
+    sim = data / "sim"
+    argv = ["calibrate", "--thermal", str(sim / f"{DEMO_PAIR}_thermal.tnd"),
+            "--reference", str(sim / f"{DEMO_PAIR}_reference_curve.csv"),
+            "--sample", str(sim / f"{DEMO_PAIR}_sample_curve.csv"),
+            "--frf", *[str(p) for p in sorted(sim.glob(f"{DEMO_PAIR}_frf_*_5nm.csv"))],
+            "--creep", *[str(p) for p in sorted(sim.glob("creep_lti_*.tsv"))],
+            "--tip-radius", "100e-9", "--model", "jkr", "-o", str(Path(args.output))]
+    if args.overwrite:
+        argv.append("--overwrite")
+    print(f"afmid demo: calibrating the bundled {DEMO_PAIR} pair from {sim}", file=sys.stderr)
+    return main(argv)
+
+
+def _bundled_datasets():
+    """datasets/ of the checkout afmid runs from (the demo's embedded default)."""
+    from pathlib import Path
+
+    from .errors import DataError
+    here = Path(__file__).resolve().parent.parent / "datasets"
+    if not (here / "sim").is_dir():
+        raise DataError("the bundled datasets/ folder is not next to the afmid package "
+                        "(run the demo from a source checkout)", source=here)
+    return here
+
+
 def _pairs(text, *, numbers=False):
     """'t=0,u=Command' -> {'t': 0, 'u': 'Command'} (None when not given)."""
     if not text:
@@ -487,6 +547,40 @@ def build_parser() -> argparse.ArgumentParser:
                          "estimated from the scatter)")
     _add_output(thermal, required=True)
     thermal.set_defaults(run=_cmd_thermal)
+
+    calibrate_cmd = sub.add_parser(
+        "calibrate", help="calibrate a cantilever/sample pair end to end, with a report",
+        description="InvOLS from the reference curve, k_c from the thermal tune, k_s and the "
+        "contact fit at every FRF set-point, modes/zeros/flipping from the FRFs, the creep "
+        "filter, and the PI gains and line rate they allow; writes report.html "
+        "(self-contained), report.md, results.json and the models.")
+    calibrate_cmd.add_argument("--thermal", metavar="FILE", help="thermal-noise spectrum")
+    calibrate_cmd.add_argument("--reference", metavar="FILE",
+                               help="force curve on a hard reference (InvOLS)")
+    calibrate_cmd.add_argument("--sample", nargs="+", metavar="FILE", help="force curve(s)")
+    calibrate_cmd.add_argument("--frf", nargs="+", metavar="FILE",
+                               help="Z-loop frequency responses, one per set-point")
+    calibrate_cmd.add_argument("--creep", nargs="+", metavar="FILE", help="creep step traces")
+    calibrate_cmd.add_argument("--tip-radius", type=float, metavar="M",
+                               help="tip radius in metres for the contact fit")
+    calibrate_cmd.add_argument("--model", default="hertz",
+                               choices=["hertz", "dmt", "jkr", "maugis", "hertz_cone",
+                                        "hertz_pyramid"])
+    calibrate_cmd.add_argument("--poisson", type=float, help="sample Poisson ratio")
+    calibrate_cmd.add_argument("--temperature", type=float, metavar="K",
+                               help="temperature when the thermal file does not say")
+    calibrate_cmd.add_argument("--pixels", type=int, default=512,
+                               help="pixels per line for the line-rate advice")
+    _add_output(calibrate_cmd, required=True)
+    calibrate_cmd.set_defaults(run=_cmd_calibrate)
+
+    demo = sub.add_parser("demo", help="run calibrate on the bundled datasets",
+                          description="Calibrate the bundled simulated cantilever/sample pair "
+                          "(datasets/sim) into ./afmid-demo/ and print where the report is.")
+    demo.add_argument("-o", "--output", default="afmid-demo", metavar="OUTDIR",
+                      help="output folder (default ./afmid-demo)")
+    demo.add_argument("--overwrite", action="store_true", help="replace an earlier demo")
+    demo.set_defaults(run=_cmd_demo)
 
     creep = sub.add_parser("creep", help="identify scanner creep and its compensation filter",
                            description="Fit one creep law to the step records in the files "

@@ -30,8 +30,20 @@ td.num { font-variant-numeric: tabular-nums; text-align: right; }
 figure { margin: 1rem 0; }
 figure img { max-width: 100%; border: 1px solid #dde; }
 figcaption { font-size: .9rem; color: #555; }
+pre { background: #f6f6fa; padding: .6rem; overflow-x: auto; font-size: .85rem; }
 .warn { background: #fff4e0; border-left: 4px solid #e90; padding: .4rem .8rem; }
 """
+
+
+# Marks on <body> how many figures the browser decoded: a headless browser test
+# (and a reader's devtools) can tell that every figure rendered.
+_RENDER_CHECK = """<script>window.addEventListener('load', function () {
+  var images = document.images, shown = 0;
+  for (var k = 0; k < images.length; k++) {
+    if (images[k].complete && images[k].naturalWidth > 0) { shown++; }
+  }
+  document.body.setAttribute('data-figures-rendered', shown + '/' + images.length);
+});</script>"""
 
 
 def format_quantity(value, stderr=None, unit="", digits=4) -> str:
@@ -93,6 +105,7 @@ class Report:
             parts.append(f"<p>{html.escape(self.intro)}</p>")
         for section in self.sections:
             parts += _html_section(section)
+        parts.append(_RENDER_CHECK)
         parts.append("</body></html>")
         return "\n".join(parts)
 
@@ -107,7 +120,8 @@ class Report:
             for warning in section.warnings:
                 lines += [f"> **Warning:** {warning}", ""]
             for paragraph in section.paragraphs:
-                lines += [paragraph, ""]
+                lines += (["```", paragraph, "```", ""] if "\n" in paragraph
+                          else [paragraph, ""])
             for caption, rows in section.tables:
                 lines += [f"**{caption}**", "", "| quantity | value |", "|---|---|"]
                 lines += [f"| {k} | {v} |" for k, v in rows] + [""]
@@ -132,7 +146,8 @@ def _html_section(section):
     for warning in section.warnings:
         parts.append(f"<p class='warn'>{html.escape(warning)}</p>")
     for paragraph in section.paragraphs:
-        parts.append(f"<p>{html.escape(paragraph)}</p>")
+        tag = "pre" if "\n" in paragraph else "p"     # reports and tables keep their layout
+        parts.append(f"<{tag}>{html.escape(paragraph)}</{tag}>")
     for caption, rows in section.tables:
         body = "".join(f"<tr><td>{html.escape(k)}</td><td class='num'>{html.escape(v)}</td></tr>"
                        for k, v in rows)
