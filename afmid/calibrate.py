@@ -308,8 +308,11 @@ class Calibration:
                 written.append(save(step.result, folder / "creep_model.json", overwrite=overwrite))
                 written.append(save(step.result.compensator(), folder / "creep_filter.json",
                                     overwrite=overwrite))
-            elif name in ("invols", "thermal") and hasattr(step.result, "save"):
-                written.append(save(step.result, folder / f"{name}.json", overwrite=overwrite))
+            elif name == "thermal":
+                written.append(save(step.result, folder / "thermal.json", overwrite=overwrite))
+            elif name == "invols":
+                written.append(_write_new(folder / "invols.json", step.result.to_dict(),
+                                          overwrite))
         return written
 
     def summary(self) -> str:
@@ -318,6 +321,13 @@ class Calibration:
             note = "" if step.ok() else f": {step.reason}"
             lines.append(f"{name:8s} {step.status}{note}")
         return "\n".join(lines)
+
+
+def _write_new(path, value, overwrite):
+    from .export import write_json
+    if path.exists() and not overwrite:
+        raise DataError("would overwrite an existing file; pass overwrite=True", source=path)
+    return write_json(path, value)
 
 
 def _slug(text):
