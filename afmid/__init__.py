@@ -26,7 +26,7 @@ _LAZY = {
     "ModalModel": "afmid.frf",
     "track_modes": "afmid.frf",
     "plot_flipping": "afmid.frf",
-    "advise": "afmid.advise",
+    "advise": "afmid.advice",
     "fit_creep": "afmid.creep",
     "CreepModel": "afmid.creep",
     "calibrate_thermal": "afmid.thermal",

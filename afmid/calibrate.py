@@ -221,7 +221,7 @@ def _percent(residual):
 
 
 def _advice_step(run):
-    from .advise import advise
+    from .advice import advise
     frf = _need(run, "frf")
     contact = _need(run, "contact")
     k_c = run.steps["thermal"].result.spring_constant

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import afmid
-from afmid.advise import advise, loop_margins
+from afmid.advice import advise, loop_margins
 from afmid.frf import fit_frf
 from afmid.models import zdynamics
 from test_frf_fit import simulated
