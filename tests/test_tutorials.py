@@ -11,7 +11,6 @@ Figures use matplotlib's Agg backend.
 
 from __future__ import annotations
 
-import os
 import re
 import shlex
 from pathlib import Path
