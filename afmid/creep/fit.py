@@ -488,10 +488,11 @@ def _result(problem, outcome, specs, law, order, skip, traces):
     scaling = amplitude_scaling(problem, values, order, law)
     if law == "lti":
         _warn_identifiability(problem, values, order, warnings)
+    drift = _fitted_drift(problem, params)
     model = CreepModel(
         params, law=law, order=order, closed_loop=problem.sign < 0,
-        drift=problem.drift, skip=skip, scaling=scaling,
-        traces=[_trace_summary(p, problem, k) for k, p in enumerate(problem.prepared)],
+        drift=drift, skip=skip, scaling=scaling,
+        traces=[_trace_summary(p, drift, k) for k, p in enumerate(problem.prepared)],
         curves=_curves(problem), log_range=[problem.first, problem.record],
         units={s.name: s.unit for s in specs}, residual=outcome.residual,
         n_points=len(outcome.residual), n_varys=outcome.n_varys,
@@ -596,13 +597,22 @@ def _per_trace_creep(problem, k, tau, drift):
             "creep_fraction": float(fraction), "creep_fraction_stderr": sd_f}
 
 
-def _trace_summary(p, problem, k):
+def _fitted_drift(problem, params):
+    """The drift record with the jointly fitted drift in place of the start's zeros."""
+    if problem.drift["mode"] != "joint" or "drift" not in params:
+        return problem.drift
+    n = len(problem.prepared)
+    return {**problem.drift, "values": [float(params["drift"].value)] * n,
+            "stderr": [params["drift"].stderr] * n}
+
+
+def _trace_summary(p, drift, k):
     return {"source": p.source, "t_step_s": p.step.t_step, "ramp_s": p.step.ramp_s,
             "command_step": p.amplitude, "response_step": p.step.response_step,
             "closed_loop": p.step.closed_loop, "command": p.step.command,
             "response": p.step.response, "noise": p.sigma, "sample_interval_s": p.dt,
-            "hold_s": float(p.tau[-1]), "drift_m_per_s": problem.drift["values"][k],
-            "drift_stderr_m_per_s": problem.drift["stderr"][k]}
+            "hold_s": float(p.tau[-1]), "drift_m_per_s": drift["values"][k],
+            "drift_stderr_m_per_s": drift["stderr"][k]}
 
 
 def _curves(problem):
