@@ -72,6 +72,7 @@ import numpy as np             # noqa: E402
 
 import afmid                   # noqa: E402
 from afmid.force import batch  # noqa: E402
+from benchtools import pin_one_core   # noqa: E402
 from afmid.models.contact import ContactLaw                                # noqa: E402
 from afmid.models.quasistatic import simulate_force_curve, to_force_curve  # noqa: E402
 
@@ -102,14 +103,6 @@ SIM_NOISE = 0.5e-9             # m of deflection
 SIM_SPAN = (-2.0e-6, 1.0e-6)   # m of Z around the contact point
 BATCH_SIM = (1000, 128)        # the batch rows' simulated case: points per segment, curves
 
-
-def pin_one_core():
-    try:
-        cpus = sorted(os.sched_getaffinity(0))
-        os.sched_setaffinity(0, {cpus[0]})
-        return f"pinned to CPU {cpus[0]}"
-    except (AttributeError, OSError):
-        return "not pinned (no sched_setaffinity)"
 
 
 def best_of(fn, repeat, setup=None):
