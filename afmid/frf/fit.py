@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from afmid.data import FrequencyResponse
-from afmid.errors import DataError, FitError
+from afmid.errors import DataError
 
 from . import identify, rational, search
 from .weights import prepare, with_model_magnitude
@@ -144,9 +144,3 @@ def _coherence_in_band(frf, data):
         return None
     lookup = dict(zip(np.asarray(frf.freq, float), np.asarray(frf.coherence, float)))
     return np.array([lookup[f] for f in data.freq])
-
-
-def check_converged(model: ModalModel):
-    """Raise FitError when a model did not converge (for callers that need numbers)."""
-    if not model.converged:
-        raise FitError(f"the FRF fit did not converge: {model.message}", source=model.source)
