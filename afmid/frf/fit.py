@@ -36,27 +36,34 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     """
     if not isinstance(frf, FrequencyResponse):
         raise DataError(f"fit_frf needs a FrequencyResponse, got {type(frf).__name__}")
-    data = prepare(frf, band=band, weights=weights, noise_std=noise_std,
-                            n_averages=n_averages)
+    data = prepare(frf, band=band, weights=weights, noise_std=noise_std, n_averages=n_averages)
     fit_delay, tau = _delay_setting(delay, data)
     max_pairs = _max_pairs(data, n_modes, max_modes)
     if fit_delay:
         tau = identify.initial_delay(data, min(max_pairs, 6))
-    best, selection = _search(data, tau, fit_delay, n_modes, max_pairs, criterion)
-    hidden = identify.hidden_delay(data, best) if fit_delay else 0.0
-    if hidden * TWO_PI * data.freq[-1] > HIDDEN_DELAY_PHASE:
-        # right-half-plane zeros above the band carry delay the start missed: restart
-        again, again_selection = _search(data, best.theta[1] + hidden, fit_delay, n_modes,
-                                         max_pairs, criterion)
-        if search.score(again, data, criterion) < search.score(best, data, criterion):
-            best, selection = again, again_selection
+    search_args = (fit_delay, n_modes, max_pairs, criterion)
+    best, selection = _search(data, tau, *search_args)
+    if fit_delay:
+        best, selection = _unless_delay_hidden(data, best, selection, search_args)
     best, dipoles = search.drop_cancelling_dipoles(data, best)
     selection["pruned"] += dipoles
-    model_h = rational.response(best.structure, best.theta, data.freq)
-    data = with_model_magnitude(data, model_h)
+    data = with_model_magnitude(data, rational.response(best.structure, best.theta, data.freq))
     final = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay,
                             max_nfev=500, ftol=identify.FINAL_FTOL)
     return _result(frf, data, final, selection, criterion)
+
+
+def _unless_delay_hidden(data, best, selection, search_args):
+    """Restart the search when right-half-plane zeros above the band carry delay the
+    start missed; keep whichever result the criterion prefers."""
+    hidden = identify.hidden_delay(data, best)
+    if hidden * TWO_PI * data.freq[-1] <= HIDDEN_DELAY_PHASE:
+        return best, selection
+    again, again_selection = _search(data, best.theta[1] + hidden, *search_args)
+    criterion = search_args[-1]
+    if search.score(again, data, criterion) < search.score(best, data, criterion):
+        return again, again_selection
+    return best, selection
 
 
 def _delay_setting(delay, data):
