@@ -67,6 +67,8 @@ import time                    # noqa: E402
 from concurrent.futures import ThreadPoolExecutor    # noqa: E402
 import warnings                # noqa: E402
 from pathlib import Path       # noqa: E402
+import sys                     # noqa: E402
+from types import SimpleNamespace   # noqa: E402
 
 import numpy as np             # noqa: E402
 
@@ -186,6 +188,130 @@ def nanite_fit(idnt, R, range_x):
 def nanite_prepare(idnt):
     idnt.apply_preprocessing(NANITE_PREPROCESSING)
     return idnt
+
+
+# --------------------------------------------------------------------------- same curve, same range
+
+def _nanite_prepared_from(prepared, companion, k):
+    """An in-memory nanite Indentation of afmid's baseline-corrected segments (offset and
+    tilt removed), so that both tools see the same deflection."""
+    curve = SimpleNamespace(approach=SimpleNamespace(z=prepared.z, deflection=prepared.deflection),
+                            retract=SimpleNamespace(z=companion.z,
+                                                    deflection=companion.deflection),
+                            spring_constant=k)
+    return nanite_prepare(nanite_from_curve(curve))
+
+
+def _nanite_fit_with(idnt, R, range_x, *, contact_point=None, baseline=None):
+    """nanite_fit with its contact point and/or force baseline fixed (None: free)."""
+    params = nanite_params(idnt, R)
+    if contact_point is not None:
+        params["contact_point"].value, params["contact_point"].vary = contact_point, False
+    if baseline is not None:
+        params["baseline"].value, params["baseline"].vary = baseline, False
+    idnt.fit_model(model_key=NANITE_MODEL, params_initial=params, range_type="absolute",
+                   range_x=range_x, segment=0, weight_cp=0)
+    fitted = idnt.fit_properties["params_fitted"]
+    return (float(fitted["E"].value), float(fitted["contact_point"].value),
+            float(fitted["baseline"].value))
+
+
+def _tip_offset(idnt, prepared, companion):
+    """nanite's correct_tip_offset shift: its tip position minus -(z - d), the tip position
+    of afmid's arrays (all points, in their order: nanite's split of the segments may
+    move a few), so that afmid's contact Z0 maps to nanite's contact_point = -Z0 - offset."""
+    z = np.concatenate([prepared.z, companion.z])
+    d = np.concatenate([prepared.deflection, companion.deflection])
+    return float(np.median(-(z - d) - np.asarray(idnt["tip position"])))
+
+
+def same_range(curves, raw, R):
+    """Per curve, E (Pa) of both tools on one segment and one range, step by step from
+    nanite's own preprocessing to afmid's model (see print_same_range)."""
+    from afmid.force.preprocess import prepare_with_companion
+    rows = []
+    for curve, idnt_raw in zip(curves, raw):
+        try:
+            fit = afmid_fit(curve, R)
+            prepared, companion = prepare_with_companion(curve, "approach")
+            k = float(curve.spring_constant)
+            row = {"afmid": fit.values["youngs_modulus"]}
+            idnt = nanite_prepare(copy.deepcopy(idnt_raw))
+            rx = nanite_range(idnt, fit)[0]
+            row["nanite"] = nanite_fit(copy.deepcopy(idnt), R, rx)
+            mine = _nanite_prepared_from(prepared, companion, k)
+            rx_c = nanite_range(mine, fit)[0]
+            free = _nanite_fit_with(copy.deepcopy(mine), R, rx_c)
+            row["nanite tilt-corrected"] = free[0]
+            # the force baseline nanite fits in contact, in afmid's force noise sigmas
+            row["baseline (sigma)"] = free[2] / (k * prepared.baseline.noise)
+            row["+ baseline 0"] = _nanite_fit_with(copy.deepcopy(mine), R, rx_c,
+                                                   baseline=0.0)[0]
+            cp = -fit.values["contact_point"] - _tip_offset(mine, prepared, companion)
+            row["+ afmid's Z0"] = _nanite_fit_with(copy.deepcopy(mine), R, rx_c,
+                                                   contact_point=cp, baseline=0.0)[0]
+            # nanite's own contact point (tip position) back in afmid's Z, as afmid's start
+            cp_n = _nanite_fit_with(copy.deepcopy(mine), R, rx_c, baseline=0.0)[1]
+            z0_n = -(cp_n + _tip_offset(mine, prepared, companion))
+            row["Z0 shift (nm)"] = 1e9 * (z0_n - fit.values["contact_point"])
+            # both on the shallower half of afmid's indentation (where Hertz fits better)
+            delta = prepared.z - fit.values["contact_point"] - prepared.deflection
+            deep = float(np.max(delta[prepared.z <= fit.fit_range[1]]))
+            inside = (prepared.z >= fit.fit_range[0]) & (delta <= 0.5 * deep)
+            half = (float(prepared.z[inside].min()), float(prepared.z[inside].max()))
+            fit_h = afmid.fit_contact(curve, "hertz", tip_radius=R, poisson=POISSON,
+                                      segment="approach", fit_range=half)
+            row["afmid half"] = fit_h.values["youngs_modulus"]
+            rx_h = nanite_range(mine, SimpleNamespace(fit_range=half))[0]
+            row["nanite half"] = _nanite_fit_with(copy.deepcopy(mine), R, rx_h,
+                                                  baseline=0.0)[0]
+        except Exception as exc:     # noqa: BLE001 - a row of NaN, the bench goes on
+            row = {"error": str(exc)}
+        rows.append(row)
+    return rows
+
+
+SAME_RANGE_COLUMNS = ("nanite", "nanite tilt-corrected", "+ baseline 0", "+ afmid's Z0",
+                      "afmid half", "nanite half")
+
+
+def print_same_range(results):
+    print("\nSame curve, same range (real curves): E of each step relative to afmid's "
+          "default fit, median over the case's curves (largest |.|); the steps go from "
+          "nanite's own preprocessing to afmid's baseline and contact point")
+    head = ("case",) + SAME_RANGE_COLUMNS + ("nanite Z0 - afmid Z0 (nm)",
+                                             "nanite baseline (noise sigmas)")
+    lines = []
+    for name, rows in results:
+        ok = [r for r in rows if "error" not in r]
+        if not ok:
+            continue
+        ref = np.array([r["afmid"] for r in ok])
+        cells = [f"{name} [{len(ok)}/{len(rows)}]"]
+        for col in SAME_RANGE_COLUMNS:
+            base = ref if col != "nanite half" else np.array([r["afmid half"] for r in ok])
+            d = 100 * (np.array([r[col] for r in ok]) - base) / base
+            cells.append(f"{np.median(d):+.1f}% ({np.max(np.abs(d)):.1f})")
+        shift = np.array([r["Z0 shift (nm)"] for r in ok])
+        cells.append(f"{np.median(shift):+.0f} ({np.max(np.abs(shift)):.0f})")
+        level = np.array([r["baseline (sigma)"] for r in ok])
+        cells.append(f"{np.median(level):+.1f} ({np.max(np.abs(level)):.1f})")
+        lines.append(tuple(cells))
+    widths = [max(len(str(r[i])) for r in [head] + lines) for i in range(len(head))]
+    fmt = "  ".join("{:<%d}" % w for w in widths)
+    print(fmt.format(*head))
+    print("  ".join("-" * w for w in widths))
+    for line in lines:
+        print(fmt.format(*line))
+    print("  nanite: its preprocessing, afmid's window as a tip-position range (the table "
+          "above); nanite tilt-corrected: nanite on afmid's baseline-corrected deflection "
+          "(offset and tilt removed), same points; + baseline 0: nanite's force baseline "
+          "fixed at 0 (afmid's is fixed by its baseline fit); + afmid's Z0: also nanite's "
+          "contact point fixed at afmid's fitted one; afmid half / nanite half: both on the "
+          "shallower half of afmid's indentation (nanite half relative to afmid half, "
+          "tilt-corrected, baseline 0, contact point free); nanite Z0 - afmid Z0: nanite's "
+          "contact point (tilt-corrected, baseline 0) in afmid's Z; nanite baseline: the force "
+          "offset nanite fits (tilt-corrected, free), in afmid's baseline force noise")
 
 
 # --------------------------------------------------------------------------- one case
@@ -403,10 +529,25 @@ def print_truth(results):
         print(f"  {res['name']}: " + "; ".join(parts))
 
 
+def main_same_range():
+    """Only the same-curve, same-range comparison (no timings): --same-range."""
+    warnings.simplefilter("ignore")
+    out = []
+    for name, path in REAL:
+        if path.exists():
+            out.append((name, same_range(afmid.read_force_curves(path),
+                                         list(nanite.load_group(path)), TIP_RADIUS)))
+    print_same_range(out)
+
+
 def main():
+    if "--same-range" in sys.argv[1:]:
+        if nanite is None:
+            raise SystemExit("--same-range needs nanite (the bench venv)")
+        return main_same_range()
     pinned = pin_one_core()
     warnings.simplefilter("ignore")
-    results, batches = [], []
+    results, batches, same = [], [], []
     for name, path in REAL:
         if not path.exists():
             print(f"skipped (missing): {path}")
@@ -425,6 +566,8 @@ def main():
                           f"({len(h)} vs {len(c.approach.z)} points)")
                     break
         results.append(run_case(name, curves, TIP_RADIUS, raw_nanite=raw, path=path))
+        if raw is not None:
+            same.append((name, same_range(curves, raw, TIP_RADIUS)))
         if len(curves) > 1:
             batches.append(run_batch(results[-1], curves, TIP_RADIUS, path=path))
 
@@ -445,6 +588,8 @@ def main():
           "per curve\n")
     print_table(results)
     print_truth(results)
+    if same:
+        print_same_range(same)
 
     print("\nBatches: afmid.fit_many (curves stacked per task, afmid.force.vectorised) on one "
           "worker thread of this pinned process, per curve; fit_contact and nanite columns "

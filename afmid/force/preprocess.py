@@ -42,6 +42,7 @@ HUBER_K = 1.345             # 95 % efficiency on Gaussian noise
 _MAD_TO_SIGMA = 1.4826
 _THEIL_SEN_POINTS = 64      # subsample for the starting line: 2,016 pairwise slopes
 _SCALE_POINTS = 1024        # subsample for the scale inside the IRLS iterations
+_ROUGH_POINTS = 2048        # subsample for the rough line that finds the contact (long sweeps)
 
 
 # --------------------------------------------------------------------------- statistics
@@ -145,27 +146,61 @@ def robust_line(x, y, *, iterations=30, start=None, tail=None, statistics=True) 
     else:
         b = float(start[1]) * x_half
         a = float(start[0]) + float(start[1]) * x_mid
-    X = (np.column_stack([np.ones(n), u]) if tail is None else
+    # the plain line runs on u alone (2 x 2 steps in closed form); X only with a tail
+    X = (None if tail is None else
          np.column_stack([np.ones(n), u, np.asarray(tail, dtype=float)]))
     theta = np.array([a, b] + ([] if tail is None else [0.0]))
+
+    def residual(theta):
+        return y - theta[0] - theta[1] * u if X is None else y - X @ theta
+
     sigma = 0.0
     tolerance = 0.01 / np.sqrt(n)               # of sigma: 1 % of the stderr scale
     for iteration in range(iterations):
-        r = y - X @ theta
+        r = residual(theta)
         if iteration < 2:       # the scale settles with the line (an even subsample suffices)
             sigma = _subsample_scale(r) or float(np.std(r)) or 1e-300
-        new = _huber_step(X, r, theta, HUBER_K * sigma, newton=iteration < 5)
+        new = (_huber_line_step(u, y, r, theta, HUBER_K * sigma, newton=iteration < 5)
+               if X is None else
+               _huber_step(X, r, theta, HUBER_K * sigma, newton=iteration < 5))
         if new is None:
             break
         converged = float(np.sum(np.abs(new - theta))) < tolerance * sigma
         theta = new
         if converged and iteration >= 1:
             break
-    r = y - X @ theta
+    r = residual(theta)
     sigma = robust_std(r) or sigma
     line = _Line(float(theta[0]), float(theta[1]), sigma, np.nan, np.nan, r, None, 1.0, None,
                  x_mid, x_half, 0.0 if tail is None else float(theta[2]))
-    return _with_statistics(line, X) if statistics else _in_x(line)
+    if not statistics:
+        return _in_x(line)
+    return _with_statistics(line, np.column_stack([np.ones(n), u]) if X is None else X)
+
+
+def _huber_line_step(u, y, r, theta, clip, newton):
+    """:func:`_huber_step` for the plain line y = a + b u, its 2 x 2 systems in closed form
+    (the same equations, without building X or calling LAPACK: a few dot products)."""
+    size = np.abs(r)
+    if newton:
+        inside = (size <= clip).astype(float)
+        s0 = float(inside.sum())
+        if s0 >= 4:
+            psi = np.clip(r, -clip, clip)
+            iu = inside * u
+            s1, s2 = float(iu.sum()), float(iu @ u)
+            g0, g1 = float(psi.sum()), float(psi @ u)
+            det = s0 * s2 - s1 * s1
+            if det != 0.0:
+                return theta + np.array([s2 * g0 - s1 * g1, s0 * g1 - s1 * g0]) / det
+    w = np.minimum(1.0, clip / np.maximum(size, 1e-300))
+    wu = w * u
+    s0, s1, s2 = float(w.sum()), float(wu.sum()), float(wu @ u)
+    g0, g1 = float(w @ y), float(wu @ y)
+    det = s0 * s2 - s1 * s1
+    if det == 0.0:
+        return None
+    return np.array([s2 * g0 - s1 * g1, s0 * g1 - s1 * g0]) / det
 
 
 def _huber_step(X, r, theta, clip, newton):
@@ -302,7 +337,7 @@ def _baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, s
         return _baseline_before(z, d, int(contact_index), fraction, source), None
     # a rough line (no statistics: it only finds the contact), then the final range,
     # refitted only if the contact moved the range by more than 2 % of its points
-    fit = _BaselineFit(z, d, _rough_contact_index(z, d), 0.5, source)
+    fit = _BaselineFit(z, d, _rough_contact_index(z, d), 0.5, source, rough=True)
     fitted = None                   # (contact index, snap-in surface) of the current fit
     for _ in range(2):
         contact = locate_contact(z, d - fit.baseline.evaluate(z), noise=fit.baseline.noise,
@@ -340,9 +375,9 @@ def _arrays(z, deflection, source):
 
 def _rough_contact_index(z, d) -> int:
     """Last point before the deepest one still within 20 % of the excursion from the start level."""
-    start_level = np.median(d[: max(len(d) // 10, 5)])
+    start_level = _median(d[: max(len(d) // 10, 5)])
     deepest = int(np.argmax(z))
-    excursion = np.median(d[max(deepest - max(len(d) // 100, 3), 0): deepest + 1]) - start_level
+    excursion = _median(d[max(deepest - max(len(d) // 100, 3), 0): deepest + 1]) - start_level
     near = np.flatnonzero(np.abs(d[: deepest + 1] - start_level) < 0.2 * abs(excursion))
     return int(near[-1]) if near.size else deepest
 
@@ -363,6 +398,13 @@ def _baseline_before(z, d, contact_index, fraction, source, *, start=None,
                         surface=surface).final()
 
 
+def _rough_stride(n_fit) -> int:
+    """Stride of the even subsample (at most 2 _ROUGH_POINTS points) that the rough line
+    is fitted on: it only finds the contact, its line and noise are good to a few
+    percent of the noise there, and the final line is fitted on every point."""
+    return max(n_fit // _ROUGH_POINTS, 1)
+
+
 def _fit_length(z, contact_index, fraction):
     """(clipped contact index, number of points in the first ``fraction`` of the span)."""
     contact_index = int(np.clip(contact_index, 1, len(z) - 1))
@@ -374,7 +416,8 @@ class _BaselineFit:
     """The line of :func:`_baseline_before`, its statistics left for :meth:`final`: the
     baseline iterations fit two or three ranges, and only the last one's stderr count."""
 
-    def __init__(self, z, d, contact_index, fraction, source, *, start=None, surface=None):
+    def __init__(self, z, d, contact_index, fraction, source, *, start=None, surface=None,
+                 rough=False):
         self.z, self.d, self.fraction, self.surface = z, d, fraction, surface
         contact_index, n_fit = _fit_length(z, contact_index, fraction)
         if n_fit < MIN_CONTACT_POINTS:
@@ -383,7 +426,9 @@ class _BaselineFit:
                             "starts in contact or too close to it)", source=source)
         guess = None if start is None else (start.offset - start.tilt * start.z_start,
                                             start.tilt)
-        zf, df = z[:n_fit], d[:n_fit]
+        # ``rough``: a line that only finds the contact (never final), on an even subsample
+        step = _rough_stride(n_fit) if rough else 1
+        zf, df = z[:n_fit:step], d[:n_fit:step]
         snap = surface is not None and 1 <= surface[1] < len(z)
         line = robust_line(zf, df, start=guess, statistics=snap)   # the tail test needs them
         tail = None
@@ -595,7 +640,7 @@ def _smooth_contact(z, d, rise, deepest, threshold, sigma) -> ContactEstimate:
     above = np.flatnonzero(d[rise: deepest + 1] >= level)
     high = rise + max(int(above[0]) if above.size else deepest - rise, 5)
     high = min(high, deepest)
-    span = max(z[high] - z[rise], 5 * float(np.median(np.abs(np.diff(z)))))
+    span = max(z[high] - z[rise], 5 * _median(np.abs(np.diff(z))))
     low = int(np.searchsorted(z, z[rise] - 2.0 * span))
     low = max(min(low, rise - MIN_CONTACT_POINTS), 0)
     # at most _FOOT_POINTS evenly spread points: the grid costs points x candidates x powers
@@ -619,9 +664,16 @@ def _smooth_contact(z, d, rise, deepest, threshold, sigma) -> ContactEstimate:
 def _best_foot(x, y, candidates, exponents):
     """Grid search of (Z0, p) with the amplitude solved in closed form (vectorised)."""
     gap = np.clip(x[None, :] - candidates[:, None], 0.0, None)         # (c, n)
-    with np.errstate(divide="ignore"):      # gap^p as exp(p log gap): 0 at gap = 0, and
-        log_gap = np.log(gap)               # twice as fast as the power of an array
-    shapes = np.exp(exponents[:, None, None] * log_gap[None, :, :])    # (p, c, n)
+    if exponents is _EXPONENTS:             # quarter powers by square roots (no exp, log)
+        half = np.sqrt(gap)
+        quarter = np.sqrt(half)
+        one_half = gap * half
+        shapes = np.stack([gap, gap * quarter, one_half, one_half * quarter, gap * gap,
+                           gap * one_half])                             # (p, c, n)
+    else:
+        with np.errstate(divide="ignore"):  # gap^p as exp(p log gap): 0 at gap = 0, and
+            log_gap = np.log(gap)           # twice as fast as the power of an array
+        shapes = np.exp(exponents[:, None, None] * log_gap[None, :, :])    # (p, c, n)
     fit = shapes @ y                                                    # (p, c)
     norm = np.einsum("pcn,pcn->pc", shapes, shapes)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -656,7 +708,7 @@ def _sign_excursion(z, deflection):
     slope /= z_half
     intercept -= slope * z_mid
     deep = slice(len(z) - max(len(z) // 50, 3), len(z))
-    excursion = float(np.median(d[deep] - intercept - slope * z[deep]))
+    excursion = _median(d[deep] - intercept - slope * z[deep])
     noise = robust_std(df - intercept - slope * zf) or difference_noise(d)
     if abs(excursion) < 2 * CONTACT_SIGMAS * noise:
         return 1, excursion, noise           # no clear contact: nothing to decide here
@@ -692,7 +744,7 @@ def check_sweep(z, name, *, source=None) -> None:
     if not np.any(forward[1:] < forward[:-1]):
         return                      # monotonic: no back-step at all
     back = np.maximum.accumulate(forward) - forward
-    tolerance = max(10.0 * float(np.median(np.abs(np.diff(z)))), 0.01 * abs(travel))
+    tolerance = max(10.0 * _median(np.abs(np.diff(z))), 0.01 * abs(travel))
     worst = int(np.argmax(back))
     if back[worst] > tolerance:
         raise DataError(f"z is not monotonic within the {name} segment: it moves back "
@@ -971,7 +1023,7 @@ def _retract_offset_warning(name, z, deflection, ref) -> tuple:
     free = z <= ref.baseline.z_end
     if free.sum() < MIN_CONTACT_POINTS:
         return ()
-    shift = float(np.median(deflection[free]))
+    shift = _median(deflection[free])
     noise = ref.baseline.noise
     # beyond one noise sigma it biases adhesion forces more than the noise does; the
     # median's own scatter (1.25 sigma/sqrt(n)) must not trigger it on short segments

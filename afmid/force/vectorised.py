@@ -196,7 +196,7 @@ def _baselines_and_contacts(sweeps):
         if n_fit < P.MIN_CONTACT_POINTS:
             continue            # _BaselineFit raises
         rows[i] = [z, d, sweep.source, None, None]
-        first.append((i, n_fit, None))
+        first.append((i, n_fit, None, P._rough_stride(n_fit)))   # the rough line's subsample
     _fit_lines(rows, first, 0.5)
     for _ in range(2):
         plain = []
@@ -218,7 +218,7 @@ def _baselines_and_contacts(sweeps):
                         if n_fit < P.MIN_CONTACT_POINTS:
                             raise ValueError("too few baseline points")
                         b = fit.baseline
-                        plain.append((i, n_fit, (b.offset - b.tilt * b.z_start, b.tilt)))
+                        plain.append((i, n_fit, (b.offset - b.tilt * b.z_start, b.tilt), 1))
                     rows[i][4] = (contact.index, surface)
             except Exception:   # noqa: BLE001
                 del rows[i]
@@ -251,14 +251,16 @@ def _blocks(lengths, budget=None):
 
 
 def _fit_lines(rows, todo, fraction):
-    """Plain baseline lines for ``todo`` = [(i, n_fit, start)], stacked in blocks."""
+    """Plain baseline lines for ``todo`` = [(i, n_fit, start, stride)] (every stride-th of
+    the first n_fit points), stacked in blocks."""
     lines = [None] * len(todo)
-    for block in _blocks([n for _, n, _ in todo]):
-        found = _robust_lines([(rows[todo[k][0]][0][:todo[k][1]],
-                                rows[todo[k][0]][1][:todo[k][1]], todo[k][2]) for k in block])
+    for block in _blocks([-(-n // step) for _, n, _, step in todo]):
+        found = _robust_lines([(rows[todo[k][0]][0][:todo[k][1]:todo[k][3]],
+                                rows[todo[k][0]][1][:todo[k][1]:todo[k][3]], todo[k][2])
+                               for k in block])
         for k, line in zip(block, found):
             lines[k] = line
-    for (i, n_fit, _), line in zip(todo, lines):
+    for (i, n_fit, _, _), line in zip(todo, lines):
         rows[i][3] = P._BaselineFit.from_line(rows[i][0], rows[i][1], fraction, n_fit, line)
 
 
