@@ -242,12 +242,22 @@ class _PowerLaw:
         # predicted below the tolerance (twice over, h'' taken where the step ends), the
         # step just taken is the last one needed
         curvature = alpha * (0.75 if n == 1.5 else 2.0)        # h'' times delta^(2 - n)
+        n_alpha = n * alpha
         for _ in range(60):
-            power = np.sqrt(delta) if n == 1.5 else delta        # delta^(n - 1)
-            slope = 1.0 + (n * alpha) * power                     # h'
-            step = (delta * (1.0 + alpha * power) - target) / slope
-            delta = np.maximum(delta - step, 0.0)
-            largest = float(np.max(np.abs(step), initial=0.0))
+            # the same arithmetic as delta - (delta (1 + alpha p) - target)/(1 + n alpha p),
+            # p = delta^(n - 1), in place: few temporaries per step on a few hundred points
+            power = np.sqrt(delta) if n == 1.5 else delta.copy()     # delta^(n - 1)
+            slope = power * n_alpha
+            slope += 1.0                                              # h'
+            step = power
+            step *= alpha
+            step += 1.0
+            step *= delta
+            step -= target
+            step /= slope
+            delta -= step
+            np.maximum(delta, 0.0, out=delta)
+            largest = max(float(step.max(initial=0.0)), -float(step.min(initial=0.0)))
             if largest <= tolerance:
                 break
             if largest <= 1e7 * tolerance:      # near enough for the prediction to pass
@@ -519,6 +529,22 @@ class _Problem:
             J[rows] = self._difference_rows(values, rows)
         return J
 
+    def smooth_columns(self, values):
+        """The Jacobian of :meth:`residual` as one 1-D array per parameter (the columns of
+        :meth:`jacobian`), for the smooth equilibrium residual (not ``explicit``, no
+        fold): from the memoised evaluation at ``values`` (the point whose residual was
+        just computed, so no equilibrium is solved again), one weight array
+        1/(sigma_d (k_c + dF/d delta)) shared by every column, and no 2-D stacking."""
+        _, stiffness, columns, _, _ = self.evaluate(values)
+        weight = np.maximum(stiffness + self.k, 1e-9 * self.k)
+        weight *= self.noise
+        np.reciprocal(weight, out=weight)
+        out = [columns[:, j] * weight for j in range(columns.shape[1])]
+        for column in out:
+            np.negative(column, out=column)
+        out.append(stiffness * weight)
+        return out
+
     def _difference_rows(self, values, rows):
         base = self.residual(values)[rows]
         out = np.empty((int(rows.sum()), len(values)))
@@ -548,6 +574,11 @@ class _Problem:
         return force
 
     def subset(self, keep):
+        """The problem on the points ``keep``; the law's last equilibrium, when it was
+        solved on these points, is carried over as the Newton start of the subset's."""
+        last = getattr(self.law, "_last", None)
+        if last is not None and len(last) == len(self.z):
+            self.law._last = last[keep]
         return _Problem(self.law, self.z[keep], self.d[keep], self.k, self.noise)
 
 
@@ -695,17 +726,53 @@ class _NormalEquations:
 
     @classmethod
     def at(cls, problem, scaling, point, dof):
-        J = problem.jacobian(point.values)[:, scaling.varied] * scaling.derivative(point.x)
-        JtJ = J.T @ J
+        if problem.explicit or problem.law.adhesive:
+            J = problem.jacobian(point.values)[:, scaling.varied] * scaling.derivative(point.x)
+            JtJ, Jtr = J.T @ J, point.r @ J
+        else:
+            # fused: the Gram matrix of the columns by dot products, scaled by dSI/dx
+            # afterwards (no Jacobian matrix is built on the way)
+            columns = problem.smooth_columns(point.values)
+            chosen = [columns[i] for i in scaling.varied.tolist()]
+            scale = scaling.derivative(point.x).tolist()
+            if len(chosen) == 2:
+                return cls._two(chosen, scale, point, dof)
+            n = len(chosen)
+            JtJ = np.empty((n, n))
+            for a in range(n):
+                for b in range(a, n):
+                    JtJ[a, b] = JtJ[b, a] = float(chosen[a] @ chosen[b]) * scale[a] * scale[b]
+            Jtr = np.array([float(point.r @ c) * f for c, f in zip(chosen, scale)])
         norms = np.sqrt(np.diag(JtJ))
         if not (np.all(np.isfinite(norms)) and np.all(norms > 0)):
             return None
         self = cls()
-        self.norms, self.AtA, self.Atr = norms, JtJ / np.outer(norms, norms), (point.r @ J) / norms
+        self.norms, self.AtA, self.Atr = norms, JtJ / np.outer(norms, norms), Jtr / norms
         inverse_diagonal = _inverse_diagonal(self.AtA)
         if inverse_diagonal is None:
             return None
         self.spread = np.sqrt(inverse_diagonal * max(point.chi2 / dof, 1e-300))
+        return self
+
+
+    @classmethod
+    def _two(cls, columns, scale, point, dof):
+        """Two varied parameters (the power laws' E* and z0): the 2 x 2 system in floats."""
+        (c0, c1), (f0, f1), r = columns, scale, point.r
+        n0 = math.sqrt(float(c0 @ c0)) * abs(f0)
+        n1 = math.sqrt(float(c1 @ c1)) * abs(f1)
+        if not (0.0 < n0 < math.inf and 0.0 < n1 < math.inf):
+            return None
+        m01 = float(c0 @ c1) * (f0 * f1) / (n0 * n1)
+        det = 1.0 - m01 * m01
+        if not det != 0.0:
+            return None
+        self = cls()
+        self.norms = np.array([n0, n1])
+        self.AtA = np.array([[1.0, m01], [m01, 1.0]])
+        self.Atr = np.array([float(r @ c0) * f0 / n0, float(r @ c1) * f1 / n1])
+        spread = math.sqrt(max(point.chi2 / dof, 1e-300) / det)
+        self.spread = np.array([spread, spread])
         return self
 
 
@@ -1083,6 +1150,8 @@ def _problem(seen, law, index, model, contact_z):
                        np.asarray(prepared.deflection)[index],
                        float(prepared.spring_constant), _noise(prepared))
     _check_contact_points(problem, z0, model, prepared.name, prepared.source)
+    if model in ADHESIVE:
+        _check_contact_curved(problem, z0, model, prepared.source)
     if isinstance(law, _UnitBranchLaw) and prepared.name == "retract":
         problem, index = _trim_before_jump(problem, index, law, z0, seen["pull_off"],
                                            prepared.source, model)
@@ -1709,6 +1778,51 @@ def _check_modulus_determined(params, problem, model, source):
                    f"force {force:.3g} N comes with an indentation of only {depth:.3g} m "
                    f"(deflection noise {problem.noise:.2g} m); the sample is too stiff for "
                    f"this lever, or {model} does not describe the curve", source=source)
+
+
+def _check_contact_curved(problem, z0, model, source):
+    """FitError, before an adhesive fit, when the contact branch is a straight line in z.
+
+    An elastic contact bends d(z): the lever's share of the load falls as the contact
+    stiffens.  On a sample far stiffer than the lever the deflection follows the piezo
+    along a straight line (slope 1, or off 1 by the sensitivity's error, a linear
+    "indentation" no contact law has), the indentation beyond that line is lost in the
+    deflection noise, and the adhesive solvers wander without converging.  Criterion:
+    the r.m.s. residual of a straight line d = a + b z through the fit window is within
+    1.5 deflection-noise sigmas and its bend (the quadratic term orthogonal to the line)
+    is within 5 of its noise stderr.
+    """
+    z, d = problem.z, problem.d
+    if len(z) < MIN_CONTACT_POINTS:
+        return
+    zc = z - float(np.mean(z))
+    szz = float(zc @ zc)
+    if not szz > 0:
+        return
+    slope = float(zc @ d) / szz
+    residual = d - float(np.mean(d)) - slope * zc
+    rms = math.sqrt(float(residual @ residual) / max(len(z) - 2, 1))
+    # the bend: the quadratic term, orthogonal to the line, in units of its noise stderr
+    q = zc * zc
+    q -= float(np.mean(q))
+    q -= (float(q @ zc) / szz) * zc
+    qq = float(q @ q)
+    bend = abs(float(q @ residual)) / math.sqrt(qq) / problem.noise if qq > 0 else 0.0
+    if rms > 1.5 * problem.noise or bend > 5.0:
+        return
+    force = problem.k * d
+    top = int(np.argmax(force))
+    depth = float(z[top] - z0 - d[top])
+    linear = (1.0 - slope) * float(z[top] - z0)
+    raise FitError(
+        f"the curve does not determine E_star for {model}: its contact branch is a straight "
+        f"line in z within the deflection noise (slope {slope:.4f}, r.m.s. residual "
+        f"{rms:.2g} m against noise {problem.noise:.2g} m over {len(z)} points), so at the "
+        f"largest force {force[top]:.3g} N the indentation beyond that line is within the "
+        f"deflection noise; the sample is too stiff for this lever (the apparent indentation "
+        f"{depth:.3g} m, {linear:.3g} m of it linear, is what a sensitivity "
+        f"{100 * (1.0 - slope):+.1f} % off gives on a rigid sample; calibrate on it instead)",
+        source=source)
 
 
 def _check_contact_inside(params, problem, warnings):
