@@ -465,7 +465,18 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version",
                         version=f"afmid {__import__('afmid').__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="SUBCOMMAND")
+    # `afmid --help` lists the subcommands in the order they are added here
+    _add_inspect_parser(sub)
+    _add_force_parser(sub)
+    _add_frf_parser(sub)
+    _add_thermal_parser(sub)
+    _add_calibrate_parser(sub)
+    _add_demo_parser(sub)
+    _add_creep_parser(sub)
+    return parser
 
+
+def _add_inspect_parser(sub) -> None:
     inspect = sub.add_parser("inspect", help="show what afmid reads from files",
                              description="Print, per file, the detected kind, the columns "
                              "mapped to quantities and units, points, segments, metadata "
@@ -481,6 +492,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output(inspect, required=False)
     inspect.set_defaults(run=_cmd_inspect)
 
+
+def _add_force_parser(sub) -> None:
     force = sub.add_parser("force", help="fit contact mechanics to force curves",
                            description="Fit a contact model (and, with --setpoint, the "
                            "contact stiffness) to every curve in the files or maps; writes "
@@ -507,6 +520,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output(force, required=True)
     force.set_defaults(run=_cmd_force)
 
+
+def _add_frf_parser(sub) -> None:
     frf = sub.add_parser("frf", help="identify modes, zeros and delay from frequency responses",
                          description="Fit a modal model (poles, zeros, DC gain, delay) to each "
                          "FRF file (or time record t,u,y, estimated first); writes per file "
@@ -522,6 +537,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output(frf, required=True)
     frf.set_defaults(run=_cmd_frf)
 
+
+def _add_thermal_parser(sub) -> None:
     thermal = sub.add_parser("thermal", help="spring constant from a thermal-noise spectrum",
                              description="Fit mode 1 of each thermal spectrum (SHO plus white "
                              "floor, Whittle maximum likelihood) and report k_c = factor "
@@ -548,6 +565,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output(thermal, required=True)
     thermal.set_defaults(run=_cmd_thermal)
 
+
+def _add_calibrate_parser(sub) -> None:
     calibrate_cmd = sub.add_parser(
         "calibrate", help="calibrate a cantilever/sample pair end to end, with a report",
         description="InvOLS from the reference curve, k_c from the thermal tune, k_s and the "
@@ -574,6 +593,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output(calibrate_cmd, required=True)
     calibrate_cmd.set_defaults(run=_cmd_calibrate)
 
+
+def _add_demo_parser(sub) -> None:
     demo = sub.add_parser("demo", help="run calibrate on the bundled datasets",
                           description="Calibrate the bundled simulated cantilever/sample pair "
                           "(datasets/sim) into ./afmid-demo/ and print where the report is.")
@@ -582,6 +603,8 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--overwrite", action="store_true", help="replace an earlier demo")
     demo.set_defaults(run=_cmd_demo)
 
+
+def _add_creep_parser(sub) -> None:
     creep = sub.add_parser("creep", help="identify scanner creep and its compensation filter",
                            description="Fit one creep law to the step records in the files "
                            "(jointly), and write the model (JSON, loadable with afmid.load), "
@@ -599,7 +622,6 @@ def build_parser() -> argparse.ArgumentParser:
     creep.add_argument("--method", default="tustin", choices=["tustin", "zoh"])
     _add_output(creep, required=True)
     creep.set_defaults(run=_cmd_creep)
-    return parser
 
 
 def _delay_argument(text):

@@ -35,6 +35,7 @@ from __future__ import annotations
 import math
 import re
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -551,34 +552,95 @@ def calibrate_thermal(spectrum_or_trace, *, temperature=None, invols=None, facto
     warnings = list(spectrum.notes)
     temperature, temperature_origin = _resolve_temperature(temperature, spectrum.meta, source)
     factor, lever = _resolve_factor(factor, lever, source)
-    if n_averages is not None:
-        if not (np.isfinite(n_averages) and n_averages > 0):
-            raise DataError(f"n_averages must be positive, got {n_averages!r}", source=source)
-        if spectrum.n_origin == "welch":
-            warnings.append(f"n_averages={n_averages:g} given overrides the Welch estimate "
-                            f"{spectrum.n_averages:.3g}")
-        spectrum.n_averages, spectrum.n_origin = float(n_averages), "argument"
-    c = 2.0 * factor * BOLTZMANN * temperature / np.pi
-    freq, psd = spectrum.freq, spectrum.psd
-    n_guess = spectrum.n_averages or 1.0
+    _apply_n_averages(spectrum, n_averages, warnings)
+    c = 2.0 * factor * BOLTZMANN * temperature / np.pi    # the DC level A = c/(k f0 Q)
+    fit = _fit_mode1(spectrum, band, c)
+    _check_resolved(fit, spectrum.n_averages, source)
+    u = fit.S / fit.M - 1.0
+    _estimate_n_averages(spectrum, u, warnings)
+    uncertainty = _uncertainties(fit.G, u, spectrum.n_averages, spectrum.correlation,
+                                 warnings)
+    params, fisher_stderr = _parameters(fit.theta, uncertainty, warnings)
+    resolution = float(np.median(np.diff(fit.f)))
+    warnings += _diagnostics(fit.theta, resolution)
+    return _build_result(spectrum, fit, uncertainty, params, u, resolution,
+                         warnings=warnings, temperature=temperature,
+                         temperature_origin=temperature_origin, factor=factor,
+                         lever=lever, fisher_stderr=fisher_stderr)
 
+
+# --------------------------------------------------------------------------- steps
+
+class _BandFit(NamedTuple):
+    """The Whittle fit of mode 1 in its final band [lo, hi] (f, S: the bins there)."""
+    lo: float
+    hi: float
+    band_origin: str
+    f: np.ndarray
+    S: np.ndarray
+    theta: np.ndarray
+    value: float
+    M: np.ndarray
+    G: np.ndarray
+
+
+class _Uncertainty(NamedTuple):
+    """Covariances in the internal parameters: ``cov`` is used for the stderr,
+    ``fisher_cov`` is the model's own (reported alongside when the scatter widened
+    ``cov``)."""
+    cov: np.ndarray | None
+    fisher_cov: np.ndarray | None
+    basis: str
+    dispersion: float
+    rho_data: np.ndarray
+
+
+def _physical(theta):
+    """f0, Q, k and floor (SI) from the internal (ln f0, ln Q, ln k, floor)."""
+    f0, Q, k = np.exp(theta[:3])
+    return f0, Q, k, float(theta[3])
+
+
+def _apply_n_averages(spectrum, n_averages, warnings):
+    """Let a given n_averages override the spectrum's (and say so when it replaces
+    the Welch estimate)."""
+    if n_averages is None:
+        return
+    if not (np.isfinite(n_averages) and n_averages > 0):
+        raise DataError(f"n_averages must be positive, got {n_averages!r}",
+                        source=spectrum.source)
+    if spectrum.n_origin == "welch":
+        warnings.append(f"n_averages={n_averages:g} given overrides the Welch estimate "
+                        f"{spectrum.n_averages:.3g}")
+    spectrum.n_averages, spectrum.n_origin = float(n_averages), "argument"
+
+
+def _fit_mode1(spectrum, band, c):
+    """Choose the band (given, or automatic around the first mode) and fit in it."""
+    freq, psd, source = spectrum.freq, spectrum.psd, spectrum.source
+    n_guess = spectrum.n_averages or 1.0
     if band is None:
         peak = _find_peak(freq, psd, n_guess)
         Q0 = max(peak["f0"] / peak["fwhm"], 0.7)
         lo, hi = _auto_band(freq, peak["f0"], Q0, peak["one_over_f"])
-        band_origin = "automatic"
-    else:
-        lo, hi = _check_band(band, freq, source)
-        inside = (freq >= lo) & (freq <= hi)
-        if inside.sum() < MIN_BINS:
-            raise DataError(f"the band {lo:g}-{hi:g} Hz holds {int(inside.sum())} bins; at "
-                            f"least {MIN_BINS} are needed", source=source)
-        peak = _band_peak(freq[inside], psd[inside], n_guess, source, (lo, hi))
-        Q0 = max(peak["f0"] / peak["fwhm"], 0.7)
-        band_origin = "given"
+        return _fit_in_band(freq, psd, (lo, hi), peak, Q0, c, refine=True, source=source)
+    lo, hi = _check_band(band, freq, source)
+    inside = (freq >= lo) & (freq <= hi)
+    if inside.sum() < MIN_BINS:
+        raise DataError(f"the band {lo:g}-{hi:g} Hz holds {int(inside.sum())} bins; at "
+                        f"least {MIN_BINS} are needed", source=source)
+    peak = _band_peak(freq[inside], psd[inside], n_guess, source, (lo, hi))
+    Q0 = max(peak["f0"] / peak["fwhm"], 0.7)
+    return _fit_in_band(freq, psd, (lo, hi), peak, Q0, c, refine=False, source=source)
 
+
+def _fit_in_band(freq, psd, band, peak, Q0, c, *, refine, source):
+    """Whittle fit in ``band``.  With ``refine`` (an automatic band, centred on the
+    rough peak) refit up to twice on the band of the fitted f0 and Q, until it
+    stops moving."""
+    lo, hi = band
     theta = None
-    for attempt in range(3 if band is None else 1):
+    for attempt in range(3 if refine else 1):
         inside = (freq >= lo) & (freq <= hi)
         f, S = freq[inside], psd[inside]
         if len(f) < MIN_BINS:
@@ -593,120 +655,151 @@ def calibrate_thermal(spectrum_or_trace, *, temperature=None, invols=None, facto
             raise FitError(f"no resonance resolved in the band {lo:.5g}-{hi:.5g} Hz "
                            f"({exc.reason}); pass band=(lo, hi) around the first mode or "
                            "check the spectrum", source=source) from None
-        f0, Q = np.exp(theta[:2])
-        if band is None:
+        if refine:
+            f0, Q = np.exp(theta[:2])
             new = _auto_band(freq, f0, Q, peak["one_over_f"])
             if np.allclose(new, (lo, hi), rtol=1e-3) or attempt == 2:
                 break
-            lo, hi = new      # refit on the band of the fitted f0 and Q
-    inside = (freq >= lo) & (freq <= hi)
-    f, S = freq[inside], psd[inside]
-    f0, Q, k = np.exp(theta[:3])
-    floor = float(theta[3])
-    relative = _relative_k_error(G, spectrum.n_averages, S, M)
+            lo, hi = new
+    return _BandFit(lo, hi, "automatic" if refine else "given", f, S, theta, value, M, G)
+
+
+def _check_resolved(fit, n_averages, source):
+    """FitError unless the fit pins k down and its f0 lies inside the band: else the
+    'resonance' is noise or the band misses the peak."""
+    f0, Q, _, _ = _physical(fit.theta)
+    relative = _relative_k_error(fit.G, n_averages, fit.S, fit.M)
     if relative > 0.5:
         raise FitError(f"no resonance resolved: the best SHO ({f0:.4g} Hz, Q {Q:.3g}) "
                        f"leaves k uncertain by {100 * relative:.0f} %; pass band=(lo, hi) "
                        "around the first mode or check the spectrum", source=source)
-    if not lo < f0 < hi:
+    if not fit.lo < f0 < fit.hi:
         raise FitError(f"the fitted resonance {f0:.5g} Hz lies outside the band "
-                       f"{lo:.5g}-{hi:.5g} Hz: no peak in the band", source=source)
+                       f"{fit.lo:.5g}-{fit.hi:.5g} Hz: no peak in the band", source=source)
 
-    # ---------------------------------------------------------------- uncertainties
-    u = S / M - 1.0
-    n_bins = len(f)
-    if spectrum.n_averages is None:
-        n_est = 1.0 / float(np.mean(u ** 2) * n_bins / (n_bins - 4))
-        spectrum.n_averages = float(max(1, round(n_est))) if n_est > 0.75 else n_est
-        spectrum.n_origin = "estimated"
-        warnings.append(f"the number of averages is not stated: {spectrum.n_averages:g} "
-                        f"assumed from the scatter of the bins about the fit "
-                        f"(1/Var(S/M) = {n_est:.3g}); pass n_averages= if known")
-    n = spectrum.n_averages
-    rho_model = spectrum.correlation
-    cov_int = _covariance(G, 1.0 / n, rho_model)
+
+def _estimate_n_averages(spectrum, u, warnings):
+    """When nothing states the number of averages, take it from the scatter of the
+    bin ratios u = S/M - 1 about the fit (Var u = 1/n), rounded once it is >= 1."""
+    if spectrum.n_averages is not None:
+        return
+    n_bins = len(u)
+    n_est = 1.0 / float(np.mean(u ** 2) * n_bins / (n_bins - 4))
+    spectrum.n_averages = float(max(1, round(n_est))) if n_est > 0.75 else n_est
+    spectrum.n_origin = "estimated"
+    warnings.append(f"the number of averages is not stated: {spectrum.n_averages:g} "
+                    f"assumed from the scatter of the bins about the fit "
+                    f"(1/Var(S/M) = {n_est:.3g}); pass n_averages= if known")
+
+
+def _uncertainties(G, u, n, rho_model, warnings):
+    """The Fisher covariance for n averages and the window's bin correlation, widened
+    to the measured scatter and correlation when the data do not follow the assumed
+    chi-square statistics (more scatter than n implies, or unexpected correlation)."""
+    n_bins = len(u)
+    fisher_cov = _covariance(G, 1.0 / n, rho_model)
     dispersion = float(n * np.mean(u ** 2) * n_bins / (n_bins - 4))
     rho_data = _empirical_correlation(u)
-    stderr_basis = ("inverse Fisher information of the Whittle likelihood, "
-                    f"{n:.4g} averages, independent bins" if not len(rho_model) else
-                    "Whittle Fisher information in sandwich form for the window's bin "
-                    f"correlation ({', '.join(f'{r:.3f}' for r in rho_model)}), "
-                    f"{n:.4g} equivalent averages")
-    fisher_cov = cov_int
+    cov, basis = fisher_cov, _fisher_basis(n, rho_model)
     tolerance = 3.0 * np.sqrt((2.0 + 6.0 / n) / n_bins)
     expected = np.zeros(len(rho_data))
     expected[:min(len(rho_model), len(rho_data))] = rho_model[:len(rho_data)]
     correlated = bool(len(rho_data)) and np.any(np.abs(rho_data - expected)
                                                 > 3.0 / np.sqrt(n_bins))
     if dispersion > 1.0 + tolerance or correlated:
-        rho_use = rho_data if correlated else rho_model
-        empirical = _covariance(G, dispersion / n, rho_use)
-        if empirical is not None and cov_int is not None:
-            widen = np.sqrt(np.diag(empirical)[2] / np.diag(cov_int)[2])
-            if widen > 1.0:
-                cov_int = empirical
-                stderr_basis = ("sandwich covariance with the scatter and bin correlation "
-                                "measured about the fit (the data do not follow the assumed "
-                                "chi-square statistics)")
-                warnings.append(
-                    f"the bins scatter {dispersion:.3g}x the variance that {n:g} averages "
-                    f"imply" + (f", and neighbouring bins are correlated (lag-1 "
-                                f"{rho_data[0]:.2f})" if correlated else "") +
-                    f": the model misfits or the averages/window are not as assumed; the "
-                    f"stderr use the measured scatter (k stderr x{widen:.2f})")
+        empirical = _covariance(G, dispersion / n, rho_data if correlated else rho_model)
+        if empirical is not None and fisher_cov is not None:
+            widen = np.sqrt(np.diag(empirical)[2] / np.diag(fisher_cov)[2])
+            if widen > 1.0:    # only ever widen: a lucky draw does not shrink the stderr
+                cov = empirical
+                basis = ("sandwich covariance with the scatter and bin correlation "
+                         "measured about the fit (the data do not follow the assumed "
+                         "chi-square statistics)")
+                warnings.append(_scatter_warning(dispersion, n, correlated, rho_data, widen))
     elif dispersion < 1.0 - tolerance:
         warnings.append(f"the bins scatter only {dispersion:.3g}x the variance that {n:g} "
                         "averages imply: more averages (or a smoothed spectrum) than "
                         "assumed; the stderr may be too large")
+    return _Uncertainty(cov, fisher_cov, basis, dispersion, rho_data)
 
-    jac = np.array([f0, Q, k, 1.0])
-    cov_si = None if cov_int is None else cov_int * np.outer(jac, jac)
-    fisher_si = None if fisher_cov is None else fisher_cov * np.outer(jac, jac)
+
+def _fisher_basis(n, rho_model):
+    if not len(rho_model):
+        return ("inverse Fisher information of the Whittle likelihood, "
+                f"{n:.4g} averages, independent bins")
+    return ("Whittle Fisher information in sandwich form for the window's bin "
+            f"correlation ({', '.join(f'{r:.3f}' for r in rho_model)}), "
+            f"{n:.4g} equivalent averages")
+
+
+def _scatter_warning(dispersion, n, correlated, rho_data, widen):
+    return (f"the bins scatter {dispersion:.3g}x the variance that {n:g} averages "
+            f"imply" + (f", and neighbouring bins are correlated (lag-1 "
+                        f"{rho_data[0]:.2f})" if correlated else "") +
+            f": the model misfits or the averages/window are not as assumed; the "
+            f"stderr use the measured scatter (k stderr x{widen:.2f})")
+
+
+def _parameters(theta, uncertainty, warnings):
+    """The SI parameters with their stderr, and the Fisher stderr alone."""
+    f0, Q, k, floor = _physical(theta)
+    jac = np.array([f0, Q, k, 1.0])     # d(SI)/d(internal): ln f0, ln Q, ln k, floor
+    cov_si = None if uncertainty.cov is None else uncertainty.cov * np.outer(jac, jac)
+    fisher_si = (None if uncertainty.fisher_cov is None
+                 else uncertainty.fisher_cov * np.outer(jac, jac))
     specs = [ParameterSpec("f0", f0, "Hz", min=0.0), ParameterSpec("Q", Q, "", min=0.0),
              ParameterSpec("spring_constant", k, "N/m", min=0.0),
              ParameterSpec("floor", floor, "m^2/Hz")]
     param_warnings = []
     params = build_parameters(specs, [f0, Q, k, floor], cov_si, warnings=param_warnings)
     warnings += param_warnings
+    return params, _fisher_stderr(fisher_si)
 
-    # ---------------------------------------------------------------- diagnostics
-    resolution = float(np.median(np.diff(f)))
+
+def _diagnostics(theta, resolution):
+    """Warnings about a fit that converged but may still mislead."""
+    f0, Q, _, floor = _physical(theta)
+    out = []
     if resolution > f0 / (5.0 * Q):
-        warnings.append(f"the resolution {resolution:.3g} Hz is coarser than f0/(5Q) = "
-                        f"{f0 / (5 * Q):.3g} Hz: the bins average over the peak, which biases "
-                        "Q and k (physics.md section 6); use a finer spectrum")
+        out.append(f"the resolution {resolution:.3g} Hz is coarser than f0/(5Q) = "
+                   f"{f0 / (5 * Q):.3g} Hz: the bins average over the peak, which biases "
+                   "Q and k (physics.md section 6); use a finer spectrum")
     if Q < LOW_Q_WARNING:
-        warnings.append(f"Q = {Q:.3g} < {LOW_Q_WARNING:g} (liquid?): the simple harmonic "
-                        "oscillator is a poor model of a lever in a viscous fluid (its damping "
-                        "and added mass depend on frequency), so k may be off by 10-30 %; "
-                        "prefer a hydrodynamic (Sader) model or a reference lever")
+        out.append(f"Q = {Q:.3g} < {LOW_Q_WARNING:g} (liquid?): the simple harmonic "
+                   "oscillator is a poor model of a lever in a viscous fluid (its damping "
+                   "and added mass depend on frequency), so k may be off by 10-30 %; "
+                   "prefer a hydrodynamic (Sader) model or a reference lever")
     if floor < 0:
-        warnings.append(f"the fitted floor is negative ({floor:.3g} m^2/Hz): the band holds "
-                        "too little of the white background to fix it")
-    vendor = _vendor_values(spectrum.meta)
-    record = n / resolution
+        out.append(f"the fitted floor is negative ({floor:.3g} m^2/Hz): the band holds "
+                   "too little of the white background to fix it")
+    return out
+
+
+def _build_result(spectrum, fit, uncertainty, params, u, resolution, *, warnings,
+                  temperature, temperature_origin, factor, lever, fisher_stderr):
+    n, n_bins = spectrum.n_averages, len(fit.f)
+    f0, Q, _, _ = _physical(fit.theta)
+    record = n / resolution     # T_record = n/df: the precision limit (docs/thermal.md)
     floor_relative = float(np.sqrt(Q / (np.pi * f0 * record)))
-    estimation = spectrum.estimation
-    model_full_band = (f, S, M)
-    result = ThermalCalibration(
+    return ThermalCalibration(
         params, units={"f0": "Hz", "Q": "", "spring_constant": "N/m", "floor": "m^2/Hz"},
         residual=np.sqrt(n) * u, n_points=n_bins, n_varys=4,
         chi_square=float(n * np.sum(u ** 2)), chi_square_unit="",
         residual_unit="sqrt(n) (S/M - 1)", warnings=warnings,
-        data_range={"band_hz": [float(lo), float(hi)], "bins": n_bins,
-                    "band_origin": band_origin},
+        data_range={"band_hz": [float(fit.lo), float(fit.hi)], "bins": n_bins,
+                    "band_origin": fit.band_origin},
         method="Whittle maximum likelihood (Gamma-distributed bins)",
-        message=f"Whittle -log L / n = {value:.8g}", source=source,
+        message=f"Whittle -log L / n = {fit.value:.8g}", source=spectrum.source,
         temperature=temperature, temperature_origin=temperature_origin,
         invols=spectrum.invols, invols_origin=spectrum.invols_origin, factor=factor,
         lever=lever, n_averages=n, n_averages_origin=spectrum.n_origin,
-        input_unit=spectrum.input_unit, estimation=estimation, vendor=vendor,
-        stderr_basis=stderr_basis, dispersion=dispersion,
-        bin_correlation=[float(r) for r in rho_data[:5]],
-        fisher_stderr=_fisher_stderr(fisher_si),
-        precision_floor=floor_relative, freq=model_full_band[0], psd=model_full_band[1],
-        context=_log_groups(freq, psd, n, per_decade=60))
-    return result
+        input_unit=spectrum.input_unit, estimation=spectrum.estimation,
+        vendor=_vendor_values(spectrum.meta), stderr_basis=uncertainty.basis,
+        dispersion=uncertainty.dispersion,
+        bin_correlation=[float(r) for r in uncertainty.rho_data[:5]],
+        fisher_stderr=fisher_stderr, precision_floor=floor_relative,
+        freq=fit.f, psd=fit.S, context=_log_groups(spectrum.freq, spectrum.psd, n,
+                                                    per_decade=60))
 
 
 def _relative_k_error(G, n, S, M):
