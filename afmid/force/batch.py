@@ -365,6 +365,248 @@ def _read_previous(path):
     return list(table.columns), rows
 
 
+# --------------------------------------------------------------------------- the batch
+
+def _normalised_inputs(curves_or_paths, model, *, tip_radius, poisson, half_angle, setpoint,
+                       calibration):
+    """(items, fit options, calibration) of :func:`fit_many`'s arguments; an unknown model
+    is refused here, before anything is read."""
+    from ..data import ForceCurve
+    from .fit import DEFAULT_SEGMENT as MODELS
+
+    if model not in MODELS:
+        raise DataError(f"unknown contact model {model!r}; choose one of {', '.join(MODELS)}")
+    items = [curves_or_paths] if isinstance(curves_or_paths, (str, os.PathLike, ForceCurve)) \
+        else list(curves_or_paths)
+    opts = {"model": model, "tip_radius": tip_radius, "poisson": poisson,
+            "half_angle": half_angle, "setpoint": setpoint}
+    return items, opts, calibration
+
+
+def _previous_results(results_path, resume):
+    """(header, rows) already in ``results_path`` (resume), ([], []) for a new batch."""
+    if results_path is not None and Path(results_path).exists():
+        if not resume:
+            raise DataError("the results file exists; pass resume=True to continue it or "
+                            "choose another results_path", source=results_path)
+        return _read_previous(results_path)
+    return [], []
+
+
+def _split_inputs(items, done):
+    """(order, curve units, paths): each file's input position (for the final sort), the
+    in-memory curves still to fit as (file, index, curve), and the paths still to scan
+    (a file that could not be read before counts as done)."""
+    from ..data import ForceCurve
+
+    failed_files = {f for f, c in done if c is None}
+    order = {}
+    curve_units, paths = [], []
+    for position, item in enumerate(items):
+        if isinstance(item, ForceCurve):
+            file = str(item.meta.get("source") or item.source or "<curve>")
+            index = item.meta.get("curve_index")
+            index = position if index is None else int(index)
+            order.setdefault(file, position)
+            if (file, index) not in done:
+                curve_units.append((file, index, item))
+        else:
+            file = str(item)
+            order.setdefault(file, position)
+            if file not in failed_files:
+                paths.append(file)
+    return order, curve_units, paths
+
+
+class _Batch:
+    """One run of :func:`fit_many`: tasks submitted to the runner, rows streamed to the
+    sink as they finish.  Files are scanned first (how many curves each holds, read in
+    the workers, never here), then fitted in chunks of curve indices."""
+
+    def __init__(self, runner, sink, opts, calibration, done, progress, total):
+        self.runner, self.sink, self.opts, self.calibration = runner, sink, opts, calibration
+        self.done, self.progress, self.total = done, progress, total
+        self.new_rows, self.futures = [], set()
+        self.keys = {}   # future -> (the (file, curve) pairs it fits, its one-curve parts)
+        self.todo = []   # (path, curve indices still to fit) found by the scans
+
+    def run(self, curve_units, paths):
+        self.workers = self.runner.n_workers
+        self.stacked = _stacked(self.opts)
+        scans = self._submit_scans(list(dict.fromkeys(paths)))
+        self._submit_curves(curve_units)
+        self._collect_scans(scans)
+        if self.stacked:
+            self._submit_file_groups()
+        else:
+            self._submit_file_chunks()
+        self._collect_fits()
+
+    def record(self, rows):
+        for row in rows:
+            self.sink.write(row)
+            self.new_rows.append(row)
+            if self.progress is not None:
+                self.progress(len(self.new_rows), self.total)
+
+    def chunk_size(self, count):
+        """Curves per task: a few tasks per worker for balance; the stacked fits gain
+        from up to _CHUNK curves at once (on one worker: _CHUNK)."""
+        if not self.stacked:
+            return max(1, min(32, math.ceil(count / (4 * self.workers))))
+        if self.workers == 1:
+            return _CHUNK
+        return max(1, min(_CHUNK, math.ceil(count / (2 * self.workers))))
+
+    def submit(self, fn, pairs, *args, parts=None):
+        """``parts``: the same work as one-unit tasks, run instead when a task of several
+        units cannot travel or fails as a whole (a lost worker...), so that only the unit
+        at fault becomes an error row, as with one task per unit."""
+        try:
+            future = self.runner.submit(fn, *args)
+        except Exception as exc:   # noqa: BLE001 - e.g. an object that cannot travel
+            if parts:
+                for part in parts:
+                    self.submit(*part)
+                return
+            self.record([_error_row(f, i, exc) for f, i in pairs])
+            return
+        self.keys[future] = (pairs, parts)
+        self.futures.add(future)
+
+    def collect(self, future):
+        pairs, parts = self.keys.pop(future)
+        try:
+            return future.result()
+        except Exception as exc:   # noqa: BLE001 - a worker lost, a pickling error...
+            if parts:
+                for part in parts:
+                    self.submit(*part)
+                return []
+            return [_error_row(f, i, exc) for f, i in pairs]
+
+    def _submit_scans(self, unique):
+        """{future: its paths}: a long list of files is scanned a group of files per task
+        when stacked, the one-curve files then fitted right there."""
+        if not self.stacked:
+            return {self.runner.submit(_scan_task, p, self.calibration): [p] for p in unique}
+        group = self.chunk_size(len(unique))
+        scans = {}
+        for i in range(0, len(unique), group):
+            part = unique[i:i + group]
+            mine = set(part)
+            scans[self.runner.submit(_scan_fit, part, self.calibration, self.opts,
+                                     [pair for pair in self.done if pair[0] in mine])] = part
+        return scans
+
+    def _submit_curves(self, curve_units):
+        """The in-memory curves, packed to travel, in chunks of :meth:`chunk_size`."""
+        size = self.chunk_size(len(curve_units))
+        for start in range(0, len(curve_units), size):
+            chunk = curve_units[start:start + size]
+            singles = [(_curve_task, [(f, i)], f, i, _pack(c), self.opts) for f, i, c in chunk]
+            if len(chunk) == 1:
+                self.submit(*singles[0])
+            else:
+                self.submit(_curves_task, [(f, i) for f, i, _ in chunk],
+                            [(f, i, packed) for (_, _, f, i, packed, _) in singles],
+                            self.opts, parts=singles)
+
+    def _collect_scans(self, scans):
+        """Wait for every scan; a group lost as a whole is scanned again file by file."""
+        while scans:
+            rescan = []
+            for future in self.runner.as_completed(list(scans)):
+                group_paths = scans.pop(future)
+                try:
+                    result = future.result()
+                except Exception as exc:   # noqa: BLE001
+                    if len(group_paths) > 1:    # a group lost as a whole: file by file
+                        rescan += group_paths
+                        continue
+                    error = _error_row(group_paths[0], None, exc)["error"]
+                    result = ([(None, error, False)], []) if self.stacked else (None, error)
+                found, rows = result if self.stacked else ([result], [])
+                self._scanned(group_paths, found, rows)
+            for path in rescan:
+                mine = [pair for pair in self.done if pair[0] == path]
+                scans[self.runner.submit(_scan_fit, [path], self.calibration, self.opts,
+                                         mine)] = [path]
+
+    def _scanned(self, group_paths, found, rows):
+        """Record what a scan found: an error row per unreadable file, the files to fit
+        (``todo``) and the rows of those fitted by the scan itself."""
+        for path, (count, error, *fitted) in zip(group_paths, found):
+            if error is not None:
+                self.total += 1
+                self.record([{"file": path, "curve": None, "converged": False,
+                              "n_warnings": 0, "warnings": "", "error": error}])
+                continue
+            missing = [i for i in range(count) if (path, i) not in self.done]
+            self.total += len(missing)
+            if not (fitted and fitted[0]):
+                self.todo.append((path, missing))
+        self.record(rows)
+
+    def _submit_file_chunks(self):
+        """Per file, chunks of curve indices: a few chunks per worker for balance."""
+        for path, missing in self.todo:
+            size = self.chunk_size(len(missing))
+            for start in range(0, len(missing), size):
+                chunk = missing[start:start + size]
+                self.submit(_path_task, [(path, i) for i in chunk], path, chunk,
+                            self.calibration, self.opts)
+
+    def _submit_file_groups(self):
+        """The stacked fits: chunks of curve indices as above, the chunks of several small
+        files packed into one task of at most :meth:`chunk_size` curves."""
+        size = self.chunk_size(sum(len(m) for _, m in self.todo))
+        groups, count = [], 0
+        for path, missing in self.todo:
+            for start in range(0, len(missing), size):
+                chunk = missing[start:start + size]
+                if count + len(chunk) > size:
+                    self._submit_group(groups)
+                    groups, count = [], 0
+                groups.append((path, chunk))
+                count += len(chunk)
+        self._submit_group(groups)
+
+    def _submit_group(self, groups):
+        if not groups:
+            return
+        pairs = [(p, i) for p, chunk in groups for i in chunk]
+        parts = [(_path_task, [(p, i) for i in chunk], p, chunk, self.calibration, self.opts)
+                 for p, chunk in groups]
+        if len(parts) == 1:
+            self.submit(*parts[0])
+        else:
+            self.submit(_paths_task, pairs, list(groups), self.calibration, self.opts,
+                        parts=parts)
+
+    def _collect_fits(self):
+        while self.futures:
+            for future in self.runner.as_completed(list(self.futures)):
+                self.futures.discard(future)
+                self.record(self.collect(future))
+
+
+def _results_table(rows, order):
+    """The DataFrame of every row, ordered by input then curve index."""
+    import pandas as pd
+
+    table = pd.DataFrame(rows)
+    if table.empty:
+        return table
+    table["curve"] = table["curve"].astype("Int64")
+    table["_order"] = table["file"].map(order).fillna(len(order))
+    table = table.sort_values(["_order", "curve"], kind="stable", na_position="first")
+    table = table.drop(columns="_order").reset_index(drop=True)
+    for key in ("warnings", "error"):
+        table[key] = table[key].fillna("").astype(str)
+    return table
+
+
 # --------------------------------------------------------------------------- API
 
 def fit_many(curves_or_paths, model="hertz", *, tip_radius, poisson=None, half_angle=None,
@@ -398,212 +640,25 @@ def fit_many(curves_or_paths, model="hertz", *, tip_radius, poisson=None, half_a
     (empty for a success; the reason for a curve or file that failed, which then has
     no parameters).
     """
-    import pandas as pd
-
-    from ..data import ForceCurve
-    from .fit import DEFAULT_SEGMENT as MODELS
-
-    if model not in MODELS:
-        raise DataError(f"unknown contact model {model!r}; choose one of {', '.join(MODELS)}")
-    items = [curves_or_paths] if isinstance(curves_or_paths, (str, os.PathLike, ForceCurve)) \
-        else list(curves_or_paths)
-    opts = {"model": model, "tip_radius": tip_radius, "poisson": poisson,
-            "half_angle": half_angle, "setpoint": setpoint}
-    calibration = (spring_constant, invols)
-
-    header, previous = [], []
-    if results_path is not None and Path(results_path).exists():
-        if not resume:
-            raise DataError("the results file exists; pass resume=True to continue it or "
-                            "choose another results_path", source=results_path)
-        header, previous = _read_previous(results_path)
+    items, opts, calibration = _normalised_inputs(
+        curves_or_paths, model, tip_radius=tip_radius, poisson=poisson,
+        half_angle=half_angle, setpoint=setpoint, calibration=(spring_constant, invols))
+    header, previous = _previous_results(results_path, resume)
     done = {(r["file"], r["curve"]) for r in previous}
-    failed_files = {f for f, c in done if c is None}
-
-    order = {}                       # file -> input position, for the final sort
-    curve_units, paths = [], []
-    for position, item in enumerate(items):
-        if isinstance(item, ForceCurve):
-            file = str(item.meta.get("source") or item.source or "<curve>")
-            index = item.meta.get("curve_index")
-            index = position if index is None else int(index)
-            order.setdefault(file, position)
-            if (file, index) not in done:
-                curve_units.append((file, index, item))
-        else:
-            file = str(item)
-            order.setdefault(file, position)
-            if file not in failed_files:
-                paths.append(file)
+    order, curve_units, paths = _split_inputs(items, done)
 
     sink = _Sink(results_path, header, list(previous))
     runner = _Runner(executor)
-    new_rows, futures = [], set()
-    total = len(curve_units)
-
-    def record(rows):
-        for row in rows:
-            sink.write(row)
-            new_rows.append(row)
-            if progress is not None:
-                progress(len(new_rows), total)
-
+    batch = _Batch(runner, sink, opts, calibration, done, progress, len(curve_units))
     try:
-        # 1. how many curves each file holds (read in the workers, never here); a long
-        # list of files is scanned a group of files per task
-        workers = runner.n_workers
-        stacked = _stacked(opts)
-
-        def chunk_size(count):
-            """Curves per task: a few tasks per worker for balance; the stacked fits
-            gain from up to _CHUNK curves at once (on one worker: _CHUNK)."""
-            if not stacked:
-                return max(1, min(32, math.ceil(count / (4 * workers))))
-            if workers == 1:
-                return _CHUNK
-            return max(1, min(_CHUNK, math.ceil(count / (2 * workers))))
-
-        unique = list(dict.fromkeys(paths))
-        if stacked:         # a group of files per task, one-curve files fitted right there
-            group = chunk_size(len(unique))
-            scans = {}
-            for i in range(0, len(unique), group):
-                part = unique[i:i + group]
-                mine = set(part)
-                scans[runner.submit(_scan_fit, part, calibration, opts,
-                                    [pair for pair in done if pair[0] in mine])] = part
-        else:
-            scans = {runner.submit(_scan_task, p, calibration): [p] for p in unique}
-        keys = {}        # future -> (the (file, curve) pairs it fits, its one-curve parts)
-
-        def submit(fn, pairs, *args, parts=None):
-            """``parts``: the same work as one-unit tasks, run instead when a task of
-            several units cannot travel or fails as a whole (a lost worker...), so that
-            only the unit at fault becomes an error row, as with one task per unit."""
-            try:
-                future = runner.submit(fn, *args)
-            except Exception as exc:   # noqa: BLE001 - e.g. an object that cannot travel
-                if parts:
-                    for part in parts:
-                        submit(*part)
-                    return
-                record([_error_row(f, i, exc) for f, i in pairs])
-                return
-            keys[future] = (pairs, parts)
-            futures.add(future)
-
-        def collect(future):
-            pairs, parts = keys.pop(future)
-            try:
-                return future.result()
-            except Exception as exc:   # noqa: BLE001 - a worker lost, a pickling error...
-                if parts:
-                    for part in parts:
-                        submit(*part)
-                    return []
-                return [_error_row(f, i, exc) for f, i in pairs]
-
-        size = chunk_size(len(curve_units))
-        for start in range(0, len(curve_units), size):
-            chunk = curve_units[start:start + size]
-            singles = [(_curve_task, [(f, i)], f, i, _pack(c), opts) for f, i, c in chunk]
-            if len(chunk) == 1:
-                submit(*singles[0])
-            else:
-                submit(_curves_task, [(f, i) for f, i, _ in chunk],
-                       [(f, i, packed) for (_, _, f, i, packed, _) in singles], opts,
-                       parts=singles)
-        todo = []
-
-        def scanned(group_paths, found, rows):
-            """Record what a scan found: an error row per unreadable file, the files to
-            fit (``todo``) and the rows of those fitted by the scan itself."""
-            nonlocal total
-            for path, (count, error, *fitted) in zip(group_paths, found):
-                if error is not None:
-                    total += 1
-                    record([{"file": path, "curve": None, "converged": False,
-                             "n_warnings": 0, "warnings": "", "error": error}])
-                    continue
-                missing = [i for i in range(count) if (path, i) not in done]
-                total += len(missing)
-                if not (fitted and fitted[0]):
-                    todo.append((path, missing))
-            record(rows)
-
-        while scans:
-            rescan = []
-            for future in runner.as_completed(list(scans)):
-                group_paths = scans.pop(future)
-                try:
-                    result = future.result()
-                except Exception as exc:   # noqa: BLE001
-                    if len(group_paths) > 1:    # a group lost as a whole: file by file
-                        rescan += group_paths
-                        continue
-                    error = _error_row(group_paths[0], None, exc)["error"]
-                    result = ([(None, error, False)], []) if stacked else (None, error)
-                found, rows = result if stacked else ([result], [])
-                scanned(group_paths, found, rows)
-            for path in rescan:
-                mine = [pair for pair in done if pair[0] == path]
-                scans[runner.submit(_scan_fit, [path], calibration, opts, mine)] = [path]
-
-        # 2. chunks of curve indices: per file, a few chunks per worker for balance; the
-        # stacked fits also pack the curves of several small files into one task
-        if not stacked:
-            for path, missing in todo:
-                size = chunk_size(len(missing))
-                for start in range(0, len(missing), size):
-                    chunk = missing[start:start + size]
-                    submit(_path_task, [(path, i) for i in chunk], path, chunk, calibration,
-                           opts)
-        else:
-            size = chunk_size(sum(len(m) for _, m in todo))
-            groups, count = [], 0
-
-            def flush():
-                if not groups:
-                    return
-                pairs = [(p, i) for p, chunk in groups for i in chunk]
-                parts = [(_path_task, [(p, i) for i in chunk], p, chunk, calibration, opts)
-                         for p, chunk in groups]
-                if len(parts) == 1:
-                    submit(*parts[0])
-                else:
-                    submit(_paths_task, pairs, list(groups), calibration, opts, parts=parts)
-                groups.clear()
-
-            for path, missing in todo:
-                for start in range(0, len(missing), size):
-                    chunk = missing[start:start + size]
-                    if count + len(chunk) > size:
-                        flush()
-                        count = 0
-                    groups.append((path, chunk))
-                    count += len(chunk)
-            flush()
-        while futures:
-            for future in runner.as_completed(list(futures)):
-                futures.discard(future)
-                record(collect(future))
+        batch.run(curve_units, paths)
     except BaseException:
-        runner.cancel(futures)
+        runner.cancel(batch.futures)
         raise
     finally:
         sink.close()
         runner.close()
-
-    table = pd.DataFrame(sink.rows)
-    if table.empty:
-        return table
-    table["curve"] = table["curve"].astype("Int64")
-    table["_order"] = table["file"].map(order).fillna(len(order))
-    table = table.sort_values(["_order", "curve"], kind="stable", na_position="first")
-    table = table.drop(columns="_order").reset_index(drop=True)
-    for key in ("warnings", "error"):
-        table[key] = table[key].fillna("").astype(str)
-    return table
+    return _results_table(sink.rows, order)
 
 
 _UNITS = {"E_star": "Pa", "youngs_modulus": "Pa", "work_of_adhesion": "J/m$^2$",

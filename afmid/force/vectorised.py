@@ -269,13 +269,21 @@ def _robust_lines(items, iterations=30):
     (x, y, start): the Huber-Newton steps (then reweighting) of every line at once, on
     padded rows with per-row 2 x 2 systems in closed form; the medians (Theil-Sen start,
     scale) per row by preprocess's own functions."""
-    N = len(items)
-    if not N:
+    if not len(items):
         return []
+    count, U, Y, x_mid, x_half, theta = _padded_lines(items)
+    sigma = _huber_lines(count, U, Y, theta, iterations)
+    return [_line_of_row(U[j, :count[j]], Y[j, :count[j]], theta[j], sigma[j], x_mid[j],
+                         x_half[j]) for j in range(len(items))]
+
+
+def _padded_lines(items):
+    """(count, U, Y, x_mid, x_half, theta): the points of every line padded with zeros,
+    x mapped to u in [-1, 1] (as robust_line does) and the start (a, b) in u."""
+    N = len(items)
     count = np.array([len(x) for x, _, _ in items], int)
     m = int(count.max())
     U, Y = np.zeros((N, m)), np.zeros((N, m))
-    valid = np.arange(m)[None, :] < count[:, None]
     x_mid, x_half, theta = np.empty(N), np.empty(N), np.empty((N, 2))
     for j, (x, y, start) in enumerate(items):
         x, y = np.asarray(x, float), np.asarray(y, float)
@@ -288,6 +296,14 @@ def _robust_lines(items, iterations=30):
             a = float(start[0]) + float(start[1]) * x_mid[j]
         U[j, :count[j]], Y[j, :count[j]] = u, y
         theta[j] = a, b
+    return count, U, Y, x_mid, x_half, theta
+
+
+def _huber_lines(count, U, Y, theta, iterations):
+    """The iterations of robust_line on every row still moving: ``theta`` updated in
+    place, the per-row scale returned (set on the first two iterations, as there)."""
+    N, m = U.shape
+    valid = np.arange(m)[None, :] < count[:, None]
     weight = valid.astype(float)
     U2 = U * U
     tolerance = 0.01 / np.sqrt(count)
@@ -307,42 +323,53 @@ def _robust_lines(items, iterations=30):
         size = np.abs(r)
         new = np.full((len(idx), 2), np.nan)
         irls = np.ones(len(idx), bool)
-        if iteration < 5:
-            inside = (size <= clip) * wv
-            n_in = inside.sum(axis=1)
-            psi = np.clip(r, -clip, clip)
-            s0, s1, s2 = n_in, _sums(inside, u), _sums(inside, u2)
-            g0, g1 = psi.sum(axis=1), _sums(psi, u)
-            det = s0 * s2 - s1 * s1
-            newton = (n_in >= 4) & (det != 0.0)
-            with np.errstate(all="ignore"):
-                step = np.column_stack([s2 * g0 - s1 * g1, s0 * g1 - s1 * g0]) / det[:, None]
-            new[newton] = th[newton] + step[newton]
-            irls = ~newton
+        if iteration < 5:           # Newton steps first; the rows they cannot take reweight
+            irls = _huber_newton(new, th, r, u, u2, wv, clip, size)
         if irls.any():
-            w = np.minimum(1.0, clip[irls] / np.maximum(size[irls], 1e-300)) * wv[irls]
-            ui, yi = u[irls], Y[idx[irls]]
-            s0, s1, s2 = w.sum(axis=1), _sums(w, ui), _sums(w, ui * ui)
-            g0, g1 = _sums(w, yi), _sums(w, ui * yi)
-            det = s0 * s2 - s1 * s1
-            with np.errstate(all="ignore"):
-                sol = np.column_stack([s2 * g0 - s1 * g1, s0 * g1 - s1 * g0]) / det[:, None]
-            sol[det == 0.0] = np.nan            # singular: the iterations stop there
-            new[irls] = sol
+            new[irls] = _reweighted_lines(u[irls], Y[idx[irls]], wv[irls], clip[irls],
+                                          size[irls])
         stopped = ~np.all(np.isfinite(new), axis=1)      # singular: robust_line stops
         converged = np.abs(new - th).sum(axis=1) < tolerance[idx] * sigma[idx]
         moving = ~stopped
         theta[idx[moving]] = new[moving]
         active[idx[stopped | (converged & (iteration >= 1))]] = False
-    out = []
-    for j in range(N):
-        c = count[j]
-        r = Y[j, :c] - theta[j, 0] - theta[j, 1] * U[j, :c]
-        line = P._Line(float(theta[j, 0]), float(theta[j, 1]), P.robust_std(r) or float(sigma[j]),
-                       np.nan, np.nan, r, None, 1.0, None, float(x_mid[j]), float(x_half[j]),
-                       0.0)
-        out.append(P._in_x(line))
-    return out
+    return sigma
+
+
+def _huber_newton(new, th, r, u, u2, wv, clip, size):
+    """One Huber-Newton step per row into ``new`` where it exists (at least 4 points
+    inside the clip, a regular system); returns the rows left to reweighting."""
+    inside = (size <= clip) * wv
+    n_in = inside.sum(axis=1)
+    psi = np.clip(r, -clip, clip)
+    s0, s1, s2 = n_in, _sums(inside, u), _sums(inside, u2)
+    g0, g1 = psi.sum(axis=1), _sums(psi, u)
+    det = s0 * s2 - s1 * s1
+    newton = (n_in >= 4) & (det != 0.0)
+    with np.errstate(all="ignore"):
+        step = np.column_stack([s2 * g0 - s1 * g1, s0 * g1 - s1 * g0]) / det[:, None]
+    new[newton] = th[newton] + step[newton]
+    return ~newton
+
+
+def _reweighted_lines(u, y, wv, clip, size):
+    """One Huber reweighting step per row: the weighted line (NaN where singular)."""
+    w = np.minimum(1.0, clip / np.maximum(size, 1e-300)) * wv
+    s0, s1, s2 = w.sum(axis=1), _sums(w, u), _sums(w, u * u)
+    g0, g1 = _sums(w, y), _sums(w, u * y)
+    det = s0 * s2 - s1 * s1
+    with np.errstate(all="ignore"):
+        sol = np.column_stack([s2 * g0 - s1 * g1, s0 * g1 - s1 * g0]) / det[:, None]
+    sol[det == 0.0] = np.nan            # singular: the iterations stop there
+    return sol
+
+
+def _line_of_row(u, y, theta, sigma, x_mid, x_half):
+    """The preprocess line (in x) of one row's points and fitted (a, b)."""
+    r = y - theta[0] - theta[1] * u
+    line = P._Line(float(theta[0]), float(theta[1]), P.robust_std(r) or float(sigma),
+                   np.nan, np.nan, r, None, 1.0, None, float(x_mid), float(x_half), 0.0)
+    return P._in_x(line)
 
 
 # --------------------------------------------------------------------------- stacked arrays
@@ -471,115 +498,149 @@ class _Solution:
     __slots__ = ("ok", "E", "z0", "delta", "g", "slope", "r", "chi2", "iterations")
 
 
+class _LMState:
+    """The per-row state of :func:`_levenberg_marquardt`: the variables x = (log E*, z0),
+    the model at x, ``status`` (0 running, 1 converged, -1 given up), the damping and
+    stretch bookkeeping, and the normalised normal equations at x."""
+
+    def __init__(self, rows, x, dof):
+        N = len(x)
+        self.x, self.dof = x, dof
+        self.delta, self.g, self.slope, self.r, self.chi2 = _evaluate(rows, np.exp(x[:, 0]),
+                                                                      x[:, 1])
+        self.status = np.where(np.isfinite(self.chi2), 0, -1)
+        self.damping = np.zeros(N)
+        self.attempt = np.zeros(N, int)
+        self.iteration = np.zeros(N, int)
+        self.previous = np.zeros((N, 2))
+        self.has_previous = np.zeros(N, bool)
+        self.stretch_tried = np.zeros(N, bool)
+        self.need_system = np.ones(N, bool)
+        self.norms = np.ones((N, 2))
+        self.AtA = np.zeros((N, 3))          # (00, 01, 11) of the normalised system
+        self.Atr = np.zeros((N, 2))
+        self.spread = np.zeros((N, 2))
+
+
 def _levenberg_marquardt(rows, E, z0, tolerance):
     """fit._levenberg_marquardt on every row at once (see there): variables log E* and
     z0, normalised normal equations, damping x10 per rejected trial and /10 per accepted
     step, the Aitken-stretched step where Gauss-Newton converges linearly, convergence
     when no step exceeds ``tolerance`` of its standard error."""
-    N = len(E)
-    sol = _Solution()
     x = np.column_stack([np.log(E), z0]).astype(float)
     dof = np.maximum(rows.n - 2, 1).astype(float)
     with np.errstate(all="ignore"):
-        delta, g, slope, r, chi2 = _evaluate(rows, np.exp(x[:, 0]), x[:, 1])
-        status = np.where(np.isfinite(chi2), 0, -1)
-        damping = np.zeros(N)
-        attempt = np.zeros(N, int)
-        iteration = np.zeros(N, int)
-        previous = np.zeros((N, 2))
-        has_previous = np.zeros(N, bool)
-        stretch_tried = np.zeros(N, bool)
-        need_system = np.ones(N, bool)
-        norms = np.ones((N, 2))
-        AtA = np.zeros((N, 3))          # (00, 01, 11) of the normalised system
-        Atr = np.zeros((N, 2))
-        spread = np.zeros((N, 2))
+        lm = _LMState(rows, x, dof)
         for _ in range(_MAX_ITERATIONS * (_MAX_ATTEMPTS + 2)):
-            active = status == 0
-            if not active.any():
+            if not (lm.status == 0).any():
                 break
-            build = np.flatnonzero(active & need_system)
-            if len(build):
-                sub = rows.take(build)
-                Es = np.exp(x[build, 0])
-                JE, Jz = _jacobian(sub, Es, g[build], slope[build])
-                JE = JE * Es[:, None]                   # d SI / d log E* = E*
-                a, b, c = _sums(JE, JE), _sums(JE, Jz), _sums(Jz, Jz)
-                n0, n1 = np.sqrt(a), np.sqrt(c)
-                fine = np.isfinite(n0) & np.isfinite(n1) & (n0 > 0) & (n1 > 0)
-                A00, A01, A11 = a / (n0 * n0), b / (n0 * n1), c / (n1 * n1)
-                det = A00 * A11 - A01 * A01
-                fine &= det != 0.0
-                rs = r[build]
-                norms[build] = np.column_stack([n0, n1])
-                AtA[build] = np.column_stack([A00, A01, A11])
-                Atr[build] = np.column_stack([_sums(rs, JE) / n0, _sums(rs, Jz) / n1])
-                rc = np.maximum(chi2[build] / dof[build], 1e-300)
-                spread[build] = np.sqrt(np.column_stack([A11, A00]) / det[:, None]
-                                        * rc[:, None])
-                status[build[~fine]] = -1
-                need_system[build] = False
-            idx = np.flatnonzero(status == 0)
+            _lm_normal_equations(rows, lm)
+            idx = np.flatnonzero(lm.status == 0)
             if not len(idx):
                 break
-            mu = damping[idx]
-            M00, M01, M11 = AtA[idx, 0] * (1 + mu), AtA[idx, 1], AtA[idx, 2] * (1 + mu)
-            b0, b1 = -Atr[idx, 0], -Atr[idx, 1]
-            det = M00 * M11 - M01 * M01
-            singular = ~(det != 0.0)
-            step = np.column_stack([M11 * b0 - M01 * b1, M00 * b1 - M01 * b0]) / det[:, None]
-            # the Aitken stretch: first attempt, undamped, along the previous step
-            try_stretch = (attempt[idx] == 0) & (mu == 0.0) & has_previous[idx] \
-                & ~stretch_tried[idx] & ~singular
-            prev = previous[idx]
-            along, length2 = _rowdot(step, prev), _rowdot(prev, prev)
-            ratio = along / np.maximum(length2, 1e-300)
-            aligned = along > 0.95 * np.sqrt(_rowdot(step, step) * length2)
-            stretch = try_stretch & aligned & (0.05 < ratio) & (ratio < 0.95)
-            candidate = np.where(stretch[:, None], step / (1.0 - ratio)[:, None], step)
-            status[idx[singular]] = -1
-            stretch_tried[idx[try_stretch & ~stretch]] = True
-            keep = ~singular
-            idx, candidate, step, stretch = idx[keep], candidate[keep], step[keep], stretch[keep]
+            idx, candidate, step, stretch = _lm_steps(lm, idx)
             if not len(idx):
                 continue
-            xt = x[idx] + candidate / norms[idx]
-            sub = rows.take(idx)
-            dt, gt, st, rt, ct = _evaluate(sub, np.exp(xt[:, 0]), xt[:, 1], delta[idx])
-            finite = np.isfinite(ct) & np.all(np.isfinite(xt), axis=1)
-            bar = np.where(stretch, chi2[idx] + 0.5 * _rowdot(Atr[idx], step), chi2[idx])
-            accept = finite & (ct <= bar)
-            # a stretch refused: the plain step is tried next, still the first attempt
-            refused = stretch & ~accept
-            stretch_tried[idx[refused]] = True
-            rejected = ~stretch & ~accept
-            ri = idx[rejected]
-            damping[ri] = np.maximum(10.0 * damping[ri], 1e-3)
-            attempt[ri] += 1
-            status[ri[attempt[ri] >= _MAX_ATTEMPTS]] = -1
-            ai = idx[accept]
-            if len(ai):
-                x[ai] = xt[accept]
-                chi2[ai] = ct[accept]
-                delta[ai], g[ai], slope[ai], r[ai] = dt[accept], gt[accept], st[accept], rt[accept]
-                taken = candidate[accept]
-                undamped = damping[ai] == 0.0
-                previous[ai] = taken
-                has_previous[ai] = undamped
-                d = damping[ai] * 0.1
-                damping[ai] = np.where(d < 1e-6, 0.0, d)
-                iteration[ai] += 1
-                converged = np.all(np.abs(taken) <= tolerance * spread[ai], axis=1)
-                status[ai[converged]] = 1
-                status[ai[~converged & (iteration[ai] >= _MAX_ITERATIONS)]] = -1
-                need_system[ai] = True
-                attempt[ai] = 0
-                stretch_tried[ai] = False
-    sol.ok = (status == 1) & np.all(np.isfinite(x), axis=1)
-    sol.E, sol.z0 = np.exp(x[:, 0]), x[:, 1]
-    sol.delta, sol.g, sol.slope, sol.r, sol.chi2 = delta, g, slope, r, chi2
-    sol.iterations = iteration
+            _lm_trial(rows, lm, idx, candidate, step, stretch, tolerance)
+    sol = _Solution()
+    sol.ok = (lm.status == 1) & np.all(np.isfinite(lm.x), axis=1)
+    sol.E, sol.z0 = np.exp(lm.x[:, 0]), lm.x[:, 1]
+    sol.delta, sol.g, sol.slope, sol.r, sol.chi2 = lm.delta, lm.g, lm.slope, lm.r, lm.chi2
+    sol.iterations = lm.iteration
     return sol
+
+
+def _lm_normal_equations(rows, lm):
+    """The normalised normal equations (and step spreads) of the running rows that moved;
+    a row without a regular system gives up."""
+    build = np.flatnonzero((lm.status == 0) & lm.need_system)
+    if not len(build):
+        return
+    sub = rows.take(build)
+    Es = np.exp(lm.x[build, 0])
+    JE, Jz = _jacobian(sub, Es, lm.g[build], lm.slope[build])
+    JE = JE * Es[:, None]                   # d SI / d log E* = E*
+    a, b, c = _sums(JE, JE), _sums(JE, Jz), _sums(Jz, Jz)
+    n0, n1 = np.sqrt(a), np.sqrt(c)
+    fine = np.isfinite(n0) & np.isfinite(n1) & (n0 > 0) & (n1 > 0)
+    A00, A01, A11 = a / (n0 * n0), b / (n0 * n1), c / (n1 * n1)
+    det = A00 * A11 - A01 * A01
+    fine &= det != 0.0
+    rs = lm.r[build]
+    lm.norms[build] = np.column_stack([n0, n1])
+    lm.AtA[build] = np.column_stack([A00, A01, A11])
+    lm.Atr[build] = np.column_stack([_sums(rs, JE) / n0, _sums(rs, Jz) / n1])
+    rc = np.maximum(lm.chi2[build] / lm.dof[build], 1e-300)
+    lm.spread[build] = np.sqrt(np.column_stack([A11, A00]) / det[:, None] * rc[:, None])
+    lm.status[build[~fine]] = -1
+    lm.need_system[build] = False
+
+
+def _lm_steps(lm, idx):
+    """(rows, candidate, plain step, stretched?) of the damped steps of rows ``idx``; a
+    singular system gives up."""
+    mu = lm.damping[idx]
+    M00, M01, M11 = lm.AtA[idx, 0] * (1 + mu), lm.AtA[idx, 1], lm.AtA[idx, 2] * (1 + mu)
+    b0, b1 = -lm.Atr[idx, 0], -lm.Atr[idx, 1]
+    det = M00 * M11 - M01 * M01
+    singular = ~(det != 0.0)
+    step = np.column_stack([M11 * b0 - M01 * b1, M00 * b1 - M01 * b0]) / det[:, None]
+    # the Aitken stretch: first attempt, undamped, along the previous step
+    try_stretch = (lm.attempt[idx] == 0) & (mu == 0.0) & lm.has_previous[idx] \
+        & ~lm.stretch_tried[idx] & ~singular
+    prev = lm.previous[idx]
+    along, length2 = _rowdot(step, prev), _rowdot(prev, prev)
+    ratio = along / np.maximum(length2, 1e-300)
+    aligned = along > 0.95 * np.sqrt(_rowdot(step, step) * length2)
+    stretch = try_stretch & aligned & (0.05 < ratio) & (ratio < 0.95)
+    candidate = np.where(stretch[:, None], step / (1.0 - ratio)[:, None], step)
+    lm.status[idx[singular]] = -1
+    lm.stretch_tried[idx[try_stretch & ~stretch]] = True
+    keep = ~singular
+    return idx[keep], candidate[keep], step[keep], stretch[keep]
+
+
+def _lm_trial(rows, lm, idx, candidate, step, stretch, tolerance):
+    """Evaluate the candidates: accepted ones move (:func:`_lm_accept`), a refused stretch
+    leaves the plain step for the next pass, a rejected step raises the damping."""
+    xt = lm.x[idx] + candidate / lm.norms[idx]
+    sub = rows.take(idx)
+    trial = _evaluate(sub, np.exp(xt[:, 0]), xt[:, 1], lm.delta[idx])
+    ct = trial[4]
+    finite = np.isfinite(ct) & np.all(np.isfinite(xt), axis=1)
+    bar = np.where(stretch, lm.chi2[idx] + 0.5 * _rowdot(lm.Atr[idx], step), lm.chi2[idx])
+    accept = finite & (ct <= bar)
+    # a stretch refused: the plain step is tried next, still the first attempt
+    refused = stretch & ~accept
+    lm.stretch_tried[idx[refused]] = True
+    rejected = ~stretch & ~accept
+    ri = idx[rejected]
+    lm.damping[ri] = np.maximum(10.0 * lm.damping[ri], 1e-3)
+    lm.attempt[ri] += 1
+    lm.status[ri[lm.attempt[ri] >= _MAX_ATTEMPTS]] = -1
+    if accept.any():
+        _lm_accept(lm, idx[accept], xt[accept], [t[accept] for t in trial],
+                   candidate[accept], tolerance)
+
+
+def _lm_accept(lm, ai, xt, trial, taken, tolerance):
+    """Move rows ``ai`` to their trial point, lower the damping, test convergence."""
+    dt, gt, st, rt, ct = trial
+    lm.x[ai] = xt
+    lm.chi2[ai] = ct
+    lm.delta[ai], lm.g[ai], lm.slope[ai], lm.r[ai] = dt, gt, st, rt
+    undamped = lm.damping[ai] == 0.0
+    lm.previous[ai] = taken
+    lm.has_previous[ai] = undamped
+    d = lm.damping[ai] * 0.1
+    lm.damping[ai] = np.where(d < 1e-6, 0.0, d)
+    lm.iteration[ai] += 1
+    converged = np.all(np.abs(taken) <= tolerance * lm.spread[ai], axis=1)
+    lm.status[ai[converged]] = 1
+    lm.status[ai[~converged & (lm.iteration[ai] >= _MAX_ITERATIONS)]] = -1
+    lm.need_system[ai] = True
+    lm.attempt[ai] = 0
+    lm.stretch_tried[ai] = False
 
 
 def _rowdot(a, b):
@@ -626,15 +687,56 @@ def _fit_chunk(curves, model, settings):
 
 def _fit_group(cases_live):
     """[ContactFit or None] for set-up cases stacked on one array."""
-    results = [None] * len(cases_live)
-    live = list(range(len(cases_live)))
     law = cases_live[0].problem.law
     stack = _Stack([c.problem for c in cases_live], law)
-    N = len(live)
-    all_rows = np.arange(N)
-    rows = stack.rows(all_rows)
+    rows = stack.rows(np.arange(len(cases_live)))
+    E0, z00, start_ok = _start_values(rows, law, cases_live)
+    sol = _levenberg_marquardt(rows, np.where(start_ok, E0, 1.0), np.where(start_ok, z00, 0.0),
+                               0.01)
+    ok = start_ok & sol.ok
+    E, z0 = sol.E, sol.z0
+    JE, Jz = _jacobian(rows, E, sol.g, sol.slope)
+    dof = np.maximum(rows.n - 2, 1).astype(float)
+    cov, has_cov = _covariance(JE, Jz, sol.chi2 / dof)
+    ok &= has_cov
+    factor, rho_used = _autocorrelation_widening(rows, sol.r)
+    total, sd_E, sd_z, determined = _total_uncertainty(stack, rows, cases_live, JE, Jz, cov,
+                                                       factor, E)
+    ok &= determined
 
-    # closed-form start, per row (law.linear_start): weighted line of F^(1/n) vs z - d
+    sensitivity = _range_sensitivity(stack, rows, sol, cov, ok)
+
+    force_model = E[:, None] * sol.g
+    results = [None] * len(cases_live)
+    for j, case in enumerate(cases_live):
+        if not ok[j] or sensitivity[j] is None:
+            continue
+        results[j] = _contact_fit(case, stack.count[j], E[j], z0[j],
+                                  E0[j], z00[j], cov[j], total[j], factor[j], rho_used[j],
+                                  sd_E[j], sd_z[j], sol, j, force_model[j], sensitivity[j])
+    return results
+
+
+def _start_values(rows, law, cases):
+    """(E0, z00, usable) per row: the closed form where it exists, else (as fit._fit_model)
+    the detected contact point with E* the amplitude of the law there."""
+    E0, z00, start_ok, force = _closed_form_start(rows, law)
+    if start_ok.all():
+        return E0, z00, start_ok
+    # no closed form (too few points clearly in contact)
+    detected = np.array([c.z0 for c in cases], float)
+    depth = rows.z - detected[:, None] - rows.d
+    g = law.unit_force(np.where(rows.valid & (depth > 0), depth, 0.0))
+    amplitude = np.maximum(_sums(force, g) / np.maximum(_sums(g, g), 1e-300), 1e-300)
+    E0 = np.where(start_ok, E0, amplitude)
+    z00 = np.where(start_ok, z00, detected)
+    start_ok = np.isfinite(E0) & np.isfinite(z00) & (E0 > 0)
+    return E0, z00, start_ok
+
+
+def _closed_form_start(rows, law):
+    """(E0, z00, usable, force) per row (law.linear_start): the weighted line of F^(1/n)
+    against z - d over the points clearly in contact."""
     force = rows.k[:, None] * rows.d
     top = np.where(rows.valid, force, -np.inf).max(axis=1)
     threshold = np.maximum(3.0 * rows.k * rows.noise, 0.02 * np.maximum(top, 0.0))
@@ -656,27 +758,12 @@ def _fit_group(cases_live):
         E0 = slope ** n / law.coefficient
         z00 = x_mean - y_mean / slope
     start_ok &= np.isfinite(E0) & np.isfinite(z00) & (E0 > 0)
-    if not start_ok.all():
-        # no closed form (too few points clearly in contact): fit._fit_model then starts
-        # from the detected contact point, E* the amplitude of the law there
-        detected = np.array([c.z0 for c in cases_live], float)
-        depth = rows.z - detected[:, None] - rows.d
-        g = law.unit_force(np.where(rows.valid & (depth > 0), depth, 0.0))
-        amplitude = np.maximum(_sums(force, g) / np.maximum(_sums(g, g), 1e-300), 1e-300)
-        E0 = np.where(start_ok, E0, amplitude)
-        z00 = np.where(start_ok, z00, detected)
-        start_ok = np.isfinite(E0) & np.isfinite(z00) & (E0 > 0)
-    sol = _levenberg_marquardt(rows, np.where(start_ok, E0, 1.0), np.where(start_ok, z00, 0.0),
-                               0.01)
-    ok = start_ok & sol.ok
-    E, z0 = sol.E, sol.z0
-    JE, Jz = _jacobian(rows, E, sol.g, sol.slope)
-    dof = np.maximum(rows.n - 2, 1).astype(float)
-    cov, has_cov = _covariance(JE, Jz, sol.chi2 / dof)
-    ok &= has_cov
+    return E0, z00, start_ok, force
 
-    # parameters: autocorrelation widening (afmid.fitting.autocorrelation_inflation)
-    r = sol.r
+
+def _autocorrelation_widening(rows, r):
+    """(factor, rho used) per row, as afmid.fitting.autocorrelation_inflation: the stderr
+    widened for the fewer independent points of correlated residuals."""
     mean = r.sum(axis=1) / rows.n
     centred = (r - mean[:, None]) * rows.weight
     norm = _sums(centred, centred)
@@ -688,25 +775,20 @@ def _fit_group(cases_live):
     rho_used = np.where(widen, np.minimum(rho, 0.99), rho)
     with np.errstate(all="ignore"):
         factor = np.where(widen, np.sqrt((1.0 + rho_used) / (1.0 - rho_used)), 1.0)
+    return factor, rho_used
 
-    extra, extra_ok, ill = _baseline_covariance(stack, rows, cases_live, JE, Jz)
-    ok &= ~ill
+
+def _total_uncertainty(stack, rows, cases, JE, Jz, cov, factor, E):
+    """(total covariance, sd E*, sd z0, determined) per row: the widened covariance plus
+    the baseline's; not determined where fit_contact would refuse or decide otherwise."""
+    extra, extra_ok, ill = _baseline_covariance(stack, rows, cases, JE, Jz)
     total = cov * (factor ** 2)[:, None] + np.where(extra_ok[:, None], extra, 0.0)
     with np.errstate(all="ignore"):
         sd_E, sd_z = np.sqrt(total[:, 0]), np.sqrt(total[:, 2])
-    ok &= np.isfinite(sd_E) & (total[:, 0] > 0) & np.isfinite(sd_z) & (total[:, 2] > 0)
-    ok &= sd_E < E                  # else fit_contact raises "E_star is not determined"
-
-    sensitivity = _range_sensitivity(stack, rows, sol, cov, ok)
-
-    force_model = E[:, None] * sol.g
-    for j, i in enumerate(live):
-        if not ok[j] or sensitivity[j] is None:
-            continue
-        results[i] = _contact_fit(cases_live[j], stack.count[j], E[j], z0[j],
-                                  E0[j], z00[j], cov[j], total[j], factor[j], rho_used[j],
-                                  sd_E[j], sd_z[j], sol, j, force_model[j], sensitivity[j])
-    return results
+    determined = ~ill
+    determined &= np.isfinite(sd_E) & (total[:, 0] > 0) & np.isfinite(sd_z) & (total[:, 2] > 0)
+    determined &= sd_E < E          # else fit_contact raises "E_star is not determined"
+    return total, sd_E, sd_z, determined
 
 
 def _baseline_covariance(stack, rows, cases, JE, Jz):
@@ -785,15 +867,48 @@ def _range_sensitivity(stack, rows, sol, cov, ok):
     same solver, masked to those points, from the first-order values (then from the
     full fit's)."""
     N = len(sol.E)
-    E, z0 = sol.E, sol.z0
-    depth = np.where(rows.valid, rows.z - z0[:, None] - rows.d, -np.inf)
-    deepest = depth.max(axis=1)
-    keep = rows.valid & (depth <= 0.5 * deepest[:, None])
-    enough = np.count_nonzero(keep & (depth > 0), axis=1) >= max(_fit.MIN_CONTACT_POINTS, 6)
+    E = sol.E
+    keep, enough = _shallower_half(rows, sol.z0)
     out = [{} for _ in range(N)]
     todo = ok & enough
     if not todo.any():
         return out
+    E1, z1, first, cov1, has1 = _first_order_shallower(rows, sol, keep)
+    change1 = E1 / E - 1.0
+    full = cov[:, 0]
+    with np.errstate(all="ignore"):
+        sigma1 = np.sqrt(np.maximum(cov1[:, 0] - full, full))
+        near = (np.abs(E1 - E) > 0.5 * 3.0 * sigma1) & (np.abs(change1) > 0.5 * 0.02)
+    refit = todo & (~first | ~has1 | near | (np.abs(change1) > 0.1))
+    E_sub, var_sub = E1.copy(), np.where(has1, cov1[:, 0], np.nan)
+    failed = np.zeros(N, bool)
+    if refit.any():
+        _refit_shallower(stack, keep, np.flatnonzero(refit), sol, (first, E1, z1),
+                         (E_sub, var_sub, failed))
+    change = E_sub / E - 1.0
+    with np.errstate(all="ignore"):
+        sigma = np.sqrt(np.maximum(var_sub - full, full))
+        warn = (np.isfinite(var_sub) & (np.abs(E_sub - E) > 3.0 * sigma)
+                & (np.abs(change) > 0.02))
+    for j in np.flatnonzero(todo):
+        out[j] = None if failed[j] else (float(change[j]), bool(warn[j]))
+    return out
+
+
+def _shallower_half(rows, z0):
+    """(keep, enough): the points of the shallower half of each indentation, and whether
+    enough of them are in contact for the check."""
+    depth = np.where(rows.valid, rows.z - z0[:, None] - rows.d, -np.inf)
+    deepest = depth.max(axis=1)
+    keep = rows.valid & (depth <= 0.5 * deepest[:, None])
+    enough = np.count_nonzero(keep & (depth > 0), axis=1) >= max(_fit.MIN_CONTACT_POINTS, 6)
+    return keep, enough
+
+
+def _first_order_shallower(rows, sol, keep):
+    """(E1, z1, usable, cov1, has cov1): one Gauss-Newton step from the full fit on the
+    ``keep`` points, and its covariance."""
+    E, z0 = sol.E, sol.z0
     weight = keep.astype(float)
     JE, Jz = _jacobian(rows, E, sol.g, sol.slope)
     JE, Jz, r = JE * weight, Jz * weight, sol.r * weight
@@ -813,43 +928,33 @@ def _range_sensitivity(stack, rows, sol, cov, ok):
         first &= np.isfinite(s0) & np.isfinite(s1) & np.isfinite(E1) & np.isfinite(z1)
         chi_lin = np.maximum(_sums(r, r) + t0 * s0 + t1 * s1, 0.0)
     cov1, has1 = _covariance(JE, Jz, chi_lin / dof)
-    change1 = E1 / E - 1.0
-    full = cov[:, 0]
-    with np.errstate(all="ignore"):
-        sigma1 = np.sqrt(np.maximum(cov1[:, 0] - full, full))
-        near = (np.abs(E1 - E) > 0.5 * 3.0 * sigma1) & (np.abs(change1) > 0.5 * 0.02)
-    refit = todo & (~first | ~has1 | near | (np.abs(change1) > 0.1))
-    E_sub, var_sub = E1.copy(), np.where(has1, cov1[:, 0], np.nan)
-    failed = np.zeros(N, bool)
-    if refit.any():
-        # fit._refit_shallower: from the first-order values where there are any, then
-        # from the full fit; rows where neither settles go to fit_contact
-        pending = np.flatnonzero(refit)
-        for attempt in range(2):
-            if attempt == 0:
-                start_E, start_z = np.where(first, E1, E), np.where(first, z1, z0)
-            else:
-                pending = pending[first[pending]]
-                start_E, start_z = E, z0
-            if not len(pending):
-                break
-            sub = stack.rows(pending, keep)
-            s = _levenberg_marquardt(sub, start_E[pending], start_z[pending], 0.05)
-            sJE, sJz = _jacobian(sub, s.E, s.g, s.slope)
-            scov, shas = _covariance(sJE, sJz, s.chi2 / np.maximum(sub.n - 2, 1))
-            done = s.ok
-            E_sub[pending[done]] = s.E[done]
-            var_sub[pending[done]] = np.where(shas[done], scov[done, 0], np.nan)
-            failed[pending] = ~done
-            pending = pending[~done]
-    change = E_sub / E - 1.0
-    with np.errstate(all="ignore"):
-        sigma = np.sqrt(np.maximum(var_sub - full, full))
-        warn = (np.isfinite(var_sub) & (np.abs(E_sub - E) > 3.0 * sigma)
-                & (np.abs(change) > 0.02))
-    for j in np.flatnonzero(todo):
-        out[j] = None if failed[j] else (float(change[j]), bool(warn[j]))
-    return out
+    return E1, z1, first, cov1, has1
+
+
+def _refit_shallower(stack, keep, pending, sol, first_order, found):
+    """fit._refit_shallower on rows ``pending``: from the first-order values where there
+    are any, then from the full fit; ``found`` = (E_sub, var_sub, failed) filled in place
+    (rows where neither settles fail: they go to fit_contact)."""
+    first, E1, z1 = first_order
+    E_sub, var_sub, failed = found
+    E, z0 = sol.E, sol.z0
+    for attempt in range(2):
+        if attempt == 0:
+            start_E, start_z = np.where(first, E1, E), np.where(first, z1, z0)
+        else:
+            pending = pending[first[pending]]
+            start_E, start_z = E, z0
+        if not len(pending):
+            break
+        sub = stack.rows(pending, keep)
+        s = _levenberg_marquardt(sub, start_E[pending], start_z[pending], 0.05)
+        sJE, sJz = _jacobian(sub, s.E, s.g, s.slope)
+        scov, shas = _covariance(sJE, sJz, s.chi2 / np.maximum(sub.n - 2, 1))
+        done = s.ok
+        E_sub[pending[done]] = s.E[done]
+        var_sub[pending[done]] = np.where(shas[done], scov[done, 0], np.nan)
+        failed[pending] = ~done
+        pending = pending[~done]
 
 
 # --------------------------------------------------------------------------- the result
