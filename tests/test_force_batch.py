@@ -228,3 +228,16 @@ def test_dask_local_cluster_client():
     for (_, row), exp in zip(table.iterrows(), serial_rows(curves)):
         check_matches(row, exp)
     assert len(files) == 4
+
+
+def test_results_table_columns_do_not_depend_on_completion_order():
+    from afmid.force.batch import _results_table
+    rows = [{"file": "a.csv", "curve": 0, "E_star": 1.0, "warnings": "", "error": ""},
+            {"file": "b.csv", "curve": None, "warnings": "", "error": "unreadable"},
+            {"file": "a.csv", "curve": 1, "E_star": 2.0, "lam": 0.5, "warnings": "",
+             "error": ""}]
+    order = {"a.csv": 0, "b.csv": 1}
+    first = _results_table(list(rows), order)
+    second = _results_table(list(reversed(rows)), order)
+    assert list(first.columns) == list(second.columns)
+    assert first.equals(second)

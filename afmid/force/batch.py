@@ -595,6 +595,10 @@ def _results_table(rows, order):
     """The DataFrame of every row, ordered by input then curve index."""
     import pandas as pd
 
+    # rows in input order before the frame is built, so that its columns (first
+    # appearance) do not depend on which worker finished first
+    rows = sorted(rows, key=lambda row: (order.get(row["file"], len(order)),
+                                         -1 if row.get("curve") is None else row["curve"]))
     table = pd.DataFrame(rows)
     if table.empty:
         return table
