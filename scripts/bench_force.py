@@ -74,7 +74,7 @@ import numpy as np             # noqa: E402
 
 import afmid                   # noqa: E402
 from afmid.force import batch  # noqa: E402
-from benchtools import pin_one_core   # noqa: E402
+from benchtools import pin_one_core, print_table as print_rows   # noqa: E402
 from afmid.models.contact import ContactLaw                                # noqa: E402
 from afmid.models.quasistatic import simulate_force_curve, to_force_curve  # noqa: E402
 
@@ -297,12 +297,7 @@ def print_same_range(results):
         level = np.array([r["baseline (sigma)"] for r in ok])
         cells.append(f"{np.median(level):+.1f} ({np.max(np.abs(level)):.1f})")
         lines.append(tuple(cells))
-    widths = [max(len(str(r[i])) for r in [head] + lines) for i in range(len(head))]
-    fmt = "  ".join("{:<%d}" % w for w in widths)
-    print(fmt.format(*head))
-    print("  ".join("-" * w for w in widths))
-    for line in lines:
-        print(fmt.format(*line))
+    print_rows(head, lines)
     print("  nanite: its preprocessing, afmid's window as a tip-position range (the table "
           "above); nanite tilt-corrected: nanite on afmid's baseline-corrected deflection "
           "(offset and tilt removed), same points; + baseline 0: nanite's force baseline "
@@ -450,12 +445,7 @@ def print_batch(batches):
             vs_nanite = f"{tn / tb:.2f}x" if tb and tn else "-"
             lines.append((f"{b['name']} [{b['n']}] {mode}", fmt_rate(tb), fmt_rate(ta),
                           nanite_rate, vs_nanite, f"{ta / tb:.2f}x"))
-    widths = [max(len(str(r[i])) for r in [head] + lines) for i in range(len(head))]
-    row = "  ".join("{:<%d}" % w for w in widths)
-    print(row.format(*head))
-    print("  ".join("-" * w for w in widths))
-    for line in lines:
-        print(row.format(*line))
+    print_rows(head, lines)
     print("\nfit_many (stacked) against fit_contact on the same curves, largest difference "
           "in units of fit_contact's stderr:")
     for b in batches:
@@ -502,12 +492,7 @@ def print_table(results):
                 diff = rel_diff(res["e_afmid"], res["e_nanite"])
             lines.append((f"{res['name']} [{res['n']}] {mode}", fmt_rate(ta), nan_rate, ratio,
                           fmt_e(res["e_afmid"]), e_n, diff))
-    widths = [max(len(str(r[i])) for r in [head] + lines) for i in range(len(head))]
-    row = "  ".join("{:<%d}" % w for w in widths)
-    print(row.format(*head))
-    print("  ".join("-" * w for w in widths))
-    for line in lines:
-        print(row.format(*line))
+    print_rows(head, lines)
 
 
 def print_truth(results):

@@ -24,3 +24,13 @@ def best_of(fn, repeat=7):
         fn()
         best = min(best, time.perf_counter() - start)
     return best
+
+
+def print_table(head, rows):
+    """Print rows under a header, columns left-aligned to their widest cell."""
+    widths = [max(len(str(r[i])) for r in [head] + list(rows)) for i in range(len(head))]
+    layout = "  ".join("{:<%d}" % w for w in widths)
+    print(layout.format(*head))
+    print("  ".join("-" * w for w in widths))
+    for row in rows:
+        print(layout.format(*row))
