@@ -242,11 +242,9 @@ def _advice_step(run):
 
 
 def _setpoint_of(frf):
-    header = frf.meta.get("header") or {}
-    for key, value in header.items():
-        if key.lower().replace("-", "").replace(" ", "") in ("setpoint", "setpointforce"):
-            return _force(value)
-    return None
+    from .io.metadata import header_setpoint
+    text = header_setpoint(frf.meta)
+    return None if text is None else _force(text)
 
 
 def _force(text):

@@ -227,11 +227,8 @@ def _write_tracking(models, labels, outdir):
 def _frf_label(frf, stem):
     """The set-point in the file header when there is one (what a tracking plot wants
     on its axis), else the file name."""
-    header = frf.meta.get("header") or {}
-    for key, value in header.items():
-        if key.lower().replace("-", "").replace(" ", "") in ("setpoint", "setpointforce"):
-            return str(value)
-    return stem
+    from .io.metadata import header_setpoint
+    return header_setpoint(frf.meta) or stem
 
 
 def _frf_summary(path, model) -> str:

@@ -367,10 +367,15 @@ def skrf_zeros(vf, w0):
     return np.roots(numerator) * w0
 
 
-def skrf_fit(freq, y, spacing="log"):
+def skrf_fitter(freq, y):
+    """scikit-rf's VectorFitting on a one-port network whose S11 is the response."""
     network = skrf.Network(frequency=skrf.Frequency.from_f(freq, unit="Hz"),
                            s=y.reshape(-1, 1, 1))
-    vf = VectorFitting(network)
+    return VectorFitting(network)
+
+
+def skrf_fit(freq, y, spacing="log"):
+    vf = skrf_fitter(freq, y)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         t = time.perf_counter()
@@ -418,9 +423,7 @@ def autofit_child(seed, remove_delay):
     pin_one_core()
     _, _, freq, h = truth()
     y = noisy(h, seed, 0) * (np.exp(1j * TWO_PI * freq * DELAY) if remove_delay else 1.0)
-    network = skrf.Network(frequency=skrf.Frequency.from_f(freq, unit="Hz"),
-                           s=y.reshape(-1, 1, 1))
-    vf = VectorFitting(network)
+    vf = skrf_fitter(freq, y)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         t = time.perf_counter()

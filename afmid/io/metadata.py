@@ -93,3 +93,12 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
         found[quantity] = si
         origin[quantity] = f"{item.key} = {text.strip()!r} (line {item.line})"
     return found, header, warnings
+
+
+def header_setpoint(meta) -> str | None:
+    """The set-point item of a file's header as written ('14 nN'), or None."""
+    header = meta.get("header") or {}
+    for key, value in header.items():
+        if key.lower().replace("-", "").replace(" ", "") in ("setpoint", "setpointforce"):
+            return str(value)
+    return None
