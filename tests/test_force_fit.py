@@ -12,10 +12,14 @@ from afmid.fitting import (FitResult, ParameterSpec, autocorrelation_inflation,
                            least_squares_fit, stderr_from_covariance)
 from afmid.force import fit as force_fit
 from afmid.force.fit import ContactFit, fit_contact
+from afmid.force.vectorised import fit_contact_many
+from afmid.io import read_force_curve
 from afmid.models.contact import ContactLaw
 from afmid.models.quasistatic import simulate_force_curve, to_force_curve
 
-from conftest import DATASETS
+from conftest import DATASETS, ROOT
+
+SIM = ROOT / "datasets" / "sim"
 
 R = 30e-9           # tip radius (m)
 E_STAR = 20e6       # Pa
@@ -306,8 +310,43 @@ def test_too_few_points_in_contact():
 def test_a_sample_too_stiff_for_the_lever_is_a_fit_error_not_a_huge_modulus():
     # 100 GPa under a 0.01 N/m lever: the indentation (10 pm) hides in 100 pm of noise
     _, curve = simulated("hertz", k=0.01, noise=0.1e-9, span=(-100e-9, 100e-9), E_star=1e11)
-    with pytest.raises(FitError, match="not determined"):
+    with pytest.raises(FitError, match="does not determine E_star|not determined"):
         fit_contact(curve, "hertz", tip_radius=R)
+
+
+def test_hertz_on_a_rigid_reference_with_a_stale_sensitivity_is_a_fit_error():
+    # a stale InvOLS turns a hard reference's straight branch into slope 0.90 or 1.08:
+    # a linear 'indentation' that a Hertz fit would read as a confident, wrong modulus
+    for name, slope in (("A_glass_reference_curve.txt", "0.90"),
+                        ("B_pdms_reference_curve.csv", "1.08")):
+        curve = read_force_curve(SIM / name)
+        with pytest.raises(FitError, match=f"straight line in z .*slope {slope}"):
+            fit_contact(curve, "hertz", tip_radius=20e-9)
+        stacked, = fit_contact_many([curve], "hertz", tip_radius=20e-9)
+        assert isinstance(stacked, FitError) and "straight line in z" in str(stacked)
+
+
+def test_a_retract_that_cannot_be_prepared_leaves_the_approach_fit_standing():
+    _, curve = simulated("hertz", k=0.1, noise=0.1e-9, span=(-100e-9, 100e-9))
+    retract = curve.retract
+    free = retract.z < CONTACT_Z - 20e-9          # a retract that starts off the sample
+    broken = ForceCurve(curve.approach, Segment(retract.z[free],
+                                                deflection=retract.deflection[free],
+                                                name="retract"),
+                        spring_constant=curve.spring_constant, meta=dict(curve.meta))
+    whole, = fit_contact_many([curve], "hertz", tip_radius=R)
+    for result in (fit_contact(broken, "hertz", tip_radius=R),
+                   *fit_contact_many([broken], "hertz", tip_radius=R)):
+        assert result.adhesion_force is None and result.pull_off is None
+        assert any("retract is left out" in w for w in result.warnings)
+        assert result.params["E_star"].value == pytest.approx(
+            whole.params["E_star"].value, rel=1e-9)
+
+
+def test_a_retract_hidden_by_a_stale_sensitivity_says_so():
+    curve = read_force_curve(SIM / "B_pdms_reference_curve.csv")
+    with pytest.raises(DataError, match=r"retract: 1 .*slope 1\.08\d > 1.*fit_invols"):
+        fit_contact(curve, "dmt", tip_radius=20e-9)
 
 
 def test_non_finite_model_is_a_fit_error(monkeypatch):

@@ -1149,9 +1149,8 @@ def _problem(seen, law, index, model, contact_z):
     problem = _Problem(law, np.asarray(prepared.z)[index],
                        np.asarray(prepared.deflection)[index],
                        float(prepared.spring_constant), _noise(prepared))
+    _check_contact_curved(problem, z0, model, prepared.source)
     _check_contact_points(problem, z0, model, prepared.name, prepared.source)
-    if model in ADHESIVE:
-        _check_contact_curved(problem, z0, model, prepared.source)
     if isinstance(law, _UnitBranchLaw) and prepared.name == "retract":
         problem, index = _trim_before_jump(problem, index, law, z0, seen["pull_off"],
                                            prepared.source, model)
@@ -1781,7 +1780,7 @@ def _check_modulus_determined(params, problem, model, source):
 
 
 def _check_contact_curved(problem, z0, model, source):
-    """FitError, before an adhesive fit, when the contact branch is a straight line in z.
+    """FitError, before the fit, when the contact branch is a straight line in z.
 
     An elastic contact bends d(z): the lever's share of the load falls as the contact
     stiffens.  On a sample far stiffer than the lever the deflection follows the piezo
@@ -1790,9 +1789,16 @@ def _check_contact_curved(problem, z0, model, source):
     deflection noise, and the adhesive solvers wander without converging.  Criterion:
     the r.m.s. residual of a straight line d = a + b z through the fit window is within
     1.5 deflection-noise sigmas and its bend (the quadratic term orthogonal to the line)
-    is within 5 of its noise stderr.
+    is within 5 of its noise stderr.  The branch is the whole window of an adhesive
+    model, and the points beyond the contact start ``z0`` of the others (their window
+    holds baseline too), there only for a rigid-looking branch (slope above 0.5).  A
+    sensitivity set too large makes the branch steeper than the piezo (slope > 1): the
+    indentation then looks negative, and this check says why.
     """
     z, d = problem.z, problem.d
+    if model not in ADHESIVE:
+        beyond = z > z0
+        z, d = z[beyond], d[beyond]
     if len(z) < MIN_CONTACT_POINTS:
         return
     zc = z - float(np.mean(z))
@@ -1809,6 +1815,11 @@ def _check_contact_curved(problem, z0, model, source):
     qq = float(q @ q)
     bend = abs(float(q @ residual)) / math.sqrt(qq) / problem.noise if qq > 0 else 0.0
     if rms > 1.5 * problem.noise or bend > 5.0:
+        return
+    if model not in ADHESIVE and slope < 0.5:
+        # a soft branch (the lever takes less than half the travel): the baseline points
+        # of the window pin the contact point and the force level then sets E, seen
+        # bent or not; a rigid sample's slope is 1 give or take the sensitivity error
         return
     force = problem.k * d
     top = int(np.argmax(force))

@@ -940,12 +940,27 @@ def prepare_with_companion(curve, segment="approach", *, contact_z=None,
     prepared = _prepared(curve, seg, reference)
     if require_force:
         prepared.require_force()
-    other = curve.retract if segment == "approach" else curve.approach
+    return companion_of(curve, prepared, reference)
+
+
+def companion_of(curve, prepared, reference):
+    """(prepared, companion): the segment other than ``prepared`` with the same baseline
+    and contact point, without detecting them again (None without another segment).
+
+    The companion only adds adhesion, pull-off or pull-in to a fit of ``prepared``, so a
+    companion that cannot be prepared (e.g. a retract whose contact the stale
+    sensitivity of a hard reference hides) is left out, None, with a warning on
+    ``prepared`` saying why, rather than failing the fit."""
+    other = curve.retract if prepared.name == "approach" else curve.approach
     if other is None:
         return prepared, None
-    # the same baseline and contact point, without detecting them again
     shared = _Reference(reference.sign, reference.baseline, None, reference.contact_z)
-    return prepared, _prepared(curve, other, shared)
+    try:
+        return prepared, _prepared(curve, other, shared)
+    except DataError as exc:
+        note = (f"the {other.name} is left out ({exc.reason}): no "
+                f"{'adhesion force or pull-off' if other.name == 'retract' else 'pull-in'}")
+        return replace(prepared, warnings=prepared.warnings + (note,)), None
 
 
 def _segment(curve, segment):
@@ -983,8 +998,9 @@ def _prepared(curve, seg, ref: _Reference) -> PreparedSegment:
         contact_index = ref.contact.index
     n_contact = len(z) - contact_index if seg.name == "approach" else contact_index + 1
     if n_contact < MIN_CONTACT_POINTS:
+        hint = _negative_indentation_hint(z, indentation, ref)
         raise DataError(f"too few points in contact on the {seg.name}: {n_contact} (at least "
-                        f"{MIN_CONTACT_POINTS} are needed)", source=source)
+                        f"{MIN_CONTACT_POINTS} are needed){hint}", source=source)
     k = curve.spring_constant
     warnings = _retract_offset_warning(seg.name, z, deflection, ref)
     return PreparedSegment(name=seg.name, z=z, deflection=deflection,
@@ -993,6 +1009,21 @@ def _prepared(curve, seg, ref: _Reference) -> PreparedSegment:
                            contact_index=int(contact_index), baseline=ref.baseline,
                            spring_constant=k, source=source, contact=ref.contact,
                            sign=ref.sign, warnings=warnings)
+
+
+def _negative_indentation_hint(z, indentation, ref) -> str:
+    """Why a pushed segment has no contact: its indentation at the deepest point is
+    negative, the deflection having risen more than the piezo moved (a sensitivity set
+    too large, typically a stale one on a hard reference)."""
+    deepest = int(np.argmax(z))
+    travel = float(z[deepest] - ref.contact_z)
+    if not (travel > 0 and indentation[deepest] < -CONTACT_SIGMAS * ref.baseline.noise):
+        return ""
+    slope = 1.0 - float(indentation[deepest]) / travel
+    return (f"; at the deepest point the deflection exceeds the piezo travel past the "
+            f"contact point (slope {slope:.3f} > 1): the deflection sensitivity is too "
+            "large for this curve (a stale InvOLS on a hard reference? calibrate it "
+            "with fit_invols)")
 
 
 def _contact_boundary(name, indentation, z, tolerance) -> int:

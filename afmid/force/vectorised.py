@@ -162,11 +162,7 @@ def _observed(curve, seg, sweep, pair, segment, model):
     reference = P._Reference(sweep.sign, baseline, contact, contact.z)
     prepared = P._prepared(curve, seg, reference)
     prepared.require_force()
-    other = curve.retract if segment == "approach" else curve.approach
-    companion = None
-    if other is not None:
-        shared = P._Reference(reference.sign, reference.baseline, None, reference.contact_z)
-        companion = P._prepared(curve, other, shared)
+    prepared, companion = P.companion_of(curve, prepared, reference)
     approach, retract = ((prepared, companion) if segment == "approach"
                          else (companion, prepared))
     if model in _fit.ADHESIVE:
