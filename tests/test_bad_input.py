@@ -151,6 +151,7 @@ def test_vendor_file_without_the_extra_names_the_extra(monkeypatch):
     from conftest import DATASETS
 
     monkeypatch.setitem(sys.modules, "afmformats", None)   # import now raises ImportError
+    # a JPK relaxation record: afmid's own JPK reader leaves those to afmformats
     with pytest.raises(DataError, match=r"afmid\[vendor\]") as err:
-        afmid.read_force_curve(DATASETS / "fmt-jpk-fd_spot3-0192.jpk-force")
-    assert "fmt-jpk-fd_spot3-0192.jpk-force" in str(err.value)
+        afmid.read_creep(DATASETS / "fmt-jpk-sr_cell1-0008.jpk-force")
+    assert "fmt-jpk-sr_cell1-0008.jpk-force" in str(err.value)

@@ -640,7 +640,9 @@ def _smooth_contact(z, d, rise, deepest, threshold, sigma) -> ContactEstimate:
     above = np.flatnonzero(d[rise: deepest + 1] >= level)
     high = rise + max(int(above[0]) if above.size else deepest - rise, 5)
     high = min(high, deepest)
-    span = max(z[high] - z[rise], 5 * _median(np.abs(np.diff(z))))
+    # at least five mean sample steps (the median of the steps costs 20x more on an
+    # evenly sampled sweep: np.partition is slow on near-equal values)
+    span = max(z[high] - z[rise], 5 * abs(z[-1] - z[0]) / (len(z) - 1))
     low = int(np.searchsorted(z, z[rise] - 2.0 * span))
     low = max(min(low, rise - MIN_CONTACT_POINTS), 0)
     # at most _FOOT_POINTS evenly spread points: the grid costs points x candidates x powers

@@ -10,12 +10,14 @@ from __future__ import annotations
 
 import logging
 import warnings
+import zipfile
 from pathlib import Path
 
 import numpy as np
 
 from ..data import CreepTrace
 from ..errors import DataError
+from . import jpk
 from .kinds import assemble_force_curve, turning_point
 
 SUFFIXES = {".jpk-force", ".jpk-force-map", ".jpk-qi-data", ".jpk-qi-series", ".ibw", ".h5"}
@@ -98,6 +100,14 @@ def _height(data, meta):
 
 
 def load(path, kind=None, **options):
+    if kind in (None, "force") and jpk.is_jpk(path):
+        try:
+            return _native_jpk(path)
+        except jpk.Unsupported:
+            pass                # creep records, uncalibrated files: afmformats reads them
+        except (OSError, zipfile.BadZipFile, KeyError, ValueError) as exc:
+            raise DataError(f"not a readable JPK archive ({type(exc).__name__}: {exc})",
+                            source=path) from None
     try:
         raw, placeholders = _load_raw(path)
     except DataError as exc:
@@ -138,6 +148,35 @@ def _force_curve(data, path, placeholders, index, count):
     if not pieces:
         raise DataError(f"curve {index}: no approach or retract segment", source=path)
     return assemble_force_curve(pieces.get("approach"), pieces.get("retract"), meta)
+
+
+def _native_jpk(path):
+    """The force curves of a JPK file by :mod:`afmid.io.jpk`, as :func:`_force_curve`
+    builds them from afmformats' data (the same channels, calibration and names)."""
+    curves = jpk.read(path)
+    out = []
+    for index, curve in enumerate(curves):
+        header = dict(curve["meta"], enum=index)
+        meta = {"source": str(path), "format": "JPK Instruments (afmid reader)",
+                "instrument": header.get("instrument"), "modality": header["imaging mode"],
+                "header": header, "warnings": [],
+                "spring_constant": header["spring constant"], "invols": header["sensitivity"]}
+        for key in ("position x", "position y", "grid index x", "grid index y", "enum"):
+            if key in header:
+                meta[key.replace(" ", "_")] = header[key]
+        meta["kind"] = "force"
+        if len(curves) > 1:
+            meta["curve_index"] = index
+        segments = curve["segments"]
+        measured = segments["extend"]["measured"] is not None
+        meta["columns"] = {"z": {"column": "height (measured)" if measured else "height (piezo)",
+                                 "unit": "m"},
+                           "deflection": {"column": "force / spring constant", "unit": "m"}}
+        pieces = [{"z": seg["measured"] if measured else seg["height"],
+                   "deflection": seg["deflection"], "time": seg["time"]}
+                  for seg in (segments["extend"], segments["retract"])]
+        out.append(assemble_force_curve(*pieces, meta))
+    return out
 
 
 def _creep(data, path, placeholders):

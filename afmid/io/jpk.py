@@ -1,0 +1,334 @@
+"""JPK force files (.jpk-force, .jpk-force-map, .jpk-qi-data, .jpk-qi-series), read natively.
+
+A JPK file is a zip archive: Java-properties headers (the file, each curve of a map,
+each segment, and a ``shared-data`` header that maps and QI series share among
+their curves) and one big-endian raw array per channel and segment.  A channel's
+values are its encoder's integers times a multiplier plus an offset (volts, or
+metres for a sensor), then a chain of linear calibration slots (volts -> distance
+-> force for the deflection, volts -> nominal -> calibrated for the piezo height).
+
+afmformats reads these files too, but through a character-level properties parser
+that costs about 12 ms per curve of a map, several times what a Hertz fit of the
+curve costs; this reader gives the same arrays and calibration in well under a
+millisecond per curve.  It takes the same channels and slots as afmformats does
+(piezo height 'calibrated', measured height 'nominal', deflection 'distance', the
+spring constant from the 'force' slot), so a curve is the same whichever reads it.
+Anything outside the plain force-distance layout (pause segments of creep and
+relaxation records, a file without calibration, an encoding not listed here)
+raises :class:`Unsupported`, and :mod:`afmid.io.vendor` hands the file to afmformats.
+"""
+
+from __future__ import annotations
+
+import re
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+SUFFIXES = {".jpk-force", ".jpk-force-map", ".jpk-qi-data", ".jpk-qi-series"}
+MEASURED_HEIGHTS = ("measuredHeight", "capacitiveSensorHeight", "strainGaugeHeight")
+_WIDTHS = {"short": 2, "integer": 4, "long": 8}
+_FLOATS = {"float": ">f4", "double": ">f8"}
+_ESCAPE = re.compile(r"\\(u[0-9a-fA-F]{4}|.)")
+
+
+class Unsupported(Exception):
+    """A JPK file this reader does not handle (afmformats then reads it)."""
+
+
+# --------------------------------------------------------------------------- properties
+
+def parse_properties(data: bytes) -> dict:
+    """A Java .properties text as {key: value} (comments, continuations, escapes)."""
+    text = data.decode("latin-1")
+    if "\\\n" in text or "\\\r\n" in text:
+        text = re.sub(r"\\\r?\n[ \t\f]*", "", text)
+    out = {}
+    for line in text.splitlines():
+        line = line.lstrip()
+        if not line or line[0] in "#!":
+            continue
+        key, sep, value = line.partition("=")
+        if not sep or ":" in key:
+            key, _, value = _split_at_separator(line)
+        key, value = key.strip(), value.strip()
+        out[_unescape(key) if "\\" in key else key] = _unescape(value) if "\\" in value else value
+    return out
+
+
+def _split_at_separator(line):
+    """(key, sep, value) at the first unescaped '=' or ':' (or whitespace)."""
+    match = re.match(r"((?:[^\\=:\s]|\\.)*)\s*([=:\s])\s*(.*)", line)
+    return (match.group(1), match.group(2), match.group(3)) if match else (line, "", "")
+
+
+def _unescape(text: str) -> str:
+    def replace(match):
+        code = match.group(1)
+        if code.startswith("u") and len(code) == 5:
+            return chr(int(code[1:], 16))
+        return {"t": "\t", "n": "\n", "r": "\r", "f": "\f"}.get(code, code)
+    return _ESCAPE.sub(replace, text)
+
+
+# --------------------------------------------------------------------------- archive
+
+class _Archive:
+    """The zip, its member names, and the shared-data header when there is one."""
+
+    def __init__(self, zf: zipfile.ZipFile):
+        self.zf = zf
+        self.names = set(zf.namelist())
+        self.shared = (parse_properties(zf.read("shared-data/header.properties"))
+                       if "shared-data/header.properties" in self.names else {})
+
+    def lcd_info(self, reference) -> dict:
+        """The shared description ``lcd-info.<reference>.*`` of a channel (keys without
+        the prefix), all of them split out of the shared header in one pass."""
+        if not hasattr(self, "_lcd"):
+            self._lcd = {}
+            for key, value in self.shared.items():
+                if key.startswith("lcd-info."):
+                    number, _, rest = key[len("lcd-info."):].partition(".")
+                    self._lcd.setdefault(number, {})[rest] = value
+        return self._lcd.get(reference, {})
+
+    def properties(self, name) -> dict:
+        if name not in self.names:
+            raise Unsupported(f"no {name}")
+        return parse_properties(self.zf.read(name))
+
+    def curve_prefixes(self) -> list[str]:
+        """'' for a single curve, else 'index/K/' in the order of K."""
+        if "segments/0/segment-header.properties" in self.names:
+            return [""]
+        found = {int(m.group(1)) for n in self.names
+                 if (m := re.match(r"index/(\d+)/segments/0/segment-header\.properties$", n))}
+        if not found:
+            raise Unsupported("no force segments")
+        return [f"index/{k}/" for k in sorted(found)]
+
+
+def read(path) -> list[dict]:
+    """[curve]: per curve {'segments': {'extend'|'retract': {...}}, 'meta': {...}}.
+
+    Each segment holds 'height' (piezo, m), 'measured' (sensor height, m, or None),
+    'deflection' (m) and 'time' (s).  Raises :class:`Unsupported` for what afmformats
+    should read instead, OSError/zipfile.BadZipFile for an unreadable archive."""
+    with zipfile.ZipFile(path) as zf:
+        archive = _Archive(zf)
+        top = archive.properties("header.properties") if "header.properties" in archive.names \
+            else {}
+        return [_curve(archive, top, prefix) for prefix in archive.curve_prefixes()]
+
+
+def _curve(archive, top, prefix) -> dict:
+    header = archive.properties(prefix + "header.properties") if prefix else top
+    segments, start = {}, 0.0
+    count = _segment_count(archive, prefix)
+    for k in range(count):
+        props = archive.properties(f"{prefix}segments/{k}/segment-header.properties")
+        style = _segment_value(archive, props, "settings.style")
+        if style not in ("extend", "retract") or style in segments:
+            raise Unsupported(f"segment {k} is a {style!r} segment")
+        segment = _segment(archive, props, f"{prefix}segments/{k}/", start)
+        start += segment["duration"]
+        segments[style] = segment
+    if set(segments) != {"extend", "retract"}:
+        raise Unsupported("not one extend and one retract segment")
+    return {"segments": segments, "meta": _curve_meta(archive, top, header, segments)}
+
+
+def _segment_count(archive, prefix) -> int:
+    count = 0
+    while f"{prefix}segments/{count}/segment-header.properties" in archive.names:
+        count += 1
+    return count
+
+
+def _segment_value(archive, props, key):
+    """force-segment-header.<key>, from the shared segment-header info when referenced."""
+    value = props.get(f"force-segment-header.{key}")
+    if value is None and "force-segment-header.force-segment-header-info.*" in props:
+        index = props["force-segment-header.force-segment-header-info.*"]
+        value = archive.shared.get(f"force-segment-header-info.{index}.{key}")
+    return value
+
+
+# --------------------------------------------------------------------------- channels
+
+def _segment(archive, props, folder, start) -> dict:
+    channels = props.get("channels.list", "").split()
+    n = int(props["force-segment-header.num-points"])
+    duration = float(props.get("force-segment-header.duration", "nan"))
+    if "vDeflection" not in channels or "height" not in channels:
+        raise Unsupported("no vDeflection or height channel")
+    info = _channel_info(archive, props, "vDeflection")
+    volts = _raw_values(archive, props, folder, "vDeflection", info)
+    deflection, sensitivity = _convert(volts, info, "distance")
+    force_slot = _slot(info, "force")
+    if sensitivity is None or force_slot is None:
+        raise Unsupported("the deflection is not calibrated in distance and force")
+    height_info = _channel_info(archive, props, "height")
+    height_raw = _raw_values(archive, props, folder, "height", height_info)
+    height = _convert(height_raw, height_info, "calibrated"
+                      if _slot(height_info, "calibrated") else "nominal")[0]
+    measured = None
+    for name in MEASURED_HEIGHTS:
+        if name in channels:
+            sensor = _channel_info(archive, props, name)
+            measured = _convert(_raw_values(archive, props, folder, name, sensor), sensor,
+                                "nominal")[0]
+            break
+    step = duration / n if n else np.nan
+    return {"height": height, "measured": measured, "deflection": deflection,
+            "time": start + step * np.arange(n), "duration": duration, "n": n,
+            "sensitivity": sensitivity, "spring_constant": float(force_slot["multiplier"]),
+            "props": props}
+
+
+def _channel_info(archive, props, name) -> dict:
+    """The channel's description with the keys of the newer layout ('type',
+    'encoder.*', 'conversion-set.*'), inline or from the shared lcd-info."""
+    prefix = f"channel.{name}."
+    reference = props.get(prefix + "lcd-info.*")
+    if reference is not None:
+        return archive.lcd_info(reference)
+    info = {}
+    for key, value in props.items():
+        if key.startswith(prefix):
+            key = key[len(prefix):]
+            info[key[len("data."):] if key.startswith(("data.encoder.", "data.type"))
+                 else key] = value
+    return info
+
+
+def _raw_values(archive, props, folder, name, info) -> np.ndarray:
+    member = folder + props.get(f"channel.{name}.data.file.name", "")
+    if member not in archive.names:
+        raise Unsupported(f"no data for channel {name}")
+    kind = info.get("type", "").removesuffix("-data").removeprefix("memory-")
+    raw = archive.zf.read(member)
+    if kind in _FLOATS:
+        values = np.frombuffer(raw, _FLOATS[kind]).astype(float)
+    elif kind in _WIDTHS:
+        encoder = info.get("encoder.type", "")
+        signed = encoder.startswith("signed")
+        if not (signed or encoder.startswith("unsigned")):
+            raise Unsupported(f"encoder {encoder!r} of channel {name}")
+        values = np.frombuffer(raw, f">{'i' if signed else 'u'}{_WIDTHS[kind]}").astype(float)
+    else:
+        raise Unsupported(f"data type {kind!r} of channel {name}")
+    if "encoder.scaling.multiplier" in info:
+        _linear(info, "encoder.scaling.")
+        values = (values * float(info["encoder.scaling.multiplier"])
+                  + float(info["encoder.scaling.offset"]))
+    return values
+
+
+def _slot(info, name) -> dict | None:
+    """{'base', 'multiplier', 'offset'} of a defined calibration slot, else None."""
+    prefix = f"conversion-set.conversion.{name}."
+    if info.get(prefix + "defined") != "true" or prefix + "scaling.multiplier" not in info:
+        return None
+    _linear(info, prefix + "scaling.")
+    return {"base": info.get(prefix + "base-calibration-slot"),
+            "multiplier": float(info[prefix + "scaling.multiplier"]),
+            "offset": float(info[prefix + "scaling.offset"])}
+
+
+def _linear(info, prefix):
+    if (info.get(prefix + "type", "linear") != "linear"
+            or info.get(prefix + "style", "offsetmultiplier") != "offsetmultiplier"):
+        raise Unsupported(f"scaling {info.get(prefix + 'type')!r}")
+
+
+def _convert(values, info, target):
+    """(values in the ``target`` slot, the product of the chain's multipliers): the slots
+    from the base up, each linear on the one below it."""
+    base = info.get("conversion-set.conversions.base")
+    chain, name = [], target
+    while name != base:
+        slot = _slot(info, name)
+        if slot is None or len(chain) > 8:
+            return values, None
+        chain.append(slot)
+        name = slot["base"]
+    gain = 1.0
+    for slot in reversed(chain):
+        values = values * slot["multiplier"] + slot["offset"]
+        gain *= slot["multiplier"]
+    return values, gain
+
+
+# --------------------------------------------------------------------------- metadata
+
+def _curve_meta(archive, top, header, segments) -> dict:
+    """afmformats' metadata names for what afmid uses: calibration, position and grid,
+    the set-point, the instrument."""
+    extend, retract = segments["extend"], segments["retract"]
+    k, sensitivity = extend["spring_constant"], extend["sensitivity"]
+    meta = {"spring constant": k, "sensitivity": sensitivity, "imaging mode": "force-distance",
+            "segment count": 2, "point count": extend["n"] + retract["n"],
+            "duration": extend["duration"] + retract["duration"], "software": "JPK"}
+    series = _ending(header, (".description.instrument", ".description.source-software"))
+    if series[0]:
+        meta["instrument"] = series[0]
+    if series[1]:
+        meta["software version"] = series[1]
+    position = _ending(header, (".header.position.x", ".header.position.y"))
+    if position[0] is not None and position[1] is not None:
+        meta["position x"], meta["position y"] = float(position[0]), float(position[1])
+        meta.update(_grid(top, meta["position x"], meta["position y"]))
+    setpoint = _setpoint(archive, header, extend["props"], sensitivity, k)
+    if setpoint is not None:
+        meta["setpoint"] = setpoint
+    return meta
+
+
+def _ending(props, endings):
+    """The value of the first key ending in each of ``endings`` (None when absent)."""
+    found = [None] * len(endings)
+    for key, value in props.items():
+        for i, ending in enumerate(endings):
+            if found[i] is None and key.endswith(ending) and value:
+                found[i] = value
+    return found
+
+
+def _grid(top, x, y) -> dict:
+    """Grid shape, size, centre and this curve's grid index (from its position)."""
+    keys = ("position-pattern.grid.ilength", "position-pattern.grid.jlength",
+            "position-pattern.grid.ulength", "position-pattern.grid.vlength",
+            "position-pattern.grid.xcenter", "position-pattern.grid.ycenter")
+    values = _ending(top, tuple("." + k for k in keys))
+    if any(v is None for v in values):
+        return {}
+    nx, ny = int(values[0]), int(values[1])
+    sx, sy, cx, cy = (float(v) for v in values[2:])
+    if not (nx > 0 and ny > 0 and sx > 0 and sy > 0):
+        return {}
+    ix = int(np.clip(round((x - (cx - sx / 2)) / (sx / nx) - 0.5), 0, nx - 1))
+    iy = int(np.clip(round((y - (cy - sy / 2)) / (sy / ny) - 0.5), 0, ny - 1))
+    return {"grid shape x": nx, "grid shape y": ny, "grid size x": sx, "grid size y": sy,
+            "grid center x": cx, "grid center y": cy, "grid index x": ix, "grid index y": iy}
+
+
+def _setpoint(archive, header, props, sensitivity, k):
+    """The set-point force (N): the header's relative set-point in its feedback slot."""
+    relative = _ending(header, (".relative-setpoint",))[0]
+    slot = (_segment_value(archive, props, "environment.feedback-mode."
+                           "setpoint-feedback-settings.setpoint-slot") or "volts")
+    try:
+        value = float(relative)
+    except (TypeError, ValueError):
+        return None
+    if not np.isfinite(value):
+        return None
+    scale = {"volts": sensitivity * k, "distance": k, "force": 1.0}.get(slot)
+    return None if scale is None else value * scale
+
+
+def is_jpk(path) -> bool:
+    return Path(path).suffix.lower() in SUFFIXES
