@@ -32,7 +32,7 @@ def through_afmformats(path):
 
 @pytest.mark.parametrize("path", FORCE_FILES, ids=lambda p: p.name)
 def test_native_reader_gives_what_afmformats_gives(path):
-    native, reference = vendor._native_jpk(path), through_afmformats(path)
+    native, reference = vendor._native_jpk(path)[1], through_afmformats(path)
     assert len(native) == len(reference)
     for ours, theirs in zip(native, reference):
         for name in ("approach", "retract"):
@@ -91,3 +91,17 @@ def test_properties_parser_handles_escapes_continuations_and_comments():
     props = jpk.parse_properties(text)
     assert props == {"a.time": "2022-10-29 12:27:34.564 +0200", "b.unicode": "15\u00b5m internal",
                      "c.long": "one two", "d.empty": "", "e.colon": "value"}
+
+
+def test_a_map_is_read_curve_by_curve_when_asked(monkeypatch):
+    path = TEST_DATA / "fmt-jpk-fd_2020.02.07-16.29.05.036.jpk-qi-data"
+    whole = afmid.read_force_curves(path)
+    read = []
+    original = jpk._curve
+    monkeypatch.setattr(jpk, "_curve", lambda a, t, prefix: read.append(prefix) or
+                        original(a, t, prefix))
+    count, (curve,) = vendor.jpk_force_curves(path, [2])
+    assert count == 4 and read == ["index/0/", "index/2/"]    # the layout check, then 2
+    assert curve.meta["curve_index"] == 2 and curve.meta["grid_index_x"] == 2
+    np.testing.assert_array_equal(curve.approach.deflection, whole[2].approach.deflection)
+    assert vendor.jpk_force_curves(DATASETS / "fmt-jpk-sr_cell1-0008.jpk-force", [0]) is None

@@ -115,29 +115,85 @@ def _fit_units(units, opts) -> list:
 
 
 # Each worker keeps the curves of the last file it read, so a chunk of a map costs no
-# re-read when the same worker gets the next chunk; one file per worker at most.
+# re-read when the same worker gets the next chunk; one file per worker at most.  The key
+# holds the file's identity (device, inode, size, mtime): a file replaced or rewritten
+# since is read again, never answered from the cache.  A forked process starts with an
+# empty cache and a free lock (the parent's, e.g. filled by a thread executor, are not
+# its own: a lock held by a parent thread at the fork would stay held in the child).
 _CACHE: dict = {}
 _CACHE_LOCK = threading.Lock()
+
+
+def _reset_after_fork():
+    global _CACHE, _CACHE_LOCK
+    _CACHE = {}
+    _CACHE_LOCK = threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_reset_after_fork)
+
+
+def _file_identity(path):
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None           # not cached: the read reports why the file cannot be read
+    return st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns
 
 
 def _load(path, calibration):
     from ..io import read_force_curves
 
-    key = (str(path), calibration)
+    identity = _file_identity(path)
+    key = (str(path), calibration, identity)
     with _CACHE_LOCK:
-        if key in _CACHE:
+        if identity is not None and key in _CACHE:
             return _CACHE[key]
     curves = read_force_curves(path, spring_constant=calibration[0], invols=calibration[1])
     with _CACHE_LOCK:
         _CACHE.clear()
-        _CACHE[key] = curves
+        if identity is not None and _file_identity(path) == identity:
+            _CACHE[key] = curves      # not if the file changed while it was read
     return curves
+
+
+def _load_some(path, calibration, indices) -> dict:
+    """{index: curve} of the curves ``indices`` of a file.  A JPK map is read only for
+    those curves (afmid.io.jpk reads a map curve by curve, so workers sharing a map
+    each read their part, not all of it); any other file is read whole, once per
+    worker (:func:`_load`)."""
+    from ..io import vendor
+
+    part = vendor.jpk_force_curves(path, indices)
+    if part is None:
+        curves = _load(path, calibration)
+        return {i: curves[i] for i in indices}
+    return dict(zip(indices, (_calibrated(c, calibration) for c in part[1])))
+
+
+def _calibrated(curve, calibration):
+    if calibration == (None, None):
+        return curve
+    return curve.with_calibration(spring_constant=calibration[0], invols=calibration[1])
+
+
+def _count_and_first(path, calibration):
+    """(number of curves in a file, its first curve or None), reading a JPK map's first
+    curve only."""
+    from ..io import vendor
+
+    part = vendor.jpk_force_curves(path, [0])
+    if part is None:
+        curves = _load(path, calibration)
+        return len(curves), curves[0] if curves else None
+    return part[0], _calibrated(part[1][0], calibration)
 
 
 def _scan_task(path, calibration):
     """Number of curves in a file, or the text of why it cannot be read."""
     try:
-        return len(_load(path, calibration)), None
+        return _count_and_first(path, calibration)[0], None
     except Exception as exc:   # noqa: BLE001
         return None, _error_row(path, None, exc)["error"]
 
@@ -150,10 +206,14 @@ def _scan_fit(paths, calibration, opts, done):
     done = set(done)
     found, units, rows = [], [], []
     for path in paths:
-        count, error = _scan_task(path, calibration)
+        try:
+            count, first = _count_and_first(path, calibration)
+            error = None
+        except Exception as exc:   # noqa: BLE001
+            count, first, error = None, None, _error_row(path, None, exc)["error"]
         fitted = error is None and count == 1
         if fitted and (str(path), 0) not in done:
-            units.append((str(path), 0, _load(path, calibration)[0]))
+            units.append((str(path), 0, first))
             if len(units) >= _CHUNK:
                 rows += _fit_units(units, opts)
                 units = []
@@ -171,7 +231,7 @@ def _paths_task(groups, calibration, opts):
     rows, units = [], []
     for path, indices in groups:
         try:
-            curves = _load(path, calibration)
+            curves = _load_some(path, calibration, list(indices))
         except Exception as exc:   # noqa: BLE001
             rows += [_error_row(path, i, exc) for i in indices]
             continue
@@ -662,6 +722,10 @@ def fit_many(curves_or_paths, model="hertz", *, tip_radius, poisson=None, half_a
     finally:
         sink.close()
         runner.close()
+        with _CACHE_LOCK:       # an in-process executor's cache: not held after the call
+            _CACHE.clear()
+        from ..io import jpk
+        jpk.close_kept()
     return _results_table(sink.rows, order)
 
 

@@ -20,7 +20,9 @@ raises :class:`Unsupported`, and :mod:`afmid.io.vendor` hands the file to afmfor
 
 from __future__ import annotations
 
+import os
 import re
+import threading
 import zipfile
 from pathlib import Path
 
@@ -82,6 +84,9 @@ class _Archive:
         self.names = set(zf.namelist())
         self.shared = (parse_properties(zf.read("shared-data/header.properties"))
                        if "shared-data/header.properties" in self.names else {})
+        self.top = (parse_properties(zf.read("header.properties"))
+                    if "header.properties" in self.names else {})
+        self._prefixes = None
 
     def lcd_info(self, reference) -> dict:
         """The shared description ``lcd-info.<reference>.*`` of a channel (keys without
@@ -101,26 +106,84 @@ class _Archive:
 
     def curve_prefixes(self) -> list[str]:
         """'' for a single curve, else 'index/K/' in the order of K."""
+        if self._prefixes is None:
+            self._prefixes = self._find_prefixes()
+        return self._prefixes
+
+    def _find_prefixes(self):
         if "segments/0/segment-header.properties" in self.names:
             return [""]
-        found = {int(m.group(1)) for n in self.names
-                 if (m := re.match(r"index/(\d+)/segments/0/segment-header\.properties$", n))}
+        pattern = re.compile(r"index/(\d+)/segments/0/segment-header\.properties$")
+        found = {int(m.group(1)) for n in self.names if (m := pattern.match(n))}
         if not found:
             raise Unsupported("no force segments")
         return [f"index/{k}/" for k in sorted(found)]
 
 
-def read(path) -> list[dict]:
-    """[curve]: per curve {'segments': {'extend'|'retract': {...}}, 'meta': {...}}.
+# The archive a batch worker reads a map from, kept open between its chunks: opening a
+# 64 x 64 map's zip (its directory of 60,000 members) costs 0.3 s, as much as reading
+# 100 of its curves.  One archive per process, keyed by the file's identity (a file
+# replaced since is opened anew); a forked child never reads through its parent's
+# handle (one file offset shared by both), it drops it at the fork.
+_KEPT: dict = {}
+_KEPT_LOCK = threading.Lock()
+
+
+def _forget_after_fork():
+    global _KEPT_LOCK
+    _KEPT.clear()               # the parent's handle: never read, closed with the parent
+    _KEPT_LOCK = threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_after_fork)
+
+
+def close_kept():
+    """Close the archive :func:`read` kept open (``keep_open=True``), if any."""
+    with _KEPT_LOCK:
+        for archive in _KEPT.values():
+            archive.zf.close()
+        _KEPT.clear()
+
+
+def _kept_archive(path) -> "_Archive":
+    st = os.stat(path)
+    key = (os.path.abspath(path), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
+    with _KEPT_LOCK:
+        if key not in _KEPT:
+            for archive in _KEPT.values():
+                archive.zf.close()
+            _KEPT.clear()
+            _KEPT[key] = _Archive(zipfile.ZipFile(path))
+        return _KEPT[key]
+
+
+def read(path, indices=None, *, keep_open=False) -> tuple[int, list[dict]]:
+    """(number of curves in the file, [curve] for ``indices``, default all): per curve
+    {'segments': {'extend'|'retract': {...}}, 'meta': {...}}.
 
     Each segment holds 'height' (piezo, m), 'measured' (sensor height, m, or None),
-    'deflection' (m) and 'time' (s).  Raises :class:`Unsupported` for what afmformats
-    should read instead, OSError/zipfile.BadZipFile for an unreadable archive."""
+    'deflection' (m) and 'time' (s).  A map's curves are read only as asked (a worker
+    fitting part of a map reads that part).  Raises :class:`Unsupported` for what
+    afmformats should read instead (decided on the first curve when ``indices`` leaves
+    it out: a file's curves share one layout), OSError/zipfile.BadZipFile for an
+    unreadable archive, IndexError for an index beyond the file's curves.
+    ``keep_open``: leave the archive open for the next call on the same file (a batch
+    worker's chunks; :func:`close_kept` closes it)."""
+    if keep_open:
+        return _read_archive(_kept_archive(path), indices)
     with zipfile.ZipFile(path) as zf:
-        archive = _Archive(zf)
-        top = archive.properties("header.properties") if "header.properties" in archive.names \
-            else {}
-        return [_curve(archive, top, prefix) for prefix in archive.curve_prefixes()]
+        return _read_archive(_Archive(zf), indices)
+
+
+def _read_archive(archive, indices):
+    top = archive.top
+    prefixes = archive.curve_prefixes()
+    chosen = range(len(prefixes)) if indices is None else list(indices)
+    if indices is not None and 0 not in chosen:
+        _curve(archive, top, prefixes[0])
+    return len(prefixes), [_curve(archive, top, prefixes[i]) for i in chosen]
 
 
 def _curve(archive, top, prefix) -> dict:

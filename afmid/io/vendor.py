@@ -4,13 +4,27 @@ afmformats computes force = signal x sensitivity x spring constant.  A file
 that lacks either constant is loaded with a placeholder of 1 for it and the
 raw signal is recovered, so an uncalibrated curve is still read (in V or m)
 and can be calibrated afterwards (``read_force_curve(path, invols=...)``).
+
+afmformats keeps the zip archive of every JPK file it reads open in a class-level
+cache (``ArchiveCache``) for the life of the process.  A process forked after such a
+read (the workers of a ProcessPoolExecutor) inherits that ZipFile and its file
+descriptor, whose one kernel file offset is shared by the parent and every sibling:
+workers reading the same map at once move each other's offset and read garbage (bad
+CRC, bad magic number, zlib errors).  The cached handle also keeps reading the file as
+it was when first opened, after it is replaced on disk.  :func:`load` therefore reads
+every value while it holds the archive and closes it before returning, and never
+reuses an archive opened earlier (in this process or in the one it was forked from).
 """
 
 from __future__ import annotations
 
 import logging
+import os
+import threading
 import warnings
 import zipfile
+import zlib
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -32,6 +46,35 @@ def _afmformats(path):
         raise DataError(f"reading {Path(path).suffix} files needs the optional package "
                         "afmformats: pip install 'afmid[vendor]'", source=path) from None
     return afmformats
+
+
+# One afmformats read at a time per process: a read closes its archive at the end, which
+# must not happen while another thread reads the same file through the shared cache.
+_READ_LOCK = threading.Lock()
+
+
+def _reset_after_fork():
+    """A child forked while a thread held the lock would inherit it held forever."""
+    global _READ_LOCK
+    _READ_LOCK = threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_reset_after_fork)
+
+
+def _close_archives(path):
+    """Close and forget afmformats' cached zip archives of ``path`` (any spelling of it)."""
+    try:
+        from afmformats.formats.fmt_jpk.jpk_reader import ArchiveCache
+    except ImportError:       # another afmformats layout: nothing of ours to close
+        return
+    target = os.path.abspath(path)
+    for key in list(ArchiveCache.open_archives):
+        if os.path.abspath(key) == target:
+            archive = ArchiveCache.open_archives.pop(key, None)
+            if archive is not None:
+                archive.close()
 
 
 def _load_raw(path):
@@ -100,14 +143,37 @@ def _height(data, meta):
 
 
 def load(path, kind=None, **options):
+    """The curves (or creep records) of a vendor file, every array read from the file
+    before this returns; no handle on the file stays open (see the module docstring).
+    JPK force curves are read by :mod:`afmid.io.jpk` (its own archive, closed at once)."""
     if kind in (None, "force") and jpk.is_jpk(path):
         try:
-            return _native_jpk(path)
+            with _readable_jpk(path):
+                return _native_jpk(path)[1]
         except jpk.Unsupported:
             pass                # creep records, uncalibrated files: afmformats reads them
-        except (OSError, zipfile.BadZipFile, KeyError, ValueError) as exc:
-            raise DataError(f"not a readable JPK archive ({type(exc).__name__}: {exc})",
-                            source=path) from None
+    with _READ_LOCK:
+        _close_archives(path)       # a handle opened earlier, or inherited across fork
+        try:
+            return _load(path, kind, **options)
+        finally:
+            _close_archives(path)
+
+
+def jpk_force_curves(path, indices):
+    """(number of curves in the file, the force curves ``indices``) of a JPK file that
+    :mod:`afmid.io.jpk` reads, None for any other file (read it whole).  The archive
+    stays open for the next chunk of the same map (``jpk.close_kept`` closes it)."""
+    if not jpk.is_jpk(path):
+        return None
+    try:
+        with _readable_jpk(path):
+            return _native_jpk(path, indices, keep_open=True)
+    except jpk.Unsupported:
+        return None
+
+
+def _load(path, kind, **options):
     try:
         raw, placeholders = _load_raw(path)
     except DataError as exc:
@@ -116,11 +182,18 @@ def load(path, kind=None, **options):
         return [_igor_force_curve(path, exc)]
     kind = kind or ("creep" if raw and raw[0].metadata.get("imaging mode") in
                     _CREEP_MODALITIES else "force")
-    if kind == "creep":
-        return [_creep(d, path, placeholders) for d in raw]
-    if kind != "force":
+    if kind not in ("creep", "force"):
         raise DataError(f"afmformats files hold force curves, not {kind} data", source=path)
-    return [_force_curve(d, path, placeholders, i, len(raw)) for i, d in enumerate(raw)]
+    objects = []
+    for index, data in enumerate(raw):
+        try:           # afmformats reads the arrays of a record here, on first access
+            objects.append(_creep(data, path, placeholders) if kind == "creep" else
+                           _force_curve(data, path, placeholders, index, len(raw)))
+        except (zipfile.BadZipFile, zlib.error, OSError, EOFError) as exc:
+            name = "zlib.error" if isinstance(exc, zlib.error) else type(exc).__name__
+            raise DataError(f"afmformats could not read record {index} of this file "
+                            f"({name}: {exc})", source=path) from None
+    return objects
 
 
 def _force_curve(data, path, placeholders, index, count):
@@ -150,12 +223,23 @@ def _force_curve(data, path, placeholders, index, count):
     return assemble_force_curve(pieces.get("approach"), pieces.get("retract"), meta)
 
 
-def _native_jpk(path):
-    """The force curves of a JPK file by :mod:`afmid.io.jpk`, as :func:`_force_curve`
-    builds them from afmformats' data (the same channels, calibration and names)."""
-    curves = jpk.read(path)
+@contextmanager
+def _readable_jpk(path):
+    """A DataError naming the file for an archive that cannot be read."""
+    try:
+        yield
+    except (OSError, zipfile.BadZipFile, zlib.error, EOFError, KeyError, ValueError) as exc:
+        raise DataError(f"not a readable JPK archive ({type(exc).__name__}: {exc})",
+                        source=path) from None
+
+
+def _native_jpk(path, indices=None, *, keep_open=False):
+    """(number of curves in the file, its force curves) by :mod:`afmid.io.jpk`, as
+    :func:`_force_curve` builds them from afmformats' data (the same channels,
+    calibration and names); ``indices``: only those curves of the file."""
+    count, curves = jpk.read(path, indices, keep_open=keep_open)
     out = []
-    for index, curve in enumerate(curves):
+    for index, curve in zip(range(count) if indices is None else indices, curves):
         header = dict(curve["meta"], enum=index)
         meta = {"source": str(path), "format": "JPK Instruments (afmid reader)",
                 "instrument": header.get("instrument"), "modality": header["imaging mode"],
@@ -165,7 +249,7 @@ def _native_jpk(path):
             if key in header:
                 meta[key.replace(" ", "_")] = header[key]
         meta["kind"] = "force"
-        if len(curves) > 1:
+        if count > 1:
             meta["curve_index"] = index
         segments = curve["segments"]
         measured = segments["extend"]["measured"] is not None
@@ -176,7 +260,7 @@ def _native_jpk(path):
                    "deflection": seg["deflection"], "time": seg["time"]}
                   for seg in (segments["extend"], segments["retract"])]
         out.append(assemble_force_curve(*pieces, meta))
-    return out
+    return count, out
 
 
 def _creep(data, path, placeholders):
