@@ -1,8 +1,9 @@
 """Reader speed next to the peers a lab would otherwise use.
 
 Peers: pandas.read_csv (given the layout by hand: skip rows, separator, decimal)
-for text exports; afmformats.load_data for vendor files (afmid adds orientation,
-calibration bookkeeping and checks on top of it).  Prints a table with the ratio
+for text exports; afmformats.load_data for vendor files (JPK force files: afmid's own
+reader, afmid.io.jpk, with orientation, calibration bookkeeping and checks; the peer's
+time includes reading the force column).  Prints a table with the ratio
 afmid / peer (lower is better); compare ratios within one run on a shared machine.
 
     python scripts/bench_io.py
@@ -57,8 +58,11 @@ def main():
         import afmformats
     except ImportError:
         afmformats = None
+    shared_map = ROOT.parent / "shared/data/real/force_curves/" \
+        "map-data-2022.10.29-12.27.34.564.jpk-force-map"
     for name in ("datasets/real/fmt-jpk-fd_spot3-0192.jpk-force",
-                 "tests/data/fmt-jpk-fd_2020.02.07-16.29.05.036.jpk-qi-data"):
+                 "tests/data/fmt-jpk-fd_2020.02.07-16.29.05.036.jpk-qi-data",
+                 *([str(shared_map)] if shared_map.exists() else [])):
         path = ROOT / name
         ours = best_of(lambda: afmid.read_force_curves(path))
         peer = float("nan")
@@ -75,7 +79,7 @@ def main():
     print(f"{'file':<{width}}  {'peer':<22} {'afmid ms':>9} {'peer ms':>9} {'ratio':>6}")
     for label, peer_name, ours, peer in rows:
         print(f"{label:<{width}}  {peer_name:<22} {ours * 1e3:9.2f} {peer * 1e3:9.2f} "
-              f"{ours / peer:6.1f}")
+              f"{ours / peer:6.2f}")
 
 
 if __name__ == "__main__":

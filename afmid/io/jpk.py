@@ -8,9 +8,10 @@ metres for a sensor), then a chain of linear calibration slots (volts -> distanc
 -> force for the deflection, volts -> nominal -> calibrated for the piezo height).
 
 afmformats reads these files too, but through a character-level properties parser
-that costs about 12 ms per curve of a map, several times what a Hertz fit of the
-curve costs; this reader gives the same arrays and calibration in well under a
-millisecond per curve.  It takes the same channels and slots as afmformats does
+that costs about 10 ms per curve of a map, several times what a Hertz fit of the
+curve costs; this reader gives the same arrays and calibration in about 1 ms
+(scripts/bench_io.py: 18 ms against 160 ms for a real 16-curve map, 1.2 ms against
+27 ms for a single curve).  It takes the same channels and slots as afmformats does
 (piezo height 'calibrated', measured height 'nominal', deflection 'distance', the
 spring constant from the 'force' slot), so a curve is the same whichever reads it.
 Anything outside the plain force-distance layout (pause segments of creep and
