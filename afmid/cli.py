@@ -13,6 +13,7 @@ import argparse
 import json
 import math
 import sys
+from pathlib import Path
 
 from .errors import AfmidError
 
@@ -91,6 +92,7 @@ def _cmd_force(args) -> int:
         print(_force_summary(row))
     if len(fitted) <= args.max_figures:
         _force_figures(fitted, args, half_angle, outdir)
+    _map_figures(table, args.model, outdir)
     write_json(outdir / "results.json", {
         "model": args.model, "tip_radius_m": args.tip_radius, "poisson": args.poisson,
         "setpoint_n": args.setpoint, "rows": table.astype(object).where(pd.notna(table), None)
@@ -124,9 +126,27 @@ def _force_figures(fitted, args, half_angle, outdir):
         plt.close(fig)
 
 
-def _stem(path) -> str:
-    from pathlib import Path
+def _map_figures(table, model, outdir):
+    """An image of E_star per map file (rows with grid positions): failed pixels blank."""
+    if "grid_index_x" not in table.columns:
+        return
+    import matplotlib
 
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .force import plot_map
+
+    for path, rows in table.groupby("file", sort=True):
+        if len(rows) < 2 or rows["grid_index_x"].isna().all():
+            continue
+        ax = plot_map(rows, "E_star")
+        ax.set_title(f"{Path(path).name}: {model} E_star")
+        _save_figure(ax.figure, outdir / f"{_stem(path)}_{model}_E_star_map.png")
+        plt.close(ax.figure)
+
+
+def _stem(path) -> str:
     return Path(path).name.replace(".", "_")
 
 
@@ -413,8 +433,6 @@ DEMO_PAIR = "B_pdms"      # the bundled pair whose zeros flip across its set-poi
 
 def _cmd_demo(args) -> int:
     """calibrate on the bundled datasets/ into ./afmid-demo/ (or -o)."""
-    from pathlib import Path
-
     data = _bundled_datasets()
     sim = data / "sim"
     argv = ["calibrate", "--thermal", str(sim / f"{DEMO_PAIR}_thermal.tnd"),
@@ -431,8 +449,6 @@ def _cmd_demo(args) -> int:
 
 def _bundled_datasets():
     """datasets/ of the checkout afmid runs from (the demo's embedded default)."""
-    from pathlib import Path
-
     from .errors import DataError
     here = Path(__file__).resolve().parent.parent / "datasets"
     if not (here / "sim").is_dir():

@@ -111,6 +111,17 @@ def test_force_fits_writes_csv_json_figure_and_keeps_going(tmp_path, capsys):
     assert main(["force", good, "--tip-radius", "1e-7", "-o", str(out)]) == 1   # no overwrite
 
 
+def test_force_on_a_map_draws_the_modulus_map(tmp_path, capsys):
+    out = tmp_path / "map"
+    qi = TEST_DATA / "fmt-jpk-fd_2020.02.07-16.29.05.036.jpk-qi-data"
+    assert main(["force", str(qi), "--model", "hertz", "--tip-radius", "5e-6",
+                 "-o", str(out)]) in (0, 1)
+    rows = json.loads((out / "results.json").read_text())["rows"]
+    assert len(rows) == 4 and sorted(r["grid_index_x"] for r in rows) == [0, 1, 2, 3]
+    figure = out / "fmt-jpk-fd_2020_02_07-16_29_05_036_jpk-qi-data_hertz_E_star_map.png"
+    assert figure.stat().st_size > 1000
+
+
 def test_force_resume_keeps_done_rows(tmp_path, capsys):
     out = tmp_path / "fit"
     first = str(SIM / "B_pdms_sample_curve.csv")
