@@ -2,6 +2,7 @@
 honest uncertainties, the JSON round trip, reports, errors, and a real cell curve."""
 
 import json
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -182,6 +183,23 @@ def test_dmt_stderr_covers_the_truth_despite_a_van_der_waals_tail():
     assert np.all(np.abs(z_scores.mean(axis=0)) < 0.7), z_scores.mean(axis=0)
 
 
+def test_maugis_stderr_and_lambda_interval_cover_the_truth():
+    # lambda is barely constrained by one curve, so E* and w carry its spread along the
+    # profile; the truth must still fall within 2 stderr and the 95 % interval
+    inside = []
+    for seed in range(16):
+        _, curve = simulated("maugis", k=1.0, noise=0.1e-9, seed=100 + seed, w=W, lam=0.8,
+                             hamaker=1e-19)
+        result = fit_contact(curve, "maugis", tip_radius=R)
+        values, stderr = result.values, result.stderr
+        low, high = result.lam_interval["95%"]
+        inside.append([abs(values["E_star"] - E_STAR) < 2 * stderr["E_star"],
+                       abs(values["work_of_adhesion"] - W) < 2 * stderr["work_of_adhesion"],
+                       low <= 0.8 <= high])
+    coverage = np.mean(inside, axis=0)
+    assert np.all(coverage >= 0.85), coverage
+
+
 def test_range_sensitivity_flags_a_model_that_does_not_fit():
     # a cone curve fitted as a sphere: the modulus depends on how deep one fits
     angle = np.radians(35)
@@ -257,6 +275,89 @@ def test_values_and_stderr_match_the_lazily_built_parameters():
         assert values[name] == p.value and stderr[name] == p.stderr
     assert params["E_star"].correl and result.params is params        # built once
     assert result.values == values and result.contact_point == values["contact_point"]
+
+
+# --------------------------------------------------------------------------- Maugis internals
+
+def test_maugis_jacobian_matches_the_residual_also_for_points_held_at_the_fold():
+    # the lambda column comes from dP/dlam tabulated with the branch, the rows of points
+    # held at the fold from the fold alone: both must be the residual's derivatives
+    law = force_fit._UnitBranchLaw("maugis", R)
+    truth, k = np.array([E_STAR, W, 0.8]), 1.0
+    u_fold = law.equilibrium(truth, np.array([0.0]), k)[2]
+    u = np.linspace(u_fold + 1e-10, u_fold + 30e-9, 400)
+    deflection = law.evaluate(truth, law.equilibrium(truth, u, k)[0])[0] / k
+    problem = force_fit._Problem(law, u + CONTACT_Z, deflection, k, 0.1e-9)
+    trial = np.array([E_STAR, W, 1.2, CONTACT_Z + 0.3e-9])    # jumps before the data end
+    assert 0 < np.count_nonzero(problem.evaluate(trial)[3]) < len(u)
+    analytic = problem.jacobian(trial)
+    numeric = np.empty_like(analytic)
+    for j in range(len(trial)):
+        step = np.zeros(len(trial))
+        step[j] = 1e-6 * abs(trial[j])
+        numeric[:, j] = (problem.residual(trial + step)
+                         - problem.residual(trial - step)) / (2 * step[j])
+    scale = np.abs(numeric).max(axis=0)
+    assert np.all(np.abs(analytic - numeric).max(axis=0) < 2e-4 * scale)
+
+
+class _KnownProfile(force_fit._LamProfile):
+    """A lambda profile whose chi-square is a known function of log lambda (no curve):
+    996 + excess(x) for 1000 points, so that the noise variance is 1."""
+
+    def __init__(self, excess):
+        super().__init__(SimpleNamespace(n_points=1000), None, 1.0, "known", "known")
+        self.excess, self.fits = excess, 0
+
+    def evaluate(self, lam, seed):
+        self.fits += 1
+        x, h = float(np.log(lam)), 1e-6
+        slope = (self.excess(x + h) - self.excess(x - h)) / (2 * h)
+        values = np.array([1.0, 1.0, lam, 0.0])
+        self.points[x] = (996.0 + self.excess(x), values, slope)
+        return values
+
+    def scan(self):
+        for lam in np.geomspace(*force_fit.LAM_RANGE, force_fit.LAM_PROFILE_POINTS):
+            self.evaluate(lam, None)
+
+
+def test_profile_crossings_converge_in_few_fits_on_either_side():
+    centre = np.log(0.5)
+
+    def excess(x):      # a well steeper than a parabola: sqrt(excess) is not a line
+        t = (x - centre) / 0.3
+        return t * t + 0.5 * t ** 4
+
+    profile = _KnownProfile(excess)
+    profile.scan()
+    profile.evaluate(0.5, None)
+    for level in (1.0, 4.0):
+        for side in (-1, 1):
+            before = profile.fits
+            x, closed = profile.crossing(level, side, 1.0)
+            assert closed and abs(excess(x) - level) < 0.1 * level
+            assert profile.fits - before <= 3
+
+
+def test_profile_valleys_and_intervals_span_a_narrow_valley_and_a_wide_one():
+    # a narrow valley at lambda 0.44 (where the fold meets the data, on a real curve)
+    # whose grid points all lie higher than one neighbour, and a wide one towards JKR
+    # 0.3 above it: both are freed, and the 68 % interval spans both
+    narrow = np.log(0.44)
+
+    def excess(x):
+        return min(((x - narrow) / 0.18) ** 2, 0.3 + 2.0 * np.exp(-(x + 0.3)))
+
+    profile = _KnownProfile(excess)
+    profile.scan()
+    seeds = [float(np.log(seed[2])) for seed in profile.valley_seeds()]
+    assert len(seeds) == 2 and seeds[0] == pytest.approx(np.log(100.0))
+    assert narrow < seeds[1] < narrow + 0.5
+    profile.evaluate(0.44, None)            # what the free fit finds in the narrow valley
+    assert profile.crossing(1.0, +1, 1.0)[1] is False          # open towards JKR
+    low, closed = profile.crossing(1.0, -1, 1.0)
+    assert closed and low == pytest.approx(narrow - 0.18, abs=0.02)
 
 
 def test_maugis_result_keeps_its_profile_through_json():

@@ -8,7 +8,8 @@ import afmid
 from afmid.models.contact import (
     ContactLaw, cone_force, contact_stiffness, dmt_branch, follow_stable_states, friction_force,
     hertz_branch, hertz_force, jkr_branch, maugis_at_radius, maugis_branch,
-    maugis_contact_point, maugis_dimensionless, maugis_dimensionless_stiffness, maugis_lambda,
+    maugis_contact_point, maugis_dimensionless, maugis_dimensionless_derivatives,
+    maugis_dimensionless_lambda_partials, maugis_dimensionless_stiffness, maugis_lambda,
     maugis_scales, pull_off_force, pyramid_force, reduced_modulus, sneddon_sphere_branch,
     vdw_force,
 )
@@ -209,6 +210,28 @@ def test_maugis_stiffness_is_the_slope_of_its_branch(lam):
     exact = maugis_dimensionless_stiffness(HALF_PI / (1 + np.exp(-x)), lam)
     regular = np.abs(D_hi - D_lo) > 1e-3 * 2 * step       # away from the vertical tangent
     assert np.allclose(slope[regular], exact[regular], rtol=1e-6, atol=1e-8)
+
+
+@pytest.mark.parametrize("lam", [0.01, 0.3, 3.0, 100.0])
+def test_maugis_lambda_partials_are_the_derivatives_at_fixed_theta(lam):
+    theta = theta_grid(n=60)
+    step = 1e-5 * lam
+    (_, P_hi, D_hi), (_, P_lo, D_lo) = (maugis_dimensionless(theta, lam + s)
+                                        for s in (step, -step))
+    dP, dD = maugis_dimensionless_lambda_partials(theta, lam)
+    assert np.allclose(dP, (P_hi - P_lo) / (2 * step), rtol=1e-6, atol=1e-9)
+    assert np.allclose(dD, (D_hi - D_lo) / (2 * step), rtol=1e-6, atol=1e-9)
+
+
+def test_maugis_derivatives_are_the_single_functions_at_once():
+    theta = theta_grid(n=300)
+    P, D, S, dP, dD = maugis_dimensionless_derivatives(theta, 0.7)
+    _, P_alone, D_alone = maugis_dimensionless(theta, 0.7)
+    np.testing.assert_allclose(P, P_alone, rtol=1e-14)
+    np.testing.assert_allclose(D, D_alone, rtol=1e-14)
+    np.testing.assert_allclose(S, maugis_dimensionless_stiffness(theta, 0.7), rtol=1e-14)
+    for joint, alone in zip((dP, dD), maugis_dimensionless_lambda_partials(theta, 0.7)):
+        np.testing.assert_allclose(joint, alone, rtol=1e-14)
 
 
 @pytest.mark.parametrize("lam", np.geomspace(0.01, 100, 9))

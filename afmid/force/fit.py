@@ -33,7 +33,13 @@ d(z) turns vertical, and real tips leave early on thermal noise); and points tha
 trial law would already have released get a smooth penalty instead of a flat
 plateau (:class:`_Problem`).  Maugis-Dugdale's lambda is profiled over 0.01..100:
 its interval, not the linearised covariance, gives the stderr of lambda, and those
-of w and E* include their spread along the profile.
+of w and E* include their spread along the profile.  The profile can have two
+valleys (a narrow one where the fold meets the last retract points, a wide one
+towards JKR): lambda is freed in each, and an interval spans every valley below its
+level.  Its cost is kept down by an analytic lambda column (dP/dlam tabulated with
+the branch), fold rows from the fold alone, profile points by damped Gauss-Newton
+steps started on the line through their neighbours, and crossings that bisect
+where regula falsi would creep.
 
 Every stderr also carries the uncertainty of the baseline that ``prepare`` removed
 (its level and tilt, with the cross terms when the baseline points are fitted too),
@@ -56,8 +62,8 @@ from ..fitting import (FitResult, LeastSquaresOutcome, ParameterSpec, autocorrel
                        propagate_derived, stderr_from_covariance)
 from ..models.contact import (MODELS, ContactLaw, cone_force, contact_stiffness, hertz_force,
                               jkr_branch, maugis_dimensionless,
-                              maugis_dimensionless_stiffness, maugis_scales, pull_off_force,
-                              pyramid_force)
+                              maugis_dimensionless_derivatives, maugis_scales,
+                              pull_off_force, pyramid_force)
 from ..plotting import get_axes
 from .preprocess import prepare_with_companion
 
@@ -75,6 +81,11 @@ MIN_CONTACT_POINTS = 10      # in the fit window with delta > 0 at the start
 JUMP_SIGMAS = 6.0            # a jump must exceed this many force-noise steps
 LAM_RANGE = (0.01, 100.0)    # where the Maugis-Dugdale branch is robust (models.contact)
 LAM_PROFILE_POINTS = 17
+# A profile point needs only its chi-square, quadratic in the error left: the last step
+# under 0.1 stderr, Gauss-Newton contracting by 0.1-0.3 per step, leaves < 0.05 stderr,
+# < 0.003 in chi-square (noise variances), far inside the crossings' 5 % of the level
+# (measured: the intervals move by < 3e-4 of themselves against a tolerance of 0.01).
+PROFILE_TOLERANCE = 0.1
 _HALF_PI = 0.5 * np.pi
 
 
@@ -148,6 +159,8 @@ def find_pull_in(prepared) -> ForceEvent | None:
 #   evaluate(p, delta)        -> F, dF/d delta, dF/d p (columns), at fixed delta
 #   equilibrium(p, u, k)      -> delta solving delta + F(delta)/k = u  (u = z - z0)
 #   start(delta, force, F_po) -> rough p from the data, for the optimiser's start
+# and the adhesive ones (a branch that ends at a fold):
+#   fold_gradient(p, u, k)    -> d F_fold/d p, d u_fold/d p (rows of points held there)
 
 class _PowerLaw:
     """Non-adhesive indenters F = E* c delta^n: Hertz (n = 3/2), cone and pyramid (n = 2)."""
@@ -289,6 +302,12 @@ class _DMTLaw(_PowerLaw):
     def load_offset(self, p):
         return p[1] * self.pull_off_per_w
 
+    def fold_gradient(self, p, u, k):
+        """(dF_fold/dp, du_fold/dp): the branch ends at delta = 0, where F = F0 and
+        u = F0/k (:meth:`equilibrium`), F0 = -2 pi w R."""
+        force_gradient = np.array([0.0, self.pull_off_per_w])
+        return force_gradient, force_gradient / k
+
     def columns(self, g):
         return np.column_stack([g, np.full_like(g, self.pull_off_per_w)])
 
@@ -297,9 +316,9 @@ class _DMTLaw(_PowerLaw):
 
 
 def _safe_slopes(x, y, slope):
-    """Node slopes for :func:`_hermite`: one that is not finite or far steeper than the
-    neighbouring secants (where delta(a) turns, dF/d delta is infinite) becomes the mean
-    secant, so the cubic never overshoots."""
+    """Node slopes for the cubic of :class:`_UnitBranch`: one that is not finite or far
+    steeper than the neighbouring secants (where delta(a) turns, dF/d delta is infinite)
+    becomes the mean secant, so the cubic never overshoots."""
     secant = np.diff(y) / np.diff(x)
     neighbour = np.maximum(np.abs(np.concatenate([[secant[0]], secant])),
                            np.abs(np.concatenate([secant, [secant[-1]]])))
@@ -308,19 +327,89 @@ def _safe_slopes(x, y, slope):
                     slope, fallback)
 
 
-def _hermite(x, y, slope, xq):
-    """Cubic Hermite interpolation of y(x) (x increasing, slopes from :func:`_safe_slopes`)
-    -> (y, dy/dx).  Targets outside the nodes take the end values (slope zero there)."""
-    i = np.clip(np.searchsorted(x, xq) - 1, 0, len(x) - 2)
-    h = x[i + 1] - x[i]
-    t = np.clip((xq - x[i]) / h, 0.0, 1.0)
-    t2, t3 = t * t, t * t * t
-    y0, y1, s0, s1 = y[i], y[i + 1], slope[i] * h, slope[i + 1] * h
-    value = y0 + t * s0 + t2 * (3 * (y1 - y0) - 2 * s0 - s1) + t3 * (2 * (y0 - y1) + s0 + s1)
-    derivative = (s0 + 2 * t * (3 * (y1 - y0) - 2 * s0 - s1)
-                  + 3 * t2 * (2 * (y0 - y1) + s0 + s1)) / h
-    outside = (xq < x[0]) | (xq > x[-1])
-    return value, np.where(outside, 0.0, derivative)
+_EQUILIBRIUM_TOLERANCE = 1e-12   # in D (Johnson-Greenwood units): far below any noise
+
+
+class _UnitBranch:
+    """A unit branch P(D) at nodes, D strictly increasing: P, safe slopes S = dP/dD and,
+    for Maugis-Dugdale, Q = dP/dlam at fixed D and the fixed-theta partials P_lam, D_lam
+    of the nodes themselves (None for JKR).
+
+    P is interpolated by the cubic Hermite through the nodes with slopes S, Q linearly.
+    Every fit evaluation interpolates at each data point, so the cubic's coefficients
+    in t = (D - D_i)/h_i are tabulated once per interval (rows D_i, 1/h_i, then the
+    powers t^0..t^3, then Q_i and Q_i+1 - Q_i): one gather per call, then Horner.
+    """
+
+    __slots__ = ("D", "P", "S", "Q", "P_lam", "D_lam", "_table")
+
+    def __init__(self, D, P, S, Q=None, P_lam=None, D_lam=None):
+        self.D, self.P, self.S = D, P, S
+        self.Q, self.P_lam, self.D_lam = Q, P_lam, D_lam
+        h = np.diff(D)
+        P0, P1, S0, S1 = P[:-1], P[1:], S[:-1] * h, S[1:] * h
+        rows = [D[:-1], 1.0 / h, P0, S0, 3.0 * (P1 - P0) - 2.0 * S0 - S1,
+                2.0 * (P0 - P1) + S0 + S1]
+        if Q is not None:
+            rows += [Q[:-1], np.diff(Q)]
+        self._table = np.array(rows)
+
+    def _rows(self, D, n_rows):
+        """(t, gathered table rows) of the intervals holding D; t clipped to [0, 1], so that
+        targets outside the nodes take the end values."""
+        i = np.searchsorted(self.D, D) - 1
+        np.clip(i, 0, len(self.D) - 2, out=i)
+        rows = self._table[:n_rows].take(i, axis=1)
+        t = (D - rows[0]) * rows[1]
+        np.clip(t, 0.0, 1.0, out=t)
+        return t, rows
+
+    def _outside(self, D):
+        return (D < self.D[0]) | (D > self.D[-1])
+
+    def at(self, D):
+        """(P, dP/dD, dP/dlam or None) at D (the slope is zero outside the nodes)."""
+        t, (_, inverse_h, a, b, c, d, *q) = self._rows(D, len(self._table))
+        P = a + t * (b + t * (c + t * d))
+        S = (b + t * (2.0 * c + 3.0 * t * d)) * inverse_h
+        S[self._outside(D)] = 0.0
+        return P, S, (q[0] + t * q[1] if q else None)
+
+    def lever_equilibrium(self, D, U, kappa, low, high):
+        """D + kappa P(D) = U by Newton steps from the start D, kept within [low, high].  A
+        second step is taken only where the first one's successor, predicted by Newton's
+        quadratic law kappa P'' step^2 / (2 (1 + kappa S)), exceeds the tolerance."""
+        step, curvature, slope = self._newton_step(D, U, kappa)
+        D = np.clip(D - step, low, high)
+        again = np.abs(curvature) * step * step > 2.0 * _EQUILIBRIUM_TOLERANCE * slope
+        if np.any(again):
+            D[again] = np.clip(D[again] - self._newton_step(D[again], U[again], kappa)[0],
+                               low, high)
+        return D
+
+    def _newton_step(self, D, U, kappa):
+        """(Newton step, kappa P'', 1 + kappa S) of D + kappa P(D) - U at D."""
+        t, (_, inverse_h, a, b, c, d) = self._rows(D, 6)
+        P = a + t * (b + t * (c + t * d))
+        S = (b + t * (2.0 * c + 3.0 * t * d)) * inverse_h
+        S[self._outside(D)] = 0.0
+        slope = np.maximum(1.0 + kappa * S, 1e-9)
+        curvature = kappa * (2.0 * c + 6.0 * t * d) * inverse_h * inverse_h
+        return (D + kappa * P - U) / slope, curvature, slope
+
+    def fold(self, kappa, lam_step=0.0):
+        """(D_fold, U_fold, U, first) for a lever of unit compliance kappa: U = D + kappa P
+        at the nodes, its first node at or after the minimum, and the minimum placed
+        between nodes by a parabola (so that it moves smoothly with the parameters).
+        ``lam_step``: for lambda + lam_step, the nodes moved to first order along their
+        fixed-theta partials (a derivative of the fold without sampling a new branch)."""
+        D, P = self.D, self.P
+        if lam_step:
+            D, P = D + lam_step * self.D_lam, P + lam_step * self.P_lam
+        U = D + kappa * P
+        first = int(np.argmin(U))
+        D_fold, U_fold = _vertex(D, U, first)
+        return D_fold, U_fold, U, first
 
 
 class _UnitBranchLaw:
@@ -328,7 +417,10 @@ class _UnitBranchLaw:
 
     The unit branch P(D) on its part with D increasing in A (from the turn of D, the
     fixed-grip pull-off, to deep contact) is sampled once per lambda and
-    interpolated with its exact slope dP/dD; E* and w only rescale it.
+    interpolated with its exact slope dP/dD; E* and w only rescale it.  For
+    Maugis-Dugdale the branch also carries dP/dlam, analytic at the nodes
+    (:func:`~afmid.models.contact.maugis_dimensionless_lambda_partials`), so neither the
+    lambda column of the Jacobian nor the fold's lambda derivative samples more branches.
     """
 
     adhesive = True
@@ -339,9 +431,10 @@ class _UnitBranchLaw:
         self._cache = {}
 
     def unit_branch(self, lam, D_max):
-        """(D, P, dP/dD) on the rising part, reaching at least D_max (cached per lambda)."""
+        """The :class:`_UnitBranch` on the rising part, reaching at least D_max (cached per
+        lambda)."""
         cached = self._cache.get(lam)
-        if cached is not None and cached[0][-1] >= D_max:
+        if cached is not None and cached.D[-1] >= D_max:
             return cached
         branch = self._jkr_unit(D_max) if self.model == "jkr" else self._maugis_unit(lam, D_max)
         if len(self._cache) > 64:
@@ -350,15 +443,20 @@ class _UnitBranchLaw:
         return branch
 
     @staticmethod
-    def _rising_part(D, P, S):
-        """The part after the minimum of D, with D strictly increasing (slopes made safe)."""
+    def _rising_part(D, P, S, P_lam=None, D_lam=None):
+        """The part after the minimum of D, with D strictly increasing (slopes made safe);
+        with the fixed-theta lambda partials, Q = dP/dlam at fixed D = P_lam - S D_lam."""
         start = int(np.argmin(D))
-        D, P, S = D[start:], P[start:], S[start:]
-        keep = np.concatenate([[True], np.diff(D) > 0])
+        keep = np.zeros(len(D), bool)
+        keep[start:] = np.concatenate([[True], np.diff(D[start:]) > 0])
         D, P, S = D[keep], P[keep], S[keep]
         if len(D) < 4:
             raise FitError("the contact branch could not be sampled at these parameters")
-        return D, P, _safe_slopes(D, P, S)
+        S = _safe_slopes(D, P, S)
+        if P_lam is None:
+            return _UnitBranch(D, P, S)
+        P_lam, D_lam = P_lam[keep], D_lam[keep]
+        return _UnitBranch(D, P, S, P_lam - S * D_lam, P_lam, D_lam)
 
     def _jkr_unit(self, D_max):
         # E* = 3/4 (K = 1), R = 1, w = 1/pi make every Johnson-Greenwood scale 1
@@ -371,64 +469,90 @@ class _UnitBranchLaw:
         return self._rising_part(D, P, S)
 
     def _maugis_unit(self, lam, D_max):
-        x_low = 4.0           # theta = (pi/2) expit(x): x -> -inf is deep contact
-        while maugis_dimensionless(_HALF_PI * expit(x_low), lam)[2] < 1.05 * D_max + 1.0:
-            x_low -= 1.0
-        x = np.linspace(12.0, x_low, 2000)      # from the point of contact inwards
-        theta = _HALF_PI * expit(x)
-        _, P, D = maugis_dimensionless(theta, lam)
-        S = maugis_dimensionless_stiffness(theta, lam)
-        return self._rising_part(D, P, S)
+        # theta = (pi/2) expit(x): from the point of contact (x = 12) inwards
+        x = np.linspace(12.0, self._deep_end(lam, 1.05 * D_max + 1.0), 2000)
+        P, D, S, P_lam, D_lam = maugis_dimensionless_derivatives(_HALF_PI * expit(x), lam)
+        return self._rising_part(D, P, S, P_lam, D_lam)
+
+    @staticmethod
+    def _deep_end(lam, D_target):
+        """The first integer x from 4 down (x -> -inf is deep contact) where D reaches
+        D_target, tried 32 at a time down to where theta underflows."""
+        for top in np.arange(4.0, -700.0, -32.0):
+            x = top - np.arange(32.0)
+            reached = np.flatnonzero(maugis_dimensionless(_HALF_PI * expit(x), lam)[2]
+                                     >= D_target)
+            if len(reached):
+                return float(x[reached[0]])
+        raise FitError("the contact branch could not be sampled at these parameters")
 
     def _split(self, p):
         lam = float(p[2]) if self.model == "maugis" else None
         _, force_scale, length = maugis_scales(p[0], self.R, p[1])
         return lam, float(force_scale), float(length)
 
-    def _unit(self, lam, D):
-        branch = self.unit_branch(lam, float(np.max(D, initial=1.0)))
-        return _hermite(*branch, D)
-
     def evaluate(self, p, delta):
         E_star, w = p[0], p[1]
         lam, force_scale, length = self._split(p)
         D = delta / length
-        P, S = self._unit(lam, D)
+        P, S, Q = self.unit_branch(lam, float(np.max(D, initial=1.0))).at(D)
         # F = F_s P(delta/delta_s) with F_s = pi w R and delta_s ~ w^(2/3) E*^(-2/3)
         columns = [force_scale * S * D * (2.0 / 3.0) / E_star,
                    force_scale * (P - S * D * (2.0 / 3.0)) / w]
         if lam is not None:
-            h = 1e-4 * lam
-            columns.append(force_scale * (self._unit(lam + h, D)[0]
-                                          - self._unit(lam - h, D)[0]) / (2.0 * h))
+            columns.append(force_scale * Q)
         return force_scale * P, force_scale * S / length, np.column_stack(columns)
+
+    def _branch_for(self, p, u, k):
+        """(lam, F_s, delta_s, kappa, branch): the scales at p and a branch long enough
+        for the lever positions u (kappa = F_s/(k delta_s), the lever's unit compliance)."""
+        lam, force_scale, length = self._split(p)
+        kappa = force_scale / (k * length)
+        branch = self.unit_branch(lam, float(np.max(u, initial=length)) / length
+                                  + 2.0 * kappa + 1.0)
+        return lam, force_scale, length, kappa, branch
 
     def equilibrium(self, p, u, k):
         """(delta, beyond, u_fold) with delta + F/k = u on the part of the branch stable
         under the lever: from the minimum of U = D + kappa P (kappa = F_s/(k delta_s)),
-        where the tip jumps, to deep contact.  U(D) is inverted by interpolation and two
-        Newton steps.  The fold is placed between nodes by a parabola, so that u_fold
-        moves smoothly with the parameters; points below it (``beyond``) have no
-        equilibrium and are held at the fold (see :class:`_Problem`)."""
-        lam, force_scale, length = self._split(p)
-        kappa = force_scale / (k * length)
+        where the tip jumps, to deep contact.  U(D) is inverted by interpolation and
+        Newton steps (one is enough almost everywhere).  The fold is placed between
+        nodes by a parabola, so that u_fold moves smoothly with the parameters; points
+        below it (``beyond``) have no equilibrium and are held at the fold (see
+        :class:`_Problem`)."""
+        _, _, length, kappa, branch = self._branch_for(p, u, k)
         U = u / length
-        D_branch, P_branch, S_branch = self.unit_branch(
-            lam, float(np.max(U, initial=1.0)) + 2.0 * kappa + 1.0)
-        U_branch = D_branch + kappa * P_branch
-        first = int(np.argmin(U_branch))
-        D_fold, U_fold = _vertex(D_branch, U_branch, first)
-        D_stable = np.concatenate([[D_fold], D_branch[first + 1:]])
+        D_fold, U_fold, U_branch, first = branch.fold(kappa)
+        D_stable = np.concatenate([[D_fold], branch.D[first + 1:]])
         U_stable = np.concatenate([[U_fold], U_branch[first + 1:]])
         rising = np.concatenate([[True], np.diff(U_stable) > 0])
         D_stable, U_stable = D_stable[rising], U_stable[rising]
-        D = np.interp(U, U_stable, D_stable)
-        for _ in range(2):
-            P, S = _hermite(D_branch, P_branch, S_branch, D)
-            slope = np.maximum(1.0 + kappa * S, 1e-9)
-            D = np.clip(D - (D + kappa * P - U) / slope, D_fold, D_stable[-1])
+        D = branch.lever_equilibrium(np.interp(U, U_stable, D_stable), U, kappa, D_fold,
+                                     D_stable[-1])
         beyond = U < U_fold
         return np.where(beyond, D_fold, D) * length, beyond, U_fold * length
+
+    def fold_gradient(self, p, u, k):
+        """(dF_fold/dp, du_fold/dp): how the load and the lever position at the fold move
+        with the law parameters, for the points held there (:class:`_Problem`).  Forward
+        differences of the fold alone, on the cached branch: E* and w only rescale it,
+        and lambda moves its nodes along their analytic partials."""
+        lam, _, _, _, branch = self._branch_for(p, u, k)
+        base = self._fold_point(p, k, branch)
+        gradient = np.empty((2, len(p)))
+        for j, value in enumerate(p):
+            step = 1e-7 * abs(value)
+            trial = np.array(p, float)
+            trial[j] += step
+            lam_step = step if j == 2 else 0.0
+            gradient[:, j] = (self._fold_point(trial, k, branch, lam_step) - base) / step
+        return gradient[0], gradient[1]
+
+    def _fold_point(self, p, k, branch, lam_step=0.0):
+        """(F, u) at the fold, in SI; F = k (u - delta) there, the lever's balance."""
+        _, force_scale, length = self._split(p)
+        D_fold, U_fold, _, _ = branch.fold(force_scale / (k * length), lam_step)
+        return np.array([k * length * (U_fold - D_fold), U_fold * length])
 
     def start(self, delta, force, pull_off):
         share = 1.5 if self.model == "jkr" else 1.75     # pull-off between JKR 1.5 and DMT 2
@@ -524,9 +648,8 @@ class _Problem:
         if not self.law.adhesive:
             return data_rows
         J = np.vstack([data_rows, np.zeros_like(data_rows)])
-        if np.any(beyond):      # held at the fold: rows by finite differences
-            rows = np.concatenate([beyond, beyond])
-            J[rows] = self._difference_rows(values, rows)
+        if np.any(beyond):
+            J[np.concatenate([beyond, beyond])] = self._fold_rows(values, beyond)
         return J
 
     def smooth_columns(self, values):
@@ -545,19 +668,18 @@ class _Problem:
         out.append(stiffness * weight)
         return out
 
-    def _difference_rows(self, values, rows):
-        base = self.residual(values)[rows]
-        out = np.empty((int(rows.sum()), len(values)))
-        for j, value in enumerate(values):
-            step = 1e-7 * (abs(value) if j < len(values) - 1 else self._length())
-            trial = values.copy()
-            trial[j] += step
-            out[:, j] = (self.residual(trial)[rows] - base) / step
-        self.evaluate(values)           # restore the memo of the point asked for
-        return out
-
-    def _length(self):
-        return max(float(np.ptp(self.z)), self.noise)
+    def _fold_rows(self, values, beyond):
+        """Jacobian rows of the points held at the fold: their data rows
+        (d - F_fold/k_c)/sigma_d and penalty rows (u_fold - u)/sigma_d depend on the law
+        parameters only through the fold (``law.fold_gradient``) and on z0 only through
+        u = z - z0, so every such point shares the same two rows."""
+        force_gradient, position_gradient = self.law.fold_gradient(
+            values[:-1], self.z - values[-1], self.k)
+        data = np.append(-force_gradient / self.k, 0.0) / self.noise
+        penalty = np.append(position_gradient, 1.0) / self.noise
+        n = int(np.count_nonzero(beyond))
+        return np.vstack([np.broadcast_to(data, (n, len(data))),
+                          np.broadcast_to(penalty, (n, len(penalty)))])
 
     def reweight(self, values):
         """Explicit weights 1/(sigma_d (k_c + dF/d delta)) at ``values``, floored at 0.3 k_c
@@ -624,6 +746,28 @@ def _solve(problem, specs, source, what):
         specs = _restart(specs, first.values)
     return least_squares_fit(problem.residual, problem.jacobian, specs, source=source,
                              what=what, n_points=problem.n_points)
+
+
+def _solve_near(problem, specs, source, what, tolerance=0.01):
+    """:func:`_solve` from a start already close to the optimum (a neighbouring point of
+    the lambda profile, or its lowest one).
+
+    The explicit first stage of :func:`_solve` exists to bring a distant start close, so
+    it is skipped.  With lambda fixed (no bounds) the damped Gauss-Newton steps of
+    :func:`_levenberg_marquardt` take over; with lambda free the general solver, whose
+    tight convergence follows the narrow, curved valleys of lambda to their floor (a
+    Gauss-Newton step there can be a small fraction of lambda's wide stderr long before
+    the floor).  The full :func:`_solve` runs only when they fail.  ``tolerance``: that
+    of :func:`_levenberg_marquardt`.
+    """
+    try:
+        outcome = _levenberg_marquardt(problem, specs, tolerance=tolerance)
+        if outcome is None:
+            outcome = least_squares_fit(problem.residual, problem.jacobian, specs,
+                                        source=source, what=what, n_points=problem.n_points)
+        return outcome
+    except FitError:
+        return _solve(problem, specs, source, what)
 
 
 def _levenberg_marquardt(problem, specs, *, tolerance=0.01, max_iterations=40):
@@ -1435,56 +1579,130 @@ def _fit_maugis(problem, law, start, z0, length, source, what):
     The profile gives an honest interval when one curve barely constrains lambda
     (physics.md: with a free contact point it may span 0.03 to 33 for a true 0.8);
     E* and w follow lambda, so their stderr include their spread over the 68 %
-    interval (see :func:`_summarise_profile`).
+    interval (see :func:`_summarise_profile`).  The profile may have more than one
+    valley (a narrow one where the fold of the branch meets the last retract points,
+    a wide one towards JKR): lambda is freed in each valley within reach of the
+    lowest point (:meth:`_LamProfile.valley_seeds`) and the lowest fit wins.
     """
     first = _solve(problem, _specs(law, start, z0, length, lam_fixed=1.0), source, what)
     profile = _LamProfile(problem, law, length, source, what)
     profile.scan(np.geomspace(*LAM_RANGE, LAM_PROFILE_POINTS), first.values)
+    seeds = profile.valley_seeds()
     for _ in range(3):
-        # least squares never ends above its start, so a free fit from the lowest profile
-        # point is the minimum; refining the intervals may find a lower one elsewhere
-        seed = profile.best_values()
-        outcome = _solve(problem, _specs(law, seed[:3], seed[3], length), source, what)
-        profile.add(outcome.values, outcome.chi_square)
+        # least squares never ends above its start, so a free fit from the lowest point
+        # of a valley is its minimum; refining the intervals may find a lower one
+        fits = _free_fits(problem, law, seeds, length, source, what)
+        for fit in fits:
+            profile.add(fit.values, fit.chi_square)
+        outcome = fits[0]
         summary = _summarise_profile(outcome, profile)
         if profile.best_chi_square() >= outcome.chi_square - 0.1 * outcome.reduced_chi_square:
             break
+        seeds = [profile.best_values()]
     best = outcome.values
-    conditional = _solve(problem, _specs(law, best[:3], best[3], length, lam_fixed=best[2]),
-                         source, what)
+    conditional = _solve_near(problem, _specs(law, best[:3], best[3], length,
+                                              lam_fixed=best[2]), source, what)
     summary["stderr"] = _profile_stderr(summary, profile, conditional)
     return summary
 
 
+def _free_fits(problem, law, seeds, length, source, what):
+    """The fits with lambda free from each seed, lowest chi-square first; the first
+    failure is raised only when every seed fails."""
+    fits, failure = [], None
+    for seed in seeds:
+        try:
+            fits.append(_solve_near(problem, _specs(law, seed[:3], seed[3], length), source,
+                                    what))
+        except FitError as error:
+            failure = failure or error
+    if not fits:
+        raise failure
+    return sorted(fits, key=lambda fit: fit.chi_square)
+
+
 class _LamProfile:
-    """chi-square of the best fit with lambda fixed, as a function of log lambda."""
+    """chi-square of the best fit with lambda fixed, as a function of log lambda, with its
+    slope d chi-square/d log lambda at each point."""
 
     def __init__(self, problem, law, length, source, what):
         self.problem, self.law, self.length = problem, law, length
         self.source, self.what = source, what
-        self.points = {}                     # log lambda -> (chi-square, SI values)
+        self.points = {}                     # log lambda -> (chi-square, SI values, slope)
 
     def add(self, values, chi_square):
-        self.points[float(np.log(values[2]))] = (float(chi_square), np.array(values, float))
+        self.points[float(np.log(values[2]))] = (float(chi_square), np.array(values, float),
+                                                 self._slope(values))
+
+    def _slope(self, values):
+        """d chi-square/d log lambda at a profile point: 2 lambda r . dr/dlambda, the other
+        parameters at their optimum (their own derivatives vanish there), from the
+        Jacobian the fit has just evaluated."""
+        r = self.problem.residual(values)
+        return 2.0 * values[2] * float(r @ self.problem.jacobian(values)[:, 2])
 
     def evaluate(self, lam, seed):
         specs = _specs(self.law, seed[:3], seed[3], self.length, lam_fixed=float(lam))
         try:
-            result = _solve(self.problem, specs, self.source, self.what)
+            result = _solve_near(self.problem, specs, self.source, self.what,
+                                 tolerance=PROFILE_TOLERANCE)
         except FitError:
             return None
         self.add(result.values, result.chi_square)
         return result.values
 
+    def valley_seeds(self, reach=4.0, depth=0.1):
+        """Starts for the fits with lambda free, one per valley of the profile, lowest
+        first.  A valley shows as a point lower than both neighbours, or, when it is
+        narrower than the grid, as two neighbours whose slopes turn from falling to
+        rising (the lower of the two is its start).  Only valleys at least ``depth`` deep
+        whose start lies within ``reach`` of the lowest point count (both in noise
+        variances, estimated from the lowest point)."""
+        keys, chi, values = self.table()
+        slopes = np.array([self.points[k][2] for k in keys])
+        variance = chi.min() / max(self.problem.n_points - len(values[0]), 1)
+        found = {int(np.argmin(chi))}
+        for i in range(len(keys)):
+            left = chi[i - 1] - chi[i] if i > 0 else np.inf
+            right = chi[i + 1] - chi[i] if i + 1 < len(keys) else np.inf
+            if min(left, right) >= 0 and max(left, right) >= depth * variance:
+                found.add(i)
+        for i in range(len(keys) - 1):
+            drop = depth * variance / (keys[i + 1] - keys[i])
+            if slopes[i] < -drop and slopes[i + 1] > drop:
+                found.add(i if chi[i] <= chi[i + 1] else i + 1)
+        chosen = sorted((i for i in found if chi[i] - chi.min() <= reach * variance),
+                        key=lambda i: chi[i])
+        return [values[i] for i in chosen]
+
     def scan(self, grid, values):
-        """Every grid value, warm-started outwards from the one nearest ``values``."""
+        """Every grid value, outwards from the one nearest ``values``, each started where
+        the profile points already found point to (:meth:`predicted`)."""
         centre = int(np.argmin(np.abs(np.log(grid / values[2]))))
         for order in (range(centre, len(grid)), range(centre - 1, -1, -1)):
-            seed = values
             for i in order:
-                seed = self.evaluate(grid[i], seed)
-                if seed is None:
-                    seed = values
+                self.evaluate(grid[i], self.predicted(np.log(grid[i]), values))
+
+    def predicted(self, log_lam, fallback):
+        """A start for the fit at log lambda: the other parameters (log E*, log w, z0) on
+        the line through the two nearest profile points, which follows the valley of
+        the chi-square better than either point.  ``fallback`` while the profile is
+        empty; the nearest point alone while it is the only one, or when log lambda lies
+        further from it than the other point does (the line would extrapolate too far)."""
+        if not self.points:
+            return fallback
+        keys = np.array(list(self.points))
+        nearest = keys[np.argsort(np.abs(keys - log_lam))[:2]]
+        closest = self.points[nearest[0]][1]
+        if len(nearest) < 2 or abs(log_lam - nearest[0]) > abs(nearest[1] - nearest[0]):
+            return closest
+        (a, b), (va, vb) = nearest, (closest, self.points[nearest[1]][1])
+        t = (log_lam - a) / (b - a)
+        seed = va.copy()
+        seed[:2] = np.exp((1.0 - t) * np.log(va[:2]) + t * np.log(vb[:2]))
+        seed[3] = (1.0 - t) * va[3] + t * vb[3]
+        seed[2] = math.exp(log_lam)
+        return seed
 
     def table(self):
         keys = np.array(sorted(self.points))
@@ -1493,32 +1711,76 @@ class _LamProfile:
         return keys, chi, values
 
     def best_chi_square(self):
-        return min(c for c, _ in self.points.values())
+        return min(point[0] for point in self.points.values())
 
     def best_values(self):
         return min(self.points.values(), key=lambda item: item[0])[1]
 
     def crossing(self, level, side, noise_variance, refinements=4):
-        """log lambda where (chi-square - min)/noise_variance reaches ``level`` on one side
-        of the minimum, refined by interpolation in sqrt(excess) (about linear near the
-        minimum), and whether it was bracketed (False: the curve stays below the level
-        up to the end of LAM_RANGE)."""
-        for _ in range(refinements + 1):
-            keys, chi, values = self.table()
-            excess = (chi - chi.min()) / noise_variance
-            i_min = int(np.argmin(excess))
-            steps = range(i_min, len(keys) - 1) if side > 0 else range(i_min, 0, -1)
-            bracket = next(((i, i + side) for i in steps if excess[i + side] >= level), None)
+        """log lambda where (chi-square - min)/noise_variance last reaches ``level`` on one
+        side of the minimum (:meth:`_bracket`), and whether it was bracketed (False: the
+        curve is below the level at the end of LAM_RANGE).
+
+        The bracketing pair of profile points is narrowed by at most ``refinements`` fits
+        at the root of the line in sqrt(excess) (about linear in log lambda near the
+        minimum).  Where new points keep falling on the same side of the level, the line
+        would creep towards the crossing from that side (regula falsi, worst on a bump of
+        the profile): the end kept each time has its distance to the level halved
+        (Illinois).  Done once a bracketing point lies within 5 % of the level or the
+        bracket is narrower than 0.02; the answer is then the root of the plain line.
+        """
+        sides = []                  # for each new point: whether it fell below the level
+        for attempt in range(refinements + 1):
+            bracket = self._bracket(level, side, noise_variance)
             if bracket is None:
+                keys = self.table()[0]
                 return float(keys[-1] if side > 0 else keys[0]), False
-            i, j = bracket
-            root_i, root_j = np.sqrt(excess[i]), np.sqrt(excess[j])
-            t = (np.sqrt(level) - root_i) / (root_j - root_i)
-            guess = keys[i] + t * (keys[j] - keys[i])
-            if abs(keys[j] - keys[i]) < 0.02 or abs(excess[j] - level) < 0.05 * level:
+            (inner, inner_excess, seed), (outer, outer_excess) = bracket
+            inner_gap = math.sqrt(inner_excess) - math.sqrt(level)      # < 0
+            outer_gap = math.sqrt(outer_excess) - math.sqrt(level)      # >= 0
+            guess = inner + inner_gap / (inner_gap - outer_gap) * (outer - inner)
+            near = min(abs(inner_excess - level), abs(outer_excess - level)) < 0.05 * level
+            if near or abs(outer - inner) < 0.02 or attempt == refinements:
                 return float(guess), True
-            self.evaluate(np.exp(guess), values[i])
+            kept = _repeats(sides)
+            if kept:    # points below the level replace the inner end, keeping the outer
+                inner_gap, outer_gap = ((inner_gap, outer_gap * 0.5 ** kept) if sides[-1]
+                                        else (inner_gap * 0.5 ** kept, outer_gap))
+            trial = inner + inner_gap / (inner_gap - outer_gap) * (outer - inner)
+            found = self.evaluate(math.exp(trial), self.predicted(trial, seed))
+            sides.append(None if found is None else
+                         self.excess_at(found, noise_variance) < level)
         return float(guess), True
+
+    def _bracket(self, level, side, noise_variance):
+        """((log lambda, excess, values) of the outermost point below ``level`` towards
+        ``side`` of the minimum and (log lambda, excess) of its neighbour beyond it), or
+        None when that point is the end of the profile.  Outermost, not the first
+        crossing from the minimum: where the profile has a second valley below the level,
+        the interval must span it."""
+        keys, chi, values = self.table()
+        excess = (chi - chi.min()) / noise_variance
+        below = np.flatnonzero(excess < level)
+        i = int(below.max() if side > 0 else below.min())     # the minimum is below
+        if i == (len(keys) - 1 if side > 0 else 0):
+            return None
+        j = i + side
+        return (keys[i], excess[i], values[i]), (keys[j], excess[j])
+
+    def excess_at(self, values, noise_variance):
+        """(chi-square - min)/noise_variance of the profile point at ``values``."""
+        chi_square = self.points[float(np.log(values[2]))][0]
+        return (chi_square - self.best_chi_square()) / noise_variance
+
+
+def _repeats(sides):
+    """How many times the last entry of ``sides`` repeats the one before it, in a row."""
+    count = 0
+    for earlier, later in zip(sides[-2::-1], sides[::-1]):
+        if earlier is None or earlier != later:
+            break
+        count += 1
+    return count
 
 
 def _summarise_profile(outcome, profile):
@@ -1688,8 +1950,10 @@ def _first_order_refit(problem, outcome, keep):
     shifted = values.copy()
     for i, change in zip(varied, step / norms):      # positive parameters stay positive
         spec = outcome.specs[i]
-        shifted[i] = values[i] * math.exp(change / values[i]) if spec.log else values[i] + change
-    if not np.all(np.isfinite(shifted)):
+        with np.errstate(over="ignore"):    # an unconstrained parameter may step to inf
+            shifted[i] = (values[i] * np.exp(change / values[i]) if spec.log
+                          else values[i] + change)
+    if not _admissible(outcome.specs, shifted):
         return None
     chi_square = max(float(r @ r) + float(Atr @ step), 0.0)     # its linear prediction
     dof = max(len(keep) - len(varied), 1)
@@ -1702,7 +1966,9 @@ def _first_order_refit(problem, outcome, keep):
 
 def _refit_shallower(sub, outcome, first_order, model, source):
     """The shallower half refitted to convergence (from the first-order estimate when
-    there is one, else from the full fit), or None when no solver manages."""
+    there is one, else from the full fit), or None when no solver manages.  The full
+    fit is close to the half's optimum, so the general solver starts there without
+    the explicit first stage (:func:`_solve_near`)."""
     starts = [outcome.values]
     if first_order is not None:         # the power laws' valley is simple: start closer
         starts.insert(0 if not sub.law.adhesive else 1, first_order.values)
@@ -1718,8 +1984,8 @@ def _refit_shallower(sub, outcome, first_order, model, source):
         if refit is not None:
             return refit
     try:
-        return _solve(sub, _restart(outcome.specs, outcome.values), source,
-                      f"{model} fit (shallower half)")
+        return _solve_near(sub, _restart(outcome.specs, outcome.values), source,
+                           f"{model} fit (shallower half)")
     except FitError:
         return None
 
@@ -1738,8 +2004,7 @@ def _gauss_newton(problem, outcome, steps=6, start=None):
             return None
         step = np.linalg.lstsq(J / norms, -r, rcond=None)[0]
         values[varied] += step / norms
-        if not all(np.isfinite(v) and spec.min <= v <= spec.max and (v > 0 or not spec.log)
-                   for spec, v in zip(outcome.specs, values)):
+        if not _admissible(outcome.specs, values):
             return None         # left the admissible range: let the bounded solver do it
         if np.max(np.abs(step)) < 1e-6:          # in units of each parameter's precision
             r = problem.residual(values)
@@ -1752,6 +2017,12 @@ def _gauss_newton(problem, outcome, steps=6, start=None):
                                        n_varys=len(varied), nfev=0, message="Gauss-Newton",
                                        units=outcome.units)
     return None
+
+
+def _admissible(specs, values):
+    """Whether every value is finite, within its spec's bounds and, for a log spec, positive."""
+    return all(np.isfinite(v) and spec.min <= v <= spec.max and (v > 0 or not spec.log)
+               for spec, v in zip(specs, values))
 
 
 def _variance(outcome, k):

@@ -30,7 +30,9 @@ __all__ = [
     "MODELS", "reduced_modulus",
     "hertz_branch", "dmt_branch", "jkr_branch", "sneddon_sphere_branch",
     "hertz_force", "cone_force", "pyramid_force",
-    "maugis_dimensionless", "maugis_dimensionless_stiffness", "maugis_contact_point",
+    "maugis_dimensionless", "maugis_dimensionless_stiffness",
+    "maugis_dimensionless_lambda_partials", "maugis_dimensionless_derivatives",
+    "maugis_contact_point",
     "maugis_scales", "maugis_lambda", "maugis_branch", "maugis_at_radius",
     "contact_stiffness", "pull_off_force", "vdw_force", "friction_force",
     "follow_stable_states", "ContactLaw",
@@ -196,9 +198,10 @@ def maugis_dimensionless(theta, lam):
     return A, P, D
 
 
-def _md_slopes(theta, lam):
-    """(A, P, D) and their derivatives with respect to theta, all analytic."""
-    tan, sec, f1, f2 = _md_terms(theta)
+def _md_slopes(theta, lam, terms=None):
+    """(A, P, D) and their derivatives with respect to theta, all analytic (``terms``: those
+    of :func:`_md_terms` at theta, when the caller has them already)."""
+    tan, sec, f1, f2 = _md_terms(theta) if terms is None else terms
     A = _md_radius(lam, f1, f2)
     sec2 = sec * sec
     df1 = 2.0 * tan * tan + 2.0 * theta * sec2 * tan
@@ -227,6 +230,45 @@ def maugis_dimensionless_stiffness(theta, lam):
     _, (_, dP, dD) = _md_slopes(theta, lam)
     with np.errstate(divide="ignore", invalid="ignore"):
         return dP / dD
+
+
+def maugis_dimensionless_lambda_partials(theta, lam):
+    """(dP/dlam, dD/dlam) at fixed theta along the Maugis-Dugdale branch (exact, analytic).
+
+    How the branch point at theta moves when lam changes: A from the implicit derivative
+    of the quadratic (MD1), then P (MD2) and D (MD3).  A fitter needs the load at fixed
+    indentation, dP/dlam|_D = dP/dlam|_theta - (dP/dD) dD/dlam|_theta, with the slope of
+    :func:`maugis_dimensionless_stiffness`; it is its own business how to treat the
+    turn of D, where that slope is infinite.  ``theta`` and ``lam`` broadcast.
+    """
+    theta, lam = _arr(theta), _arr(lam)
+    terms = _md_terms(theta)
+    return _md_lambda_partials(theta, lam, terms, _md_radius(lam, terms[2], terms[3]))
+
+
+def _md_lambda_partials(theta, lam, terms, A):
+    """(dP/dlam, dD/dlam) at fixed theta from the terms of :func:`_md_terms` and A there."""
+    tan, sec, f1, f2 = terms
+    # (MD1) g = (lam f1/2) A^2 + (4 lam^2 f2/3) A - 1 = 0: dA/dlam = -g_lam/g_A
+    dA = -A * (0.5 * f1 * A + (8.0 / 3.0) * lam * f2) / (
+        lam * (f1 * A + (4.0 / 3.0) * lam * f2))
+    h = tan + sec * sec * theta
+    dP = A * (3.0 * A * dA - A * h - 2.0 * lam * dA * h)
+    dD = 2.0 * A * dA - (4.0 / 3.0) * tan * (A + lam * dA)
+    return dP, dD
+
+
+def maugis_dimensionless_derivatives(theta, lam):
+    """(P, D, dP/dD, dP/dlam, dD/dlam) at theta: the branch (MD2, MD3), its stiffness (as
+    :func:`maugis_dimensionless_stiffness`) and the fixed-theta lambda partials (as
+    :func:`maugis_dimensionless_lambda_partials`), from one evaluation of the terms of
+    (MD1): what a fitter tabulates for each lambda it tries."""
+    theta, lam = _arr(theta), _arr(lam)
+    terms = _md_terms(theta)
+    (A, P, D), (_, dP, dD) = _md_slopes(theta, lam, terms)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        stiffness = dP / dD
+    return (P, D, stiffness) + _md_lambda_partials(theta, lam, terms, A)
 
 
 def maugis_contact_point(lam):
