@@ -18,7 +18,7 @@ from afmid.io import read_force_curve
 from afmid.models.contact import ContactLaw
 from afmid.models.quasistatic import simulate_force_curve, to_force_curve
 
-from conftest import DATASETS, ROOT
+from conftest import DATASETS, ROOT, SHARED_REAL
 
 SIM = ROOT / "datasets" / "sim"
 
@@ -516,3 +516,14 @@ def test_adhesive_fit_of_a_rigid_reference_says_E_star_is_not_determined(model):
     message = str(caught.value)
     assert "within the deflection noise" in message and "too stiff for this lever" in message
     assert "did not converge" not in message
+
+
+def test_a_wild_trial_step_is_rejected_not_an_overflow():
+    # a log-parameter step past the float range (seen on a real Asylum curve whose
+    # sample is far stiffer than the lever) must end as a FitError, not OverflowError
+    scaling = force_fit._Scaling([ParameterSpec("E_star", 1e6, min=0.0, log=True)])
+    assert scaling.si(np.array([1e4]))[0] == np.inf
+    path = SHARED_REAL / "force_curves" / "IgorIBWReader_ForceCurve.ibw"
+    if path.exists():
+        with pytest.raises(FitError, match="not determined"):
+            fit_contact(read_force_curve(path), "hertz", tip_radius=20e-9)

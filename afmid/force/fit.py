@@ -835,14 +835,20 @@ class _Scaling:
 
     def derivative(self, x):
         """dSI/dx of the varied parameters."""
-        return np.array([step * math.exp(v) if log else step
+        return np.array([step * _exp(v) if log else step
                          for (_, step, _, log), v in zip(self._plan, x.tolist())])
 
     def si(self, x):
         values = self.base.copy()
         for (i, step, offset, log), v in zip(self._plan, x.tolist()):
-            values[i] = step * math.exp(v) if log else offset + step * v
+            values[i] = step * _exp(v) if log else offset + step * v
         return values
+
+
+def _exp(v):
+    """exp(v), inf past the float range: a wild trial step is then a non-finite point
+    the solver rejects, not an OverflowError."""
+    return math.exp(v) if v < 709.0 else math.inf
 
 
 class _Point:
