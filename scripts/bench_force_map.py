@@ -98,10 +98,9 @@ def write_map(path, side, points, rng):
         segment_headers = [template.read(f"index/0/segments/{s}/segment-header.properties")
                            .decode("latin-1") for s in (0, 1)]
         extras = {n: template.read(n) for n in ("data-image.force", "thumbnail.png")}
-    archive = jpk._Archive.__new__(jpk._Archive)
-    archive.shared = jpk.parse_properties(shared)
+    infos = jpk.split_lcd_infos(jpk.parse_properties(shared))
     slots = {"height": "calibrated", "vDeflection": "distance", "measuredHeight": "nominal"}
-    lcd = {name: archive.lcd_info(str(i)) for i, name in enumerate(slots)}
+    lcd = {name: infos[str(i)] for i, name in enumerate(slots)}   # the template's order
     encodings = {name: _encoding(lcd[name], slot) for name, slot in slots.items()}
     k = float(lcd["vDeflection"]["conversion-set.conversion.force.scaling.multiplier"])
     for key, value in (("force-scan-map.indexes.max", side * side - 1),

@@ -26,8 +26,12 @@ META_KEYS = ("spring_constant", "invols", "position_x", "position_y", "grid_inde
 
 
 def through_afmformats(path):
-    raw, placeholders = vendor._load_raw(path)
-    return [vendor._force_curve(d, path, placeholders, i, len(raw)) for i, d in enumerate(raw)]
+    try:
+        raw, placeholders = vendor._load_raw(path)
+        return [vendor._force_curve(d, path, placeholders, i, len(raw))
+                for i, d in enumerate(raw)]
+    finally:
+        vendor._close_archives(path)        # afmformats keeps its archives open
 
 
 @pytest.mark.parametrize("path", FORCE_FILES, ids=lambda p: p.name)
@@ -100,7 +104,10 @@ def test_a_map_is_read_curve_by_curve_when_asked(monkeypatch):
     original = jpk._curve
     monkeypatch.setattr(jpk, "_curve", lambda a, t, prefix: read.append(prefix) or
                         original(a, t, prefix))
-    count, (curve,) = vendor.jpk_force_curves(path, [2])
+    try:
+        count, (curve,) = vendor.jpk_force_curves(path, [2])
+    finally:
+        jpk.close_kept()            # a batch worker keeps the archive; fit_many closes it
     assert count == 4 and read == ["index/0/", "index/2/"]    # the layout check, then 2
     assert curve.meta["curve_index"] == 2 and curve.meta["grid_index_x"] == 2
     np.testing.assert_array_equal(curve.approach.deflection, whole[2].approach.deflection)

@@ -77,6 +77,17 @@ def _unescape(text: str) -> str:
 
 # --------------------------------------------------------------------------- archive
 
+def split_lcd_infos(shared) -> dict:
+    """{reference: {key without 'lcd-info.<reference>.': value}} of a shared-data header:
+    every channel description split out in one pass."""
+    infos = {}
+    for key, value in shared.items():
+        if key.startswith("lcd-info."):
+            number, _, rest = key[len("lcd-info."):].partition(".")
+            infos.setdefault(number, {})[rest] = value
+    return infos
+
+
 class _Archive:
     """The zip, its member names, and the shared-data header when there is one."""
 
@@ -87,17 +98,12 @@ class _Archive:
                        if "shared-data/header.properties" in self.names else {})
         self.top = (parse_properties(zf.read("header.properties"))
                     if "header.properties" in self.names else {})
-        self._prefixes = None
+        self._prefixes = self._lcd = None
 
     def lcd_info(self, reference) -> dict:
-        """The shared description ``lcd-info.<reference>.*`` of a channel (keys without
-        the prefix), all of them split out of the shared header in one pass."""
-        if not hasattr(self, "_lcd"):
-            self._lcd = {}
-            for key, value in self.shared.items():
-                if key.startswith("lcd-info."):
-                    number, _, rest = key[len("lcd-info."):].partition(".")
-                    self._lcd.setdefault(number, {})[rest] = value
+        """The shared description ``lcd-info.<reference>.*`` of a channel."""
+        if self._lcd is None:
+            self._lcd = split_lcd_infos(self.shared)
         return self._lcd.get(reference, {})
 
     def properties(self, name) -> dict:
@@ -143,9 +149,13 @@ if hasattr(os, "register_at_fork"):
 def close_kept():
     """Close the archive :func:`read` kept open (``keep_open=True``), if any."""
     with _KEPT_LOCK:
-        for archive in _KEPT.values():
-            archive.zf.close()
-        _KEPT.clear()
+        _close_kept_locked()
+
+
+def _close_kept_locked():
+    for archive in _KEPT.values():
+        archive.zf.close()
+    _KEPT.clear()
 
 
 def _kept_archive(path) -> "_Archive":
@@ -153,9 +163,7 @@ def _kept_archive(path) -> "_Archive":
     key = (os.path.abspath(path), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
     with _KEPT_LOCK:
         if key not in _KEPT:
-            for archive in _KEPT.values():
-                archive.zf.close()
-            _KEPT.clear()
+            _close_kept_locked()
             _KEPT[key] = _Archive(zipfile.ZipFile(path))
         return _KEPT[key]
 
