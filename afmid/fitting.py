@@ -300,7 +300,9 @@ def least_squares_fit(residual, jacobian, specs, *, source=None, what="fit",
     uses finite differences in the optimiser's variables.  The residual should be
     O(1) too (divide by the noise level).  ``n_points``: the number of data rows
     when penalty rows (zero at an admissible solution) follow them; the degrees of
-    freedom and ``outcome.residual`` then count the data rows only.  Raises FitError
+    freedom, ``outcome.residual`` and the covariance then count the data rows only (a
+    penalty row left at a solution on the edge of the admissible range is a bound,
+    not a measurement, and must not shrink the stderr).  Raises FitError
     when the solver does not converge or returns non-finite values (``check=False``
     returns it anyway, for callers that accept a failed point).
     """
@@ -338,7 +340,7 @@ def least_squares_fit(residual, jacobian, specs, *, source=None, what="fit",
         values = si(solution.x)
     dof = max(n_data - len(varied), 1)
     with np.errstate(all="ignore"):
-        J_si = solution.jac / derivative(solution.x)
+        J_si = solution.jac[:n_data] / derivative(solution.x)
     covariance = covariance_from_jacobian(J_si, chi_square / dof)
     at_bound = [specs[i].name for k, i in enumerate(varied) if solution.active_mask[k] != 0]
     if at_bound:

@@ -527,3 +527,23 @@ def test_a_wild_trial_step_is_rejected_not_an_overflow():
     if path.exists():
         with pytest.raises(FitError, match="not determined"):
             fit_contact(read_force_curve(path), "hertz", tip_radius=20e-9)
+
+
+def test_no_maugis_fit_lets_measured_contact_points_cross_its_fold():
+    # every retract point fitted was measured in contact, so an admissible Maugis law has
+    # its fold beyond all of them; with a weak fold penalty a law crossing the last few
+    # made a narrow, lowest valley of the lambda profile (here w came out 3.9 stderr off)
+    truth = dict(w=0.02, lam=10.0)
+    _, curve = simulated("maugis", k=0.5, noise=0.1e-9, seed=238, E_star=20e6,
+                         hamaker=1e-19, **truth)
+    result = fit_contact(curve, "maugis", tip_radius=R)
+    seen = force_fit._observe(curve, "retract", None, "maugis")
+    index = force_fit._window(seen["prepared"], "maugis", None, seen["pull_off"],
+                              seen["pull_in"], None)
+    law = force_fit._make_law("maugis", R, None)
+    problem = force_fit._problem(seen, law, index, "maugis", None)[0]
+    values = np.array([result.values[name] for name in
+                       ("E_star", "work_of_adhesion", "lam", "contact_point")])
+    assert not np.any(problem.evaluate(values)[3])          # no point held at the fold
+    w, sd = result.values["work_of_adhesion"], result.stderr["work_of_adhesion"]
+    assert abs(w - truth["w"]) < 2.5 * sd

@@ -329,6 +329,18 @@ def _safe_slopes(x, y, slope):
 
 _EQUILIBRIUM_TOLERANCE = 1e-12   # in D (Johnson-Greenwood units): far below any noise
 
+# The fold penalty (u_fold - u) is counted in units of sigma_d / _FOLD_PENALTY_WEIGHT.
+# Every fitted point was measured in contact, so an admissible law has its fold beyond
+# all of them: the penalty is there to steer the optimiser back, not to be traded for
+# chi-square.  In units of sigma_d alone a point one 0.06 nm lever step past the fold
+# cost 0.4 noise variances at 0.1 nm noise, so a trial law could let the last few points
+# cross its fold for a gain elsewhere; such inadmissible fits made narrow, lowest
+# valleys of the lambda profile away from the truth.  At weight 10 a point one noise
+# width past the fold costs 100 variances and converged fits keep their fold at or past
+# the last point (weight 100 gives the same fits); at 1000 the Gauss-Newton profile
+# steps stall on the stiff penalty.
+_FOLD_PENALTY_WEIGHT = 10.0
+
 
 class _UnitBranch:
     """A unit branch P(D) at nodes, D strictly increasing: P, safe slopes S = dP/dD and,
@@ -591,10 +603,12 @@ class _Problem:
     ``values`` are the law parameters followed by the contact point z0 (SI).  The
     residual is (d - F/k_c)/sigma_d with F at the equilibrium of lever and contact
     (module docstring), followed by one penalty row per point: zero where the trial
-    law has an equilibrium, (u_fold - u)/sigma_d where it has already jumped off
-    (an adhesive branch ends at its fold).  Such a point is held at the fold, and the
-    penalty makes the chi-square rise smoothly as the fold passes the data, instead of
-    leaving the optimiser a flat, stalling plateau; it vanishes at any admissible fit.
+    law has an equilibrium, W (u_fold - u)/sigma_d where it has already jumped off
+    (an adhesive branch ends at its fold; W = _FOLD_PENALTY_WEIGHT).  Such a point is
+    held at the fold, and the penalty makes the chi-square rise smoothly as the fold
+    passes the data, instead of leaving the optimiser a flat, stalling plateau; it
+    vanishes at any admissible fit, and is steep enough that no fit buys chi-square
+    by letting points cross its fold.
     A law without a fold (not ``law.adhesive``) has no penalty rows.
 
     ``explicit=True`` switches to the classic residual
@@ -634,7 +648,8 @@ class _Problem:
         data_rows = (self.d - force / self.k) / self.noise
         if not self.law.adhesive:
             return data_rows
-        penalty = np.where(beyond, (fold - (self.z - values[-1])) / self.noise, 0.0)
+        penalty = np.where(beyond, (fold - (self.z - values[-1]))
+                           * (_FOLD_PENALTY_WEIGHT / self.noise), 0.0)
         return np.concatenate([data_rows, penalty])
 
     def jacobian(self, values):
@@ -670,13 +685,13 @@ class _Problem:
 
     def _fold_rows(self, values, beyond):
         """Jacobian rows of the points held at the fold: their data rows
-        (d - F_fold/k_c)/sigma_d and penalty rows (u_fold - u)/sigma_d depend on the law
+        (d - F_fold/k_c)/sigma_d and penalty rows W (u_fold - u)/sigma_d depend on the law
         parameters only through the fold (``law.fold_gradient``) and on z0 only through
         u = z - z0, so every such point shares the same two rows."""
         force_gradient, position_gradient = self.law.fold_gradient(
             values[:-1], self.z - values[-1], self.k)
         data = np.append(-force_gradient / self.k, 0.0) / self.noise
-        penalty = np.append(position_gradient, 1.0) / self.noise
+        penalty = np.append(position_gradient, 1.0) * (_FOLD_PENALTY_WEIGHT / self.noise)
         n = int(np.count_nonzero(beyond))
         return np.vstack([np.broadcast_to(data, (n, len(data))),
                           np.broadcast_to(penalty, (n, len(penalty)))])
@@ -993,7 +1008,10 @@ def _inverse_diagonal(M):
 
 
 def _gauss_newton_outcome(problem, specs, scaling, point, J, dof, *, nfev, message):
-    """The LeastSquaresOutcome of a converged point, covariance from the SI Jacobian J."""
+    """The LeastSquaresOutcome of a converged point, covariance from the data rows of
+    the SI Jacobian J (as in :func:`~afmid.fitting.least_squares_fit`, a fold penalty
+    row is a bound, not a measurement)."""
+    J = J[:problem.n_points]
     return LeastSquaresOutcome(specs=list(specs), values=point.values,
                                covariance=covariance_from_jacobian(J, point.chi2 / dof),
                                residual=point.r[:problem.n_points], chi_square=point.chi2,
@@ -2016,7 +2034,7 @@ def _gauss_newton(problem, outcome, steps=6, start=None):
             r = problem.residual(values)
             chi_square = float(r @ r)
             dof = max(problem.n_points - len(varied), 1)
-            covariance = covariance_from_jacobian(J, chi_square / dof)
+            covariance = covariance_from_jacobian(J[:problem.n_points], chi_square / dof)
             return LeastSquaresOutcome(specs=outcome.specs, values=values,
                                        covariance=covariance, residual=r[:problem.n_points],
                                        chi_square=chi_square, n_points=problem.n_points,
