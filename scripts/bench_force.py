@@ -25,8 +25,9 @@ and nanite then run on one thread, which is what "one core" means here:
   preprocessing has already been applied (so nanite's row is fit only, afmid's is not).
 * ``prep+fit``: nanite apply_preprocessing + fit_model on a freshly loaded copy; afmid
   the same fit_contact call as above.
-* ``load+prep+fit``: from the file on disk (afmid.read_force_curves, nanite.load_group)
-  to the fitted modulus, per curve.
+* ``load+prep+fit``: from the file on disk (afmid.read_force_curves, which reads JPK
+  files with afmid's own reader; nanite.load_group, through afmformats) to the fitted
+  modulus, per curve.
 
 * batch rows (second table): afmid.fit_many on the curves of a map (in memory, and from
   the file, read inside fit_many) and on a batch of simulated curves, on one worker
