@@ -105,7 +105,13 @@ def _load_raw(path):
 
 def _metadata(data, path, placeholders) -> dict:
     md = data.metadata
-    meta = {"source": str(path), "format": f"{md.get('format', 'vendor')} via afmformats",
+    return _header_meta(md, path, placeholders, f"{md.get('format', 'vendor')} via afmformats")
+
+
+def _header_meta(md, path, placeholders, format_name) -> dict:
+    """afmid's meta of a curve from its header in afmformats' names (``md``), whichever
+    reader made it: calibration (or a warning for a placeholder), position, grid."""
+    meta = {"source": str(path), "format": format_name,
             "instrument": md.get("instrument"), "modality": md.get("imaging mode"),
             "header": {k: _plain(v) for k, v in md.items() if k != "path"},
             "warnings": []}
@@ -240,14 +246,8 @@ def _native_jpk(path, indices=None, *, keep_open=False):
     count, curves = jpk.read(path, indices, keep_open=keep_open)
     out = []
     for index, curve in zip(range(count) if indices is None else indices, curves):
-        header = dict(curve["meta"], enum=index)
-        meta = {"source": str(path), "format": "JPK Instruments (afmid reader)",
-                "instrument": header.get("instrument"), "modality": header["imaging mode"],
-                "header": header, "warnings": [],
-                "spring_constant": header["spring constant"], "invols": header["sensitivity"]}
-        for key in ("position x", "position y", "grid index x", "grid index y", "enum"):
-            if key in header:
-                meta[key.replace(" ", "_")] = header[key]
+        meta = _header_meta(dict(curve["meta"], enum=index), path, set(),
+                            "JPK Instruments (afmid reader)")
         meta["kind"] = "force"
         if count > 1:
             meta["curve_index"] = index
