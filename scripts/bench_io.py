@@ -3,7 +3,8 @@
 Peers: pandas.read_csv (given the layout by hand: skip rows, separator, decimal)
 for text exports; afmformats.load_data for vendor files (JPK force files: afmid's own
 reader, afmid.io.jpk, with orientation, calibration bookkeeping and checks; the peer's
-time includes reading the force column).  Prints a table with the ratio
+time includes reading the force column); pyfmreader for Bruker NanoScope files
+(afmid.io.nanoscope; pip install pyfmreader in the bench venv).  Prints a table with the ratio
 afmid / peer (lower is better); compare ratios within one run on a shared machine.
 
     python scripts/bench_io.py
@@ -44,6 +45,33 @@ def synthetic_csv(folder: Path, rows: int) -> Path:
     return path
 
 
+def nanoscope_rows():
+    """Bruker NanoScope force files: afmid's reader next to pyfmreader (MIT, the reader
+    the shared data's MANIFEST names), every curve of the file loaded by both."""
+    try:
+        import pyfmreader
+    except ImportError:
+        pyfmreader = None
+    shared = ROOT.parent / "shared/data/real/force_curves"
+    rows = []
+    for path in (ROOT / "tests/data/20200904_Egel4-Z1.0_00025.spm",
+                 ROOT / "tests/data/BrukerReader_ForceCurve_Sapphire_TAP525.001",
+                 shared / "20200903_Egel2.0_00023.spm"):
+        if not path.exists():
+            continue
+        count = len(afmid.read_force_curves(path))
+        ours = best_of(lambda: afmid.read_force_curves(path))
+        peer = float("nan")
+        if pyfmreader is not None:
+            try:
+                peer = best_of(lambda: [pyfmreader.loadfile(str(path)).getcurve(i)
+                                        for i in range(count)])
+            except Exception as exc:  # noqa: BLE001 - the peer fails on some files
+                print(f"pyfmreader on {path.name}: {type(exc).__name__}: {exc}")
+        rows.append((f"{path.name} ({count} curves)", "pyfmreader.loadfile", ours, peer))
+    return rows
+
+
 def main():
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -71,6 +99,7 @@ def main():
                 warnings.simplefilter("ignore")
                 peer = best_of(lambda: [d["force"] for d in afmformats.load_data(path)])
         rows.append((Path(name).name, "afmformats.load_data", ours, peer))
+    rows.extend(nanoscope_rows())
     path = ROOT / "datasets/real/frq-sweep001.dat"
     rows.append(("Nanonis sweep (35 header lines)", "pandas.read_csv",
                  best_of(lambda: afmid.read_frf(path)),

@@ -105,10 +105,10 @@ def test_a_map_is_read_curve_by_curve_when_asked(monkeypatch):
     monkeypatch.setattr(jpk, "_curve", lambda a, t, prefix: read.append(prefix) or
                         original(a, t, prefix))
     try:
-        count, (curve,) = vendor.jpk_force_curves(path, [2])
+        count, (curve,) = vendor.force_curves_part(path, [2])
     finally:
         jpk.close_kept()            # a batch worker keeps the archive; fit_many closes it
     assert count == 4 and read == ["index/0/", "index/2/"]    # the layout check, then 2
     assert curve.meta["curve_index"] == 2 and curve.meta["grid_index_x"] == 2
     np.testing.assert_array_equal(curve.approach.deflection, whole[2].approach.deflection)
-    assert vendor.jpk_force_curves(DATASETS / "fmt-jpk-sr_cell1-0008.jpk-force", [0]) is None
+    assert vendor.force_curves_part(DATASETS / "fmt-jpk-sr_cell1-0008.jpk-force", [0]) is None

@@ -102,11 +102,6 @@ def test_ntmdt_text_without_header_needs_columns():
     assert curve.approach.z[0] == pytest.approx(-7999.9482e-9)  # decimal comma
 
 
-def test_bruker_binary_says_not_supported_and_what_to_do():
-    with pytest.raises(DataError, match="Bruker.*export"):
-        afmid.read_force_curve(TEST_DATA / "BrukerReader_ForceCurve_Sapphire_TAP525.001")
-
-
 def test_nanosurf_nid_thermal_matches_header_peak():
     spec = afmid.read_thermal(DATASETS / "thermal.nid")
     assert spec.unit == "m^2/Hz" and len(spec) == 8369
@@ -156,9 +151,7 @@ def test_inspect_reports_every_bundled_dataset():
 @pytest.mark.skipif(not SHARED_REAL.is_dir(), reason="../shared/data/real not present")
 def test_every_shared_real_file_is_read_or_refused_with_a_reason():
     """The foundation's done-when: each file is read, or the reason is said."""
-    unreadable = {"20200903_Egel2.0_00023.spm", "20200904_Egel4-Z1.0_00025.spm",
-                  "BrukerReader_ForceCurve_Sapphire_TAP525.001",       # Bruker binary
-                  "z.dat",                                               # nc-AFM df(z)
+    unreadable = {"z.dat",                                               # nc-AFM df(z)
                   "fmt-ntmdt-txt-fd_2015_01_17_gel4-0,1_mQ_adh_6B_Curve_DFL_Height_51.txt",
                   "Model_Vi_Do.dat", "Test_Vi_Do_Di.dat"}               # no header
     files = [p for p in sorted(SHARED_REAL.rglob("*")) if p.is_file() and p.suffix != ".md"]

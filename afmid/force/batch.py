@@ -159,13 +159,13 @@ def _load(path, calibration):
 
 
 def _load_some(path, calibration, indices) -> dict:
-    """{index: curve} of the curves ``indices`` of a file.  A JPK map is read only for
-    those curves (afmid.io.jpk reads a map curve by curve, so workers sharing a map
-    each read their part, not all of it); any other file is read whole, once per
-    worker (:func:`_load`)."""
+    """{index: curve} of the curves ``indices`` of a file.  A JPK or NanoScope map is read
+    only for those curves (afmid.io.jpk and afmid.io.nanoscope read a map curve by curve,
+    so workers sharing a map each read their part, not all of it); any other file is
+    read whole, once per worker (:func:`_load`)."""
     from ..io import vendor
 
-    part = vendor.jpk_force_curves(path, indices)
+    part = vendor.force_curves_part(path, indices)
     if part is None:
         curves = _load(path, calibration)
         return {i: curves[i] for i in indices}
@@ -179,11 +179,11 @@ def _calibrated(curve, calibration):
 
 
 def _count_and_first(path, calibration):
-    """(number of curves in a file, its first curve or None), reading a JPK map's first
-    curve only."""
+    """(number of curves in a file, its first curve or None), reading a JPK or NanoScope
+    map's first curve only."""
     from ..io import vendor
 
-    part = vendor.jpk_force_curves(path, [0])
+    part = vendor.force_curves_part(path, [0])
     if part is None:
         curves = _load(path, calibration)
         return len(curves), curves[0] if curves else None

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import re
 
+import numpy as np
+
 from ..units import try_parse_unit
 from .table import MetaItem, split_name_unit, split_value_unit
 
@@ -102,3 +104,30 @@ def header_setpoint(meta) -> str | None:
         if key.lower().replace("-", "").replace(" ", "") in ("setpoint", "setpointforce"):
             return str(value)
     return None
+
+
+def header_meta(md, path, placeholders, format_name) -> dict:
+    """afmid's meta of a curve from its header in afmformats' names (``md``), whichever
+    reader made it: calibration (or a warning for a placeholder), position, grid."""
+    meta = {"source": str(path), "format": format_name,
+            "instrument": md.get("instrument"), "modality": md.get("imaging mode"),
+            "header": {k: plain_value(v) for k, v in md.items() if k != "path"},
+            "warnings": []}
+    for key, name in (("spring constant", "spring_constant"), ("sensitivity", "invols")):
+        if key in placeholders:
+            meta["warnings"].append(f"the file states no {key}")
+        elif md.get(key):
+            meta[name] = float(md[key])
+    for key in ("position x", "position y", "grid index x", "grid index y", "enum"):
+        if key in md:
+            meta[key.replace(" ", "_")] = plain_value(md[key])
+    return meta
+
+
+def plain_value(value):
+    """A header value as a JSON-ready Python scalar (text for anything else)."""
+    if isinstance(value, (np.generic,)):
+        return value.item()
+    if isinstance(value, (str, int, float, bool)) or value is None:
+        return value
+    return str(value)

@@ -13,7 +13,7 @@ from typing import Callable
 import numpy as np
 
 from ..errors import DataError
-from . import kinds
+from . import kinds, nanoscope
 from .metadata import recognise
 from .nanosurf import is_nid, read_nid_spectra
 from .table import decode_bytes, parse_table
@@ -108,14 +108,14 @@ def _load_nid(path, kind, **_):
 
 
 # ----------------------------------------------------------------- Bruker
-def _detect_bruker(path, head):
-    return head.startswith((b"\\*Force file list", b"\\*File list", b"\\*EC File list"))
-
-
-def _load_bruker(path, kind, **_):
-    raise DataError("Bruker NanoScope binary files (.spm, .001, ...) are not read yet; "
-                    "export the curve as ASCII text from NanoScope Analysis and read that",
-                    source=path)
+def _load_nanoscope(path, kind, **_):
+    if not nanoscope.is_force_file(Path(path).read_bytes()[:64]):
+        raise DataError("a Bruker NanoScope image file: afmid reads NanoScope force "
+                        "files (force curves, Force Volume maps), not images", source=path)
+    if kind not in (None, "force"):
+        raise DataError(f"NanoScope force files hold force curves, not {kind} data",
+                        source=path)
+    return nanoscope.read(path)[1]
 
 
 # ----------------------------------------------------------------- zip
@@ -151,8 +151,8 @@ RECIPES: list[Recipe] = [
            lambda p, kind, **o: _vendor().load(p, kind, **o)),
     Recipe("nanosurf-nid", "Nanosurf .nid spectrum (thermal tune)",
            lambda p, h: is_nid(h), _load_nid),
-    Recipe("bruker", "Bruker NanoScope binary (not supported yet)",
-           _detect_bruker, _load_bruker),
+    Recipe("bruker", "Bruker NanoScope force curve or Force Volume map (.spm, .001, ...)",
+           lambda p, h: nanoscope.is_nanoscope(h), _load_nanoscope),
     Recipe("zip", "zip archive of files afmid reads",
            lambda p, h: h.startswith(b"PK\x03\x04"), _load_zip),
     Recipe("text", "delimited text export (CSV, TSV, whitespace; any lab layout)",

@@ -31,8 +31,9 @@ import numpy as np
 
 from ..data import CreepTrace
 from ..errors import DataError
-from . import jpk
+from . import jpk, nanoscope
 from .kinds import assemble_force_curve, turning_point
+from .metadata import header_meta
 
 SUFFIXES = {".jpk-force", ".jpk-force-map", ".jpk-qi-data", ".jpk-qi-series", ".ibw", ".h5"}
 _CREEP_MODALITIES = {"creep-compliance", "stress-relaxation"}
@@ -105,33 +106,7 @@ def _load_raw(path):
 
 def _metadata(data, path, placeholders) -> dict:
     md = data.metadata
-    return _header_meta(md, path, placeholders, f"{md.get('format', 'vendor')} via afmformats")
-
-
-def _header_meta(md, path, placeholders, format_name) -> dict:
-    """afmid's meta of a curve from its header in afmformats' names (``md``), whichever
-    reader made it: calibration (or a warning for a placeholder), position, grid."""
-    meta = {"source": str(path), "format": format_name,
-            "instrument": md.get("instrument"), "modality": md.get("imaging mode"),
-            "header": {k: _plain(v) for k, v in md.items() if k != "path"},
-            "warnings": []}
-    for key, name in (("spring constant", "spring_constant"), ("sensitivity", "invols")):
-        if key in placeholders:
-            meta["warnings"].append(f"the file states no {key}")
-        elif md.get(key):
-            meta[name] = float(md[key])
-    for key in ("position x", "position y", "grid index x", "grid index y", "enum"):
-        if key in md:
-            meta[key.replace(" ", "_")] = _plain(md[key])
-    return meta
-
-
-def _plain(value):
-    if isinstance(value, (np.generic,)):
-        return value.item()
-    if isinstance(value, (str, int, float, bool)) or value is None:
-        return value
-    return str(value)
+    return header_meta(md, path, placeholders, f"{md.get('format', 'vendor')} via afmformats")
 
 
 def _signal(data, placeholders) -> tuple[str, np.ndarray]:
@@ -166,10 +141,13 @@ def load(path, kind=None, **options):
             _close_archives(path)
 
 
-def jpk_force_curves(path, indices):
-    """(number of curves in the file, the force curves ``indices``) of a JPK file that
-    :mod:`afmid.io.jpk` reads, None for any other file (read it whole).  The archive
+def force_curves_part(path, indices):
+    """(number of curves in the file, the force curves ``indices``) of a file whose
+    reader reads part of it (JPK by :mod:`afmid.io.jpk`, Bruker NanoScope by
+    :mod:`afmid.io.nanoscope`); None for any other file (read it whole).  A JPK archive
     stays open for the next chunk of the same map (``jpk.close_kept`` closes it)."""
+    if _is_nanoscope_force(path):
+        return nanoscope.read(path, indices)
     if not jpk.is_jpk(path):
         return None
     try:
@@ -177,6 +155,14 @@ def jpk_force_curves(path, indices):
             return _native_jpk(path, indices, keep_open=True)
     except jpk.Unsupported:
         return None
+
+
+def _is_nanoscope_force(path) -> bool:
+    try:
+        with open(path, "rb") as fh:
+            return nanoscope.is_force_file(fh.read(32))
+    except OSError:
+        return False
 
 
 def _load(path, kind, **options):
@@ -246,7 +232,7 @@ def _native_jpk(path, indices=None, *, keep_open=False):
     count, curves = jpk.read(path, indices, keep_open=keep_open)
     out = []
     for index, curve in zip(range(count) if indices is None else indices, curves):
-        meta = _header_meta(dict(curve["meta"], enum=index), path, set(),
+        meta = header_meta(dict(curve["meta"], enum=index), path, set(),
                             "JPK Instruments (afmid reader)")
         meta["kind"] = "force"
         if count > 1:
