@@ -109,7 +109,9 @@ def _load_nid(path, kind, **_):
 
 # ----------------------------------------------------------------- Bruker
 def _load_nanoscope(path, kind, **_):
-    if not nanoscope.is_force_file(Path(path).read_bytes()[:64]):
+    with open(path, "rb") as fh:
+        head = fh.read(64)
+    if not nanoscope.is_force_file(head):
         raise DataError("a Bruker NanoScope image file: afmid reads NanoScope force "
                         "files (force curves, Force Volume maps), not images", source=path)
     if kind not in (None, "force"):
