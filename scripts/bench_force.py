@@ -52,7 +52,9 @@ extension before the contact point as in contact, to the end of the approach), p
 to nanite as the matching absolute range of its 'tip position' axis (the tip positions
 of the very same approach points).  Simulated curves (afmid.models.quasistatic, Hertz
 law with known E, white deflection noise, contact point at a random Z) are given to
-nanite as an in-memory nanite.Indentation built from the same arrays.
+nanite as an in-memory nanite.Indentation built from the same arrays, and so is the real
+Bruker Force Volume map (afmformats, nanite's reader, has no NanoScope reader): read by
+afmid, fitted by both.
 """
 
 from __future__ import annotations
@@ -90,6 +92,11 @@ REAL = [
     ("cell spot3 .jpk-force", ROOT / "datasets/real/fmt-jpk-fd_spot3-0192.jpk-force"),
     ("map 4x4 .jpk-force-map", SHARED / "map-data-2022.10.29-12.27.34.564.jpk-force-map"),
     ("map 2x2 .jpk-force-map", SHARED / "fmt-jpk-fd_map2x2_extracted.jpk-force-map"),
+]
+# real files nanite cannot read (afmformats has no NanoScope reader): nanite gets afmid's
+# arrays as in-memory Indentations, as for the simulated curves (no load row for it)
+REAL_IN_MEMORY = [
+    ("Bruker FV 16x16 .spm", SHARED / "20200903_Egel2.0_00023.spm"),
 ]
 TIP_RADIUS = 5e-6              # assumed for the real curves (not in the files), both tools
 POISSON = 0.5
@@ -556,6 +563,15 @@ def main():
             same.append((name, same_range(curves, raw, TIP_RADIUS)))
         if len(curves) > 1:
             batches.append(run_batch(results[-1], curves, TIP_RADIUS, path=path))
+
+    for name, path in REAL_IN_MEMORY:
+        if not path.exists():
+            print(f"skipped (missing): {path}")
+            continue
+        curves = afmid.read_force_curves(path)
+        raw = [nanite_from_curve(c) for c in curves] if nanite is not None else None
+        results.append(run_case(name, curves, TIP_RADIUS, raw_nanite=raw))
+        batches.append(run_batch(results[-1], curves, TIP_RADIUS))
 
     for seed, (points, count) in enumerate(SIM_CASES + [BATCH_SIM], start=1):
         curves, truth = simulated_curves(points, count, seed)
