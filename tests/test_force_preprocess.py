@@ -496,3 +496,37 @@ def test_contact_stiffness_of_a_hard_reference_is_flagged_never_reported_plainly
             assert "outside (0, 1)" in str(err) and curve.source in str(err)
         else:
             assert any("indistinguishable" in w for w in result.warnings)
+
+
+def _with_retract(curve, change):
+    """``curve`` with its retract deflection changed by ``change(z, d)``."""
+    r = curve.retract
+    retract = Segment(r.z, deflection=change(r.z, r.deflection.copy()), name="retract")
+    return ForceCurve(curve.approach, retract, spring_constant=curve.spring_constant,
+                      meta=curve.meta)
+
+
+def _offset_warnings(curve):
+    """The offsets (m) that the retract's warnings report."""
+    return [float(w.split("sits ")[1].split(" m")[0]) for w in prepare(curve, "retract").warnings
+            if "off the approach baseline" in w]
+
+
+def test_retract_offset_warned_for_drift_not_for_a_tether():
+    curve, _ = simulated("soft_hertz", seed=5)
+    assert not _offset_warnings(curve)
+    z_far = curve.approach.z[0]
+
+    def drift(z, d):
+        return d - 10 * NOISE                    # the whole free retract 10 sigmas low
+
+    assert _offset_warnings(_with_retract(curve, drift)) == [pytest.approx(-10 * NOISE,
+                                                                           abs=NOISE)]
+
+    def tether(z, d):                            # pulled 30 nm down far into the baseline's
+        d[(z > z_far + 120e-9) & (z < 40e-9)] -= 30e-9     # range, then free again
+        return d
+
+    assert not _offset_warnings(_with_retract(curve, tether))
+    both = _offset_warnings(_with_retract(curve, lambda z, d: drift(z, tether(z, d))))
+    assert both == [pytest.approx(-10 * NOISE, abs=NOISE)]

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import afmid
-from afmid.errors import DataError
+from afmid.errors import DataError, FitError
 from afmid.force import preprocess
 from afmid.io import vendor
 from afmid.models.contact import ContactLaw
@@ -80,6 +80,10 @@ def test_force_volume_map_counts_times_256_and_grid():
     table = afmid.fit_many(curves[:12], "hertz_cone", tip_radius=20e-9, half_angle=0.314159,
                            poisson=0.5, executor=SERIAL)
     assert table["error"].fillna("").eq("").all()
+    # a long adhesive pull (the gel stretched down to -85 nm before it lets go) leaves DMT
+    # a degenerate direction: the error says where its contact point ran
+    with pytest.raises(FitError, match=r"contact point runs to -1\.5\de-05 m, far outside"):
+        afmid.fit_contact(curves[89], "dmt", tip_radius=20e-9, poisson=0.5)
 
 
 def test_every_part_of_a_map_is_read_alike(tmp_path):

@@ -751,16 +751,36 @@ def _solve(problem, specs, source, what):
         problem.explicit = True
         try:
             problem.reweight(np.array([s.value for s in specs], float))
-            first = least_squares_fit(problem.residual, problem.jacobian, specs,
-                                      source=source, what=what)
+            first = _explicit_stage(problem, specs, source, what)
             problem.reweight(first.values)
-            first = least_squares_fit(problem.residual, problem.jacobian,
-                                      _restart(specs, first.values), source=source, what=what)
+            first = _explicit_stage(problem, _restart(specs, first.values), source, what)
         finally:
             problem.explicit = False
         specs = _restart(specs, first.values)
     return least_squares_fit(problem.residual, problem.jacobian, specs, source=source,
                              what=what, n_points=problem.n_points)
+
+
+def _explicit_stage(problem, specs, source, what):
+    """One pass of :func:`_solve`'s explicit first stage.  When it does not converge
+    because the contact point runs away from the sweep (an adhesive curve whose pull
+    extends far beyond its contact branch, as tethers and long unbinding do on cells
+    and gels, leaves the law a degenerate direction: a distant contact with ever more
+    adhesion), the FitError says so instead of only counting evaluations."""
+    outcome = least_squares_fit(problem.residual, problem.jacobian, specs, source=source,
+                                what=what, check=False)
+    if outcome.status > 0 and np.all(np.isfinite(outcome.values)):
+        return outcome
+    z0 = float(outcome.values[-1])
+    low, high = float(np.min(problem.z)), float(np.max(problem.z))
+    if np.isfinite(z0) and not low - (high - low) <= z0 <= high + (high - low):
+        raise FitError(f"the {what} does not settle: its contact point runs to {z0:.3g} m, "
+                       f"far outside the fitted sweep ({low:.3g} to {high:.3g} m), with "
+                       "ever more adhesion; the model does not describe this curve (an "
+                       "adhesion that reaches far beyond the contact, such as tethers?)",
+                       source=source)
+    raise FitError(f"the {what} did not converge after {outcome.nfev} evaluations "
+                   f"({outcome.message})", source=source)
 
 
 def _solve_near(problem, specs, source, what, tolerance=0.01):
@@ -2021,10 +2041,11 @@ def _gauss_newton(problem, outcome, steps=6, start=None):
     varied = np.array([i for i, s in enumerate(outcome.specs) if s.vary])
     values = np.array(outcome.values if start is None else start, float)
     for _ in range(steps):
-        r = problem.residual(values)
-        J = problem.jacobian(values)[:, varied]
-        norms = np.linalg.norm(J, axis=0)
-        if not np.all(np.isfinite(J)) or np.any(norms == 0):
+        with np.errstate(over="ignore", invalid="ignore"):   # a far trial: None below
+            r = problem.residual(values)
+            J = problem.jacobian(values)[:, varied]
+            norms = np.linalg.norm(J, axis=0)
+        if not (np.all(np.isfinite(J)) and np.all(np.isfinite(r))) or np.any(norms == 0):
             return None
         step = np.linalg.lstsq(J / norms, -r, rcond=None)[0]
         values[varied] += step / norms

@@ -1050,17 +1050,26 @@ def _contact_boundary(name, indentation, z, tolerance) -> int:
 
 
 def _retract_offset_warning(name, z, deflection, ref) -> tuple:
-    """Warn when the retract's free part sits off the approach baseline (drift, hysteresis)."""
+    """Warn when the retract's free part sits off the approach baseline (drift, hysteresis).
+
+    The free part is the retract within the approach baseline's z range after the tip's
+    last excursion from the far end's level: a tether or a long unbinding on a cell or
+    gel pulls the lever far into that range, and is adhesion, not an offset."""
     if name != "retract":
         return ()
-    free = z <= ref.baseline.z_end
-    if free.sum() < MIN_CONTACT_POINTS:
-        return ()
-    shift = _median(deflection[free])
+    free = deflection[z <= ref.baseline.z_end]       # the retract's end, in time order
     noise = ref.baseline.noise
+    if len(free) < MIN_CONTACT_POINTS:
+        return ()
+    level = _median(free[-max(len(free) // 4, MIN_CONTACT_POINTS):])
+    away = np.flatnonzero(np.abs(free - level) > CONTACT_SIGMAS * noise)
+    free = free[away[-1] + 1:] if away.size else free
+    if len(free) < MIN_CONTACT_POINTS:
+        return ()
+    shift = _median(free)
     # beyond one noise sigma it biases adhesion forces more than the noise does; the
     # median's own scatter (1.25 sigma/sqrt(n)) must not trigger it on short segments
-    if abs(shift) <= max(noise, 5.0 * 1.25 * noise / np.sqrt(free.sum())):
+    if abs(shift) <= max(noise, 5.0 * 1.25 * noise / np.sqrt(len(free))):
         return ()
     return (f"the retract's free part sits {shift:.3g} m off the approach baseline "
             f"({abs(shift) / noise:.1f} noise sigmas: drift or hysteresis); retract forces "
