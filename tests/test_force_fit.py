@@ -200,6 +200,24 @@ def test_maugis_stderr_and_lambda_interval_cover_the_truth():
     assert np.all(coverage >= 0.85), coverage
 
 
+def test_maugis_stderr_honest_on_jkr_like_curves_whose_lambda_lands_at_either_end():
+    # at lambda = 10 one noisy curve cannot tell JKR-like from lambda ~ 1: the best fit
+    # lands at one end of its profile interval (near 1, or at 100), and E* and w with it;
+    # their stderr must reach the other end (the spread measured from the best fit, not
+    # half the range: before, w's coverage was 0.75 here and its rms z 1.8)
+    z = []
+    for seed in range(20):
+        _, curve = simulated("maugis", k=1.0, noise=0.1e-9, seed=900 + seed, w=W, lam=10.0,
+                             hamaker=1e-19)
+        result = fit_contact(curve, "maugis", tip_radius=R)
+        values, stderr = result.values, result.stderr
+        z.append([(values["E_star"] - E_STAR) / stderr["E_star"],
+                  (values["work_of_adhesion"] - W) / stderr["work_of_adhesion"]])
+    z = np.array(z)
+    assert np.all(np.mean(np.abs(z) < 2, axis=0) >= 0.9), z
+    assert np.all(np.sqrt(np.mean(z ** 2, axis=0)) < 1.25), z
+
+
 def test_range_sensitivity_flags_a_model_that_does_not_fit():
     # a cone curve fitted as a sphere: the modulus depends on how deep one fits
     angle = np.radians(35)

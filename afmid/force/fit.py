@@ -1883,10 +1883,15 @@ def _profile_stderr(summary, profile, conditional):
     lam: the larger of half its 68 % interval and a quarter of its 95 % interval
     (the profile is far from parabolic: steep towards DMT, flat towards JKR).  The
     others, by the law of total variance: their variance at fixed lambda
-    (``conditional`` fit) plus the square of their spread along the profile, taken
-    the same way over those intervals.  The covariance of the free fit is not used:
-    where lambda trades off with w the chi-square valley is curved and the
-    linearised covariance is wrong in either direction.
+    (``conditional`` fit) plus the square of their spread along the profile: the
+    farthest they reach from the best fit over lambda's 68 % interval, or half that
+    over the 95 % one.  Not half the range: on a JKR-like curve the best fit often lands
+    at one end of a wide interval (lambda near 1, or at 100), so the truth lies a whole
+    range away (on 40 simulated curves each at lambda 3 and 10, half the range covered w
+    0.75-0.82 of the time, its rms z 1.5-1.9; the reach covers it 0.95, rms z 1.0).
+    The covariance of the free fit is not used: where lambda trades off with w the
+    chi-square valley is curved and the linearised covariance is wrong in either
+    direction.
     """
     intervals = summary["interval"]
 
@@ -1894,15 +1899,21 @@ def _profile_stderr(summary, profile, conditional):
         (low68, high68), (low95, high95) = low_high(intervals["68%"]), low_high(intervals["95%"])
         return max(0.5 * (high68 - low68), 0.25 * (high95 - low95))
 
+    def reach(low_high, value):
+        (low68, high68), (low95, high95) = low_high(intervals["68%"]), low_high(intervals["95%"])
+        return max(high68 - value, value - low68, 0.5 * (high95 - value),
+                   0.5 * (value - low95))
+
     stderr = {"lam": spread(lambda bounds: bounds)}
     varied = [s.name for s in conditional.specs if s.vary]
     at_fixed = (dict(zip(varied, np.sqrt(np.diag(conditional.covariance))))
                 if conditional.covariance is not None else {})
+    best = summary["outcome"].values
     for k, name in enumerate(s.name for s in summary["outcome"].specs):
         if name == "lam":
             continue
         sd = at_fixed.get(name)
-        along = spread(lambda bounds, k=k: _range_along(profile, bounds, k))
+        along = reach(lambda bounds, k=k: _range_along(profile, bounds, k), best[k])
         stderr[name] = None if sd is None else float(np.hypot(sd, along))
     return stderr
 
