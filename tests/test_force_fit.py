@@ -183,21 +183,29 @@ def test_dmt_stderr_covers_the_truth_despite_a_van_der_waals_tail():
     assert np.all(np.abs(z_scores.mean(axis=0)) < 0.7), z_scores.mean(axis=0)
 
 
-def test_maugis_stderr_and_lambda_interval_cover_the_truth():
-    # lambda is barely constrained by one curve, so E* and w carry its spread along the
-    # profile; the truth must still fall within 2 stderr and the 95 % interval
-    inside = []
-    for seed in range(16):
-        _, curve = simulated("maugis", k=1.0, noise=0.1e-9, seed=100 + seed, w=W, lam=0.8,
+def maugis_draws(lam, seeds):
+    """[(z of E*, z of w, whether the 95 % lambda interval holds lam)] of Maugis fits of
+    noisy simulated curves (k 1 N/m, noise 0.1 nm) at ``lam``, one per seed."""
+    out = []
+    for seed in seeds:
+        _, curve = simulated("maugis", k=1.0, noise=0.1e-9, seed=seed, w=W, lam=lam,
                              hamaker=1e-19)
         result = fit_contact(curve, "maugis", tip_radius=R)
         values, stderr = result.values, result.stderr
         low, high = result.lam_interval["95%"]
-        inside.append([abs(values["E_star"] - E_STAR) < 2 * stderr["E_star"],
-                       abs(values["work_of_adhesion"] - W) < 2 * stderr["work_of_adhesion"],
-                       low <= 0.8 <= high])
-    coverage = np.mean(inside, axis=0)
-    assert np.all(coverage >= 0.85), coverage
+        out.append([(values["E_star"] - E_STAR) / stderr["E_star"],
+                    (values["work_of_adhesion"] - W) / stderr["work_of_adhesion"],
+                    low <= lam <= high])
+    return np.array(out, float)
+
+
+def test_maugis_stderr_and_lambda_interval_cover_the_truth():
+    # lambda is barely constrained by one curve, so E* and w carry its spread along the
+    # profile; the truth must still fall within 2 stderr and the 95 % interval
+    draws = maugis_draws(0.8, range(100, 116))
+    coverage = [np.mean(np.abs(draws[:, 0]) < 2), np.mean(np.abs(draws[:, 1]) < 2),
+                np.mean(draws[:, 2])]
+    assert np.all(np.array(coverage) >= 0.85), coverage
 
 
 def test_maugis_stderr_honest_on_jkr_like_curves_whose_lambda_lands_at_either_end():
@@ -205,15 +213,7 @@ def test_maugis_stderr_honest_on_jkr_like_curves_whose_lambda_lands_at_either_en
     # lands at one end of its profile interval (near 1, or at 100), and E* and w with it;
     # their stderr must reach the other end (the spread measured from the best fit, not
     # half the range: before, w's coverage was 0.75 here and its rms z 1.8)
-    z = []
-    for seed in range(20):
-        _, curve = simulated("maugis", k=1.0, noise=0.1e-9, seed=900 + seed, w=W, lam=10.0,
-                             hamaker=1e-19)
-        result = fit_contact(curve, "maugis", tip_radius=R)
-        values, stderr = result.values, result.stderr
-        z.append([(values["E_star"] - E_STAR) / stderr["E_star"],
-                  (values["work_of_adhesion"] - W) / stderr["work_of_adhesion"]])
-    z = np.array(z)
+    z = maugis_draws(10.0, range(900, 920))[:, :2]
     assert np.all(np.mean(np.abs(z) < 2, axis=0) >= 0.9), z
     assert np.all(np.sqrt(np.mean(z ** 2, axis=0)) < 1.25), z
 
