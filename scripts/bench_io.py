@@ -54,7 +54,7 @@ def nanoscope_rows():
         pyfmreader = None
     shared = ROOT.parent / "shared/data/real/force_curves"
     rows = []
-    for path in (ROOT / "tests/data/20200904_Egel4-Z1.0_00025.spm",
+    for path in (ROOT / "datasets/real/20200904_Egel4-Z1.0_00025.spm",
                  ROOT / "tests/data/BrukerReader_ForceCurve_Sapphire_TAP525.001",
                  shared / "20200903_Egel2.0_00023.spm"):
         if not path.exists():

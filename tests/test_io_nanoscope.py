@@ -13,10 +13,10 @@ from afmid.io import vendor
 from afmid.models.contact import ContactLaw
 from afmid.models.quasistatic import simulate_force_curve
 
-from conftest import SHARED_REAL, TEST_DATA
+from conftest import DATASETS, SHARED_REAL, TEST_DATA
 
 SAPPHIRE = TEST_DATA / "BrukerReader_ForceCurve_Sapphire_TAP525.001"
-GEL_CURVE = TEST_DATA / "20200904_Egel4-Z1.0_00025.spm"
+GEL_CURVE = DATASETS / "20200904_Egel4-Z1.0_00025.spm"
 GEL_MAP = SHARED_REAL / "force_curves" / "20200903_Egel2.0_00023.spm"
 
 VOLTS_PER_COUNT = 0.000375
