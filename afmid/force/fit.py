@@ -57,9 +57,9 @@ import numpy as np
 from scipy.special import expit
 
 from ..errors import DataError, FitError
-from ..fitting import (FitResult, LeastSquaresOutcome, ParameterSpec, autocorrelation_inflation,
-                       build_parameters, covariance_from_jacobian, least_squares_fit,
-                       propagate_derived, stderr_from_covariance)
+from ..fitting import (_RANK_TOLERANCE, FitResult, LeastSquaresOutcome, ParameterSpec,
+                       autocorrelation_inflation, build_parameters, covariance_from_jacobian,
+                       least_squares_fit, propagate_derived, stderr_from_covariance)
 from ..models.contact import (MODELS, ContactLaw, cone_force, contact_stiffness, hertz_force,
                               jkr_branch, maugis_dimensionless,
                               maugis_dimensionless_derivatives, maugis_scales,
@@ -1027,13 +1027,45 @@ def _inverse_diagonal(M):
         return None
 
 
+def _covariance(J, reduced_chi_square):
+    """:func:`~afmid.fitting.covariance_from_jacobian` (the same test and matrix), for
+    two columns (E* and z0 of the power laws) in closed form: the SVD and column norms
+    of an n x 2 matrix cost some 50 us of LAPACK and numpy overhead, a few dot products
+    do.  The columns normalised, A = [a0, a1] = QR by one Gram-Schmidt step (a1's part
+    off a0 taken from the vector, so a rank deficiency is resolved as finely as the SVD
+    resolves it); A and R share their singular values, and (A^T A)^-1 = R^-1 R^-T."""
+    J = np.asarray(J, float)
+    if J.ndim != 2 or J.shape[1] != 2:
+        return covariance_from_jacobian(J, reduced_chi_square)
+    if J.shape[0] <= 2 or not np.isfinite(reduced_chi_square):
+        return None
+    c0, c1 = J[:, 0], J[:, 1]
+    n0, n1 = math.sqrt(float(c0 @ c0)), math.sqrt(float(c1 @ c1))
+    # a non-finite element makes its column's norm non-finite (inf or NaN)
+    if not (0.0 < n0 < math.inf and 0.0 < n1 < math.inf):
+        return None
+    q0 = c0 / n0
+    along = float(q0 @ c1)
+    across = c1 - along * q0
+    r01, r11 = along / n1, math.sqrt(float(across @ across)) / n1     # R = [[1, r01], [0, r11]]
+    # singular values of R: s_max s_min = r11, s_max^2 + s_min^2 = 1 + r01^2 + r11^2
+    s_max = math.sqrt(0.5 * (1.0 + r01 * r01 + r11 * r11
+                             + math.sqrt(((1.0 - r11) ** 2 + r01 * r01)
+                                         * ((1.0 + r11) ** 2 + r01 * r01))))
+    if not r11 / s_max > _RANK_TOLERANCE * s_max:
+        return None
+    inverse = np.array([[(r11 * r11 + r01 * r01) / (r11 * r11), -r01 / (r11 * r11)],
+                        [-r01 / (r11 * r11), 1.0 / (r11 * r11)]])
+    return reduced_chi_square * inverse / np.outer([n0, n1], [n0, n1])
+
+
 def _gauss_newton_outcome(problem, specs, scaling, point, J, dof, *, nfev, message):
     """The LeastSquaresOutcome of a converged point, covariance from the data rows of
     the SI Jacobian J (as in :func:`~afmid.fitting.least_squares_fit`, a fold penalty
     row is a bound, not a measurement)."""
     J = J[:problem.n_points]
     return LeastSquaresOutcome(specs=list(specs), values=point.values,
-                               covariance=covariance_from_jacobian(J, point.chi2 / dof),
+                               covariance=_covariance(J, point.chi2 / dof),
                                residual=point.r[:problem.n_points], chi_square=point.chi2,
                                n_points=problem.n_points, n_varys=len(scaling.varied),
                                nfev=nfev, message=message,
@@ -1512,17 +1544,12 @@ def _baseline_covariance(problem, outcome, baseline, shares_baseline):
     C = np.diag([level_var, tilt_sd ** 2])
     varied = [i for i, s in enumerate(outcome.specs) if s.vary]
     J = problem.jacobian(outcome.values)[:problem.n_points, varied]
-    norms = np.linalg.norm(J, axis=0)     # SI columns differ by 1e20: normalise first
+    norms = np.sqrt(np.einsum("ij,ij->j", J, J))  # SI columns differ by 1e20: normalise first
     A = J / norms
     design = np.column_stack([np.ones_like(problem.z), problem.z - middle]) / problem.noise
     # J^+ M = (A^T A)^-1 A^T M / norms: the normal equations of a well-posed fit (p x 2
     # products, no SVD of the n x p Jacobian); pinv only when they are ill-conditioned
-    AtA = A.T @ A
-    try:
-        well_posed = np.linalg.cond(AtA) < 1e8
-        inverse = np.linalg.inv(AtA) if well_posed else None
-    except np.linalg.LinAlgError:
-        inverse, well_posed = None, False
+    inverse, well_posed = _well_posed_inverse(A.T @ A)
 
     def project(rows):
         if well_posed:
@@ -1538,6 +1565,26 @@ def _baseline_covariance(problem, outcome, baseline, shares_baseline):
     except np.linalg.LinAlgError:
         return None
     return extra if np.all(np.isfinite(extra)) else None
+
+
+def _well_posed_inverse(M, limit=1e8):
+    """(M^-1 or None, whether cond(M) < ``limit``) of a symmetric positive semi-definite
+    matrix; 2 x 2 (the power laws) in closed form, its eigenvalues half +/- root, the
+    smaller one as det/larger (no LAPACK SVD and inverse for four numbers)."""
+    if M.shape == (2, 2):
+        a, b, c = float(M[0, 0]), float(M[0, 1]), float(M[1, 1])
+        half = 0.5 * (a + c)
+        high = half + math.sqrt(0.25 * (a - c) ** 2 + b * b)
+        det = a * c - b * b
+        if not (det > 0 and high * high / det < limit):     # also NaN: not well posed
+            return None, False
+        return np.array([[c, -b], [-b, a]]) / det, True
+    try:
+        if np.linalg.cond(M) < limit:
+            return np.linalg.inv(M), True
+    except np.linalg.LinAlgError:
+        pass
+    return None, False
 
 
 def _parameters(outcome, profile_stderr, baseline_part, derived=()):
@@ -2013,7 +2060,7 @@ def _first_order_refit(problem, outcome, keep):
     chi_square = max(float(r @ r) + float(Atr @ step), 0.0)     # its linear prediction
     dof = max(len(keep) - len(varied), 1)
     return LeastSquaresOutcome(specs=outcome.specs, values=shifted,
-                               covariance=covariance_from_jacobian(J, chi_square / dof),
+                               covariance=_covariance(J, chi_square / dof),
                                residual=r, chi_square=chi_square, n_points=len(keep),
                                n_varys=len(varied), nfev=0, message="first order",
                                units=outcome.units)

@@ -234,26 +234,37 @@ def _in_x(line: _Line) -> _Line:
     intercept = a - slope * line.x_mid
     if line.cov is None:
         return replace(line, intercept=intercept, slope=slope)
-    cov = line.cov
+    intercept_stderr, slope_stderr = _stderr_in_x(line, line.cov)
+    return replace(line, intercept=intercept, slope=slope, intercept_stderr=intercept_stderr,
+                   slope_stderr=slope_stderr)
+
+
+def _stderr_in_x(line: _Line, cov):
+    """(intercept stderr, slope stderr) in x from the covariance ``cov`` of (a, b) in u."""
     slope_var = cov[1, 1] / line.x_half ** 2
     # intercept at x = 0 is a - b x_mid/x_half: propagate with the covariance
     g = -line.x_mid / line.x_half
     intercept_var = cov[0, 0] + g * g * cov[1, 1] + 2 * g * cov[0, 1]
-    return replace(line, intercept=intercept, slope=slope,
-                   intercept_stderr=float(np.sqrt(intercept_var)),
-                   slope_stderr=float(np.sqrt(slope_var)))
+    return float(np.sqrt(intercept_var)), float(np.sqrt(slope_var))
+
+
+def _huber_scale(r, sigma, p) -> float:
+    """Huber's asymptotic variance scale sum(psi^2)/(n - p) / mean(psi')^2 of the
+    residual ``r`` (psi clipped at k sigma; the share inside the clip at least 0.5)."""
+    size = np.abs(r)
+    clip = HUBER_K * sigma
+    psi = np.minimum(size, clip)            # |psi|: the same squares as psi itself
+    inside = max(np.count_nonzero(size <= clip) / len(r), 0.5)
+    return float(psi @ psi) / max(len(r) - p, 1) / inside ** 2
 
 
 def _with_statistics(line: _Line, X) -> _Line:
     """A line in unit-abscissa coefficients (as :func:`robust_line` iterates it) with
     Huber's asymptotic covariance, final weights and autocorrelation widening, in x."""
     r, sigma = line.residual, line.sigma
-    n, p = X.shape
-    psi = np.clip(r, -HUBER_K * sigma, HUBER_K * sigma)
     weights = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
-    inside = max(float(np.mean(np.abs(r) <= HUBER_K * sigma)), 0.5)
-    scale2 = float(psi @ psi) / max(n - p, 1) / inside ** 2
     factor = autocorrelation_inflation(r)[0]
+    scale2 = _huber_scale(r, sigma, X.shape[1])
     try:
         cov = np.linalg.inv(X.T @ X)[:2, :2] * scale2 * factor ** 2
     except np.linalg.LinAlgError:
@@ -262,13 +273,29 @@ def _with_statistics(line: _Line, X) -> _Line:
 
 
 def _finish(line: _Line, x, tail=None) -> _Line:
-    """The statistics of a line fitted with ``statistics=False`` on (x, its y)."""
+    """The statistics of a line fitted with ``statistics=False`` on (x, its y), as
+    :func:`_with_statistics` gives them: the covariance and stderr (for the plain line
+    y = a + b u with X^T X = [[n, sum u], [sum u, sum u^2]] in closed form).  Intercept
+    and slope stay as they are (not taken to u and back), so the Baseline of the line
+    is the same number before and after; the final weights are left out (only the van
+    der Waals tail test reads them, on a line fitted with its statistics)."""
     u = (np.asarray(x, dtype=float) - line.x_mid) / line.x_half
-    X = (np.column_stack([np.ones(len(u)), u]) if tail is None else
-         np.column_stack([np.ones(len(u)), u, np.asarray(tail, dtype=float)]))
-    b = line.slope * line.x_half
-    a = line.intercept + line.slope * line.x_mid
-    return _with_statistics(replace(line, intercept=a, slope=b), X)
+    factor = autocorrelation_inflation(line.residual)[0]
+    scale = _huber_scale(line.residual, line.sigma, 2 if tail is None else 3) * factor ** 2
+    if tail is None:
+        n, s1, s2 = len(u), float(u.sum()), float(u @ u)
+        det = n * s2 - s1 * s1
+        cov = (np.array([[s2, -s1], [-s1, n]]) * (scale / det) if det != 0.0 else
+               np.full((2, 2), np.inf))
+    else:
+        X = np.column_stack([np.ones(len(u)), u, np.asarray(tail, dtype=float)])
+        try:
+            cov = np.linalg.inv(X.T @ X)[:2, :2] * scale
+        except np.linalg.LinAlgError:
+            cov = np.full((2, 2), np.inf)
+    intercept_stderr, slope_stderr = _stderr_in_x(line, cov)
+    return replace(line, inflation=float(factor), cov=cov, intercept_stderr=intercept_stderr,
+                   slope_stderr=slope_stderr)
 
 
 # --------------------------------------------------------------------------- baseline
@@ -340,10 +367,12 @@ def _baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, s
     fit = _BaselineFit(z, d, _rough_contact_index(z, d), 0.5, source, rough=True)
     fitted = None                   # (contact index, snap-in surface) of the current fit
     for _ in range(2):
-        contact = locate_contact(z, d - fit.baseline.evaluate(z), noise=fit.baseline.noise,
-                                 source=source, refine=False)
-        if fitted is None or (contact.index != fitted[0]
-                              and not fit.covers(contact.index, _surface(contact))):
+        corrected = d - fit.baseline.evaluate(z)
+        contact = locate_contact(z, corrected, noise=fit.baseline.noise, source=source,
+                                 refine=False)
+        moved = fitted is None or (contact.index != fitted[0]
+                                   and not fit.covers(contact.index, _surface(contact)))
+        if moved:
             # warm start: the previous line is close, the Newton steps need one or two
             fit = _BaselineFit(z, d, contact.index, fraction, source, start=fit.baseline,
                                surface=_surface(contact))
@@ -351,8 +380,17 @@ def _baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, s
     baseline = fit.final()
     if not refine:
         return baseline, None
-    return baseline, locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise,
-                                    source=source)
+    return baseline, _final_contact(z, d, baseline, None if moved else (corrected, contact),
+                                    source)
+
+
+def _final_contact(z, d, baseline, last, source) -> ContactEstimate:
+    """The refined contact of the curve corrected by the final ``baseline``; ``last`` =
+    (corrected, estimate) when the last pass located it on that very line
+    (:meth:`_BaselineFit.final` keeps the line's numbers), else None."""
+    if last is not None:
+        return _refined(z, last[0], last[1])
+    return locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise, source=source)
 
 
 def _surface(contact):
@@ -462,7 +500,8 @@ class _BaselineFit:
         return surface == self.surface and abs(n_fit - self.n_fit) <= 0.02 * self.n_fit
 
     def final(self) -> Baseline:
-        """The Baseline with the stderr of its offset and tilt."""
+        """The Baseline with the stderr of its offset and tilt (offset, tilt and noise
+        those of :attr:`baseline`, to the last bit)."""
         line = self.line
         if line.cov is None:
             line = _finish(line, self.z[:self.n_fit], self.tail)
@@ -596,6 +635,16 @@ def locate_contact(z, deflection_corrected, *, noise=None, source=None,
     return _smooth_contact(z, d, rise, deepest, threshold, sigma)
 
 
+def _refined(z, d, estimate: ContactEstimate) -> ContactEstimate:
+    """``locate_contact(z, d, noise=..., refine=True)`` from the ``refine=False`` estimate
+    on the same (z, d) and noise: the threshold crossing and the adhesive test are
+    known, only the power-law foot of a smooth branch is left to fit."""
+    if estimate.kind != "smooth":
+        return estimate
+    return _smooth_contact(z, d, estimate.threshold_index, int(np.argmax(d)),
+                           estimate.threshold, estimate.noise)
+
+
 def _adhesive_touch(z, d, rise, threshold):
     """(index, Z0, kind, bracket) of a snap-in or attractive dip just before the rise, or None."""
     before = d[:rise]
@@ -665,17 +714,8 @@ def _smooth_contact(z, d, rise, deepest, threshold, sigma) -> ContactEstimate:
 
 def _best_foot(x, y, candidates, exponents):
     """Grid search of (Z0, p) with the amplitude solved in closed form (vectorised)."""
-    gap = np.clip(x[None, :] - candidates[:, None], 0.0, None)         # (c, n)
-    if exponents is _EXPONENTS:             # quarter powers by square roots (no exp, log)
-        half = np.sqrt(gap)
-        quarter = np.sqrt(half)
-        one_half = gap * half
-        shapes = np.stack([gap, gap * quarter, one_half, one_half * quarter, gap * gap,
-                           gap * one_half])                             # (p, c, n)
-    else:
-        with np.errstate(divide="ignore"):  # gap^p as exp(p log gap): 0 at gap = 0, and
-            log_gap = np.log(gap)           # twice as fast as the power of an array
-        shapes = np.exp(exponents[:, None, None] * log_gap[None, :, :])    # (p, c, n)
+    gap = np.maximum(x[None, :] - candidates[:, None], 0.0)           # (c, n)
+    shapes = _foot_shapes(gap, exponents)                               # (p, c, n)
     fit = shapes @ y                                                    # (p, c)
     norm = np.einsum("pcn,pcn->pc", shapes, shapes)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -686,10 +726,42 @@ def _best_foot(x, y, candidates, exponents):
         s0, s1, s2 = sse[p, c - 1], sse[p, c], sse[p, c + 1]
         curvature = s0 - 2 * s1 + s2
         shift = 0.5 * (s0 - s2) / curvature if curvature > 0 else 0.0
-        z0 = candidates[c] + np.clip(shift, -1, 1) * (candidates[1] - candidates[0])
+        z0 = candidates[c] + min(max(shift, -1.0), 1.0) * (candidates[1] - candidates[0])
     else:
         z0 = candidates[c]
     return float(z0), float(exponents[p])
+
+
+def _foot_shapes(gap, exponents):
+    """gap^p for every exponent p, (p, c, n), written into one array (no stacking copy).
+
+    The first grid's quarter powers come from square roots (no exp, log); the fine
+    grid's exponents, evenly spaced (np.linspace) p0 + k h, as gap^p0 (gap^h)^k: two
+    exponentials for all of them (exp of a few thousand points costs more than the
+    rest of the grid)."""
+    shapes = np.empty((len(exponents),) + gap.shape)
+    if exponents is _EXPONENTS:             # 1, 1.25, 1.5, 1.75, 2, 2.5
+        half = np.sqrt(gap)
+        quarter = np.sqrt(half)
+        shapes[0] = gap
+        np.multiply(gap, quarter, out=shapes[1])
+        np.multiply(gap, half, out=shapes[2])
+        np.multiply(shapes[2], quarter, out=shapes[3])
+        np.multiply(gap, gap, out=shapes[4])
+        np.multiply(gap, shapes[2], out=shapes[5])
+        return shapes
+    with np.errstate(divide="ignore"):      # gap^p as exp(p log gap): 0 at gap = 0
+        log_gap = np.log(gap)
+    steps = np.diff(exponents)
+    if len(steps) and np.allclose(steps, steps[0], rtol=1e-12, atol=0.0):
+        np.exp(exponents[0] * log_gap, out=shapes[0])
+        ratio = np.exp(steps[0] * log_gap)                              # gap^h
+        for k in range(1, len(exponents)):
+            np.multiply(shapes[k - 1], ratio, out=shapes[k])
+        return shapes
+    for k, p in enumerate(exponents):       # any other exponents: one exponential each
+        np.exp(p * log_gap, out=shapes[k])
+    return shapes
 
 
 # --------------------------------------------------------------------------- sign and z checks
@@ -746,8 +818,10 @@ def check_sweep(z, name, *, source=None) -> None:
     if not np.any(forward[1:] < forward[:-1]):
         return                      # monotonic: no back-step at all
     back = np.maximum.accumulate(forward) - forward
-    tolerance = max(10.0 * _median(np.abs(np.diff(z))), 0.01 * abs(travel))
     worst = int(np.argmax(back))
+    if back[worst] <= 0.01 * abs(travel):
+        return                      # within the tolerance's floor: no median step needed
+    tolerance = max(10.0 * _median(np.abs(np.diff(z))), 0.01 * abs(travel))
     if back[worst] > tolerance:
         raise DataError(f"z is not monotonic within the {name} segment: it moves back "
                         f"{back[worst]:.3g} m at index {worst} (beyond the {tolerance:.3g} m "

@@ -179,7 +179,7 @@ def _baselines_and_contacts(sweeps):
     together at each step (:func:`_robust_lines`); a line with a snap-in surface (its
     van der Waals tail test) is fitted by preprocess itself."""
     out = [None] * len(sweeps)
-    rows = {}                   # i -> [z, d, source, fit, fitted]
+    rows = {}                   # i -> [z, d, source, fit, fitted, last]
     first = []
     for i, sweep in enumerate(sweeps):
         if sweep is None:
@@ -191,20 +191,22 @@ def _baselines_and_contacts(sweeps):
             continue
         if n_fit < P.MIN_CONTACT_POINTS:
             continue            # _BaselineFit raises
-        rows[i] = [z, d, sweep.source, None, None]
+        rows[i] = [z, d, sweep.source, None, None, None]
         first.append((i, n_fit, None, P._rough_stride(n_fit)))   # the rough line's subsample
     _fit_lines(rows, first, 0.5)
     for _ in range(2):
         plain = []
         for i in list(rows):
-            z, d, source, fit, fitted = rows[i]
+            z, d, source, fit, fitted, _ = rows[i]
             try:
-                contact = P.locate_contact(z, d - fit.baseline.evaluate(z),
-                                           noise=fit.baseline.noise, source=source,
-                                           refine=False)
+                corrected = d - fit.baseline.evaluate(z)
+                contact = P.locate_contact(z, corrected, noise=fit.baseline.noise,
+                                           source=source, refine=False)
+                rows[i][5] = corrected, contact     # on this row's line, if it stays
                 surface = P._surface(contact)
                 if fitted is None or (contact.index != fitted[0]
                                       and not fit.covers(contact.index, surface)):
+                    rows[i][5] = None
                     if surface is not None:
                         rows[i][3] = P._BaselineFit(z, d, contact.index, P.BASELINE_FRACTION,
                                                     source, start=fit.baseline,
@@ -219,11 +221,10 @@ def _baselines_and_contacts(sweeps):
             except Exception:   # noqa: BLE001
                 del rows[i]
         _fit_lines(rows, plain, P.BASELINE_FRACTION)
-    for i, (z, d, source, fit, _) in rows.items():
+    for i, (z, d, source, fit, _, last) in rows.items():
         try:
             baseline = fit.final()
-            out[i] = baseline, P.locate_contact(z, d - baseline.evaluate(z),
-                                                noise=baseline.noise, source=source)
+            out[i] = baseline, P._final_contact(z, d, baseline, last, source)
         except Exception:       # noqa: BLE001
             pass
     return out
@@ -309,8 +310,12 @@ def _huber_lines(count, U, Y, theta, iterations):
         idx = np.flatnonzero(active)
         if not len(idx):
             break
-        u, u2, wv, th = U[idx], U2[idx], weight[idx], theta[idx]
-        r = (Y[idx] - th[:, :1] - th[:, 1:] * u) * wv
+        if len(idx) == N:       # every row still moving: the arrays themselves, no copies
+            u, u2, wv, y = U, U2, weight, Y
+        else:
+            u, u2, wv, y = U[idx], U2[idx], weight[idx], Y[idx]
+        th = theta[idx]
+        r = (y - th[:, :1] - th[:, 1:] * u) * wv
         if iteration < 2:
             for k, j in enumerate(idx):
                 rj = r[k, :count[j]]
@@ -322,8 +327,7 @@ def _huber_lines(count, U, Y, theta, iterations):
         if iteration < 5:           # Newton steps first; the rows they cannot take reweight
             irls = _huber_newton(new, th, r, u, u2, wv, clip, size)
         if irls.any():
-            new[irls] = _reweighted_lines(u[irls], Y[idx[irls]], wv[irls], clip[irls],
-                                          size[irls])
+            new[irls] = _reweighted_lines(u[irls], y[irls], wv[irls], clip[irls], size[irls])
         stopped = ~np.all(np.isfinite(new), axis=1)      # singular: robust_line stops
         converged = np.abs(new - th).sum(axis=1) < tolerance[idx] * sigma[idx]
         moving = ~stopped
@@ -409,6 +413,10 @@ class _Rows:
         self.n = valid.sum(axis=1)
 
     def take(self, sel):
+        """Rows ``sel`` (sorted, distinct, as np.flatnonzero gives them): self when that is
+        every row, which the solver's first steps ask for (no copy of the arrays)."""
+        if len(sel) == len(self.n):
+            return self
         out = _Rows.__new__(_Rows)
         out.z, out.d, out.valid, out.weight = (self.z[sel], self.d[sel], self.valid[sel],
                                                self.weight[sel])
@@ -419,46 +427,66 @@ class _Rows:
 
 def _equilibrium(rows, E, z0, guess=None):
     """delta + E c delta^n / k = z - z0 on every row (the per-curve Newton steps of
-    ``_PowerLaw._solve_power_law``, each row to its own tolerance)."""
-    n = rows.exponent
+    ``_PowerLaw._solve_power_law``, each row to its own tolerance).
+
+    Out of contact (u <= 0) delta is u and a Newton step there is exactly zero, so the
+    steps run on the points in contact only, gathered row after row into one flat
+    array: about half of a window (as much z before the contact point as after it),
+    the same numbers (per-row maxima by ``reduceat`` over each row's run)."""
     u = rows.z - z0[:, None]
-    alpha = (E * rows.coefficient / rows.k)[:, None]
     inside = u > 0
-    target = np.where(inside, u, 0.0)
-    if guess is not None:
-        delta = np.where(inside, np.maximum(guess, 0.0), 0.0)
-    else:
-        ratio = target / alpha
+    per_row = np.count_nonzero(inside, axis=1)
+    out = u.copy()
+    if not per_row.any():
+        return out
+    target = u[inside]
+    start = None if guess is None else np.maximum(guess[inside], 0.0)
+    alpha = E * rows.coefficient / rows.k
+    out[inside] = _newton_power_law(target, per_row, alpha, rows.exponent, start)
+    return out
+
+
+def _newton_power_law(target, per_row, alpha, n, delta=None):
+    """Newton steps on delta + alpha delta^n = target (> 0), the points of every row one
+    after another (``per_row`` of them; a row's ``alpha`` repeated over its run), each
+    row until its own tolerance holds; from ``delta`` or from the smaller of two upper
+    bounds of the root."""
+    rows = np.flatnonzero(per_row)              # rows with points: their runs' starts
+    starts = np.concatenate([[0], np.cumsum(per_row[rows])[:-1]])
+    alpha_rows = alpha[rows]
+    a = np.repeat(alpha_rows, per_row[rows])
+    if delta is None:
+        ratio = target / a
         delta = np.minimum(target, np.cbrt(ratio * ratio) if n == 1.5 else np.sqrt(ratio))
-    tolerance = 1e-13 * np.maximum(target.max(axis=1, initial=0.0), 1e-300)
-    curvature = alpha[:, 0] * (0.75 if n == 1.5 else 2.0)
-    done = np.zeros(len(u), bool)
-    n_alpha = n * alpha
+    tolerance = 1e-13 * np.maximum(np.maximum.reduceat(target, starts), 1e-300)
+    curvature = alpha_rows * (0.75 if n == 1.5 else 2.0)
+    n_a = n * a
+    done = np.zeros(len(rows), bool)
     slope, step, size = np.empty_like(delta), np.empty_like(delta), np.empty_like(delta)
     root = np.empty_like(delta) if n == 1.5 else None
     for _ in range(60):         # in place: these arrays are large, allocation is not free
         power = np.sqrt(delta, out=root) if n == 1.5 else delta      # delta^(n - 1)
-        np.multiply(power, n_alpha, out=slope)
+        np.multiply(power, n_a, out=slope)
         slope += 1.0                                                  # h'
-        np.multiply(power, alpha, out=step)
+        np.multiply(power, a, out=step)
         step += 1.0
         step *= delta
         step -= target
         step /= slope                                                 # h/h'
         delta -= step
         np.maximum(delta, 0.0, out=delta)
-        largest = np.abs(step, out=size).max(axis=1, initial=0.0)
+        largest = np.maximum.reduceat(np.abs(step, out=size), starts)
         done |= largest <= tolerance
         near = ~done & (largest <= 1e7 * tolerance)
         if near.any():
-            ends = np.sqrt(delta[near]) if n == 1.5 else 1.0
+            ends = np.sqrt(delta) if n == 1.5 else 1.0
             with np.errstate(divide="ignore", invalid="ignore"):
-                predicted = np.where(inside[near], step[near] ** 2 * curvature[near, None]
-                                     / (ends * slope[near]), 0.0)
-            done[near] |= 2.0 * predicted.max(axis=1, initial=0.0) <= tolerance[near]
+                predicted = np.maximum.reduceat(step * step * np.repeat(curvature, per_row[rows])
+                                                / (ends * slope), starts)
+            done[near] |= 2.0 * predicted[near] <= tolerance[near]
         if done.all():
             break
-    return np.where(inside, delta, u)
+    return delta
 
 
 def _evaluate(rows, E, z0, guess=None):
@@ -480,6 +508,12 @@ def _jacobian(rows, E, g, slope):
     k = rows.k[:, None]
     scale = rows.weight / (np.maximum(k + stiffness, 1e-9 * k) * rows.noise[:, None])
     return -g * scale, stiffness * scale
+
+
+def _rows_of(a, sel):
+    """a[sel] for row indices ``sel`` as :meth:`_Rows.take` takes them: ``a`` itself
+    (not a copy) when they are all of its rows."""
+    return a if len(sel) == len(a) else a[sel]
 
 
 def _sums(a, b):
@@ -554,7 +588,7 @@ def _lm_normal_equations(rows, lm):
         return
     sub = rows.take(build)
     Es = np.exp(lm.x[build, 0])
-    JE, Jz = _jacobian(sub, Es, lm.g[build], lm.slope[build])
+    JE, Jz = _jacobian(sub, Es, _rows_of(lm.g, build), _rows_of(lm.slope, build))
     JE = JE * Es[:, None]                   # d SI / d log E* = E*
     a, b, c = _sums(JE, JE), _sums(JE, Jz), _sums(Jz, Jz)
     n0, n1 = np.sqrt(a), np.sqrt(c)
@@ -562,7 +596,7 @@ def _lm_normal_equations(rows, lm):
     A00, A01, A11 = a / (n0 * n0), b / (n0 * n1), c / (n1 * n1)
     det = A00 * A11 - A01 * A01
     fine &= det != 0.0
-    rs = lm.r[build]
+    rs = _rows_of(lm.r, build)
     lm.norms[build] = np.column_stack([n0, n1])
     lm.AtA[build] = np.column_stack([A00, A01, A11])
     lm.Atr[build] = np.column_stack([_sums(rs, JE) / n0, _sums(rs, Jz) / n1])
@@ -601,7 +635,7 @@ def _lm_trial(rows, lm, idx, candidate, step, stretch, tolerance):
     leaves the plain step for the next pass, a rejected step raises the damping."""
     xt = lm.x[idx] + candidate / lm.norms[idx]
     sub = rows.take(idx)
-    trial = _evaluate(sub, np.exp(xt[:, 0]), xt[:, 1], lm.delta[idx])
+    trial = _evaluate(sub, np.exp(xt[:, 0]), xt[:, 1], _rows_of(lm.delta, idx))
     ct = trial[4]
     finite = np.isfinite(ct) & np.all(np.isfinite(xt), axis=1)
     bar = np.where(stretch, lm.chi2[idx] + 0.5 * _rowdot(lm.Atr[idx], step), lm.chi2[idx])
@@ -614,7 +648,9 @@ def _lm_trial(rows, lm, idx, candidate, step, stretch, tolerance):
     lm.damping[ri] = np.maximum(10.0 * lm.damping[ri], 1e-3)
     lm.attempt[ri] += 1
     lm.status[ri[lm.attempt[ri] >= _MAX_ATTEMPTS]] = -1
-    if accept.any():
+    if accept.all():
+        _lm_accept(lm, idx, xt, trial, candidate, tolerance)
+    elif accept.any():
         _lm_accept(lm, idx[accept], xt[accept], [t[accept] for t in trial],
                    candidate[accept], tolerance)
 
@@ -624,7 +660,10 @@ def _lm_accept(lm, ai, xt, trial, taken, tolerance):
     dt, gt, st, rt, ct = trial
     lm.x[ai] = xt
     lm.chi2[ai] = ct
-    lm.delta[ai], lm.g[ai], lm.slope[ai], lm.r[ai] = dt, gt, st, rt
+    if len(ai) == len(lm.x):        # every row moved: the trial's arrays are the state
+        lm.delta, lm.g, lm.slope, lm.r = dt, gt, st, rt
+    else:
+        lm.delta[ai], lm.g[ai], lm.slope[ai], lm.r[ai] = dt, gt, st, rt
     undamped = lm.damping[ai] == 0.0
     lm.previous[ai] = taken
     lm.has_previous[ai] = undamped
