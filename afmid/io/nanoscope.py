@@ -127,8 +127,8 @@ class _Header:
         if not self.channels:
             raise DataError("a NanoScope file without force curves (no '\\*Ciao force image "
                             "list'): an image, not a force file", source=source)
-        self.force = self._section("Ciao force list")
-        self.scan = self._section("Ciao scan list")
+        self.force = self.section("Ciao force list")
+        self.scan = self.section("Ciao scan list")
         mode = _get(self.scan, "Operating mode", "Force")
         if mode not in ("Force", "Force Volume"):
             raise DataError(f"NanoScope operating mode {mode!r}: afmid reads force curves "
@@ -136,7 +136,8 @@ class _Header:
         self.volume = mode == "Force Volume"
         self.points = self._points()
 
-    def _section(self, name) -> dict:
+    def section(self, name) -> dict:
+        """The first section called ``name`` ({} when the header has none)."""
         return next((s for n, s in self.sections if n == name), {})
 
     def _points(self) -> tuple[int, int]:
@@ -160,7 +161,7 @@ class _Header:
         """(pixels per line, lines) of a Force Volume map, from its height image."""
         if not self.volume:
             return None
-        image = self._section("Ciao image list")
+        image = self.section("Ciao image list")
         nx = _float(_get(image, "Samps/line"))
         ny = _float(_get(image, "Number of lines"))
         if not nx or not ny:
@@ -171,7 +172,7 @@ class _Header:
 
     def scan_size(self) -> tuple[float, float] | None:
         """The map's (x, y) size in m, from the height image's 'Scan Size: 2 2 ~m'."""
-        text = _get(self._section("Ciao image list"), "Scan Size", "")
+        text = _get(self.section("Ciao image list"), "Scan Size", "")
         match = re.match(rf"^\s*({_NUMBER})\s+({_NUMBER})\s+(\S+)", text)
         if match is None or match.group(3) not in _LENGTHS:
             return None
@@ -266,8 +267,8 @@ def _common_meta(header, deflection, channels) -> dict:
     md = {"spring constant": k if k and k > 0 else None,
           "sensitivity": deflection.sensitivity,
           "imaging mode": "force-distance", "software": "NanoScope",
-          "software version": _get(header._section("Force file list"), "Version"),
-          "instrument": _get(header._section("Equipment list"), "Microscope"),
+          "software version": _get(header.section("Force file list"), "Version"),
+          "instrument": _get(header.section("Equipment list"), "Microscope"),
           "operating mode": _get(header.scan, "Operating mode")}
     notes = []
     others = {c.label: _float(_get(c.section, "Spring Constant")) for c in channels
@@ -277,11 +278,11 @@ def _common_meta(header, deflection, channels) -> dict:
         listed = ", ".join(f"{v:g} N/m ({name})" for name, v in differing.items())
         notes.append(f"the channels state different spring constants: {k:g} N/m for "
                      f"{deflection.label!r} (used) and {listed}")
-    md.update(_trigger(header, deflection, md))
+    md.update(_trigger(header, md))
     return {"md": md, "notes": notes}
 
 
-def _trigger(header, deflection, md) -> dict:
+def _trigger(header, md) -> dict:
     """The set-point force of a relative trigger (N above the baseline), and its text."""
     mode = _get(header.force, "Trigger mode")
     _, _, volts = value_parameter(_get(header.force, "Trig Threshold Deflection"))
