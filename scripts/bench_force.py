@@ -23,6 +23,9 @@ and nanite then run on one thread, which is what "one core" means here:
   one call includes afmid's own preprocessing: baseline offset and tilt, contact-point
   estimate, sign check); nanite's Indentation.fit_model on an Indentation whose
   preprocessing has already been applied (so nanite's row is fit only, afmid's is not).
+* ``fit step alone``: both tools' fit after their own preprocessing: afmid's
+  fit_contact with its preprocessing (fit._observe) served from a cache (the window,
+  the fit, its uncertainty and the result are timed), against nanite's fit row.
 * ``prep+fit``: nanite apply_preprocessing + fit_model on a freshly loaded copy; afmid
   the same fit_contact call as above.
 * ``load+prep+fit``: from the file on disk (afmid.read_force_curves, which reads JPK
@@ -131,6 +134,30 @@ def best_of(fn, repeat, setup=None):
 def afmid_fit(curve, R):
     return afmid.fit_contact(curve, "hertz", tip_radius=R, poisson=POISSON,
                              segment="approach")
+
+
+def afmid_fit_step(curves, R):
+    """Seconds per curve of afmid's fit step alone: fit_contact with its preprocessing
+    (fit._observe: both segments prepared, pull-off, pull-in) served from a cache filled
+    beforehand, so what is timed is the window, the fit, its uncertainty (baseline
+    covariance, autocorrelation widening, fit-range check) and the result, as nanite's
+    'fit' row times its fit on curves it has preprocessed."""
+    from afmid.force import fit as fit_module
+
+    original, seen = fit_module._observe, {}
+
+    def cached(curve, segment, contact_z, model):
+        key = (id(curve), segment, contact_z, model)
+        if key not in seen:
+            seen[key] = original(curve, segment, contact_z, model)
+        return seen[key]
+
+    fit_module._observe = cached
+    try:
+        afmid_fit_all(curves, R)                          # fills the cache
+        return best_of(lambda _: afmid_fit_all(curves, R), REPEAT_FIT) / len(curves)
+    finally:
+        fit_module._observe = original
 
 
 def afmid_fit_all(curves, R):
@@ -334,6 +361,7 @@ def run_case(name, curves, R, *, raw_nanite=None, path=None, truth=None):
     result = {"name": name, "n": n, "e_afmid": e_afmid, "truth": truth, "misfit": misfit,
               "afmid_failed": n - len(ok), "rows": {}, "points": []}
     result["rows"]["fit"] = [t_fit_a, None]
+    result["rows"]["fit step alone"] = [afmid_fit_step(curves, R), None]
     result["rows"]["prep+fit"] = [t_fit_a, None]
     if path is not None:
         def load_fit_afmid(_):
@@ -374,6 +402,7 @@ def run_case(name, curves, R, *, raw_nanite=None, path=None, truth=None):
 
     result["rows"]["fit"][1] = best_of(
         fit_only, REPEAT_FIT, setup=lambda: [copy.deepcopy(i) for i in prepared]) / n
+    result["rows"]["fit step alone"][1] = result["rows"]["fit"][1]
     result["rows"]["prep+fit"][1] = best_of(
         prep_fit, REPEAT_FIT, setup=lambda: [copy.deepcopy(i) for i in raw_nanite]) / n
     if path is not None:
