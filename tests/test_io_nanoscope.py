@@ -191,3 +191,12 @@ def test_bad_nanoscope_files_say_why(tmp_path):
         afmid.read_force_curve(image)
     with pytest.raises(DataError, match="not creep"):
         afmid.read_creep(good)
+    unscaled = tmp_path / "g.spm"
+    unscaled.write_bytes(good.read_bytes().replace(b"\\@4:Z scale:", b"\\@4:Q scale:"))
+    with pytest.raises(DataError, match="states no volts per count"):
+        afmid.read_force_curve(unscaled)
+    no_grid = tmp_path / "h.spm"
+    no_grid.write_bytes(write_nanoscope(tmp_path / "map.spm", curves * 4, grid=(2, 2))
+                        .read_bytes().replace(b"\\Number of lines:", b"\\Lines of it:"))
+    with pytest.raises(DataError, match="without the size of its height image"):
+        afmid.read_force_curves(no_grid)
