@@ -157,6 +157,13 @@ class _Header:
                 return None if value is None or factor is None else value * factor
         return None
 
+    def ramp_volts(self) -> float | None:
+        """The piezo ramp's size in V (the force image list's, else the force list's)."""
+        _, _, volts = value_parameter(_get(self.channels[0], "Ramp size"))
+        if not volts:
+            _, _, volts = value_parameter(_get(self.force, "Ramp size Zsweep"))
+        return volts or None
+
     def grid(self) -> tuple[int, int] | None:
         """(pixels per line, lines) of a Force Volume map, from its height image."""
         if not self.volume:
@@ -295,6 +302,8 @@ def _trigger(header, md) -> dict:
 
 
 def _curve(raw, header, deflection, height, index, count, common):
+    """The ForceCurve of curve ``index``: deflection in m (V without a sensitivity), z,
+    times, and the file's calibration and the pixel's place as afmid's meta."""
     n_ext, n_ret = header.points
     counts = deflection.counts(raw, index, n_ext + n_ret)
     placeholders = set()
@@ -313,24 +322,32 @@ def _curve(raw, header, deflection, height, index, count, common):
         md.update(_pixel(header, index))
     meta = header_meta({k: v for k, v in md.items() if v is not None}, header.source,
                        placeholders, FORMAT)
-    meta["warnings"].extend(common["notes"])
-    clipped = int(np.count_nonzero((adc >= _ADC_COUNTS - 1) | (adc <= -_ADC_COUNTS)))
-    if clipped:
-        meta["warnings"].append(f"the deflection reaches the end of the 16-bit range at "
-                                f"{clipped} points: the detector saturated and those "
-                                "points are clipped")
+    meta["warnings"].extend(common["notes"] + _clipping(adc))
     meta["kind"] = "force"
     if count > 1:
         meta["curve_index"] = index
     meta["columns"] = {"z": {"column": z_name, "unit": "m"},
                        "deflection": {"column": deflection.label, "unit": unit}}
+    return assemble_force_curve(*_in_time_order(header, z, signal, key), meta)
+
+
+def _clipping(adc) -> list:
+    """A warning when ADC counts sit at the end of the 16-bit range (a saturated detector)."""
+    clipped = int(np.count_nonzero((adc >= _ADC_COUNTS - 1) | (adc <= -_ADC_COUNTS)))
+    if not clipped:
+        return []
+    return [f"the deflection reaches the end of the 16-bit range at {clipped} points: the "
+            "detector saturated and those points are clipped"]
+
+
+def _in_time_order(header, z, signal, key):
+    """The extend and the retract as assemble_force_curve takes them: both are stored
+    from the turning point outward, so the extend is reversed."""
+    n_ext, n_ret = header.points
     times = _times(header)
-    pieces = []
-    for part, stored, t in ((slice(0, n_ext), True, times[0]),
-                            (slice(n_ext, n_ext + n_ret), False, times[1])):
-        order = slice(None, None, -1) if stored else slice(None)   # the extend: reversed
-        pieces.append({"z": z[part][order], key: signal[part][order], "time": t})
-    return assemble_force_curve(*pieces, meta)
+    extend, retract = slice(n_ext - 1, None, -1), slice(n_ext, n_ext + n_ret)
+    return [{"z": z[part], key: signal[part], "time": t}
+            for part, t in ((extend, times[0]), (retract, times[1]))]
 
 
 def _z(raw, header, height, index):
@@ -341,9 +358,7 @@ def _z(raw, header, height, index):
         counts = height.counts(raw, index, n_ext + n_ret)
         return (counts / height.count_factor * height.volts_per_count * height.sensitivity,
                 height.label)
-    _, _, ramp_volts = value_parameter(_get(header.channels[0], "Ramp size"))
-    if not ramp_volts:
-        _, _, ramp_volts = value_parameter(_get(header.force, "Ramp size Zsweep"))
+    ramp_volts = header.ramp_volts()
     z_sensitivity = header.sensitivity("Sens. Zsens") or header.sensitivity("Sens. Zscan")
     if not ramp_volts or not z_sensitivity:
         raise DataError("neither a Height Sensor channel nor the ramp size and Z piezo "
@@ -356,7 +371,7 @@ def _z(raw, header, height, index):
 
 def _times(header):
     """(extend, retract) times in s from the ramp and the piezo velocities, or Nones."""
-    _, _, ramp_volts = value_parameter(_get(header.channels[0], "Ramp size"))
+    ramp_volts = header.ramp_volts()
     forward = _float(_get(header.force, "Forward vel."))
     reverse = _float(_get(header.force, "Reverse vel."))
     if not (ramp_volts and forward and reverse and forward > 0 and reverse > 0):
