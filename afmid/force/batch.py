@@ -192,10 +192,17 @@ def _count_and_first(path, calibration):
 
 def _scan_task(path, calibration):
     """Number of curves in a file, or the text of why it cannot be read."""
+    count, _, error = _scan_one(path, calibration)
+    return count, error
+
+
+def _scan_one(path, calibration):
+    """(number of curves, first curve, None) of a file, or (None, None, why it cannot
+    be read)."""
     try:
-        return _count_and_first(path, calibration)[0], None
+        return (*_count_and_first(path, calibration), None)
     except Exception as exc:   # noqa: BLE001
-        return None, _error_row(path, None, exc)["error"]
+        return None, None, _error_row(path, None, exc)["error"]
 
 
 def _scan_fit(paths, calibration, opts, done):
@@ -206,11 +213,7 @@ def _scan_fit(paths, calibration, opts, done):
     done = set(done)
     found, units, rows = [], [], []
     for path in paths:
-        try:
-            count, first = _count_and_first(path, calibration)
-            error = None
-        except Exception as exc:   # noqa: BLE001
-            count, first, error = None, None, _error_row(path, None, exc)["error"]
+        count, first, error = _scan_one(path, calibration)
         fitted = error is None and count == 1
         if fitted and (str(path), 0) not in done:
             units.append((str(path), 0, first))

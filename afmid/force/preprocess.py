@@ -258,6 +258,14 @@ def _huber_scale(r, sigma, p) -> float:
     return float(psi @ psi) / max(len(r) - p, 1) / inside ** 2
 
 
+def _line_block_of_inverse(X) -> np.ndarray:
+    """The (a, b) block of (X^T X)^-1, infinite where X^T X is singular."""
+    try:
+        return np.linalg.inv(X.T @ X)[:2, :2]
+    except np.linalg.LinAlgError:
+        return np.full((2, 2), np.inf)
+
+
 def _with_statistics(line: _Line, X) -> _Line:
     """A line in unit-abscissa coefficients (as :func:`robust_line` iterates it) with
     Huber's asymptotic covariance, final weights and autocorrelation widening, in x."""
@@ -265,10 +273,7 @@ def _with_statistics(line: _Line, X) -> _Line:
     weights = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
     factor = autocorrelation_inflation(r)[0]
     scale2 = _huber_scale(r, sigma, X.shape[1])
-    try:
-        cov = np.linalg.inv(X.T @ X)[:2, :2] * scale2 * factor ** 2
-    except np.linalg.LinAlgError:
-        cov = np.full((2, 2), np.inf)
+    cov = _line_block_of_inverse(X) * scale2 * factor ** 2
     return _in_x(replace(line, weights=weights, inflation=float(factor), cov=cov))
 
 
@@ -289,10 +294,7 @@ def _finish(line: _Line, x, tail=None) -> _Line:
                np.full((2, 2), np.inf))
     else:
         X = np.column_stack([np.ones(len(u)), u, np.asarray(tail, dtype=float)])
-        try:
-            cov = np.linalg.inv(X.T @ X)[:2, :2] * scale
-        except np.linalg.LinAlgError:
-            cov = np.full((2, 2), np.inf)
+        cov = _line_block_of_inverse(X) * scale
     intercept_stderr, slope_stderr = _stderr_in_x(line, cov)
     return replace(line, inflation=float(factor), cov=cov, intercept_stderr=intercept_stderr,
                    slope_stderr=slope_stderr)

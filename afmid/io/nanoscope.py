@@ -58,6 +58,15 @@ def is_force_file(head: bytes) -> bool:
     return head.startswith(b"\\*Force file list")
 
 
+def is_force_path(path) -> bool:
+    """Whether the file at ``path`` is a NanoScope force file (False if unreadable)."""
+    try:
+        with open(path, "rb") as fh:
+            return is_force_file(fh.read(32))
+    except OSError:
+        return False
+
+
 def is_nanoscope(head: bytes) -> bool:
     """A NanoScope header of any kind: force file, image, electrochemistry."""
     return head.startswith((b"\\*Force file list", b"\\*File list", b"\\*EC File list"))

@@ -109,9 +109,7 @@ def _load_nid(path, kind, **_):
 
 # ----------------------------------------------------------------- Bruker
 def _load_nanoscope(path, kind, **_):
-    with open(path, "rb") as fh:
-        head = fh.read(64)
-    if not nanoscope.is_force_file(head):
+    if not nanoscope.is_force_path(path):
         raise DataError("a Bruker NanoScope image file: afmid reads NanoScope force "
                         "files (force curves, Force Volume maps), not images", source=path)
     if kind not in (None, "force"):

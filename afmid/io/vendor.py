@@ -146,7 +146,7 @@ def force_curves_part(path, indices):
     reader reads part of it (JPK by :mod:`afmid.io.jpk`, Bruker NanoScope by
     :mod:`afmid.io.nanoscope`); None for any other file (read it whole).  A JPK archive
     stays open for the next chunk of the same map (``jpk.close_kept`` closes it)."""
-    if _is_nanoscope_force(path):
+    if nanoscope.is_force_path(path):
         return nanoscope.read(path, indices)
     if not jpk.is_jpk(path):
         return None
@@ -155,14 +155,6 @@ def force_curves_part(path, indices):
             return _native_jpk(path, indices, keep_open=True)
     except jpk.Unsupported:
         return None
-
-
-def _is_nanoscope_force(path) -> bool:
-    try:
-        with open(path, "rb") as fh:
-            return nanoscope.is_force_file(fh.read(32))
-    except OSError:
-        return False
 
 
 def _load(path, kind, **options):
