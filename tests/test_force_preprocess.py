@@ -42,23 +42,11 @@ LAWS = {
 
 # --------------------------------------------------------------------------- simulation
 
-def _loading_depth(law, max_force):
-    """Indentation where the loading branch reaches ``max_force``."""
-    depth = law.indentation_scale
-    for _ in range(40):
-        branch = law.branch(400, max_indentation=depth)
-        if branch["force"][-1] >= max_force:
-            break
-        depth *= 2.0
-    rising = slice(int(np.argmin(branch["force"])), None)
-    return float(np.interp(max_force, branch["force"][rising], branch["delta"][rising]))
-
-
 @lru_cache(maxsize=None)
 def _noise_free(law_name, k_c, contact_z, max_force, z_before, points):
     """Approach and retract sweeps, noise-free, from z_before out of contact to max_force."""
     law = LAWS[law_name]
-    z_end = contact_z + _loading_depth(law, max_force) + max_force / k_c
+    z_end = contact_z + law.indentation_at(max_force) + max_force / k_c
     z = np.linspace(contact_z - z_before, z_end, points)
     return simulate_force_curve(law, k_c, z, contact_z=contact_z)
 

@@ -88,6 +88,18 @@ def test_cone_matches_sneddon_integral_and_pyramid_is_stiffer_by_pi_over_2_sqrt2
 
 # --------------------------------------------------------------------------- DMT and JKR
 
+def test_indentation_at_a_load_inverts_the_loading_branch():
+    # Hertz: delta = (3 F / (4 E* sqrt(R)))^(2/3); a load far beyond the default range
+    hertz = ContactLaw("hertz", E_STAR, R)
+    for force in (1e-9, 1e-6):
+        exact = (3 * force / (4 * E_STAR * np.sqrt(R))) ** (2 / 3)
+        assert hertz.indentation_at(force) == pytest.approx(exact, rel=1e-3)
+    # DMT: Hertz at the load plus its pull-off force
+    dmt = ContactLaw("dmt", E_STAR, R, w=W)
+    assert dmt.indentation_at(5e-9) == pytest.approx(hertz.indentation_at(5e-9 + 2 * ADHESION),
+                                                     rel=1e-3)
+
+
 def test_dmt_is_hertz_shifted_by_its_pull_off():
     a = np.linspace(0, 5e-9, 11)
     (d_dmt, f_dmt), (d_hertz, f_hertz) = dmt_branch(a, E_STAR, R, W), hertz_branch(a, E_STAR, R)

@@ -620,6 +620,19 @@ class ContactLaw:
             scale = max(scale, 3.0 * float(maugis_scales(self.E_star, self.R, self.w)[2]))
         return scale
 
+    def indentation_at(self, force) -> float:
+        """Indentation (m) at which the loading branch reaches the load ``force`` (N): where
+        a simulated sweep must end to push that hard (the branch is sampled deeper until
+        it gets there)."""
+        depth = self.indentation_scale
+        for _ in range(60):
+            branch = self.branch(400, max_indentation=depth)
+            if branch["force"][-1] >= force:
+                rising = slice(int(np.argmin(branch["force"])), None)
+                return float(np.interp(force, branch["force"][rising], branch["delta"][rising]))
+            depth *= 2.0
+        raise ValueError(f"the branch never reaches {force} N")
+
     # ------------------------------------------------------------------ the branch
 
     def branch(self, n=1500, *, max_indentation=None, max_gap=None) -> dict:
