@@ -36,7 +36,8 @@ POISSON = 0.5
 
 # name: (law, k_c N/m, noise m, z span around the contact m, points)
 CASES = {
-    "hertz (sphere 30 nm)": (ContactLaw("hertz", 20e6, 30e-9), 0.1, 0.1e-9, (-100e-9, 100e-9), 2000),
+    "hertz (sphere 30 nm)": (ContactLaw("hertz", 20e6, 30e-9), 0.1, 0.1e-9,
+                             (-100e-9, 100e-9), 2000),
     "hertz_cone (35 deg)": (ContactLaw("hertz_cone", 5e6, None, half_angle=np.radians(35)),
                             0.05, 0.1e-9, (-300e-9, 300e-9), 2000),
     "hertz_pyramid (35 deg)": (ContactLaw("hertz_pyramid", 5e6, None,
@@ -163,23 +164,30 @@ def nanite_fitter():
     return fit
 
 
+def contact_fit_rows(draws, peer):
+    """One table row per case of CASES (blank cells where a case has no such number)."""
+    rows = []
+    for seed, (name, (law, k, noise, span, points)) in enumerate(CASES.items()):
+        n = draws if law.model != "maugis" else max(draws // 2, 10)
+        r = fit_case(law, k, noise, span, points, n, 100 + seed,
+                     peer if law.model == "hertz" else None)
+
+        def cell(key, fmt=error_cell):
+            return fmt(r[key]) if key in r else ""
+        rows.append([name, n, cell("E"), cell("zE", coverage_cell),
+                     f"{np.median(np.abs(r['z0'])) * 1e9:.2f}", cell("zz0", coverage_cell),
+                     cell("w"), cell("zw", coverage_cell), cell("pull_off"),
+                     cell("pull_off sampled"), cell("nanite E")])
+    return rows
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--draws", type=int, default=40)
     args = parser.parse_args()
     warnings.simplefilter("ignore")          # warnings are part of the results, not this table
     peer = nanite_fitter()
-    rows = []
-    for seed, (name, (law, k, noise, span, points)) in enumerate(CASES.items()):
-        draws = args.draws if law.model != "maugis" else max(args.draws // 2, 10)
-        r = fit_case(law, k, noise, span, points, draws, 100 + seed,
-                     peer if law.model == "hertz" else None)
-        rows.append([name, draws, error_cell(r["E"]), coverage_cell(r["zE"]),
-                     f"{np.median(np.abs(r['z0'])) * 1e9:.2f}", coverage_cell(r["zz0"]),
-                     error_cell(r["w"]) if "w" in r else "", coverage_cell(r["zw"]) if "w" in r else "",
-                     error_cell(r["pull_off"]) if "pull_off" in r else "",
-                     error_cell(r["pull_off sampled"]) if "pull_off" in r else "",
-                     error_cell(r["nanite E"]) if "nanite E" in r else ""])
+    rows = contact_fit_rows(args.draws, peer)
     print("Contact fits on simulated curves (offset 3 nm, tilt 0.01, contact point unknown "
           "within +-10 nm); |error| in %: median (95th percentile); coverage: truth within "
           "2 stderr")
