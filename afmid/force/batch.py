@@ -430,10 +430,9 @@ def _read_previous(path):
 
 # --------------------------------------------------------------------------- the batch
 
-def _normalised_inputs(curves_or_paths, model, *, tip_radius, poisson, half_angle, setpoint,
-                       calibration):
-    """(items, fit options, calibration) of :func:`fit_many`'s arguments; an unknown model
-    is refused here, before anything is read."""
+def _normalised_inputs(curves_or_paths, model, *, tip_radius, poisson, half_angle, setpoint):
+    """(items, fit options) of :func:`fit_many`'s arguments; an unknown model is refused
+    here, before anything is read."""
     from ..data import ForceCurve
     from .fit import DEFAULT_SEGMENT as MODELS
 
@@ -443,7 +442,7 @@ def _normalised_inputs(curves_or_paths, model, *, tip_radius, poisson, half_angl
         else list(curves_or_paths)
     opts = {"model": model, "tip_radius": tip_radius, "poisson": poisson,
             "half_angle": half_angle, "setpoint": setpoint}
-    return items, opts, calibration
+    return items, opts
 
 
 def _previous_results(results_path, resume):
@@ -707,9 +706,9 @@ def fit_many(curves_or_paths, model="hertz", *, tip_radius, poisson=None, half_a
     (empty for a success; the reason for a curve or file that failed, which then has
     no parameters).
     """
-    items, opts, calibration = _normalised_inputs(
-        curves_or_paths, model, tip_radius=tip_radius, poisson=poisson,
-        half_angle=half_angle, setpoint=setpoint, calibration=(spring_constant, invols))
+    items, opts = _normalised_inputs(curves_or_paths, model, tip_radius=tip_radius,
+                                     poisson=poisson, half_angle=half_angle, setpoint=setpoint)
+    calibration = (spring_constant, invols)
     header, previous = _previous_results(results_path, resume)
     done = {(r["file"], r["curve"]) for r in previous}
     order, curve_units, paths = _split_inputs(items, done)

@@ -34,6 +34,7 @@ Two things the header does not state reliably are read from the data:
 from __future__ import annotations
 
 import re
+from functools import cached_property
 
 import numpy as np
 
@@ -127,7 +128,8 @@ def _number_and_unit(text):
 
 
 class _Header:
-    """The parts of a NanoScope header a force curve needs."""
+    """The parts of a NanoScope header a force curve needs (what all the curves of a file
+    share is read once)."""
 
     def __init__(self, raw: bytes, source):
         self.source = source
@@ -166,6 +168,7 @@ class _Header:
                 return None if value is None or factor is None else value * factor
         return None
 
+    @cached_property
     def ramp_volts(self) -> float | None:
         """The piezo ramp's size in V (the force image list's, else the force list's)."""
         _, _, volts = value_parameter(_get(self.channels[0], "Ramp size"))
@@ -173,6 +176,32 @@ class _Header:
             _, _, volts = value_parameter(_get(self.force, "Ramp size Zsweep"))
         return volts or None
 
+    @cached_property
+    def ramp_z(self) -> np.ndarray:
+        """z (m) of every stored point on the piezo ramp: the turning point at the ramp's
+        size and every point a step back from it."""
+        z_sensitivity = self.sensitivity("Sens. Zsens") or self.sensitivity("Sens. Zscan")
+        if not self.ramp_volts or not z_sensitivity:
+            raise DataError("neither a Height Sensor channel nor the ramp size and Z piezo "
+                            "sensitivity ('@4:Ramp size', '\\@Sens. Zsens') to place the "
+                            "points in Z", source=self.source)
+        ramp = self.ramp_volts * z_sensitivity
+        return np.concatenate([ramp - ramp / n * np.arange(n) for n in self.points])
+
+    @cached_property
+    def times(self):
+        """(extend, retract) times in s from the ramp and the piezo velocities, or Nones."""
+        forward = _float(_get(self.force, "Forward vel."))
+        reverse = _float(_get(self.force, "Reverse vel."))
+        if not (self.ramp_volts and forward and reverse and forward > 0 and reverse > 0):
+            return None, None
+        n_ext, n_ret = self.points
+        t_ext = np.arange(n_ext) * (self.ramp_volts / forward / n_ext)
+        t_ret = (self.ramp_volts / forward
+                 + np.arange(n_ret) * (self.ramp_volts / reverse / n_ret))
+        return t_ext, t_ret
+
+    @cached_property
     def grid(self) -> tuple[int, int] | None:
         """(pixels per line, lines) of a Force Volume map, from its height image."""
         if not self.volume:
@@ -186,6 +215,7 @@ class _Header:
                             source=self.source)
         return int(nx), int(ny)
 
+    @cached_property
     def scan_size(self) -> tuple[float, float] | None:
         """The map's (x, y) size in m, from the height image's 'Scan Size: 2 2 ~m'."""
         text = _get(self.section("Ciao image list"), "Scan Size", "")
@@ -251,7 +281,7 @@ def read(path, indices=None):
     except (OSError, ValueError) as exc:
         raise DataError(f"cannot read the file ({exc})", source=path) from None
     header = _Header(bytes(raw[:_HEADER_SEARCH]), source)
-    grid = header.grid()
+    grid = header.grid
     count = grid[0] * grid[1] if grid else 1
     channels = [_Channel(header, s, count, len(raw)) for s in header.channels]
     deflection = next((c for c in channels if c.id == "DeflectionError"
@@ -353,7 +383,7 @@ def _in_time_order(header, z, signal, key):
     """The extend and the retract as assemble_force_curve takes them: both are stored
     from the turning point outward, so the extend is reversed."""
     n_ext, n_ret = header.points
-    times = _times(header)
+    times = header.times
     extend, retract = slice(n_ext - 1, None, -1), slice(n_ext, n_ext + n_ret)
     return [{"z": z[part], key: signal[part], "time": t}
             for part, t in ((extend, times[0]), (retract, times[1]))]
@@ -361,42 +391,20 @@ def _in_time_order(header, z, signal, key):
 
 def _z(raw, header, height, index):
     """(z in m per stored point, its column name): the Height Sensor channel, else the
-    ramp, the turning point at the ramp's size and every point a step back from it."""
-    n_ext, n_ret = header.points
+    piezo ramp."""
     if height is not None and height.volts_per_count and height.sensitivity:
-        counts = height.counts(raw, index, n_ext + n_ret)
+        counts = height.counts(raw, index, sum(header.points))
         return (counts / height.count_factor * height.volts_per_count * height.sensitivity,
                 height.label)
-    ramp_volts = header.ramp_volts()
-    z_sensitivity = header.sensitivity("Sens. Zsens") or header.sensitivity("Sens. Zscan")
-    if not ramp_volts or not z_sensitivity:
-        raise DataError("neither a Height Sensor channel nor the ramp size and Z piezo "
-                        "sensitivity ('@4:Ramp size', '\\@Sens. Zsens') to place the "
-                        "points in Z", source=header.source)
-    ramp = ramp_volts * z_sensitivity
-    back = [ramp - ramp / n * np.arange(n) for n in (n_ext, n_ret)]
-    return np.concatenate(back), "Z (piezo ramp)"
-
-
-def _times(header):
-    """(extend, retract) times in s from the ramp and the piezo velocities, or Nones."""
-    ramp_volts = header.ramp_volts()
-    forward = _float(_get(header.force, "Forward vel."))
-    reverse = _float(_get(header.force, "Reverse vel."))
-    if not (ramp_volts and forward and reverse and forward > 0 and reverse > 0):
-        return None, None
-    n_ext, n_ret = header.points
-    t_ext = np.arange(n_ext) * (ramp_volts / forward / n_ext)
-    t_ret = ramp_volts / forward + np.arange(n_ret) * (ramp_volts / reverse / n_ret)
-    return t_ext, t_ret
+    return header.ramp_z, "Z (piezo ramp)"
 
 
 def _pixel(header, index) -> dict:
     """Grid index and position (m, from the map's centre) of pixel ``index``."""
-    nx, ny = header.grid()
+    nx, ny = header.grid
     ix, iy = index % nx, index // nx
     out = {"grid shape x": nx, "grid shape y": ny, "grid index x": ix, "grid index y": iy}
-    size = header.scan_size()
+    size = header.scan_size
     if size is not None:
         sx, sy = size
         up = _get(header.channels[0], "Frame direction", "Up") != "Down"
