@@ -1,5 +1,5 @@
-"""datasets/sim/ is made by scripts/make_datasets.py (byte for byte), and every file reads
-back to its truth.json values."""
+"""datasets/sim/ is made by scripts/make_datasets.py (the same text, every number to its
+printed precision), and every file reads back to its truth.json values."""
 
 import json
 import sys
@@ -11,6 +11,7 @@ import afmid
 from afmid.models import noise, zdynamics
 
 from conftest import ROOT
+from numeric_text import file_differences, printed_unit, text_differences
 
 SIM = ROOT / "datasets" / "sim"
 TRUTH = json.loads((SIM / "truth.json").read_text())
@@ -26,7 +27,18 @@ def test_datasets_are_made_by_the_script(tmp_path):
     made = sorted(p.name for p in tmp_path.iterdir())
     assert made == sorted(p.name for p in SIM.iterdir())
     for name in made:
-        assert (tmp_path / name).read_bytes() == (SIM / name).read_bytes(), name
+        assert file_differences(tmp_path / name, SIM / name) == [], name
+
+
+def test_regenerated_text_may_move_only_its_last_printed_digit():
+    assert printed_unit("1.25e-3") == pytest.approx(1e-5) and printed_unit("40") == 0
+    kept = "f (Hz),mag\n50,-13.8869341655\n0,04127349515\n"
+    assert text_differences(kept.replace("1655", "1656"), kept) == []
+    assert text_differences(kept.replace("9515", "9516"), kept) == []   # decimal comma
+    assert text_differences(kept.replace("1655", "1675"), kept) != []
+    assert text_differences(kept.replace("mag", "phase"), kept) != []
+    assert text_differences(kept.replace("50,", "51,"), kept) != []
+    assert text_differences(kept.replace("\n0,", "\n"), kept) != []
 
 
 def test_bundled_data_stays_small():
