@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import AfmidError, DataError
-from .export import atomic_write_text, jsonable, prepare_outdir
+from .export import atomic_write_text, jsonable, prepare_outdir, unique_stems
 from .report import Report, format_quantity
 from .units import parse_unit
 
@@ -129,23 +129,47 @@ def _thermal_step(run):
 def _frf_step(run):
     from .frf import fit_frf, track_modes
     from .io import read_frf
+    paths = list(run.inputs["frfs"])
+    names = display_names(paths)
     models, labels, setpoints = [], [], []
-    for path in run.inputs["frfs"]:
+    for path, name in zip(paths, names):
         frf = read_frf(path)
         models.append(fit_frf(frf))
         setpoint = _setpoint_of(frf)
         setpoints.append(setpoint)
-        labels.append(f"{setpoint * 1e9:.3g} nN" if setpoint is not None else Path(path).name)
-    order = np.argsort([s if s is not None else np.inf for s in setpoints])
-    models = [models[i] for i in order]
-    labels = [labels[i] for i in order]
-    setpoints = [setpoints[i] for i in order]
+        labels.append(f"{setpoint * 1e9:.3g} nN" if setpoint is not None else name)
+    labels = _distinct_labels(labels, names)
+    order = np.argsort([s if s is not None else np.inf for s in setpoints], kind="stable")
+    models, labels, setpoints, paths = ([seq[i] for i in order]
+                                        for seq in (models, labels, setpoints, paths))
     table = track_modes(models, labels) if len(models) > 1 else None
     numbers = {}
     for label, m in zip(labels, models):
         numbers.update(_frf_numbers(label, m))
-    return {"models": models, "labels": labels, "setpoints": setpoints,
+    return {"models": models, "labels": labels, "setpoints": setpoints, "paths": paths,
+            "stems": unique_stems(_slug(label) for label in labels),
             "tracking": table}, numbers
+
+
+def display_names(paths) -> list:
+    """How the report and results.json name each input file: its base name, or the
+    path as given where base names repeat (``#2``, ``#3`` where even that repeats)."""
+    paths = [str(p) for p in paths]
+    bases = [Path(p).name for p in paths]
+    names = [b if bases.count(b) == 1 else p for b, p in zip(bases, paths)]
+    seen: dict = {}
+    out = []
+    for name in names:
+        seen[name] = seen.get(name, 0) + 1
+        out.append(name if seen[name] == 1 else f"{name} #{seen[name]}")
+    return out
+
+
+def _distinct_labels(labels, names):
+    """Set-point labels, each FRF's file name added where two share a set-point (their
+    models, figures and numbers would otherwise land under one name)."""
+    return [label if labels.count(label) == 1 or label == name else f"{label} ({name})"
+            for label, name in zip(labels, names)]
 
 
 def _frf_numbers(label, model):
@@ -170,20 +194,22 @@ def _contact_step(run):
     invols = _need(run, "invols")
     frf = run.steps["frf"].result if run.steps["frf"].ok() else None
     setpoints = [s for s in (frf["setpoints"] if frf else []) if s is not None]
+    paths = run.inputs["samples"]
     out = []
-    for path in run.inputs["samples"]:
+    for path, name, stem in zip(paths, display_names(paths), unique_stems(paths)):
         curve = read_force_curve(path, spring_constant=k_c, invols=invols.value)
         stiffness = {s: contact_stiffness(curve, s, invols_reference=invols) for s in setpoints}
         fit = fit_contact(curve, run.inputs["model"], tip_radius=_tip_radius(run),
                           poisson=run.inputs["poisson"])
-        out.append({"file": str(path), "stiffness": stiffness, "fit": fit})
+        out.append({"file": str(path), "name": name, "stem": stem, "stiffness": stiffness,
+                    "fit": fit})
     return out, _contact_numbers(out)
 
 
 def _contact_numbers(out):
     numbers = {}
     for item in out:
-        name = Path(item["file"]).name
+        name = item["name"]
         for setpoint, both in item["stiffness"].items():
             for segment, ks in both.items():
                 numbers[f"{name} k_s {segment} at {setpoint * 1e9:.3g} nN (N/m)"] = (
@@ -209,8 +235,8 @@ def _creep_step(run):
     residuals = [model.predict_residual(read_creep(p)) for p in run.inputs["creep"]]
     numbers = {"creep fraction": model.creep_fraction,
                "time constants (s)": ", ".join(f"{t:.4g}" for t in model.time_constants)}
-    for path, residual in zip(run.inputs["creep"], residuals):
-        numbers[f"{Path(path).name}: residual creep with the filter"] = _percent(residual)
+    for name, residual in zip(display_names(run.inputs["creep"]), residuals):
+        numbers[f"{name}: residual creep with the filter"] = _percent(residual)
     return model, numbers
 
 
@@ -283,10 +309,28 @@ class Calibration:
         paths = build_report(self).write(outdir)
         paths["results"] = atomic_write_text(
             outdir / "results.json", json.dumps(jsonable({"inputs": self.inputs,
+                                                          "outputs": self.outputs(),
                                                           "steps": self.numbers()}),
                                                 indent=2, allow_nan=False))
         paths["models"] = self._export_models(outdir / "models", overwrite)
         return paths
+
+    def outputs(self) -> dict:
+        """{input path: {what: file relative to OUTDIR}} for every input with files of
+        its own (each FRF's models and figure, each sample curve's figure)."""
+        out = {}
+        frf = self.steps.get("frf")
+        if frf is not None and frf.ok():
+            for path, stem in zip(frf.result["paths"], frf.result["stems"]):
+                out[str(path)] = {"model": f"models/z_model_{stem}.json",
+                                  "transfer_function": f"models/z_tf_{stem}.json",
+                                  "figure": f"figures/frf_{stem}.png"}
+        contact = self.steps.get("contact")
+        if contact is not None and contact.ok():
+            for item in contact.result:
+                figure = f"figures/contact_{item['stem']}.png"
+                out.setdefault(item["file"], {})["figure"] = figure
+        return out
 
     def _export_models(self, folder, overwrite):
         from .fitting import save
@@ -296,8 +340,7 @@ class Calibration:
             if not step.ok():
                 continue
             if name == "frf":
-                for label, model in zip(step.result["labels"], step.result["models"]):
-                    stem = _slug(label)
+                for stem, model in zip(step.result["stems"], step.result["models"]):
                     written.append(save(model, folder / f"z_model_{stem}.json",
                                         overwrite=overwrite))
                     written.append(save(model.to_tf(), folder / f"z_tf_{stem}.json",
@@ -370,10 +413,10 @@ def _detail_thermal(section, result, plt):
 
 def _detail_frf(section, result, plt):
     from .frf import plot_flipping
-    for label, model in zip(result["labels"], result["models"]):
+    for label, stem, model in zip(result["labels"], result["stems"], result["models"]):
         section.warnings += [f"{label}: {w}" for w in model.warnings]
         axes = model.plot()
-        section.figure(f"frf_{_slug(label)}", f"Z response at {label}: data, fit, residual",
+        section.figure(f"frf_{stem}", f"Z response at {label}: data, fit, residual",
                        axes[0].figure)
     if result["tracking"] is not None:
         axes = plot_flipping(result["models"], result["labels"], table=result["tracking"])
@@ -386,12 +429,12 @@ def _detail_frf(section, result, plt):
 def _detail_contact(section, result, plt):
     for item in result:
         fit = item["fit"]
-        section.warnings += [f"{Path(item['file']).name}: {w}" for w in fit.warnings]
+        section.warnings += [f"{item['name']}: {w}" for w in fit.warnings]
         fig = plt.figure(figsize=(6.4, 5.5))
         fit.plot(list(fig.subplots(2, 1, sharex=True)))
-        section.figure(f"contact_{_slug(Path(item['file']).name)}",
+        section.figure(f"contact_{item['stem']}",
                        f"{fit.model if hasattr(fit, 'model') else 'contact'} fit of "
-                       f"{Path(item['file']).name}", fig)
+                       f"{item['name']}", fig)
 
 
 def _detail_creep(section, result, plt):

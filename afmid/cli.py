@@ -72,7 +72,7 @@ def _save_figure(fig, path):
 def _cmd_force(args) -> int:
     import pandas as pd
 
-    from .export import prepare_outdir, write_json
+    from .export import prepare_outdir, unique_stems, write_json
     from .force import fit_many
 
     # --resume continues results.csv and rewrites results.json from it
@@ -90,21 +90,25 @@ def _cmd_force(args) -> int:
     fitted = table[table["error"].fillna("") == ""]
     for _, row in fitted.head(args.max_figures).iterrows():
         print(_force_summary(row))
+    inputs = list(dict.fromkeys([*map(str, args.files), *table["file"].astype(str)]))
+    stems = dict(zip(inputs, unique_stems(inputs)))
+    outputs = {path: {} for path in inputs}       # every input gets its own figures
     if len(fitted) <= args.max_figures:
-        _force_figures(fitted, args, half_angle, outdir)
-    _map_figures(table, args.model, outdir)
+        _force_figures(fitted, args, half_angle, outdir, stems, outputs)
+    _map_figures(table, args.model, outdir, stems, outputs)
     write_json(outdir / "results.json", {
         "model": args.model, "tip_radius_m": args.tip_radius, "poisson": args.poisson,
-        "setpoint_n": args.setpoint, "rows": table.astype(object).where(pd.notna(table), None)
-        .to_dict(orient="records")})
+        "setpoint_n": args.setpoint, "outputs": outputs,
+        "rows": table.astype(object).where(pd.notna(table), None).to_dict(orient="records")})
     for error in failed["error"]:
         print(f"afmid: {error}", file=sys.stderr)
     print(f"{len(fitted)} curve(s) fitted, {len(failed)} failed; results in {outdir}")
     return EXIT_DATA if len(failed) else EXIT_OK
 
 
-def _force_figures(fitted, args, half_angle, outdir):
-    """A figure per fitted single-curve file (refitted here: the batch keeps no arrays)."""
+def _force_figures(fitted, args, half_angle, outdir, stems, outputs):
+    """A figure per fitted single-curve file (refitted here: the batch keeps no arrays);
+    ``stems`` names each input's figures, ``outputs`` records them."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -122,11 +126,13 @@ def _force_figures(fitted, args, half_angle, outdir):
                           poisson=args.poisson, half_angle=half_angle)
         fig = plt.figure(figsize=(6.4, 5.5))
         fit.plot(list(fig.subplots(2, 1, sharex=True)))
-        _save_figure(fig, outdir / f"{_stem(path)}_{args.model}.png")
+        name = f"{stems[path]}_{args.model}.png"
+        _save_figure(fig, outdir / name)
+        outputs[path]["figure"] = name
         plt.close(fig)
 
 
-def _map_figures(table, model, outdir):
+def _map_figures(table, model, outdir, stems, outputs):
     """An image of E_star per map file (rows with grid positions): failed pixels blank."""
     if "grid_index_x" not in table.columns:
         return
@@ -142,12 +148,10 @@ def _map_figures(table, model, outdir):
             continue
         ax = plot_map(rows, "E_star")
         ax.set_title(f"{Path(path).name}: {model} E_star")
-        _save_figure(ax.figure, outdir / f"{_stem(path)}_{model}_E_star_map.png")
+        name = f"{stems[path]}_{model}_E_star_map.png"
+        _save_figure(ax.figure, outdir / name)
+        outputs[path]["map_figure"] = name
         plt.close(ax.figure)
-
-
-def _stem(path) -> str:
-    return Path(path).name.replace(".", "_")
 
 
 def _force_summary(row) -> str:
@@ -170,11 +174,11 @@ def _force_summary(row) -> str:
 
 
 def _cmd_frf(args) -> int:
-    from .export import prepare_outdir, write_json
+    from .export import prepare_outdir, unique_stems, write_json
 
-    stems = [_stem(path) for path in args.files]
+    stems = unique_stems(args.files)
     protected = ["results.json", "tracking.csv", "flipping.png"] + [
-        f"{s}_{suffix}" for s in stems for suffix in ("model.json", "report.txt", "bode.png")]
+        name for s in stems for name in _frf_outputs(s).values()]
     outdir = prepare_outdir(args.output, protected, overwrite=args.overwrite)
     models, labels, summary, failures = [], [], [], 0
     for path, stem in zip(progress(args.files, "frf"), stems):
@@ -190,7 +194,8 @@ def _cmd_frf(args) -> int:
         print(_frf_summary(path, model))
         models.append(model)
         labels.append(_frf_label(frf, stem))
-        summary.append({"file": str(path), **model.to_dict(data=False)})
+        summary.append({"file": str(path), "outputs": _frf_outputs(stem),
+                        **model.to_dict(data=False)})
     if len(models) > 1:
         _write_tracking(models, labels, outdir)
     write_json(outdir / "results.json", summary)
@@ -215,6 +220,12 @@ def _fit_frf_file(path, args):
     return frf, fit_frf(frf, n_modes=args.modes, band=args.band, delay=args.delay)
 
 
+def _frf_outputs(stem) -> dict:
+    """The files one FRF input writes, named from its (unique) stem."""
+    return {"model": f"{stem}_model.json", "report": f"{stem}_report.txt",
+            "bode": f"{stem}_bode.png"}
+
+
 def _write_frf_outputs(model, outdir, stem, overwrite):
     import matplotlib
 
@@ -224,21 +235,22 @@ def _write_frf_outputs(model, outdir, stem, overwrite):
     from .export import atomic_write_text
     from .fitting import save
 
-    save(model, outdir / f"{stem}_model.json", overwrite=overwrite)
-    atomic_write_text(outdir / f"{stem}_report.txt", model.report() + "\n")
+    names = _frf_outputs(stem)
+    save(model, outdir / names["model"], overwrite=overwrite)
+    atomic_write_text(outdir / names["report"], model.report() + "\n")
     axes = model.plot()
-    _save_figure(axes[0].figure, outdir / f"{stem}_bode.png")
+    _save_figure(axes[0].figure, outdir / names["bode"])
     plt.close(axes[0].figure)
 
 
 def _write_tracking(models, labels, outdir):
     import matplotlib.pyplot as plt
 
-    from .export import atomic_write_text
+    from .export import atomic_write_text, csv_text
     from .frf import plot_flipping, track_modes
 
     table = track_modes(models, labels)
-    atomic_write_text(outdir / "tracking.csv", table.to_csv(index=False))
+    atomic_write_text(outdir / "tracking.csv", csv_text(table, index=False))
     axes = plot_flipping(models, labels, table=table)
     _save_figure(axes[0].figure, outdir / "flipping.png")
     plt.close(axes[0].figure)
@@ -341,11 +353,10 @@ def _drift_argument(text):
 
 
 def _cmd_thermal(args) -> int:
-    from .export import prepare_outdir, write_json
+    from .export import prepare_outdir, unique_stems, write_json
 
-    stems = [_stem(path) for path in args.files]
-    protected = ["results.json"] + [f"{s}_{suffix}" for s in stems
-                                    for suffix in ("thermal.json", "report.txt", "thermal.png")]
+    stems = unique_stems(args.files)
+    protected = ["results.json"] + [name for s in stems for name in _thermal_outputs(s).values()]
     outdir = prepare_outdir(args.output, protected, overwrite=args.overwrite)
     summary, fitted, failures = [], 0, 0
     for path, stem in zip(progress(args.files, "thermal"), stems):
@@ -358,7 +369,8 @@ def _cmd_thermal(args) -> int:
             continue
         _write_thermal_outputs(result, outdir, stem, args.overwrite)
         print(_thermal_summary(path, result))
-        summary.append({"file": str(path), **result.to_dict(data=False)})
+        summary.append({"file": str(path), "outputs": _thermal_outputs(stem),
+                        **result.to_dict(data=False)})
         fitted += 1
     write_json(outdir / "results.json", summary)
     print(f"{fitted} spectrum/spectra calibrated, {failures} failed; results in {outdir}")
@@ -374,6 +386,12 @@ def _calibrate_thermal_file(path, args):
                              n_averages=args.averages)
 
 
+def _thermal_outputs(stem) -> dict:
+    """The files one thermal input writes, named from its (unique) stem."""
+    return {"result": f"{stem}_thermal.json", "report": f"{stem}_report.txt",
+            "figure": f"{stem}_thermal.png"}
+
+
 def _write_thermal_outputs(result, outdir, stem, overwrite):
     import matplotlib
 
@@ -383,10 +401,11 @@ def _write_thermal_outputs(result, outdir, stem, overwrite):
     from .export import atomic_write_text
     from .fitting import save
 
-    save(result, outdir / f"{stem}_thermal.json", overwrite=overwrite)
-    atomic_write_text(outdir / f"{stem}_report.txt", result.report() + "\n")
+    names = _thermal_outputs(stem)
+    save(result, outdir / names["result"], overwrite=overwrite)
+    atomic_write_text(outdir / names["report"], result.report() + "\n")
     ax = result.plot()
-    _save_figure(ax.figure, outdir / f"{stem}_thermal.png")
+    _save_figure(ax.figure, outdir / names["figure"])
     plt.close(ax.figure)
 
 
@@ -666,6 +685,12 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("afmid: interrupted", file=sys.stderr)
         return 130
+    except OSError as exc:      # writing (or reading) failed at the system level: no bug
+        if args.debug:
+            raise
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"afmid: {where}{exc.strerror or exc}", file=sys.stderr)
+        return EXIT_DATA
     except Exception as exc:  # a bug, not bad input: still one line unless --debug
         if args.debug:
             raise

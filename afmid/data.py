@@ -8,6 +8,7 @@ build them from their own arrays::
 
 from __future__ import annotations
 
+import numbers
 from types import MappingProxyType
 
 import numpy as np
@@ -21,8 +22,12 @@ APPROACH, RETRACT = "approach", "retract"
 
 
 def _frozen_array(values, name: str, source, *, dtype=float) -> np.ndarray:
+    """A read-only 1-D copy of ``values``: real (or complex when ``dtype`` is complex),
+    numeric and finite; anything else is a DataError naming ``name`` and ``source``."""
+    raw = values if isinstance(values, np.ndarray) else _as_raw_array(values, name, source)
+    _check_numeric_kind(raw, name, source, complex_allowed=dtype is complex)
     try:
-        arr = np.array(values, dtype=dtype, copy=True)
+        arr = np.array(raw, dtype=dtype, copy=True)
     except (TypeError, ValueError) as exc:
         raise DataError(f"{name} is not numeric ({exc})", source=source) from None
     if arr.ndim != 1:
@@ -34,6 +39,45 @@ def _frozen_array(values, name: str, source, *, dtype=float) -> np.ndarray:
                         source=source)
     arr.setflags(write=False)
     return arr
+
+
+def _as_raw_array(values, name, source) -> np.ndarray:
+    """``values`` as an array in its own dtype (so a complex or text input shows)."""
+    if isinstance(values, (str, bytes)):
+        raise DataError(f"{name} must be an array of numbers, got text {values!r:.40}",
+                        source=source)
+    try:
+        return np.asarray(values)
+    except (TypeError, ValueError) as exc:   # ragged nested lists
+        raise DataError(f"{name} is not a numeric array ({exc})", source=source) from None
+
+
+def _check_numeric_kind(raw: np.ndarray, name, source, *, complex_allowed) -> None:
+    """DataError for text, booleans, and complex values where a real array is expected:
+    a silent cast would drop the imaginary part or read 'True' as 1."""
+    kind = raw.dtype.kind
+    if kind == "O":
+        kind = _object_kind(raw, name, source)
+    if kind == "b":
+        raise DataError(f"{name} holds booleans, not numbers", source=source)
+    if kind == "c" and not complex_allowed:
+        raise DataError(f"{name} is complex but must be real (take .real or abs() "
+                        "explicitly if that is meant)", source=source)
+    if kind not in "iufc":
+        raise DataError(f"{name} must hold numbers, got {raw.dtype} values", source=source)
+
+
+def _object_kind(raw: np.ndarray, name, source) -> str:
+    """The numeric kind of an object array ('f' or 'c'), or a DataError naming the
+    first element that is not a number."""
+    kind = "f"
+    for index, item in enumerate(raw.ravel()):
+        if isinstance(item, (bool, np.bool_)) or not isinstance(item, numbers.Number):
+            raise DataError(f"{name} holds a non-number {item!r:.40} at index {index}",
+                            source=source)
+        if not isinstance(item, numbers.Real):
+            kind = "c"
+    return kind
 
 
 def _same_length(source, **arrays) -> int:
@@ -57,13 +101,39 @@ def _strictly_increasing(freq: np.ndarray, source) -> None:
                         f"{freq[i + 1]} Hz at index {i + 1}", source=source)
 
 
-def _positive_or_none(value, name, source):
+def real_number(value, name, source, *, minimum=None, strict=True) -> float:
+    """``value`` as a float if it is a real, finite number (above ``minimum``, or at
+    least ``minimum`` when ``strict`` is False); a DataError naming ``name`` otherwise.
+
+    Text, lists, booleans, complex numbers, NaN and infinities are refused: a
+    constant given as '0.1' or [0.1] is a mistake in the calling code, not something
+    to guess at.  Numpy scalars and 0-d arrays of a real dtype are accepted.
+    """
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise DataError(f"{name} must be a real number, got {type(value).__name__} "
+                        f"{value!r:.40}", source=source)
+    value = float(value)
+    if not np.isfinite(value):
+        raise DataError(f"{name} must be a finite number, got {value}", source=source)
+    if minimum is not None and (value <= minimum if strict else value < minimum):
+        relation = "above" if strict else "at least"
+        words = {0: "positive"} if strict else {0: "non-negative"}
+        what = words.get(minimum, f"{relation} {minimum:g}")
+        raise DataError(f"{name} must be {what}, got {value:g}", source=source)
+    return value
+
+
+def positive_or_none(value, name, source):
+    """None, or ``value`` as a float if it is a real, finite, positive number
+    (see :func:`real_number`)."""
     if value is None:
         return None
-    value = float(value)
-    if not np.isfinite(value) or value <= 0:
-        raise DataError(f"{name} must be a positive finite number, got {value}", source=source)
-    return value
+    return real_number(value, name, source, minimum=0.0)
+
+
+_positive_or_none = positive_or_none
 
 
 def _freeze_meta(meta) -> MappingProxyType:
@@ -242,6 +312,8 @@ class ForceCurve(_DataObject):
         a force stored in newtons is rescaled likewise, and a new spring
         constant keeps the measured deflection (force/old k) and changes the force.
         """
+        spring_constant = positive_or_none(spring_constant, "spring constant", self.source)
+        invols = positive_or_none(invols, "InvOLS", self.source)
         meta = dict(self._meta)
         segments = [self._recalibrated(seg, spring_constant, invols) for seg in self.segments]
         if invols is not None and self.invols is not None:

@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
+import stat
 import tempfile
 from pathlib import Path
 
@@ -36,20 +38,62 @@ def jsonable(value):
 
 def atomic_write_bytes(path, data: bytes) -> Path:
     """Write via a temporary file in the same folder and rename, so a reader never
-    sees half a file and a crash leaves the old one intact."""
+    sees half a file and a crash leaves the old one intact.
+
+    The file gets the mode ``open()`` would give it: an existing file keeps its
+    mode, a new one gets 0o666 less the umask (the temporary file's private 0600
+    would otherwise survive the rename).  A failed write (read-only or full
+    folder, ...) is a :class:`DataError` naming the file.
+    """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        mode = _mode_for(path)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as exc:
+        raise _write_error(path, exc) from None
     try:
         with os.fdopen(fd, "wb") as fh:
+            os.fchmod(fh.fileno(), mode)
             fh.write(data)
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        raise _write_error(path, exc) from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+def _mode_for(path: Path) -> int:
+    """The permission bits ``open(path, 'w')`` would leave: the existing file's, else
+    0o666 masked by the process umask."""
+    try:
+        return stat.S_IMODE(path.stat().st_mode)
+    except FileNotFoundError:
+        return 0o666 & ~current_umask()
+
+
+def current_umask() -> int:
+    """The process umask, read without changing it where the system allows."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as fh:
+            for line in fh:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    mask = os.umask(0o022)          # no /proc: read it by setting it back at once
+    os.umask(mask)
+    return mask
+
+
+def _write_error(path, exc: OSError) -> DataError:
+    reason = exc.strerror or str(exc)
+    return DataError(f"cannot write the file: {reason}", source=path)
 
 
 def atomic_write_text(path, text: str) -> Path:
@@ -61,7 +105,12 @@ def write_json(path, value) -> Path:
 
 
 def prepare_outdir(outdir, names, *, overwrite: bool = False) -> Path:
-    """Create OUTDIR; refuse when any of ``names`` already exists there (unless overwrite)."""
+    """Create OUTDIR and check it takes files; refuse when any of ``names`` already
+    exists there (unless overwrite).
+
+    Called before any fitting, so a read-only, full or mistyped OUTDIR is a one-line
+    :class:`DataError` at once rather than after the work.
+    """
     outdir = Path(outdir)
     if outdir.exists() and not outdir.is_dir():
         raise DataError("output path exists and is not a folder", source=outdir)
@@ -69,5 +118,85 @@ def prepare_outdir(outdir, names, *, overwrite: bool = False) -> Path:
     if existing and not overwrite:
         raise DataError(f"would overwrite {', '.join(existing)}; pass --overwrite or choose "
                         "another -o folder", source=outdir)
-    outdir.mkdir(parents=True, exist_ok=True)
+    check_writable(outdir)
     return outdir
+
+
+def check_writable(outdir) -> Path:
+    """Create ``outdir`` and write, sync and remove a small file in it.
+
+    Raises
+    ------
+    DataError
+        Naming the folder, when it cannot be created or does not take a file
+        (read-only, no permission, full disk, a file in the way).
+    """
+    outdir = Path(outdir)
+    try:
+        outdir.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(prefix=".afmid-write-check.", dir=outdir) as fh:
+            fh.write(b"\0" * 4096)    # a full disk refuses data, not always an empty file
+            fh.flush()
+            os.fsync(fh.fileno())
+    except OSError as exc:
+        raise DataError(f"cannot write to the output folder: {exc.strerror or exc}",
+                        source=outdir) from None
+    return outdir
+
+
+def unique_stems(paths) -> list:
+    """One output stem per input path, distinct even when base names repeat.
+
+    The stem is the file name with dots as underscores (``x.csv`` -> ``x_csv``).
+    When several inputs share it (``a/x.csv`` and ``b/x.csv``, or names differing
+    only in case, which collide on case-insensitive disks), the first in the
+    given order keeps it and the next get ``-2``, ``-3``, ...: deterministic, and
+    written to results.json beside each input so a reader need not guess.
+    """
+    stems, used = [], set()
+    for path in paths:
+        base = Path(path).name.replace(".", "_") or "input"
+        stem, n = base, 1
+        while stem.casefold() in used:
+            n += 1
+            stem = f"{base}-{n}"
+        used.add(stem.casefold())
+        stems.append(stem)
+    return stems
+
+
+# Spreadsheets run a cell starting with one of these as a formula (or DDE command)
+_FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+
+
+_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+
+
+def neutral_cell(value):
+    """A CSV cell a spreadsheet shows as text: text starting with = + - @, tab or CR
+    (or with the quote itself, so :func:`restore_cell` inverts it) gets a leading
+    single quote.  Numbers stay numbers, negative ones included, and so does text
+    that is only a number (``"-3.5"``)."""
+    if (isinstance(value, str) and value.startswith(_FORMULA_START + ("'",))
+            and not _NUMBER.fullmatch(value)):
+        return "'" + value
+    return value
+
+
+def restore_cell(value):
+    """The text :func:`neutral_cell` was given (reading back a CSV afmid wrote)."""
+    if isinstance(value, str) and value.startswith("'"):
+        return value[1:]
+    return value
+
+
+def csv_text(frame, **to_csv) -> str:
+    """``frame.to_csv`` with every text cell (and column name) neutralised by
+    :func:`neutral_cell`; numeric columns are written unchanged."""
+    from pandas.api.types import is_numeric_dtype
+    safe = frame.copy()
+    for column in safe.columns:
+        if not is_numeric_dtype(safe[column]):      # object and string columns alike
+            safe[column] = safe[column].map(neutral_cell)
+    safe.columns = [neutral_cell(str(c)) for c in safe.columns]
+    return safe.to_csv(**to_csv)

@@ -26,7 +26,7 @@ import lmfit
 import numpy as np
 from scipy.optimize import least_squares
 
-from .errors import FitError
+from .errors import AfmidError, DataError, FitError
 from .export import jsonable, write_json
 from .plotting import get_axes
 
@@ -521,14 +521,18 @@ def _params_to_dict(params, units):
     return out
 
 
-def _params_from_dict(data):
+def _params_from_dict(data, *, source=None):
+    """lmfit Parameters from saved ones that :func:`result_schema.check_params` accepted:
+    an ``expr`` is rebuilt from its parsed source and factor, never taken as written."""
+    from .result_schema import derived_source
     params = lmfit.Parameters()
     for name, d in data.items():   # in order; expressions once every name exists
-        params.add(name, value=d["value"], vary=d.get("vary", True),
+        params.add(name, value=_bound(d["value"], np.nan), vary=d.get("vary", True),
                    min=_bound(d.get("min"), -np.inf), max=_bound(d.get("max"), np.inf))
     for name, d in data.items():
-        if d.get("expr"):
-            params[name].expr = d["expr"]
+        derived = derived_source(name, d.get("expr"), data, source=source)
+        if derived:
+            params[name].expr = f"{derived[0]}*{derived[1]!r}"
     for name, d in data.items():
         params[name].stderr = d.get("stderr")
         params[name].correl = dict(d.get("correl") or {}) or None
@@ -675,10 +679,30 @@ class FitResult:
         return {}
 
     @classmethod
-    def from_dict(cls, data) -> "FitResult":
-        """Rebuild a result (of the subclass named by ``data['kind']``) from :meth:`to_dict`."""
-        target = FitResult._registry.get(data.get("kind"), cls)
-        params = _params_from_dict(data["params"])
+    def from_dict(cls, data, *, source=None) -> "FitResult":
+        """Rebuild a result (of the subclass named by ``data['kind']``) from :meth:`to_dict`.
+
+        The dict is checked first (:func:`afmid.result_schema.check_result`): a
+        malformed one (missing or null fields, wrong types, an unknown kind, a
+        parameter ``expr`` afmid does not write) raises a DataError naming
+        ``source`` (the file) and the field.
+        """
+        from .result_schema import check_result
+        kind = check_result(data, _known_kinds(), source=source)
+        try:
+            return _rebuild(FitResult._registry.get(kind, FitResult), data, source)
+        except AfmidError as exc:
+            if isinstance(exc, DataError) and exc.source == _named(source):
+                raise
+            raise DataError(f"malformed {kind} result: {exc}", source=source) from None
+        except Exception as exc:    # whatever a constructor trips on, the file is at fault
+            raise DataError(f"malformed {kind} result ({type(exc).__name__}: {exc})",
+                            source=source) from None
+
+    @classmethod
+    def _from_checked_dict(cls, data, source):
+        """The result from a dict :func:`check_result` accepted."""
+        params = _params_from_dict(data["params"], source=source)
         base = dict(units={n: d.get("unit", "") for n, d in data["params"].items()},
                     converged=data["converged"], residual=data.get("residual") or (),
                     n_points=data["n_points"], n_varys=data.get("n_varys"),
@@ -688,7 +712,8 @@ class FitResult:
                     warnings=data.get("warnings", ()), data_range=data.get("data_range"),
                     method=data.get("method", ""), message=data.get("message", ""),
                     source=data.get("source"))
-        return target._extra_from_dict(params, base, data)
+        from .result_schema import RequiredFields
+        return cls._extra_from_dict(params, base, RequiredFields(data, source))
 
     @classmethod
     def _extra_from_dict(cls, params, base, data):
@@ -698,8 +723,9 @@ class FitResult:
         return json.dumps(self.to_dict(data=data), allow_nan=False, **kws)
 
     @classmethod
-    def from_json(cls, text) -> "FitResult":
-        return cls.from_dict(json.loads(text))
+    def from_json(cls, text, *, source=None) -> "FitResult":
+        from .result_schema import parse_result_json
+        return cls.from_dict(parse_result_json(text, source=source), source=source)
 
     def save(self, path):
         """Write the result as JSON (atomically)."""
@@ -707,8 +733,11 @@ class FitResult:
 
     @classmethod
     def load(cls, path) -> "FitResult":
-        with open(path, encoding="utf-8") as fh:
-            return cls.from_dict(json.load(fh))
+        """Read a result written by :meth:`save` (see :func:`afmid.load`)."""
+        result = load(path)
+        if not isinstance(result, FitResult):
+            raise DataError("a saved transfer function, not a fit result", source=path)
+        return result
 
     # ------------------------------------------------------------------ figure
 
@@ -784,21 +813,45 @@ def _save_transfer_function(system, path, csv_path, note):
 
 
 def load(path) -> FitResult:
-    """Read a result written by :func:`save`, as the class it was saved from."""
-    from .errors import DataError
-    try:
-        with open(path, encoding="utf-8") as fh:
-            data = json.load(fh)
-    except (OSError, ValueError) as exc:
-        raise DataError(f"cannot read a saved result: {exc}", source=path) from None
+    """Read a result written by :func:`save`, as the class it was saved from.
+
+    The file is data, never code: it is read with bounded size and nesting, checked
+    field by field (see :mod:`afmid.result_schema`), and a parameter expression is
+    accepted only in the form afmid writes (``NAME*NUMBER``).
+
+    Raises
+    ------
+    DataError
+        Naming ``path`` and the reason, for any file that is not a well-formed
+        saved result (missing, null or mistyped fields, unknown ``kind``, ...).
+    """
+    from .result_schema import check_transfer_function, read_result_json
+    data = read_result_json(path)
     if isinstance(data, dict) and data.get("kind") == "transfer_function":
         import control
-        dt = data.get("dt")
-        return control.tf(data["num"], data["den"], *([dt] if dt else []))
+        num, den, dt = check_transfer_function(data, source=path)
+        return control.tf(num, den, *([dt] if dt else []))
     if not isinstance(data, dict) or "kind" not in data or "params" not in data:
         raise DataError("not a saved afmid result (no kind/params)", source=path)
+    return FitResult.from_dict(data, source=path)
+
+
+def _named(source):
+    return str(source) if source is not None else None
+
+
+def _known_kinds():
+    """Every kind a saved result may name: the base and each job's result class."""
     _import_result_classes()
-    return FitResult.from_dict(data)
+    return {FitResult.kind, *FitResult._registry}
+
+
+def _rebuild(target, data, source):
+    """``target`` from a checked dict, then its report drawn once: a field of the wrong
+    type that the constructor kept surfaces here, at load, not in a later export."""
+    result = target._from_checked_dict(data, source)
+    result.report()
+    return result
 
 
 def _import_result_classes():

@@ -13,9 +13,12 @@ import base64
 import html
 import io
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from urllib.parse import quote
 
+from .errors import DataError
 from .export import atomic_write_bytes, atomic_write_text
 
 _CSS = """
@@ -112,26 +115,20 @@ class Report:
     # ------------------------------------------------------------------ Markdown
 
     def to_markdown(self, figure_dir="figures") -> str:
-        lines = [f"# {self.title}", ""]
+        """The report as Markdown: every text (titles, file names, labels, warnings,
+        table cells, captions) escaped by :func:`markdown_escape`; multi-line text in
+        a code fence longer than any backtick run inside it."""
+        lines = [f"# {markdown_escape(self.title)}", ""]
         if self.intro:
-            lines += [self.intro, ""]
+            lines += [markdown_escape(self.intro), ""]
         for section in self.sections:
-            lines += [f"## {section.title}", ""]
-            for warning in section.warnings:
-                lines += [f"> **Warning:** {warning}", ""]
-            for paragraph in section.paragraphs:
-                lines += (["```", paragraph, "```", ""] if "\n" in paragraph
-                          else [paragraph, ""])
-            for caption, rows in section.tables:
-                lines += [f"**{caption}**", "", "| quantity | value |", "|---|---|"]
-                lines += [f"| {k} | {v} |" for k, v in rows] + [""]
-            for name, caption, _ in section.figures:
-                lines += [f"![{caption}]({figure_dir}/{name}.png)", "", f"*{caption}*", ""]
+            lines += _markdown_section(section, figure_dir)
         return "\n".join(lines)
 
     def write(self, outdir, *, figure_dir="figures") -> dict:
         """Write report.html, report.md and the Markdown's PNG files into ``outdir``."""
         outdir = Path(outdir)
+        _check_figure_names(self.sections)
         (outdir / figure_dir).mkdir(parents=True, exist_ok=True)
         for section in self.sections:
             for name, _, png in section.figures:
@@ -139,6 +136,59 @@ class Report:
         html_path = atomic_write_text(outdir / "report.html", self.to_html())
         md_path = atomic_write_text(outdir / "report.md", self.to_markdown(figure_dir))
         return {"html": html_path, "markdown": md_path}
+
+
+# Markdown's (CommonMark's) backslash-escapable punctuation that can start markup
+# (emphasis, links, headings, lists, tables, HTML, entities); a backslash before any
+# of them shows it literally
+_MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>()#+\-.!|&~=\"'^$:;%?])")
+
+
+def markdown_escape(text) -> str:
+    """``text`` shown literally in Markdown: each special character backslash-escaped
+    and line breaks as spaces (a line break could start a heading or end a table row).
+
+    Examples
+    --------
+    >>> print(markdown_escape("a_b.csv"))
+    a\\_b\\.csv
+    """
+    return _MARKDOWN_SPECIAL.sub(r"\\\1", " ".join(str(text).splitlines()))
+
+
+def _code_block(text):
+    """``text`` verbatim in a fenced block whose fence outgrows its backtick runs."""
+    longest = max((len(run) for run in re.findall(r"`+", text)), default=0)
+    fence = "`" * max(3, longest + 1)
+    return [fence, text, fence, ""]
+
+
+def _markdown_section(section, figure_dir):
+    lines = [f"## {markdown_escape(section.title)}", ""]
+    for warning in section.warnings:
+        lines += [f"> **Warning:** {markdown_escape(warning)}", ""]
+    for paragraph in section.paragraphs:
+        lines += (_code_block(paragraph) if "\n" in paragraph
+                  else [markdown_escape(paragraph), ""])
+    for caption, rows in section.tables:
+        lines += [f"**{markdown_escape(caption)}**", "", "| quantity | value |", "|---|---|"]
+        lines += [f"| {markdown_escape(k)} | {markdown_escape(v)} |" for k, v in rows] + [""]
+    for name, caption, _ in section.figures:
+        target = quote(f"{figure_dir}/{name}.png")       # a name with spaces or ( ) stays one link
+        lines += [f"![{markdown_escape(caption)}]({target})", "",
+                  f"*{markdown_escape(caption)}*", ""]
+    return lines
+
+
+def _check_figure_names(sections):
+    """Two figures of one name would share one PNG file: refuse rather than lose one."""
+    seen = set()
+    for section in sections:
+        for name, _, _ in section.figures:
+            if name in seen:
+                raise DataError(f"two report figures are named {name!r}; each needs its own "
+                                "file")
+            seen.add(name)
 
 
 def _html_section(section):

@@ -39,7 +39,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .data import ThermalSpectrum
+from .data import ThermalSpectrum, real_number
 from .errors import DataError, FitError
 from .fitting import FitResult, ParameterSpec, build_parameters
 from .models.noise import (BOLTZMANN, RECTANGULAR_MODE1_FACTOR, V_SHAPED_MODE1_FACTOR,
@@ -57,6 +57,8 @@ LOW_Q_WARNING = 5.0         # below this Q (liquid) the SHO model is warned abou
 BAND_LINEWIDTHS = 10.0      # auto band: f0 +- this many full widths f0/Q ...
 BAND_MAX_RATIO = 2.0        # ... but inside [f0/2, 2 f0] (1/f below, mode 2 above)
 MIN_BINS = 20               # fewer bins in the band cannot determine 4 parameters
+MAX_K_RELATIVE_STDERR = 0.5  # a k less certain than this is no calibration (noise)
+PEAK_LIKELIHOOD_RATIO = 25.0  # SHO vs power-law background: ~3.7e-6 for chi^2(2)
 _NAMES = ("f0", "Q", "spring_constant", "floor")
 
 
@@ -88,7 +90,11 @@ _TRACE_UNITS = ("m", "V")
 
 
 def _check_finite(values, what, source):
-    values = np.asarray(values, float)
+    raw = np.asarray(values)
+    if raw.dtype.kind not in "iuf":     # complex, text, booleans: no silent cast
+        raise DataError(f"the {what} must be real numbers, got {raw.dtype} values",
+                        source=source)
+    values = raw.astype(float)
     bad = ~np.isfinite(values)
     if bad.any():
         first = int(np.argmax(bad))
@@ -100,7 +106,8 @@ def _check_finite(values, what, source):
 def _resolve_invols(kind, meta, invols, source):
     """(invols in m/V, origin) for data in volts; DataError naming the file otherwise."""
     if invols is not None:
-        if not (np.isfinite(invols) and invols > 0):
+        invols = real_number(invols, "invols (m/V)", source)
+        if not invols > 0:
             raise DataError(f"invols must be a positive number in m/V, got {invols!r}",
                             source=source)
         if invols > 1e-3:
@@ -265,8 +272,11 @@ def welch_spectrum(trace, sample_rate, *, nperseg, noverlap=None, window="hann")
 
 def _trace_spectrum(trace, *, sample_rate, unit, invols, nperseg, source):
     trace = _check_finite(trace, "time series", source)
-    if sample_rate is None or not (np.isfinite(sample_rate) and sample_rate > 0):
+    if sample_rate is None:
         raise DataError("a deflection time series needs sample_rate= (Hz)", source=source)
+    sample_rate = real_number(sample_rate, "sample_rate (Hz)", source, minimum=0.0)
+    if nperseg is not None and not (real_number(nperseg, "nperseg", source) >= 16):
+        raise DataError(f"nperseg must be at least 16 samples, got {nperseg!r}", source=source)
     if unit not in _TRACE_UNITS:
         raise DataError(f"a deflection time series needs unit='m' or 'V', got {unit!r}",
                         source=source)
@@ -555,11 +565,13 @@ def calibrate_thermal(spectrum_or_trace, *, temperature=None, invols=None, facto
     _apply_n_averages(spectrum, n_averages, warnings)
     c = 2.0 * factor * BOLTZMANN * temperature / np.pi    # the DC level A = c/(k f0 Q)
     fit = _fit_mode1(spectrum, band, c)
-    _check_resolved(fit, spectrum.n_averages, source)
     u = fit.S / fit.M - 1.0
     _estimate_n_averages(spectrum, u, warnings)
     uncertainty = _uncertainties(fit.G, u, spectrum.n_averages, spectrum.correlation,
                                  warnings)
+    # accepted only now, on the final (possibly widened) stderr: a noise "peak" whose
+    # Fisher stderr looked small but whose scatter widens it is no resonance
+    _check_resolved(fit, uncertainty, spectrum, source)
     params, fisher_stderr = _parameters(fit.theta, uncertainty, warnings)
     resolution = float(np.median(np.diff(fit.f)))
     warnings += _diagnostics(fit.theta, resolution)
@@ -606,7 +618,8 @@ def _apply_n_averages(spectrum, n_averages, warnings):
     the Welch estimate)."""
     if n_averages is None:
         return
-    if not (np.isfinite(n_averages) and n_averages > 0):
+    n_averages = real_number(n_averages, "n_averages", spectrum.source)
+    if not n_averages > 0:
         raise DataError(f"n_averages must be positive, got {n_averages!r}",
                         source=spectrum.source)
     if spectrum.n_origin == "welch":
@@ -620,7 +633,10 @@ def _fit_mode1(spectrum, band, c):
     freq, psd, source = spectrum.freq, spectrum.psd, spectrum.source
     n_guess = spectrum.n_averages or 1.0
     if band is None:
-        peak = _find_peak(freq, psd, n_guess)
+        try:
+            peak = _find_peak(freq, psd, n_guess)
+        except FitError as exc:     # name the file
+            raise FitError(exc.reason, source=source) from None
         Q0 = max(peak["f0"] / peak["fwhm"], 0.7)
         lo, hi = _auto_band(freq, peak["f0"], Q0, peak["one_over_f"])
         return _fit_in_band(freq, psd, (lo, hi), peak, Q0, c, refine=True, source=source)
@@ -643,6 +659,11 @@ def _fit_in_band(freq, psd, band, peak, Q0, c, *, refine, source):
     for attempt in range(3 if refine else 1):
         inside = (freq >= lo) & (freq <= hi)
         f, S = freq[inside], psd[inside]
+        if len(f) < MIN_BINS and refine:
+            raise FitError(f"no resonance resolved: the peak found near {peak['f0']:.5g} Hz "
+                           f"gives a band ({lo:g}-{hi:g} Hz) of only {len(f)} bins (at least "
+                           f"{MIN_BINS} are needed): a noise spike, or a resolution too "
+                           "coarse for the resonance; pass band=(lo, hi)", source=source)
         if len(f) < MIN_BINS:
             raise DataError(f"the band around the peak ({lo:g}-{hi:g} Hz) holds {len(f)} "
                             f"bins; at least {MIN_BINS} are needed (the spectrum's "
@@ -664,18 +685,78 @@ def _fit_in_band(freq, psd, band, peak, Q0, c, *, refine, source):
     return _BandFit(lo, hi, "automatic" if refine else "given", f, S, theta, value, M, G)
 
 
-def _check_resolved(fit, n_averages, source):
-    """FitError unless the fit pins k down and its f0 lies inside the band: else the
-    'resonance' is noise or the band misses the peak."""
+def _check_resolved(fit, uncertainty, spectrum, source):
+    """FitError unless the band holds a resonance that pins k down.
+
+    The rule (docs/thermal.md): the fitted f0 lies inside the band; the relative
+    stderr of k, from the final covariance (after any widening to the measured
+    scatter), is at most MAX_K_RELATIVE_STDERR; and the SHO beats a peakless
+    power-law background c f^-b in the same band by a likelihood-ratio statistic of
+    at least PEAK_LIKELIHOOD_RATIO.  Pure white or 1/f noise fails the last two.
+    """
     f0, Q, _, _ = _physical(fit.theta)
-    relative = _relative_k_error(fit.G, n_averages, fit.S, fit.M)
-    if relative > 0.5:
-        raise FitError(f"no resonance resolved: the best SHO ({f0:.4g} Hz, Q {Q:.3g}) "
-                       f"leaves k uncertain by {100 * relative:.0f} %; pass band=(lo, hi) "
-                       "around the first mode or check the spectrum", source=source)
     if not fit.lo < f0 < fit.hi:
-        raise FitError(f"the fitted resonance {f0:.5g} Hz lies outside the band "
-                       f"{fit.lo:.5g}-{fit.hi:.5g} Hz: no peak in the band", source=source)
+        raise FitError(f"no resonance found: the fitted resonance {f0:.5g} Hz lies outside "
+                       f"the band {fit.lo:.5g}-{fit.hi:.5g} Hz", source=source)
+    cov = uncertainty.cov
+    relative = (float(np.sqrt(cov[2, 2])) if cov is not None and cov[2, 2] > 0
+                else math.inf)
+    if relative > MAX_K_RELATIVE_STDERR:
+        raise FitError(f"no resonance resolved: the best SHO ({f0:.4g} Hz, Q {Q:.3g}) "
+                       f"leaves k uncertain by {100 * relative:.0f} % (more than "
+                       f"{100 * MAX_K_RELATIVE_STDERR:.0f} %); pass band=(lo, hi) around the "
+                       "first mode or check the spectrum", source=source)
+    statistic = _peak_likelihood_ratio(fit, spectrum, uncertainty)
+    if statistic < PEAK_LIKELIHOOD_RATIO:
+        raise FitError(f"no resonance found: the best SHO ({f0:.4g} Hz, Q {Q:.3g}) fits the "
+                       f"band {fit.lo:.5g}-{fit.hi:.5g} Hz no better than a peakless "
+                       f"power-law background (likelihood ratio {statistic:.3g} < "
+                       f"{PEAK_LIKELIHOOD_RATIO:g}): the spectrum looks like noise there",
+                       source=source)
+
+
+def _peak_likelihood_ratio(fit, spectrum, uncertainty):
+    """2 n_eff (-log L of the background - -log L of SHO + floor), Whittle, in the band.
+
+    n_eff is the number of averages divided by the measured over-dispersion and by
+    the variance inflation of the window's bin correlation, so that neither extra
+    scatter nor correlated bins make noise look significant.
+    """
+    background = _power_law_whittle(fit.f, fit.S)
+    rho = np.asarray(spectrum.correlation, float)
+    inflation = 1.0 + 2.0 * float(np.sum(rho ** 2))
+    n_eff = spectrum.n_averages / max(uncertainty.dispersion, 1.0) / inflation
+    return float(2.0 * n_eff * (background - fit.value))
+
+
+def _power_law_whittle(f, S, iterations=50):
+    """Minimum of sum(S/M + ln M) over M = exp(a - b ln(f/f_g)) (Newton; convex in a, b)."""
+    x = -np.log(f / np.exp(np.mean(np.log(f))))
+    design = np.column_stack([np.ones_like(x), x])
+    theta = np.array([np.log(np.mean(S)), 0.0])
+
+    def value(t):
+        eta = design @ t
+        with np.errstate(over="ignore"):
+            return float(np.sum(S * np.exp(-eta) + eta))
+
+    current = value(theta)
+    for _ in range(iterations):
+        r = S * np.exp(-(design @ theta))
+        grad = design.T @ (1.0 - r)
+        hess = (design * r[:, None]).T @ design
+        step = np.linalg.lstsq(hess, -grad, rcond=None)[0]
+        for _ in range(30):         # halve until the value drops (convex: it will)
+            trial = value(theta + step)
+            if trial <= current:
+                break
+            step = step / 2
+        if not trial <= current:
+            break
+        theta, drop, current = theta + step, current - trial, trial
+        if drop < 1e-12 * len(f):
+            break
+    return current
 
 
 def _estimate_n_averages(spectrum, u, warnings):
@@ -708,8 +789,9 @@ def _uncertainties(G, u, n, rho_model, warnings):
                                                 > 3.0 / np.sqrt(n_bins))
     if dispersion > 1.0 + tolerance or correlated:
         empirical = _covariance(G, dispersion / n, rho_data if correlated else rho_model)
-        if empirical is not None and fisher_cov is not None:
-            widen = np.sqrt(np.diag(empirical)[2] / np.diag(fisher_cov)[2])
+        if (empirical is not None and fisher_cov is not None and empirical[2, 2] > 0
+                and fisher_cov[2, 2] > 0):
+            widen = np.sqrt(empirical[2, 2] / fisher_cov[2, 2])
             if widen > 1.0:    # only ever widen: a lucky draw does not shrink the stderr
                 cov = empirical
                 basis = ("sandwich covariance with the scatter and bin correlation "
@@ -802,14 +884,6 @@ def _build_result(spectrum, fit, uncertainty, params, u, resolution, *, warnings
                                                     per_decade=60))
 
 
-def _relative_k_error(G, n, S, M):
-    """Relative stderr of k under independent bins (n from the scatter when unknown)."""
-    if n is None:
-        n = 1.0 / max(float(np.mean((S / M - 1.0) ** 2)), 1e-12)
-    cov = _covariance(G, 1.0 / n, ())
-    return np.inf if cov is None or cov[2, 2] <= 0 else float(np.sqrt(cov[2, 2]))
-
-
 def _fisher_stderr(cov):
     if cov is None:
         return {}
@@ -819,7 +893,8 @@ def _fisher_stderr(cov):
 
 def _resolve_temperature(temperature, meta, source):
     if temperature is not None:
-        if not (np.isfinite(temperature) and 0 < temperature < 1000):
+        temperature = real_number(temperature, "temperature (K)", source)
+        if not 0 < temperature < 1000:
             raise DataError(f"temperature must be in kelvin (0-1000 K), got {temperature!r}",
                             source=source)
         return float(temperature), "argument"
@@ -831,7 +906,8 @@ def _resolve_temperature(temperature, meta, source):
 
 def _resolve_factor(factor, lever, source):
     if factor is not None:
-        if not (np.isfinite(factor) and 0 < factor <= 2):
+        factor = real_number(factor, "optical-lever factor", source)
+        if not 0 < factor <= 2:
             raise DataError(f"the optical-lever factor must be in (0, 2], got {factor!r}",
                             source=source)
         return float(factor), lever if _close_to_lever(factor, lever) else "custom"

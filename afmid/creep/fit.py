@@ -18,8 +18,8 @@ import numpy as np
 from scipy.optimize import least_squares, lsq_linear
 from scipy.stats import chi2
 
-from afmid.data import CreepTrace
-from afmid.errors import DataError
+from afmid.data import CreepTrace, real_number
+from afmid.errors import DataError, FitError
 from afmid.fitting import ParameterSpec, build_parameters, least_squares_fit
 
 from .model import CreepModel
@@ -72,9 +72,8 @@ def fit_creep(trace_or_traces, *, order=3, law="lti", drift="auto", skip=DEFAULT
     """
     traces = _as_traces(trace_or_traces)
     order = _check_order(order, law)
-    skip = float(skip)
-    if not skip > 0:
-        raise DataError(f"skip must be > 0 s, got {skip}")
+    skip = real_number(skip, "skip (s)", None, minimum=0.0)
+    bins_per_decade = real_number(bins_per_decade, "bins_per_decade", None, minimum=0.0)
     prepared = [prepare(trace, skip=skip, bins_per_decade=bins_per_decade) for trace in traces]
     _check_consistent(prepared)
     sign = -1.0 if prepared[0].step.closed_loop else 1.0
@@ -171,10 +170,10 @@ def choose_drift(prepared, drift):
     """
     n = len(prepared)
     baseline = [_baseline_slope(p) for p in prepared]
-    if isinstance(drift, (int, float)) and not isinstance(drift, bool):
-        if not np.isfinite(drift):
-            raise DataError(f"drift must be finite, got {drift}")
-        return _drift("fixed", [float(drift)] * n, [0.0] * n, "given by the caller")
+    if not isinstance(drift, str):
+        drift = real_number(drift, "drift (m/s, or one of " + ", ".join(DRIFT_MODES) + ")",
+                            None)
+        return _drift("fixed", [drift] * n, [0.0] * n, "given by the caller")
     if drift not in DRIFT_MODES:
         raise DataError(f"drift must be one of {DRIFT_MODES} or a number (m/s), got {drift!r}")
     if drift == "none":
@@ -250,6 +249,7 @@ class _Problem:
         self.post = np.concatenate([np.full(len(r["t"]), r["post"]) for r in rows])
         self.amplitude = np.array([p.amplitude for p in prepared])[self.k]
         self.scale = np.array([p.scale for p in prepared])[self.k]
+        _check_scaled(prepared, self.y, self.scale)
         self.variance = (np.array([p.sigma for p in prepared])[self.k] ** 2
                          / self.n / self.scale ** 2)
         self.gain0 = float(np.median([p.scale / p.amplitude for p in prepared]))
@@ -271,6 +271,17 @@ class _Problem:
 
     def unit_column(self):
         return np.where(self.post, self.amplitude / self.scale, 0.0)
+
+
+def _check_scaled(prepared, y, scale):
+    """FitError before any LAPACK call when a trace's response cannot be put in O(1)
+    units (a zero step, or values that overflow when divided by it)."""
+    with np.errstate(all="ignore"):
+        ok = (scale > 0) & np.isfinite(y / np.where(scale > 0, scale, 1.0))
+    if not np.all(ok):
+        raise FitError("the response has no usable step to scale the creep fit by (zero "
+                       "or non-finite after scaling)",
+                       source=", ".join(str(p.source) for p in prepared if p.source) or None)
 
 
 def _fit_lti(problem, order):

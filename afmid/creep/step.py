@@ -106,10 +106,31 @@ def find_step(trace: CreepTrace, *, skip: float) -> StepInfo:
     if closed and command_step <= 0:
         raise DataError(f"closed-loop hold with a negative position step "
                         f"({command_step:.4g} m); negate u and y", source=source)
+    _check_response_step(response, start, end, stop, response_step,
+                         "u" if closed else "y", source)
     return StepInfo(i_start=start, i_hold=end, i_stop=stop, t_step=t_step, ramp_s=ramp,
                     command_step=command_step, response_step=response_step,
                     closed_loop=closed, command="y" if closed else "u",
                     response="u" if closed else "y", source=source)
+
+
+# The response's step must stand this many standard errors (of the two medians it is
+# the difference of) above zero: below it the "creep" is noise and the fit has nothing
+# to scale by (a flat or zero sensor signal would divide by zero inside LAPACK).
+RESPONSE_STEP_SIGMAS = 5.0
+
+
+def _check_response_step(response, start, end, stop, response_step, name, source):
+    """DataError unless the response follows the command's step clearly above its noise."""
+    after = max(3, (stop - end) // 20)
+    sigma = _noise(response)
+    stderr = 1.2533 * sigma * np.sqrt(1.0 / after + 1.0 / start)   # of a median difference
+    if response_step == 0 or abs(response_step) <= RESPONSE_STEP_SIGMAS * stderr:
+        span = float(np.max(response) - np.min(response))
+        raise DataError(f"the response {name} does not follow the step in the command: its "
+                        f"step is {response_step:.3g} (noise {sigma:.3g} per sample, range "
+                        f"{span:.3g}); a flat, constant or pure-noise sensor signal has no "
+                        "creep to fit (check the column and the sensor)", source=source)
 
 
 def _settled(y, end, stop):

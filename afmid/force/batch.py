@@ -5,6 +5,12 @@ on local processes by default, on any :class:`concurrent.futures.Executor`, or o
 ``dask.distributed`` Client.  Rows are appended to ``results_path`` as they finish,
 so an interrupted batch keeps every row done and ``resume=True`` continues it.
 :func:`plot_map` draws one column of the table on the map grid.
+
+A task lost with its worker (killed, out of memory, a broken pool, a result that cannot
+travel) is not the data's fault: it is run again on a fresh pool, then alone in a
+worker of its own, split down to single curves, so that only a curve that kills its
+worker every time ends as an error row (``error_kind`` "worker", which ``resume``
+retries).  Workers of afmid's own pools exit when the parent process dies.
 """
 
 from __future__ import annotations
@@ -12,17 +18,24 @@ from __future__ import annotations
 import csv
 import math
 import os
+import sys
 import threading
 import time
+from collections import deque
 from pathlib import Path
 
-from ..errors import AfmidError, DataError
+from ..errors import AfmidError, DataError, FitError
 
 __all__ = ["fit_many", "plot_map"]
 
 _GRID = ("position_x", "position_y", "grid_index_x", "grid_index_y")
-_FSYNC_INTERVAL = 1.0     # s between fsyncs of the results file (every row is flushed)
+_FSYNC_INTERVAL = 1.0     # s between fsyncs of the results file (every chunk is written whole)
 _CHUNK = 128              # curves per task at most for the stacked fits (force.vectorised)
+_LOST_ALONE_LIMIT = 2     # losses of a curve alone in a worker before it is an error row
+_PARENT_POLL = 0.5        # s between a worker's checks that its parent is alive
+_PARTIAL_LIMIT = 1 << 20  # bytes: a partial last record longer than this is not one
+# the columns read back as text, whatever they look like (names such as 0001 or NA)
+_TEXT_COLUMNS = ("file", "warnings", "error", "error_kind")
 
 
 # --------------------------------------------------------------------------- worker side
@@ -48,19 +61,41 @@ def _result_row(path, index, curve, fit, stiffness) -> dict:
     row["n_warnings"] = len(fit.warnings)
     row["warnings"] = " | ".join(fit.warnings)
     row["error"] = ""
+    row["error_kind"] = ""
     return row
 
 
+def _error_kind(exc, default="fit") -> str:
+    """Why a curve failed: "data" (the input, DataError), "fit" (FitError, or any other
+    error of the fitting code: the same again on a retry) or "worker" (out of memory, an
+    OS-level failure: not the data's fault, retried by ``resume``)."""
+    if isinstance(exc, DataError):
+        return "data"
+    if isinstance(exc, FitError):
+        return "fit"
+    if isinstance(exc, (MemoryError, OSError)):
+        return "worker"
+    return default
 
-def _error_row(file, index, exc, curve=None) -> dict:
+
+def _error_row(file, index, exc, curve=None, *, kind=None, grid=None) -> dict:
+    """The row of a curve (``index``) or file (``index`` None) that failed with ``exc``;
+    ``kind``: see :func:`_error_kind` (found from ``exc`` when None); ``grid``: the map
+    position of a curve not at hand (else taken from ``curve``)."""
     row = {"file": str(file), "curve": index}
-    if curve is not None:
-        for key in _GRID:
-            if curve.meta.get(key) is not None:
-                row[key] = curve.meta[key]
-    text = str(exc) if isinstance(exc, AfmidError) else f"{type(exc).__name__}: {exc}"
-    row.update(converged=False, n_warnings=0, warnings="", error=text or type(exc).__name__)
+    meta = curve.meta if curve is not None else (grid or {})
+    for key in _GRID:
+        if meta.get(key) is not None:
+            row[key] = meta[key]
+    text = _error_text(exc)
+    row.update(converged=False, n_warnings=0, warnings="", error=text,
+               error_kind=kind or _error_kind(exc))
     return row
+
+
+def _error_text(exc) -> str:
+    text = str(exc) if isinstance(exc, AfmidError) else f"{type(exc).__name__}: {exc}"
+    return text or type(exc).__name__
 
 
 def _fit_curve(file, index, curve, opts) -> dict:
@@ -191,18 +226,18 @@ def _count_and_first(path, calibration):
 
 
 def _scan_task(path, calibration):
-    """Number of curves in a file, or the text of why it cannot be read."""
+    """(number of curves in a file, None), or (None, the file's error row)."""
     count, _, error = _scan_one(path, calibration)
     return count, error
 
 
 def _scan_one(path, calibration):
-    """(number of curves, first curve, None) of a file, or (None, None, why it cannot
-    be read)."""
+    """(number of curves, first curve, None) of a file, or (None, None, the file's error
+    row saying why it cannot be read)."""
     try:
         return (*_count_and_first(path, calibration), None)
     except Exception as exc:   # noqa: BLE001
-        return None, None, _error_row(path, None, exc)["error"]
+        return None, None, _error_row(path, None, exc, kind=_error_kind(exc, "data"))
 
 
 def _scan_fit(paths, calibration, opts, done):
@@ -236,7 +271,8 @@ def _paths_task(groups, calibration, opts):
         try:
             curves = _load_some(path, calibration, list(indices))
         except Exception as exc:   # noqa: BLE001
-            rows += [_error_row(path, i, exc) for i in indices]
+            kind = _error_kind(exc, default="data")
+            rows += [_error_row(path, i, exc, kind=kind) for i in indices]
             continue
         units += [(str(path), i, curves[i]) for i in indices]
     return rows + _fit_units(units, opts)
@@ -300,17 +336,103 @@ def _unpack(packed):
 
 # --------------------------------------------------------------------------- executors
 
+# Workers of afmid's own pools must not outlive the parent: a parent killed (kill -9,
+# an unhandled SIGTERM, the out-of-memory killer) cannot shut its pool down, and the
+# orphans would go on fitting, holding memory and files, indefinitely.
+
+def _worker_init(parent_pid, then=None, then_args=()):
+    """Initializer of afmid's own worker processes: exit when the parent dies, then run
+    ``then(*then_args)`` (the initializer of a user's pool that afmid replaced)."""
+    _exit_with_parent(parent_pid)
+    if then is not None:
+        then(*then_args)
+
+
+def _exit_with_parent(parent_pid):
+    """Linux: the kernel kills this process when its parent dies (PR_SET_PDEATHSIG);
+    everywhere: a daemon thread polls the parent and exits (the portable fallback,
+    which also covers a parent that died before the signal was asked for)."""
+    _ask_parent_death_signal()
+    ppid = os.getppid()
+    watcher = threading.Thread(target=_watch_parent, args=(parent_pid, ppid), daemon=True,
+                               name="afmid-parent-watch")
+    watcher.start()
+
+
+def _ask_parent_death_signal():
+    if not sys.platform.startswith("linux"):
+        return
+    import ctypes
+    import signal
+
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)     # 1: PR_SET_PDEATHSIG
+    except (OSError, AttributeError):                    # no prctl: the thread alone
+        pass
+
+
+def _watch_parent(parent_pid, ppid):
+    while not _parent_gone(parent_pid, ppid):
+        time.sleep(_PARENT_POLL)
+    os._exit(1)
+
+
+def _parent_gone(parent_pid, ppid) -> bool:
+    """Whether the process that started the pool is gone.  A dead parent's children are
+    handed to another process, so the parent pid changes; a worker forked by a fork
+    server (its parent) checks the pool's process itself too."""
+    if os.getppid() != ppid:
+        return True
+    if parent_pid == ppid:
+        return False
+    try:
+        os.kill(parent_pid, 0)
+    except ProcessLookupError:
+        return True
+    except OSError:             # exists, another user's: not ours to judge
+        return False
+    return False
+
+
+def _own_pool(workers, like=None):
+    """A ProcessPoolExecutor of afmid's own, its workers bound to this process; ``like``:
+    a user's process pool to replace (same size, start method and initializer)."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    then, then_args, context = None, (), None
+    if like is not None:
+        then, then_args = getattr(like, "_initializer", None), getattr(like, "_initargs", ())
+        context = getattr(like, "_mp_context", None)
+    return ProcessPoolExecutor(max_workers=workers, mp_context=context,
+                               initializer=_worker_init,
+                               initargs=(os.getpid(), then, then_args))
+
+
+def _is_broken(executor) -> bool:
+    """Whether a process pool refuses any further task (a worker died): concurrent.futures
+    marks it so, before it fails the futures it held."""
+    return bool(getattr(executor, "_broken", False))
+
+
 class _Runner:
-    """submit + as_completed over a concurrent.futures Executor or a dask Client."""
+    """submit + wait over a concurrent.futures Executor or a dask Client, with a fresh
+    pool for a broken one and a one-worker pool for the tasks to run alone."""
 
     def __init__(self, executor):
-        self.own = executor is None
-        if self.own:
-            from concurrent.futures import ProcessPoolExecutor
+        from concurrent.futures import ProcessPoolExecutor
 
-            executor = ProcessPoolExecutor(max_workers=os.cpu_count() or 1)
+        self.mine = []              # the pools afmid made here, shut down by close()
+        if executor is None:
+            executor = self._make(_own_pool(os.cpu_count() or 1))
         self.executor = executor
         self.dask = type(executor).__module__.split(".")[0] == "distributed"
+        self.processes = isinstance(executor, ProcessPoolExecutor)
+        self.alone = None           # the one-worker pool (process pools only)
+
+    def _make(self, pool):
+        self.mine.append(pool)
+        return pool
 
     @property
     def n_workers(self) -> int:
@@ -322,110 +444,225 @@ class _Runner:
                 return os.cpu_count() or 1
         return getattr(self.executor, "_max_workers", None) or os.cpu_count() or 1
 
-    def submit(self, fn, *args):
+    def submit(self, fn, *args, alone=False):
+        """A future of ``fn(*args)``; ``alone``: on a worker that runs nothing else, so
+        that a lost worker is this task's doing (for a process pool: a one-worker pool
+        of its own; other executors lose one task, not the others, with a worker)."""
+        self.heal()
+        executor = self.executor
+        if alone and self.processes:
+            if self.alone is None:
+                self.alone = self._make(_own_pool(1, like=self.executor))
+            executor = self.alone
         if self.dask:
-            return self.executor.submit(fn, *args, pure=False)
-        return self.executor.submit(fn, *args)
+            return executor.submit(fn, *args, pure=False)
+        return executor.submit(fn, *args)
 
-    def as_completed(self, futures):
-        if self.dask:
-            from distributed import as_completed
-        else:
-            from concurrent.futures import as_completed
-        return as_completed(futures)
+    def heal(self):
+        """Replace a broken process pool (a worker died) by a fresh pool of afmid's own:
+        the broken one takes no task any more.  A user's pool is replaced, not shut down."""
+        if self.processes and _is_broken(self.executor):
+            old = self.executor
+            self.executor = self._make(_own_pool(self.n_workers, like=old))
+            self._drop(old)
+        if self.alone is not None and _is_broken(self.alone):
+            self._drop(self.alone)
+            self.alone = None
+
+    def _drop(self, pool):
+        if pool in self.mine:
+            self.mine.remove(pool)
+            pool.shutdown(wait=False, cancel_futures=True)
+
+    def wait_first(self, futures):
+        """The futures of ``futures`` done, after waiting for at least one."""
+        if self.dask:               # dask futures: polled (no cross-executor wait there)
+            while True:
+                done = [f for f in futures if f.done()]
+                if done:
+                    return done
+                time.sleep(0.01)
+        from concurrent.futures import FIRST_COMPLETED, wait
+
+        return wait(futures, return_when=FIRST_COMPLETED).done
 
     def cancel(self, futures):
         for future in futures:
             future.cancel()
 
     def close(self):
-        if self.own:
-            self.executor.shutdown(wait=True, cancel_futures=True)
+        for pool in self.mine:
+            pool.shutdown(wait=True, cancel_futures=True)
+        self.mine = []
 
 
 # --------------------------------------------------------------------------- results file
 
 class _Sink:
-    """Append rows to a CSV, flushed per row; a new column rewrites the file atomically."""
+    """Append rows to a CSV, each chunk of rows in one write (a parent killed mid-write
+    leaves at most a partial last record, which resume drops); a new column rewrites
+    the file atomically.  ``rewrite``: write the file anew from ``rows`` first (resume
+    dropped rows from it)."""
 
-    def __init__(self, path, header, rows):
+    def __init__(self, path, header, rows, *, rewrite=False):
         self.path = Path(path) if path is not None else None
         self.header = list(header)
         self.rows = rows            # every row in the file (previous ones included)
-        self.fh = None
+        self.fd = None
         self.last_sync = time.monotonic()
-        if self.path is not None:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            if not self.path.exists() or self.path.stat().st_size == 0:
-                self.path.write_text("")
-            self.fh = open(self.path, "a", newline="", encoding="utf-8")
-
-    def write(self, row):
-        self.rows.append(row)
-        if self.fh is None:
+        if self.path is None:
             return
-        new = [k for k in row if k not in self.header]
+        if rewrite:
+            self._rewrite()
+            return
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self.fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o666)
+        except OSError as exc:
+            raise self._error(exc) from None
+
+    def write(self, rows):
+        """Append ``rows`` (a task's rows: written whole, in one piece)."""
+        self.rows += rows
+        if self.path is None:
+            return
+        new = list(dict.fromkeys(k for row in rows for k in row if k not in self.header))
         if new or not self.header:
             self.header += new
             self._rewrite()
             return
-        csv.DictWriter(self.fh, self.header, restval="").writerow(_cells(row))
-        self.fh.flush()
-        if time.monotonic() - self.last_sync > _FSYNC_INTERVAL:
-            os.fsync(self.fh.fileno())
-            self.last_sync = time.monotonic()
+        try:
+            _write_all(self.fd, _csv_text(self.header, rows).encode("utf-8"))
+            if time.monotonic() - self.last_sync > _FSYNC_INTERVAL:
+                os.fsync(self.fd)
+                self.last_sync = time.monotonic()
+        except OSError as exc:
+            raise self._error(exc) from None
 
     def _rewrite(self):
-        import io
-
         from ..export import atomic_write_text
 
-        buffer = io.StringIO()
-        writer = csv.DictWriter(buffer, self.header, restval="", lineterminator="\r\n")
-        writer.writeheader()
-        writer.writerows(_cells(r) for r in self.rows)
-        self.fh.close()
-        atomic_write_text(self.path, buffer.getvalue())
-        self.fh = open(self.path, "a", newline="", encoding="utf-8")
+        self._close_fd()
+        text = _csv_text(self.header, self.rows, with_header=True) if self.header else ""
+        atomic_write_text(self.path, text)
+        try:
+            self.fd = os.open(self.path, os.O_WRONLY | os.O_APPEND)
+        except OSError as exc:
+            raise self._error(exc) from None
+
+    def _error(self, exc):
+        return DataError(f"cannot write the results: {exc.strerror or exc}", source=self.path)
+
+    def _close_fd(self):
+        if self.fd is not None:
+            fd, self.fd = self.fd, None
+            try:
+                os.fsync(fd)
+            finally:
+                os.close(fd)
 
     def close(self):
-        if self.fh is not None:
-            self.fh.flush()
-            os.fsync(self.fh.fileno())
-            self.fh.close()
-            self.fh = None
+        self._close_fd()
+
+
+def _write_all(fd, data: bytes):
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+def _csv_text(header, rows, *, with_header=False) -> str:
+    import io
+
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, header, restval="", lineterminator="\r\n")
+    if with_header:
+        writer.writeheader()
+    writer.writerows(_cells(r) for r in rows)
+    return buffer.getvalue()
 
 
 def _cells(row):
-    return {k: ("" if v is None or (isinstance(v, float) and math.isnan(v)) else v)
+    from ..export import neutral_cell     # file names and errors must not run as formulas
+    return {k: ("" if v is None or (isinstance(v, float) and math.isnan(v)) else neutral_cell(v))
             for k, v in row.items()}
 
 
 def _read_previous(path):
-    """(header, rows) of an existing results file; a half-written last line is dropped."""
-    import pandas as pd
+    """(header, rows, whether rows were dropped) of an existing results file.  A partial
+    last record (a parent killed mid-write) is dropped, to be fitted again; names and
+    texts are read back as written (``0001``, ``NA``, ``1e3`` stay text)."""
+    try:
+        with open(path, encoding="utf-8", newline="") as fh:
+            text = fh.read()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise DataError(f"cannot read the results to resume: {exc}", source=path) from None
+    complete = _complete_records(text)
+    if len(text) - len(complete) > _PARTIAL_LIMIT:
+        raise DataError("a quoted field is never closed from here on: not a results file "
+                        "fit_many wrote (or edited since); pass another results_path",
+                        source=path, line=complete.count("\n") + 1)
+    reader = csv.reader(_lines(complete))
+    try:
+        records = list(reader)
+    except csv.Error as exc:
+        raise DataError(f"not a results file fit_many wrote: {exc}", source=path,
+                        line=reader.line_num) from None
+    if not records:
+        return [], [], len(complete) != len(text)
+    header, body = records[0], records[1:]
+    for number, record in enumerate(body, start=2):
+        if len(record) != len(header):
+            raise DataError(f"a record has {len(record)} fields, the header {len(header)}: "
+                            "not a results file fit_many wrote (or edited since); pass "
+                            "another results_path", source=path, line=number)
+    return header, _typed_rows(header, body), len(complete) != len(text)
 
-    from ..export import atomic_write_text
 
-    text = Path(path).read_text(encoding="utf-8")
-    if text and not text.endswith("\n"):          # killed mid-row: drop the partial line
-        text = text[: text.rfind("\n") + 1]
-        atomic_write_text(path, text)
-    if not text.strip():
-        return [], []
+def _lines(text):
     import io
 
-    table = pd.read_csv(io.StringIO(text), keep_default_na=True)
-    rows = []
-    for record in table.to_dict("records"):
-        row = {k: (None if isinstance(v, float) and math.isnan(v) else v)
-               for k, v in record.items()}
-        row["file"] = str(row["file"])
-        row["curve"] = None if row.get("curve") is None else int(row["curve"])
-        for key in ("warnings", "error"):
-            row[key] = "" if row.get(key) is None else str(row[key])
-        rows.append(row)
-    return list(table.columns), rows
+    return io.StringIO(text, newline="")
+
+
+def _complete_records(text) -> str:
+    """``text`` up to the end of its last complete record: one ended by a newline outside
+    quotes (a record cut mid-write may end inside a quoted field that holds a newline)."""
+    end, quotes = len(text), text.count('"')     # quotes: those in text[:end]
+    while end:
+        if quotes % 2 == 0 and text.endswith("\n", 0, end):
+            return text[:end]
+        start = text.rfind("\n", 0, end - 1) + 1
+        quotes -= text.count('"', start, end)    # one pass over the text in all
+        end = start
+    return ""
+
+
+def _typed_rows(header, body) -> list:
+    """Rows of dicts: the text columns as written, every other column a number (or
+    bool) where all its cells are one, None for an empty cell."""
+    from ..export import restore_cell
+
+    columns = []
+    for i, name in enumerate(header):
+        values = [restore_cell(record[i]) for record in body]
+        columns.append(values if name in _TEXT_COLUMNS else _typed_column(values))
+    return [dict(zip(header, values)) for values in zip(*columns)]
+
+
+def _typed_column(values) -> list:
+    present = set(values) - {""}
+    for convert in (_to_bool, int, float):
+        try:
+            converted = {value: convert(value) for value in present}
+        except (ValueError, KeyError):
+            continue
+        return [converted.get(value) for value in values]
+    return [value if value != "" else None for value in values]
+
+
+def _to_bool(text):
+    return {"True": True, "False": False}[text]
 
 
 # --------------------------------------------------------------------------- the batch
@@ -445,14 +682,91 @@ def _normalised_inputs(curves_or_paths, model, *, tip_radius, poisson, half_angl
     return items, opts
 
 
-def _previous_results(results_path, resume):
-    """(header, rows) already in ``results_path`` (resume), ([], []) for a new batch."""
-    if results_path is not None and Path(results_path).exists():
-        if not resume:
-            raise DataError("the results file exists; pass resume=True to continue it or "
-                            "choose another results_path", source=results_path)
-        return _read_previous(results_path)
-    return [], []
+def _previous_results(results_path, resume, settings):
+    """(header, final rows, whether the file must be written anew) already in
+    ``results_path`` (resume); ([], [], False) for a new batch.  Rows that failed with
+    their worker (``error_kind`` "worker") are not final: they are dropped, to be
+    fitted again, and so is a second row of the same curve.  The settings the rows
+    were fitted with must be ``settings`` (:func:`_check_settings`)."""
+    if results_path is None:
+        return [], [], False
+    if not Path(results_path).exists():
+        _write_settings(results_path, settings)
+        return [], [], False
+    if not resume:
+        raise DataError("the results file exists; pass resume=True to continue it or "
+                        "choose another results_path", source=results_path)
+    header, rows, cut = _read_previous(results_path)
+    if rows:
+        _check_settings(results_path, settings)
+    else:
+        _write_settings(results_path, settings)
+    final, seen = [], set()
+    for row in rows:
+        key = (row["file"], row.get("curve"))
+        if row.get("error_kind") != "worker" and key not in seen:
+            seen.add(key)
+            final.append(row)
+    return header, final, cut or len(final) != len(rows)
+
+
+def _settings_path(results_path) -> Path:
+    results_path = Path(results_path)
+    return results_path.with_name(results_path.name + ".settings.json")
+
+
+def _batch_settings(opts, calibration) -> dict:
+    """What a row's numbers depend on besides its curve: compared on resume."""
+    from .. import __version__
+
+    values = {**opts, "spring_constant": calibration[0], "invols": calibration[1]}
+    settings = {key: _plain(value) for key, value in values.items()}
+    settings["afmid_version"] = __version__
+    return settings
+
+
+def _plain(value):
+    """A setting as JSON keeps it, so that a value compares equal to itself read back."""
+    import json
+
+    from ..export import jsonable
+
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        value = float(value)
+    return json.loads(json.dumps(jsonable(value)))
+
+
+def _write_settings(results_path, settings):
+    from ..export import write_json
+
+    write_json(_settings_path(results_path), settings)
+
+
+def _check_settings(results_path, settings):
+    """DataError unless the rows in ``results_path`` were fitted with ``settings``,
+    saying which differ and how to go on."""
+    import json
+
+    record = _settings_path(results_path)
+    name = Path(results_path).name
+    refit = (f"pass another results_path for these settings, or remove {name} (and "
+             f"{record.name}) to refit everything with them (afmid force: --overwrite "
+             "instead of --resume)")
+    try:
+        stored = json.loads(record.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise DataError(f"cannot resume: there is no record of the settings its rows were "
+                        f"fitted with ({record.name} is missing: written by an older afmid, "
+                        f"or removed); {refit}", source=results_path) from None
+    except (OSError, ValueError) as exc:
+        raise DataError(f"cannot resume: its settings record {record.name} is unreadable "
+                        f"({exc}); {refit}", source=results_path) from None
+    differ = [f"{key} {stored.get(key)!r} (now {value!r})" for key, value in settings.items()
+              if stored.get(key) != value]
+    if differ:
+        raise DataError(f"cannot resume: its rows were fitted with other settings: "
+                        f"{', '.join(differ)}; resuming would mix the two; {refit}",
+                        source=results_path)
 
 
 def _split_inputs(items, done):
@@ -480,33 +794,99 @@ def _split_inputs(items, done):
     return order, curve_units, paths
 
 
+class _WorkerLost(AfmidError):
+    """The reason in the row of a curve or file whose task kept losing its worker."""
+
+
+class _Work:
+    """One task's worth of work: ``units`` are paths to scan (``scan``), or the (file,
+    index) pairs or (file, index, packed curve) triples to fit.  ``losses``: how often
+    a task holding them was lost; ``alone``: whether it runs on a worker of its own."""
+
+    __slots__ = ("scan", "units", "losses", "alone_losses", "alone")
+
+    def __init__(self, scan, units, losses=0):
+        self.scan, self.units, self.losses = scan, list(units), losses
+        self.alone_losses, self.alone = 0, False
+
+    def parts(self) -> list:
+        return [_Work(self.scan, [unit], self.losses) for unit in self.units]
+
+
+def _grouped(pairs) -> list:
+    """[(path, [indices])] of (path, index) pairs, consecutive pairs of a path together."""
+    groups = []
+    for path, index in pairs:
+        if groups and groups[-1][0] == path:
+            groups[-1][1].append(index)
+        else:
+            groups.append((path, [index]))
+    return groups
+
+
+def _packed_meta(unit) -> dict:
+    """The meta of a packed in-memory curve (see :func:`_pack`), without rebuilding it."""
+    packed = unit[2] if len(unit) == 3 else None
+    if isinstance(packed, tuple) and len(packed) == 3 and packed[0] == "afmid-data-object":
+        return packed[2].get("_meta") or {}
+    return {}
+
+
+def _lost_text(work, exc) -> str:
+    from concurrent.futures import BrokenExecutor
+
+    doing = "reading this file" if work.scan else "fitting this curve"
+    lost = isinstance(exc, BrokenExecutor) or type(exc).__name__ == "KilledWorker"
+    what = "worker lost" if lost else "task failed in its worker"
+    return (f"{what} {work.losses} times while {doing} (the last {work.alone_losses} "
+            f"alone in a worker; not the data's fault: resume retries it): "
+            f"{_error_text(exc)}")
+
+
 class _Batch:
     """One run of :func:`fit_many`: tasks submitted to the runner, rows streamed to the
     sink as they finish.  Files are scanned first (how many curves each holds, read in
-    the workers, never here), then fitted in chunks of curve indices."""
+    the workers, never here), then fitted in chunks of curve indices.
+
+    At most a few tasks per worker are in flight, so that a lost worker (which fails
+    every task of a process pool) costs little.  A lost task runs again alone, on a
+    worker of its own; lost there too, it is split into single curves (files, for a
+    scan), and a single curve lost alone ``_LOST_ALONE_LIMIT`` times becomes an error
+    row while the rest of the batch completes."""
 
     def __init__(self, runner, sink, opts, calibration, done, progress, total):
         self.runner, self.sink, self.opts, self.calibration = runner, sink, opts, calibration
         self.done, self.progress, self.total = done, progress, total
-        self.new_rows, self.futures = [], set()
-        self.keys = {}   # future -> (the (file, curve) pairs it fits, its one-curve parts)
-        self.todo = []   # (path, curve indices still to fit) found by the scans
+        self.done_by_file = {}
+        for pair in done:
+            self.done_by_file.setdefault(pair[0], []).append(pair)
+        self.new_rows = []
+        self.pending = deque()      # works to submit, in order
+        self.alone = deque()        # works to run alone, one at a time
+        self.running = {}           # future -> work
+        self.alone_busy = False
+        self.todo = []              # (path, curve indices still to fit) found by the scans
+        self.scans_left = 0         # paths whose scan has not ended yet
 
     def run(self, curve_units, paths):
         self.workers = self.runner.n_workers
         self.stacked = _stacked(self.opts)
-        scans = self._submit_scans(list(dict.fromkeys(paths)))
-        self._submit_curves(curve_units)
-        self._collect_scans(scans)
-        if self.stacked:
-            self._submit_file_groups()
-        else:
-            self._submit_file_chunks()
-        self._collect_fits()
+        self.window = 2 * self.workers + 1
+        self._plan_scans(list(dict.fromkeys(paths)))
+        self._plan_curves(curve_units)
+        planned = False
+        while self.pending or self.alone or self.running:
+            self._submit_some()
+            if self.running:
+                for future in self.runner.wait_first(list(self.running)):
+                    self._finish(self.running.pop(future), future)
+            if not planned and not self.scans_left:
+                planned = True
+                self._plan_files()
 
     def record(self, rows):
+        self.sink.write(rows)
         for row in rows:
-            self.sink.write(row)
             self.new_rows.append(row)
             if self.progress is not None:
                 self.progress(len(self.new_rows), self.total)
@@ -520,137 +900,144 @@ class _Batch:
             return _CHUNK
         return max(1, min(_CHUNK, math.ceil(count / (2 * self.workers))))
 
-    def submit(self, fn, pairs, *args, parts=None):
-        """``parts``: the same work as one-unit tasks, run instead when a task of several
-        units cannot travel or fails as a whole (a lost worker...), so that only the unit
-        at fault becomes an error row, as with one task per unit."""
-        try:
-            future = self.runner.submit(fn, *args)
-        except Exception as exc:   # noqa: BLE001 - e.g. an object that cannot travel
-            if parts:
-                for part in parts:
-                    self.submit(*part)
-                return
-            self.record([_error_row(f, i, exc) for f, i in pairs])
-            return
-        self.keys[future] = (pairs, parts)
-        self.futures.add(future)
+    # -- planning
 
-    def collect(self, future):
-        pairs, parts = self.keys.pop(future)
-        try:
-            return future.result()
-        except Exception as exc:   # noqa: BLE001 - a worker lost, a pickling error...
-            if parts:
-                for part in parts:
-                    self.submit(*part)
-                return []
-            return [_error_row(f, i, exc) for f, i in pairs]
+    def _plan_scans(self, unique):
+        """A scan per file; when stacked, a group of files per scan, whose one-curve
+        files are fitted right there."""
+        self.scans_left = len(unique)
+        group = self.chunk_size(len(unique)) if self.stacked else 1
+        for start in range(0, len(unique), group):
+            self.pending.append(_Work(True, unique[start:start + group]))
 
-    def _submit_scans(self, unique):
-        """{future: its paths}: a long list of files is scanned a group of files per task
-        when stacked, the one-curve files then fitted right there."""
-        if not self.stacked:
-            return {self.runner.submit(_scan_task, p, self.calibration): [p] for p in unique}
-        group = self.chunk_size(len(unique))
-        scans = {}
-        for i in range(0, len(unique), group):
-            part = unique[i:i + group]
-            mine = set(part)
-            scans[self.runner.submit(_scan_fit, part, self.calibration, self.opts,
-                                     [pair for pair in self.done if pair[0] in mine])] = part
-        return scans
-
-    def _submit_curves(self, curve_units):
+    def _plan_curves(self, curve_units):
         """The in-memory curves, packed to travel, in chunks of :meth:`chunk_size`."""
         size = self.chunk_size(len(curve_units))
         for start in range(0, len(curve_units), size):
             chunk = curve_units[start:start + size]
-            singles = [(_curve_task, [(f, i)], f, i, _pack(c), self.opts) for f, i, c in chunk]
-            if len(chunk) == 1:
-                self.submit(*singles[0])
+            self.pending.append(_Work(False, [(f, i, _pack(c)) for f, i, c in chunk]))
+
+    def _plan_files(self):
+        """Per file, chunks of curve indices (a few chunks per worker for balance); for
+        the stacked fits, the chunks of several small files packed into one task of at
+        most :meth:`chunk_size` curves."""
+        if not self.stacked:
+            for path, missing in self.todo:
+                size = self.chunk_size(len(missing))
+                for start in range(0, len(missing), size):
+                    self.pending.append(_Work(False, [(path, i) for i in
+                                                      missing[start:start + size]]))
+            return
+        size = self.chunk_size(sum(len(m) for _, m in self.todo))
+        units = []
+        for path, missing in self.todo:
+            for start in range(0, len(missing), size):
+                chunk = [(path, i) for i in missing[start:start + size]]
+                if units and len(units) + len(chunk) > size:
+                    self.pending.append(_Work(False, units))
+                    units = []
+                units += chunk
+        if units:
+            self.pending.append(_Work(False, units))
+
+    # -- running
+
+    def _submit_some(self):
+        if self.alone and not self.alone_busy:
+            self._submit(self.alone.popleft(), alone=True)
+        while self.pending and len(self.running) - self.alone_busy < self.window:
+            self._submit(self.pending.popleft())
+
+    def _submit(self, work, alone=False):
+        work.alone = alone
+        fn, args = self._task(work)
+        try:
+            future = self.runner.submit(fn, *args, alone=alone)
+        except Exception as exc:   # noqa: BLE001 - e.g. an object that cannot travel
+            self._lost(work, exc)
+            return
+        self.running[future] = work
+        self.alone_busy = self.alone_busy or alone
+
+    def _scan_fits(self, work) -> bool:
+        """Whether a scan fits the one-curve files too: not once lost (a curve that
+        kills its worker is then found by the fits, curve by curve)."""
+        return self.stacked and not work.losses
+
+    def _task(self, work):
+        """(function, arguments) of the task that does ``work``."""
+        if work.scan:
+            if self._scan_fits(work):
+                done = [pair for path in work.units for pair in self.done_by_file.get(path, ())]
+                return _scan_fit, (list(work.units), self.calibration, self.opts, done)
+            return _scan_task, (work.units[0], self.calibration)
+        if len(work.units[0]) == 3:        # in-memory curves, packed
+            if len(work.units) == 1:
+                return _curve_task, (*work.units[0], self.opts)
+            return _curves_task, (list(work.units), self.opts)
+        groups = _grouped(work.units)
+        if len(groups) == 1:
+            return _path_task, (*groups[0], self.calibration, self.opts)
+        return _paths_task, (groups, self.calibration, self.opts)
+
+    def _finish(self, work, future):
+        self.alone_busy = self.alone_busy and not work.alone
+        try:
+            result = future.result()
+        except (KeyboardInterrupt, SystemExit):
+            raise
+        except BaseException as exc:   # noqa: BLE001 - a lost worker, a cancelled task...
+            self._lost(work, exc)
+            return
+        if not work.scan:
+            self.record(result)
+            return
+        self.scans_left -= len(work.units)
+        found, rows = result if self._scan_fits(work) else ([(*result, False)], [])
+        self._scanned(work.units, found, rows)
+
+    def _lost(self, work, exc):
+        """A task that failed as a whole (its worker lost, ...): run again alone; lost
+        alone, split; a single unit lost alone _LOST_ALONE_LIMIT times: an error row."""
+        work.losses += 1
+        self.runner.heal()              # a broken pool: a fresh one for what follows
+        if work.scan and len(work.units) > 1:
+            self.pending.extendleft(reversed(work.parts()))
+        elif not work.alone:
+            self.alone.append(work)
+        elif len(work.units) > 1:
+            self.pending.extendleft(reversed(work.parts()))
+        else:
+            work.alone_losses += 1
+            if work.alone_losses < _LOST_ALONE_LIMIT:
+                self.alone.appendleft(work)
             else:
-                self.submit(_curves_task, [(f, i) for f, i, _ in chunk],
-                            [(f, i, packed) for (_, _, f, i, packed, _) in singles],
-                            self.opts, parts=singles)
+                self._give_up(work, exc)
 
-    def _collect_scans(self, scans):
-        """Wait for every scan; a group lost as a whole is scanned again file by file."""
-        while scans:
-            rescan = []
-            for future in self.runner.as_completed(list(scans)):
-                group_paths = scans.pop(future)
-                try:
-                    result = future.result()
-                except Exception as exc:   # noqa: BLE001
-                    if len(group_paths) > 1:    # a group lost as a whole: file by file
-                        rescan += group_paths
-                        continue
-                    error = _error_row(group_paths[0], None, exc)["error"]
-                    result = ([(None, error, False)], []) if self.stacked else (None, error)
-                found, rows = result if self.stacked else ([result], [])
-                self._scanned(group_paths, found, rows)
-            for path in rescan:
-                mine = [pair for pair in self.done if pair[0] == path]
-                scans[self.runner.submit(_scan_fit, [path], self.calibration, self.opts,
-                                         mine)] = [path]
+    def _give_up(self, work, exc):
+        reason = _WorkerLost(_lost_text(work, exc))
+        unit = work.units[0]
+        if work.scan:
+            self.scans_left -= 1
+            self.total += 1
+            self.record([_error_row(unit, None, reason, kind="worker")])
+        else:
+            self.record([_error_row(unit[0], unit[1], reason, kind="worker",
+                                    grid=_packed_meta(unit))])
 
-    def _scanned(self, group_paths, found, rows):
+    def _scanned(self, paths, found, rows):
         """Record what a scan found: an error row per unreadable file, the files to fit
         (``todo``) and the rows of those fitted by the scan itself."""
-        for path, (count, error, *fitted) in zip(group_paths, found):
+        for path, (count, error, fitted) in zip(paths, found):
             if error is not None:
                 self.total += 1
-                self.record([{"file": path, "curve": None, "converged": False,
-                              "n_warnings": 0, "warnings": "", "error": error}])
+                self.record([error])
                 continue
             missing = [i for i in range(count) if (path, i) not in self.done]
             self.total += len(missing)
-            if not (fitted and fitted[0]):
+            if not fitted:
                 self.todo.append((path, missing))
         self.record(rows)
-
-    def _submit_file_chunks(self):
-        """Per file, chunks of curve indices: a few chunks per worker for balance."""
-        for path, missing in self.todo:
-            size = self.chunk_size(len(missing))
-            for start in range(0, len(missing), size):
-                chunk = missing[start:start + size]
-                self.submit(_path_task, [(path, i) for i in chunk], path, chunk,
-                            self.calibration, self.opts)
-
-    def _submit_file_groups(self):
-        """The stacked fits: chunks of curve indices as above, the chunks of several small
-        files packed into one task of at most :meth:`chunk_size` curves."""
-        size = self.chunk_size(sum(len(m) for _, m in self.todo))
-        groups, count = [], 0
-        for path, missing in self.todo:
-            for start in range(0, len(missing), size):
-                chunk = missing[start:start + size]
-                if count + len(chunk) > size:
-                    self._submit_group(groups)
-                    groups, count = [], 0
-                groups.append((path, chunk))
-                count += len(chunk)
-        self._submit_group(groups)
-
-    def _submit_group(self, groups):
-        if not groups:
-            return
-        pairs = [(p, i) for p, chunk in groups for i in chunk]
-        parts = [(_path_task, [(p, i) for i in chunk], p, chunk, self.calibration, self.opts)
-                 for p, chunk in groups]
-        if len(parts) == 1:
-            self.submit(*parts[0])
-        else:
-            self.submit(_paths_task, pairs, list(groups), self.calibration, self.opts,
-                        parts=parts)
-
-    def _collect_fits(self):
-        while self.futures:
-            for future in self.runner.as_completed(list(self.futures)):
-                self.futures.discard(future)
-                self.record(self.collect(future))
 
 
 def _results_table(rows, order):
@@ -668,8 +1055,9 @@ def _results_table(rows, order):
     table["_order"] = table["file"].map(order).fillna(len(order))
     table = table.sort_values(["_order", "curve"], kind="stable", na_position="first")
     table = table.drop(columns="_order").reset_index(drop=True)
-    for key in ("warnings", "error"):
-        table[key] = table[key].fillna("").astype(str)
+    for key in _TEXT_COLUMNS[1:]:
+        if key in table:
+            table[key] = table[key].fillna("").astype(str)
     return table
 
 
@@ -688,38 +1076,47 @@ def fit_many(curves_or_paths, model="hertz", *, tip_radius, poisson=None, half_a
     files' calibration.
 
     ``executor``: None runs on a local ProcessPoolExecutor with ``os.cpu_count()``
-    workers; or any :class:`concurrent.futures.Executor`; or a ``dask.distributed``
-    Client.  Files travel to workers as (path, curve indices), so the parent never
-    holds the arrays of a map.
+    workers (which exit if this process dies); or any
+    :class:`concurrent.futures.Executor`; or a ``dask.distributed`` Client.  Files
+    travel to workers as (path, curve indices), so the parent never holds the arrays
+    of a map.  A task lost with its worker is run again, alone and then curve by curve,
+    on a fresh pool (a broken process pool, the caller's too, is replaced by afmid's
+    own); a curve whose worker is lost every time ends as an error row.
 
-    ``results_path``: a CSV to which every row is appended (and flushed) as it
-    finishes.  It must not exist unless ``resume=True``, which reads it, skips the
-    (file, curve) pairs already there (a file that could not be read counts as done)
-    and fits only the rest.  ``progress``: a callable ``progress(done, total)`` called
-    after each row.
+    ``results_path``: a CSV to which every task's rows are appended whole as they
+    finish; the settings they depend on (model, tip radius, Poisson ratio, half angle,
+    set-point, calibration overrides, afmid version) go to ``<results_path>.settings.json``.
+    It must not exist unless ``resume=True``, which reads it, skips the (file, curve)
+    pairs already there (a file that could not be read counts as done) and fits only the
+    rest: the rows that failed with their worker, a partial last record and the curves
+    not there.  Resuming with other settings raises DataError naming those that differ.
+    ``progress``: a callable ``progress(done, total)`` called after each row.
 
     Returns a pandas DataFrame, one row per curve, ordered by input then curve index:
     ``file``, ``curve``, the grid position (``grid_index_x/y``, ``position_x/y`` when
     the file has them), every parameter and ``<name>_stderr`` (SI),
     ``adhesion_force`` and ``pull_off_force`` (N), the k_s columns with a set-point,
-    ``converged``, ``n_warnings``, ``warnings`` (text joined by " | ") and ``error``
+    ``converged``, ``n_warnings``, ``warnings`` (text joined by " | "), ``error``
     (empty for a success; the reason for a curve or file that failed, which then has
-    no parameters).
+    no parameters) and ``error_kind``: "data" (the input), "fit" (the fit failed) or
+    "worker" (lost workers, out of memory...: not the data's fault, retried by
+    ``resume``).
     """
     items, opts = _normalised_inputs(curves_or_paths, model, tip_radius=tip_radius,
                                      poisson=poisson, half_angle=half_angle, setpoint=setpoint)
     calibration = (spring_constant, invols)
-    header, previous = _previous_results(results_path, resume)
+    settings = _batch_settings(opts, calibration)
+    header, previous, rewrite = _previous_results(results_path, resume, settings)
     done = {(r["file"], r["curve"]) for r in previous}
     order, curve_units, paths = _split_inputs(items, done)
 
-    sink = _Sink(results_path, header, list(previous))
+    sink = _Sink(results_path, header, list(previous), rewrite=rewrite)
     runner = _Runner(executor)
     batch = _Batch(runner, sink, opts, calibration, done, progress, len(curve_units))
     try:
         batch.run(curve_units, paths)
     except BaseException:
-        runner.cancel(batch.futures)
+        runner.cancel(batch.running)
         raise
     finally:
         sink.close()

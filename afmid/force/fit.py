@@ -1089,8 +1089,14 @@ def _window(prepared, model, fit_range, pull_off, pull_in, source):
         contact = float(prepared.contact_z)
         reach = float(np.max(z)) - contact
         inside = np.flatnonzero(z >= contact - reach)
+        if inside.size == 0:
+            raise FitError(_no_points_reason(prepared, "at or beyond the contact point "
+                                             f"{contact:.4g} m"), source=source)
         start, stop = int(inside.min()), int(inside.max()) + 1
     index = np.arange(start, stop)
+    if index.size == 0:
+        raise FitError(_no_points_reason(prepared, f"in the contact branch {model} fits"),
+                       source=source)
     if fit_range is not None:
         low, high = sorted(float(v) for v in fit_range)
         index = index[(z[index] >= low) & (z[index] <= high)]
@@ -1098,6 +1104,17 @@ def _window(prepared, model, fit_range, pull_off, pull_in, source):
         raise FitError(f"no points of the {prepared.name} segment in the fit range "
                        f"{fit_range} m", source=source)
     return index
+
+
+def _no_points_reason(prepared, where) -> str:
+    """Why a selection of a prepared segment came out empty, with the numbers that
+    usually explain it: a contact point outside the z range (a deflection scaled
+    wrongly by the InvOLS pushes it there)."""
+    z, d = np.asarray(prepared.z), np.asarray(prepared.deflection)
+    return (f"no points of the {prepared.name} segment {where}: z spans "
+            f"{float(z.min()):.4g} to {float(z.max()):.4g} m and the deflection "
+            f"{float(d.min()):.4g} to {float(d.max()):.4g} m; check the InvOLS and the "
+            "spring constant (a deflection larger than the z travel means they are off)")
 
 
 # --------------------------------------------------------------------------- result

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
-from afmid.data import FrequencyResponse
+from afmid.data import FrequencyResponse, real_number
 from afmid.errors import DataError
 
 from . import identify, rational, search
@@ -36,7 +38,17 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     """
     if not isinstance(frf, FrequencyResponse):
         raise DataError(f"fit_frf needs a FrequencyResponse, got {type(frf).__name__}")
-    data = prepare(frf, band=band, weights=weights, noise_std=noise_std, n_averages=n_averages)
+    source = frf.source
+    band = _checked_band(band, frf)
+    n_modes, max_modes = _checked_orders(n_modes, max_modes, source)
+    _check_choices(criterion, n_averages, source)
+    # the fit runs on H / scale, O(1) whatever the unit (1e-18 or 1e200), and only the
+    # DC gain carries the unit back: thresholds and noise models then never meet
+    # underflow or overflow
+    scale = response_scale(frf)
+    data = prepare(_scaled_response(frf, scale), band=band,
+                   weights=_scaled_weights(weights, scale, source),
+                   noise_std=_scaled_noise(noise_std, scale, source), n_averages=n_averages)
     fit_delay, tau = _delay_setting(delay, data)
     max_pairs = _max_pairs(data, n_modes, max_modes)
     if fit_delay:
@@ -50,7 +62,7 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     data = with_model_magnitude(data, rational.response(best.structure, best.theta, data.freq))
     final = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay,
                             max_nfev=500, ftol=identify.FINAL_FTOL)
-    return _result(frf, data, final, selection, criterion)
+    return _result(frf, data, final, selection, criterion, scale)
 
 
 def _unless_delay_hidden(data, best, selection, search_args):
@@ -74,9 +86,90 @@ def _delay_setting(delay, data):
     except (TypeError, ValueError):
         raise DataError(f"delay must be None, 'auto' or a number of seconds, got {delay!r}",
                         source=data.source) from None
-    if not np.isfinite(value):
-        raise DataError(f"delay must be finite, got {delay!r}", source=data.source)
+    if isinstance(delay, (bool, np.bool_)) or not np.isfinite(value) or value < 0:
+        raise DataError(f"delay must be None, 'auto' or a finite number of seconds >= 0 "
+                        f"(a loop delay cannot be negative), got {delay!r}",
+                        source=data.source)
     return False, value
+
+
+def response_scale(frf) -> float:
+    """The median magnitude of the response's non-zero points: the unit the fit divides
+    out.  A response that is zero everywhere is a DataError."""
+    magnitude = np.abs(frf.response)
+    nonzero = magnitude[magnitude > 0]
+    if nonzero.size == 0:
+        raise DataError("the response is zero everywhere: nothing to fit", source=frf.source)
+    return float(np.median(nonzero))
+
+
+def _scaled_response(frf, scale):
+    return FrequencyResponse(frf.freq, frf.response / scale, frf.coherence,
+                             meta=dict(frf.meta))
+
+
+def _scaled_weights(weights, scale, source):
+    """Per-point weights are 1/sigma: in the units of H / scale they grow by ``scale``."""
+    if weights is None or isinstance(weights, str):
+        return weights
+    return _real_array(weights, "weights", source) * scale
+
+
+def _scaled_noise(noise_std, scale, source):
+    if noise_std is None:
+        return None
+    values = _real_array(noise_std, "noise_std", source)
+    if np.any(values <= 0) or not np.all(np.isfinite(values)):
+        raise DataError("noise_std must be finite and > 0", source=source)
+    return values / scale
+
+
+def _real_array(values, name, source):
+    array = np.asarray(values)
+    if array.dtype.kind not in "iuf":
+        raise DataError(f"{name} must be real numbers, got {array.dtype} values",
+                        source=source)
+    return array.astype(float)
+
+
+def _checked_band(band, frf):
+    """(lo, hi) in Hz, both finite, lo < hi, overlapping the data; None passes."""
+    if band is None:
+        return None
+    source = frf.source
+    try:
+        low, high = band
+    except (TypeError, ValueError):
+        raise DataError(f"band must be (lo, hi) in Hz, got {band!r}", source=source) from None
+    low = real_number(low, "band low edge (Hz)", source, minimum=0.0, strict=False)
+    high = real_number(high, "band high edge (Hz)", source, minimum=0.0, strict=False)
+    low, high = sorted((low, high))
+    if not low < high:
+        raise DataError(f"band must have lo < hi, got {band!r}", source=source)
+    if high < frf.freq[0] or low > frf.freq[-1]:
+        raise DataError(f"the band {low:g}-{high:g} Hz lies outside the data "
+                        f"({frf.freq[0]:g}-{frf.freq[-1]:g} Hz)", source=source)
+    return low, high
+
+
+def _checked_orders(n_modes, max_modes, source):
+    """n_modes (None or an integer >= 1) and max_modes (an integer >= 1)."""
+    return (None if n_modes is None else _whole_number(n_modes, "n_modes", source),
+            _whole_number(max_modes, "max_modes", source))
+
+
+def _whole_number(value, name, source):
+    number = real_number(value, name, source)
+    if number != int(number) or number < 1:
+        raise DataError(f"{name} must be a whole number >= 1, got {value!r}", source=source)
+    return int(number)
+
+
+def _check_choices(criterion, n_averages, source):
+    if criterion not in ("bic", "aic"):
+        raise DataError(f"criterion must be 'bic' or 'aic', got {criterion!r}", source=source)
+    if n_averages is not None:
+        _whole_number(n_averages, "n_averages", source)
 
 
 def _max_pairs(data, n_modes, max_modes):
@@ -121,8 +214,10 @@ def _identify(data, tau, fit_delay, n_modes, max_pairs, criterion):
     return candidate, selection
 
 
-def _result(frf, data, candidate, selection, criterion):
+def _result(frf, data, candidate, selection, criterion, scale):
     outcome = candidate.outcome
+    _unscale(outcome.params, scale)
+    data = replace(data, h=data.h * scale, sigma=data.sigma * scale)
     converged = outcome.status > 0 and np.all(np.isfinite(outcome.values))
     warnings = list(outcome.warnings)
     if not converged:
@@ -144,6 +239,16 @@ def _result(frf, data, candidate, selection, criterion):
                                   "points": len(data.freq)},
                       method="vector fit + maximum likelihood", message=outcome.message,
                       source=data.source)
+
+
+def _unscale(params, scale):
+    """The DC gain back in the response's unit (the fit ran on H / scale); the other
+    parameters and every correlation do not depend on it."""
+    gain = params["dc_gain"]
+    gain.set(value=gain.value * scale)
+    gain.init_value = None if gain.init_value is None else gain.init_value * scale
+    if gain.stderr is not None:
+        gain.stderr = gain.stderr * scale
 
 
 def _coherence_in_band(frf, data):

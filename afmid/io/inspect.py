@@ -46,13 +46,20 @@ def describe(obj) -> dict:
 def inspect_file(path, kind=None, **options) -> dict:
     """Report for one file; a file afmid cannot read gives ``ok: False`` and the reason.
 
-    ``options`` are the readers' overrides (``columns=``, ``units=``).
+    ``options`` are the readers' overrides (``columns=``, ``units=``).  A failure that is
+    not a :class:`DataError` (a bug in a reader) is reported the same way, marked
+    ``internal: True``, so that inspecting many files still reports every one of them.
     """
     report = {"file": str(path)}
     try:
         recipe, objects = load(Path(path), kind, **options)
     except DataError as exc:
         return {**report, "ok": False, "error": str(exc)}
+    except Exception as exc:  # noqa: BLE001 - one file's bug must not hide the others
+        first_line = str(exc).splitlines()[0][:300] if str(exc) else ""
+        return {**report, "ok": False, "internal": True,
+                "error": f"{path}: internal error reading this file ({type(exc).__name__}: "
+                         f"{first_line}); please report it"}
     first = objects[0]
     report.update(ok=True, recipe=recipe.name, format=first.meta.get("format", recipe.description),
                   kind=first.meta.get("kind", kind), records=len(objects),

@@ -17,6 +17,12 @@ spring constant from the 'force' slot), so a curve is the same whichever reads i
 Anything outside the plain force-distance layout (pause segments of creep and
 relaxation records, a file without calibration, an encoding not listed here)
 raises :class:`Unsupported`, and :mod:`afmid.io.vendor` hands the file to afmformats.
+
+Every header number that sizes an array is checked before anything is allocated: a
+segment's ``num-points`` must be a count whose words fill each channel's member exactly
+(a member larger or smaller than the header says is refused with both sizes), members
+are inflated in pieces within :mod:`afmid.io.limits`' caps, and :func:`validate` checks
+a whole archive the same way before afmformats (which trusts the header) reads it.
 """
 
 from __future__ import annotations
@@ -29,10 +35,14 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import DataError
+from . import limits
+
 SUFFIXES = {".jpk-force", ".jpk-force-map", ".jpk-qi-data", ".jpk-qi-series"}
 MEASURED_HEIGHTS = ("measuredHeight", "capacitiveSensorHeight", "strainGaugeHeight")
 _WIDTHS = {"short": 2, "integer": 4, "long": 8}
 _FLOATS = {"float": ">f4", "double": ">f8"}
+_WHAT = "JPK archive"            # how errors call a file this module cannot read
 _ESCAPE = re.compile(r"\\(u[0-9a-fA-F]{4}|.)")
 
 
@@ -89,16 +99,44 @@ def split_lcd_infos(shared) -> dict:
 
 
 class _Archive:
-    """The zip, its member names, and the shared-data header when there is one."""
+    """The zip, its member names, and the shared-data header when there is one;
+    ``source`` is how errors name the file."""
 
-    def __init__(self, zf: zipfile.ZipFile):
+    def __init__(self, zf: zipfile.ZipFile, source):
         self.zf = zf
+        self.source = str(source)
         self.names = set(zf.namelist())
-        self.shared = (parse_properties(zf.read("shared-data/header.properties"))
+        self.shared = (self.properties("shared-data/header.properties")
                        if "shared-data/header.properties" in self.names else {})
-        self.top = (parse_properties(zf.read("header.properties"))
+        self.top = (self.properties("header.properties")
                     if "header.properties" in self.names else {})
         self._prefixes = self._lcd = None
+
+    def where(self, member) -> str:
+        """How an error names ``member``: 'file.jpk-force!member'."""
+        return limits.member_source(self.source, member)
+
+    def data(self, member, count, dtype) -> bytes:
+        """The raw bytes of a channel member holding ``count`` words of ``dtype``: its size
+        checked against the header's count before a byte is inflated."""
+        info = self.check_size(member, count, dtype)
+        return limits.read_member(self.zf, info, self.source, limit=info.file_size,
+                                  what=_WHAT)
+
+    def check_size(self, member, count, dtype) -> zipfile.ZipInfo:
+        """The member's ZipInfo, after checking that it declares ``count`` words."""
+        expected = count * dtype.itemsize
+        info = self.zf.getinfo(member)
+        if expected > limits.MEMBER_CAP:
+            raise DataError(f"the header's num-points {count} needs "
+                            f"{limits.format_size(expected)}, more than afmid's cap of "
+                            f"{limits.format_size(limits.MEMBER_CAP)} for one channel",
+                            source=self.where(member))
+        if info.file_size != expected:
+            raise DataError(f"the member holds {limits.format_size(info.file_size)}, but the "
+                            f"header's num-points {count} of {dtype.itemsize}-byte words "
+                            f"make {limits.format_size(expected)}", source=self.where(member))
+        return info
 
     def lcd_info(self, reference) -> dict:
         """The shared description ``lcd-info.<reference>.*`` of a channel."""
@@ -109,7 +147,8 @@ class _Archive:
     def properties(self, name) -> dict:
         if name not in self.names:
             raise Unsupported(f"no {name}")
-        return parse_properties(self.zf.read(name))
+        return parse_properties(limits.read_member(self.zf, name, self.source,
+                                                   limit=limits.HEADER_CAP, what=_WHAT))
 
     def curve_prefixes(self) -> list[str]:
         """'' for a single curve, else 'index/K/' in the order of K."""
@@ -159,13 +198,22 @@ def _close_kept_locked():
 
 
 def _kept_archive(path) -> "_Archive":
-    st = os.stat(path)
+    st = limits.require_regular_file(path)
     key = (os.path.abspath(path), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
     with _KEPT_LOCK:
         if key not in _KEPT:
             _close_kept_locked()
-            _KEPT[key] = _Archive(zipfile.ZipFile(path))
+            _KEPT[key] = _open_archive(path)
         return _KEPT[key]
+
+
+def _open_archive(path) -> "_Archive":
+    zf = limits.open_zip(path, what=_WHAT)
+    try:
+        return _Archive(zf, path)
+    except BaseException:
+        zf.close()
+        raise
 
 
 def read(path, indices=None, *, keep_open=False) -> tuple[int, list[dict]]:
@@ -182,8 +230,9 @@ def read(path, indices=None, *, keep_open=False) -> tuple[int, list[dict]]:
     worker's chunks; :func:`close_kept` closes it)."""
     if keep_open:
         return _read_archive(_kept_archive(path), indices)
-    with zipfile.ZipFile(path) as zf:
-        return _read_archive(_Archive(zf), indices)
+    archive = _open_archive(path)
+    with archive.zf:
+        return _read_archive(archive, indices)
 
 
 def _read_archive(archive, indices):
@@ -209,7 +258,11 @@ def _curve(archive, top, prefix) -> dict:
         segments[style] = segment
     if set(segments) != {"extend", "retract"}:
         raise Unsupported("not one extend and one retract segment")
-    return {"segments": segments, "meta": _curve_meta(archive, top, header, segments)}
+    try:
+        meta = _curve_meta(archive, top, header, segments)
+    except _BadScale as exc:
+        raise DataError(str(exc), source=archive.where(prefix + "header.properties")) from None
+    return {"segments": segments, "meta": meta}
 
 
 def _segment_count(archive, prefix) -> int:
@@ -230,28 +283,41 @@ def _segment_value(archive, props, key):
 
 # --------------------------------------------------------------------------- channels
 
+class _BadScale(ValueError):
+    """A calibration slot whose multiplier or offset is not a finite number."""
+
+
 def _segment(archive, props, folder, start) -> dict:
+    try:
+        return _read_segment(archive, props, folder, start)
+    except _BadScale as exc:
+        raise DataError(str(exc), source=archive.where(folder + "segment-header.properties")) \
+            from None
+
+
+def _read_segment(archive, props, folder, start) -> dict:
     channels = props.get("channels.list", "").split()
-    n = int(props["force-segment-header.num-points"])
-    duration = float(props.get("force-segment-header.duration", "nan"))
+    header = folder + "segment-header.properties"
+    n = _num_points(archive, props, header)
+    duration = _duration(props)
     if "vDeflection" not in channels or "height" not in channels:
         raise Unsupported("no vDeflection or height channel")
     info = _channel_info(archive, props, "vDeflection")
-    volts = _raw_values(archive, props, folder, "vDeflection", info)
+    volts = _raw_values(archive, props, folder, "vDeflection", info, n)
     deflection, sensitivity = _convert(volts, info, "distance")
     force_slot = _slot(info, "force")
     if sensitivity is None or force_slot is None:
         raise Unsupported("the deflection is not calibrated in distance and force")
     height_info = _channel_info(archive, props, "height")
-    height_raw = _raw_values(archive, props, folder, "height", height_info)
+    height_raw = _raw_values(archive, props, folder, "height", height_info, n)
     height = _convert(height_raw, height_info, "calibrated"
                       if _slot(height_info, "calibrated") else "nominal")[0]
     measured = None
     for name in MEASURED_HEIGHTS:
         if name in channels:
             sensor = _channel_info(archive, props, name)
-            measured = _convert(_raw_values(archive, props, folder, name, sensor), sensor,
-                                "nominal")[0]
+            measured = _convert(_raw_values(archive, props, folder, name, sensor, n),
+                                sensor, "nominal")[0]
             break
     step = duration / n if n else np.nan
     return {"height": height, "measured": measured, "deflection": deflection,
@@ -276,26 +342,53 @@ def _channel_info(archive, props, name) -> dict:
     return info
 
 
-def _raw_values(archive, props, folder, name, info) -> np.ndarray:
+def _num_points(archive, props, header) -> int:
+    """The segment's num-points: a non-negative integer (its size is checked against each
+    channel's member when the channel is read)."""
+    text = props.get("force-segment-header.num-points", "").strip()
+    if not text.isdigit():
+        raise DataError(f"force-segment-header.num-points is {text!r}, not a count of points",
+                        source=archive.where(header))
+    return int(text)
+
+
+def _duration(props) -> float:
+    """The segment's duration in s (NaN when the header states none)."""
+    key = "force-segment-header.duration"
+    if props.get(key) is None:
+        return np.nan
+    value = _finite(props[key], key)
+    if value < 0:
+        raise _BadScale(f"{key} is {props[key]!r}: negative")
+    return value
+
+
+def _channel_dtype(info, name) -> np.dtype:
+    """The big-endian dtype of a channel's raw words (Unsupported for other encodings)."""
+    kind = info.get("type", "").removesuffix("-data").removeprefix("memory-")
+    if kind in _FLOATS:
+        return np.dtype(_FLOATS[kind])
+    if kind not in _WIDTHS:
+        raise Unsupported(f"data type {kind!r} of channel {name}")
+    encoder = info.get("encoder.type", "")
+    signed = encoder.startswith("signed")
+    if not (signed or encoder.startswith("unsigned")):
+        raise Unsupported(f"encoder {encoder!r} of channel {name}")
+    return np.dtype(f">{'i' if signed else 'u'}{_WIDTHS[kind]}")
+
+
+def _raw_values(archive, props, folder, name, info, count) -> np.ndarray:
     member = folder + props.get(f"channel.{name}.data.file.name", "")
     if member not in archive.names:
         raise Unsupported(f"no data for channel {name}")
-    kind = info.get("type", "").removesuffix("-data").removeprefix("memory-")
-    raw = archive.zf.read(member)
-    if kind in _FLOATS:
-        values = np.frombuffer(raw, _FLOATS[kind]).astype(float)
-    elif kind in _WIDTHS:
-        encoder = info.get("encoder.type", "")
-        signed = encoder.startswith("signed")
-        if not (signed or encoder.startswith("unsigned")):
-            raise Unsupported(f"encoder {encoder!r} of channel {name}")
-        values = np.frombuffer(raw, f">{'i' if signed else 'u'}{_WIDTHS[kind]}").astype(float)
-    else:
-        raise Unsupported(f"data type {kind!r} of channel {name}")
+    dtype = _channel_dtype(info, name)
+    values = np.frombuffer(archive.data(member, count, dtype), dtype).astype(float)
     if "encoder.scaling.multiplier" in info:
         _linear(info, "encoder.scaling.")
-        values = (values * float(info["encoder.scaling.multiplier"])
-                  + float(info["encoder.scaling.offset"]))
+        values = (values * _finite(info["encoder.scaling.multiplier"],
+                                   f"channel {name} encoder.scaling.multiplier")
+                  + _finite(info.get("encoder.scaling.offset"),
+                            f"channel {name} encoder.scaling.offset"))
     return values
 
 
@@ -306,8 +399,12 @@ def _slot(info, name) -> dict | None:
         return None
     _linear(info, prefix + "scaling.")
     return {"base": info.get(prefix + "base-calibration-slot"),
-            "multiplier": float(info[prefix + "scaling.multiplier"]),
-            "offset": float(info[prefix + "scaling.offset"])}
+            "multiplier": _scale(info, prefix + "scaling.multiplier"),
+            "offset": _scale(info, prefix + "scaling.offset")}
+
+
+def _scale(info, key) -> float:
+    return _finite(info.get(key), f"calibration {key}")
 
 
 def _linear(info, prefix):
@@ -351,7 +448,8 @@ def _curve_meta(archive, top, header, segments) -> dict:
         meta["software version"] = series[1]
     position = _ending(header, (".header.position.x", ".header.position.y"))
     if position[0] is not None and position[1] is not None:
-        meta["position x"], meta["position y"] = float(position[0]), float(position[1])
+        meta["position x"], meta["position y"] = (_finite(position[0], "position.x"),
+                                                  _finite(position[1], "position.y"))
         meta.update(_grid(top, meta["position x"], meta["position y"]))
     setpoint = _setpoint(archive, header, extend["props"], sensitivity, k)
     if setpoint is not None:
@@ -377,14 +475,30 @@ def _grid(top, x, y) -> dict:
     values = _ending(top, tuple("." + k for k in keys))
     if any(v is None for v in values):
         return {}
-    nx, ny = int(values[0]), int(values[1])
-    sx, sy, cx, cy = (float(v) for v in values[2:])
+    nx, ny = (_grid_count(text, key) for text, key in zip(values[:2], keys))
+    sx, sy, cx, cy = (_finite(text, key) for text, key in zip(values[2:], keys[2:]))
     if not (nx > 0 and ny > 0 and sx > 0 and sy > 0):
         return {}
     ix = int(np.clip(round((x - (cx - sx / 2)) / (sx / nx) - 0.5), 0, nx - 1))
     iy = int(np.clip(round((y - (cy - sy / 2)) / (sy / ny) - 0.5), 0, ny - 1))
     return {"grid shape x": nx, "grid shape y": ny, "grid size x": sx, "grid size y": sy,
             "grid center x": cx, "grid center y": cy, "grid index x": ix, "grid index y": iy}
+
+
+def _grid_count(text, key) -> int:
+    if not text.strip().isdigit():
+        raise _BadScale(f"{key} is {text!r}, not a count of grid points")
+    return int(text)
+
+
+def _finite(text, key) -> float:
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        value = None
+    if value is None or not np.isfinite(value):
+        raise _BadScale(f"{key} is {text!r}, not a finite number")
+    return value
 
 
 def _setpoint(archive, header, props, sensitivity, k):
@@ -403,4 +517,60 @@ def _setpoint(archive, header, props, sensitivity, k):
 
 
 def is_jpk(path) -> bool:
-    return Path(path).suffix.lower() in SUFFIXES
+    """A JPK file by its suffix, or by its content (a JPK archive renamed .zip, .csv...)."""
+    return Path(path).suffix.lower() in SUFFIXES or is_jpk_archive(path)
+
+
+def is_jpk_archive(path) -> bool:
+    """Whether ``path`` is a zip with JPK's layout: a header.properties (or shared-data
+    header) and force segments.  False for anything unreadable, never an error."""
+    if not limits.is_regular_file(path):
+        return False
+    try:
+        with open(path, "rb") as fh:
+            if fh.read(4) != b"PK\x03\x04":
+                return False
+        with zipfile.ZipFile(path) as zf:
+            names = zf.namelist()
+    except Exception:  # noqa: BLE001 - any unreadable zip is simply not a JPK archive
+        return False
+    headers = {"header.properties", "shared-data/header.properties"}
+    return bool(headers & set(names)) and any(
+        n.endswith("segment-header.properties") for n in names)
+
+
+def validate(path, source=None):
+    """Check a JPK archive as :func:`read` would before another reader (afmformats, which
+    trusts the header's num-points) reads it: each segment's num-points against its
+    channels' members, the caps on inflated sizes, and every member inflated once in
+    pieces (encrypted, corrupt or bad-CRC members fail here).  DataError when it fails."""
+    source = path if source is None else source
+    with limits.open_zip(path, source, _WHAT) as zf:
+        archive = _Archive(zf, source)
+        declared = sum(info.file_size for info in zf.infolist())
+        if declared > limits.ARCHIVE_CAP:
+            raise DataError(f"the members inflate to {limits.format_size(declared)} in total, "
+                            f"more than afmid's cap of {limits.format_size(limits.ARCHIVE_CAP)}"
+                            " for one archive", source=source)
+        for name in sorted(archive.names):
+            if name.endswith("segment-header.properties"):
+                _check_segment(archive, name)
+        for info in zf.infolist():
+            for _ in limits.iter_member(zf, info, source, what=_WHAT):
+                pass
+
+
+def _check_segment(archive, header):
+    """num-points of segment header ``header`` against each channel member's size."""
+    props = archive.properties(header)
+    count = _num_points(archive, props, header)
+    folder = header[:-len("segment-header.properties")]
+    for name in props.get("channels.list", "").split():
+        member = folder + props.get(f"channel.{name}.data.file.name", "")
+        if member not in archive.names:
+            continue
+        try:
+            dtype = _channel_dtype(_channel_info(archive, props, name), name)
+        except Unsupported:
+            continue            # an encoding afmid does not know: afmformats judges it
+        archive.check_size(member, count, dtype)

@@ -29,6 +29,10 @@ Two things the header does not state reliably are read from the data:
   that every part of a map is read alike) within the 16-bit range.  On the real files
   this makes the turning point's rise above the baseline equal to the header's relative
   trigger threshold: 1.28 V and 1.20 V for a threshold of 1.2 V.
+
+Every header number that places, sizes or scales the data (``Data offset``, ``Data
+length``, ``Samps/line``, the map's grid, the scales and sensitivities) is checked to be
+finite and in range, and the data to lie inside the file, before anything is read.
 """
 
 from __future__ import annotations
@@ -39,6 +43,7 @@ from functools import cached_property
 import numpy as np
 
 from ..errors import DataError
+from . import limits
 from .kinds import assemble_force_curve
 from .metadata import header_meta
 
@@ -61,6 +66,8 @@ def is_force_file(head: bytes) -> bool:
 
 def is_force_path(path) -> bool:
     """Whether the file at ``path`` is a NanoScope force file (False if unreadable)."""
+    if not limits.is_regular_file(path):
+        return False
     try:
         with open(path, "rb") as fh:
             return is_force_file(fh.read(32))
@@ -152,11 +159,14 @@ class _Header:
         return next((s for n, s in self.sections if n == name), {})
 
     def _points(self) -> tuple[int, int]:
-        counts = [int(v) for v in re.findall(r"\d+", _get(self.channels[0], "Samps/line", ""))]
-        if len(counts) < 2 or min(counts[:2]) < 2:
+        text = _get(self.channels[0], "Samps/line", "")
+        words = text.split()
+        if len(words) < 2 or not all(w.isdigit() for w in words[:2]) \
+                or min(int(w) for w in words[:2]) < 2:
             raise DataError("the force image list states no 'Samps/line' of the extend and "
-                            "the retract", source=self.source)
-        return counts[0], counts[1]
+                            f"the retract (two counts of at least 2; it reads {text!r})",
+                            source=self.source)
+        return int(words[0]), int(words[1])
 
     def sensitivity(self, name) -> float | None:
         """The soft scale ``\\@Sens. <name>`` in m/V (nm/V when no unit is written)."""
@@ -165,7 +175,12 @@ class _Header:
             if text is not None:
                 value, unit = _number_and_unit(text)
                 factor = _LENGTH_PER_VOLT.get(unit or "nm/V")
-                return None if value is None or factor is None else value * factor
+                if value is None or factor is None:
+                    return None
+                if not (np.isfinite(value) and value > 0):
+                    raise DataError(f"'{name}' is {text!r}: a sensitivity must be a finite "
+                                    "positive number", source=self.source)
+                return value * factor
         return None
 
     @cached_property
@@ -174,6 +189,9 @@ class _Header:
         _, _, volts = value_parameter(_get(self.channels[0], "Ramp size"))
         if not volts:
             _, _, volts = value_parameter(_get(self.force, "Ramp size Zsweep"))
+        if volts is not None and not np.isfinite(volts):
+            raise DataError(f"the ramp size is {volts} V, not a finite number",
+                            source=self.source)
         return volts or None
 
     @cached_property
@@ -193,7 +211,8 @@ class _Header:
         """(extend, retract) times in s from the ramp and the piezo velocities, or Nones."""
         forward = _float(_get(self.force, "Forward vel."))
         reverse = _float(_get(self.force, "Reverse vel."))
-        if not (self.ramp_volts and forward and reverse and forward > 0 and reverse > 0):
+        if not (self.ramp_volts and forward and reverse and 0 < forward < np.inf
+                and 0 < reverse < np.inf):
             return None, None
         n_ext, n_ret = self.points
         t_ext = np.arange(n_ext) * (self.ramp_volts / forward / n_ext)
@@ -207,12 +226,11 @@ class _Header:
         if not self.volume:
             return None
         image = self.section("Ciao image list")
-        nx = _float(_get(image, "Samps/line"))
-        ny = _float(_get(image, "Number of lines"))
-        if not nx or not ny:
+        nx, ny = (_get(image, key, "").strip() for key in ("Samps/line", "Number of lines"))
+        if not (nx.isdigit() and ny.isdigit() and int(nx) > 0 and int(ny) > 0):
             raise DataError("a Force Volume file without the size of its height image "
-                            "('Samps/line', 'Number of lines' of the \\*Ciao image list)",
-                            source=self.source)
+                            "('Samps/line', 'Number of lines' of the \\*Ciao image list: "
+                            f"positive counts; they read {nx!r}, {ny!r})", source=self.source)
         return int(nx), int(ny)
 
     @cached_property
@@ -223,7 +241,8 @@ class _Header:
         if match is None or match.group(3) not in _LENGTHS:
             return None
         unit = _LENGTHS[match.group(3)]
-        return float(match.group(1)) * unit, float(match.group(2)) * unit
+        size = float(match.group(1)) * unit, float(match.group(2)) * unit
+        return size if all(np.isfinite(size)) else None
 
 
 # --------------------------------------------------------------------------- channels
@@ -238,8 +257,8 @@ class _Channel:
         label = re.search(r'"([^"]*)"', image)
         self.id = bracket.group(1) if bracket else image
         self.label = label.group(1) if label else self.id
-        self.offset = int(_float(_get(section, "Data offset")) or 0)
-        length = int(_float(_get(section, "Data length")) or 0)
+        self.offset = self._byte_count(header, "Data offset")
+        length = self._byte_count(header, "Data length")
         per_curve = sum(header.points)
         width = length // max(count * per_curve, 1)
         if width not in (2, 4) or width * count * per_curve != length:
@@ -253,9 +272,20 @@ class _Channel:
         self.dtype = "<i2" if width == 2 else "<i4"
         self.row_bytes = width * per_curve
         soft, hard, _ = value_parameter(_get(section, "Z scale"))
+        if hard is not None and not (np.isfinite(hard) and hard != 0):
+            raise DataError(f"channel {self.label!r}: the '@4:Z scale' states {hard} V per "
+                            "count, not a finite non-zero scale", source=header.source)
         self.volts_per_count = hard
         self.sensitivity = header.sensitivity(soft) if soft else None
         self.count_factor = 1
+
+    def _byte_count(self, header, key) -> int:
+        """A byte offset or length of the header: a non-negative integer."""
+        text = (_get(self.section, key) or "").strip()
+        if not text.isdigit():
+            raise DataError(f"channel {self.label!r}: '{key}' is {text!r}, not a byte count "
+                            "(a non-negative integer)", source=header.source)
+        return int(text)
 
     def counts(self, raw, index, points) -> np.ndarray:
         """The counts of curve ``index`` (extend then retract, as stored)."""
@@ -276,6 +306,7 @@ class _Channel:
 def read(path, indices=None):
     """(number of curves in the file, [ForceCurve] of ``indices``, all when None)."""
     source = str(path)
+    limits.require_regular_file(path)
     try:            # mapped, not read: a worker fitting part of a big map reads that part
         raw = np.memmap(path, dtype=np.uint8, mode="r")
     except (OSError, ValueError) as exc:
@@ -310,7 +341,8 @@ def read(path, indices=None):
 def _common_meta(header, deflection, channels) -> dict:
     """The afmformats-named metadata all curves of the file share."""
     k = _float(_get(deflection.section, "Spring Constant"))
-    md = {"spring constant": k if k and k > 0 else None,
+    k = k if k is not None and 0 < k < np.inf else None
+    md = {"spring constant": k,
           "sensitivity": deflection.sensitivity,
           "imaging mode": "force-distance", "software": "NanoScope",
           "software version": _get(header.section("Force file list"), "Version"),

@@ -1,7 +1,9 @@
 """Nanosurf .nid files: an INI-style text header, then '#!' and binary int data.
 
 Only spectra (one line of points, as the thermal tune writes them) are read;
-the header's own thermal fit is kept in ``meta['header']``.
+the header's own thermal fit is kept in ``meta['header']``.  Every header number that
+sizes or scales a data set is checked (an integer, or a finite number) and the data
+set's bytes against what follows the '#!' marker before anything is read.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import DataError
+from . import limits
 from .table import MetaItem
 
 _DTYPES = {(16, "Signed"): "i2", (32, "Signed"): "i4", (16, "Unsigned"): "u2",
@@ -23,6 +26,8 @@ def is_nid(head: bytes) -> bool:
 
 
 def parse_nid(path) -> tuple[dict[str, dict[str, str]], bytes]:
+    """({section: {key: value text}}, the binary payload after '#!') of a .nid file."""
+    limits.require_regular_file(path)
     raw = Path(path).read_bytes()
     marker = raw.find(b"#!")
     if marker < 0:
@@ -56,11 +61,18 @@ def read_nid_spectra(path) -> list[tuple[str, str, np.ndarray, np.ndarray, list[
         ds = sections.get(groups[key])
         if ds is None:
             continue
-        points, lines = int(ds.get("Points", 0)), int(ds.get("Lines", 1))
-        dtype = _DTYPES.get((int(ds.get("SaveBits", 32)), ds.get("SaveSign", "Signed")))
+        name = groups[key]
+        points, lines = (_integer(ds, field, default, name, path)
+                         for field, default in (("Points", "0"), ("Lines", "1")))
+        bits = _integer(ds, "SaveBits", "32", name, path)
+        dtype = _DTYPES.get((bits, ds.get("SaveSign", "Signed")))
         if dtype is None or points <= 0:
-            raise DataError(f"unsupported data layout in {groups[key]}", source=path)
-        order = "<" if ds.get("SaveOrder", "Intel") == "Intel" else ">"
+            raise DataError(f"unsupported data layout in {name} ({points} points of "
+                            f"{bits}-bit {ds.get('SaveSign', 'Signed')} words)", source=path)
+        order = {"Intel": "<", "Motorola": ">"}.get(ds.get("SaveOrder", "Intel"))
+        if order is None:
+            raise DataError(f"{name}: SaveOrder {ds['SaveOrder']!r} is neither Intel nor "
+                            "Motorola", source=path)
         count = points * max(lines, 1)
         size = count * np.dtype(dtype).itemsize
         if offset + size > len(payload):
@@ -70,15 +82,37 @@ def read_nid_spectra(path) -> list[tuple[str, str, np.ndarray, np.ndarray, list[
         offset += size
         if lines > 1:
             continue
-        bits = int(ds.get("SaveBits", 32))
         full = 2.0 ** bits
-        lo = float(ds["Dim2Min"]) if "Dim2Min" in ds else 0.0
-        span = float(ds.get("Dim2Range", full))
+        lo = _number(ds, "Dim2Min", 0.0, name, path)
+        span = _number(ds, "Dim2Range", full, name, path)
         zero = full / 2 if ds.get("SaveSign", "Signed") == "Signed" else 0.0
         values = lo + span * (ints + zero) / full
-        f0, frange = float(ds.get("Dim0Min", 0)), float(ds.get("Dim0Range", points - 1))
+        f0 = _number(ds, "Dim0Min", 0.0, name, path)
+        frange = _number(ds, "Dim0Range", points - 1, name, path)
         freq = f0 + frange * np.arange(points) / max(points - 1, 1)
-        out.append((ds.get("Frame", groups[key]), ds.get("Dim2Unit", ""), freq, values, items))
+        out.append((ds.get("Frame", name), ds.get("Dim2Unit", ""), freq, values, items))
     if not out:
         raise DataError("no one-dimensional data set (spectrum) in this .nid file", source=path)
     return out
+
+
+def _integer(ds, key, default, section, path) -> int:
+    """A non-negative integer header field (``default`` text when absent)."""
+    text = ds.get(key, default).strip()
+    if not text.isdigit():
+        raise DataError(f"{section}: {key} is {text!r}, not a non-negative integer",
+                        source=path)
+    return int(text)
+
+
+def _number(ds, key, default, section, path) -> float:
+    """A finite number header field (``default`` when absent)."""
+    if key not in ds:
+        return float(default)
+    try:
+        value = float(ds[key])
+    except ValueError:
+        value = np.nan
+    if not np.isfinite(value):
+        raise DataError(f"{section}: {key} is {ds[key]!r}, not a finite number", source=path)
+    return value

@@ -1,11 +1,17 @@
 """The registry of file layouts afmid reads: each recipe detects its files and
 loads them into data objects.  Adding a lab's export format is one new entry.
+
+Only regular files are read (a device or FIFO is refused before it is opened).  A zip
+archive's members are inflated one at a time, in pieces and within the caps of
+:mod:`afmid.io.limits`, into a temporary file that the registry reads like any other
+file; errors and records then name ``archive.zip!member`` (``a.zip!b.zip!c.csv`` for
+nested archives, at most ``limits.MAX_ZIP_DEPTH`` deep), never the temporary file.
 """
 
 from __future__ import annotations
 
+import contextvars
 import tempfile
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -13,7 +19,7 @@ from typing import Callable
 import numpy as np
 
 from ..errors import DataError
-from . import kinds, nanoscope
+from . import kinds, limits, nanoscope
 from .metadata import recognise
 from .nanosurf import is_nid, read_nid_spectra
 from .table import decode_bytes, parse_table
@@ -82,9 +88,12 @@ def _load_nid(path, kind, **_):
     frames = read_nid_spectra(path)
     name, unit_text, freq, values, items = next(
         (f for f in frames if "fit" not in f[0].lower()), frames[0])
-    from ..units import parse_unit
+    from ..units import UnitError, parse_unit
 
-    unit = parse_unit(unit_text)
+    try:
+        unit = parse_unit(unit_text)
+    except UnitError as exc:
+        raise DataError(f"data set {name!r}: {exc}", source=path) from None
     quantity = unit.quantity or ""
     if not quantity.startswith(("asd", "psd")):
         raise DataError(f"data set {name!r} is in {unit_text!r}, not a spectral density",
@@ -119,24 +128,52 @@ def _load_nanoscope(path, kind, **_):
 
 
 # ----------------------------------------------------------------- zip
+# How many archives the current read is inside (a zip member that is itself a zip).
+_ZIP_DEPTH = contextvars.ContextVar("afmid_zip_depth", default=0)
+
+
 def _load_zip(path, kind, **options):
+    depth = _ZIP_DEPTH.get() + 1
+    if depth > limits.MAX_ZIP_DEPTH:
+        raise DataError(f"zip archives nested more than {limits.MAX_ZIP_DEPTH} deep; afmid "
+                        f"reads archives inside archives up to {limits.MAX_ZIP_DEPTH} levels",
+                        source=path)
+    token = _ZIP_DEPTH.set(depth)
     try:
-        archive = zipfile.ZipFile(path)
-    except zipfile.BadZipFile:
-        raise DataError("not a readable zip archive", source=path) from None
-    objects = []
-    with archive, tempfile.TemporaryDirectory() as tmp:
-        members = [m for m in archive.infolist() if not m.is_dir()
-                   and not Path(m.filename).name.startswith(".")]
-        if not members:
-            raise DataError("the zip archive is empty", source=path)
-        for member in sorted(members, key=lambda m: m.filename):
-            target = Path(tmp) / Path(member.filename).name
-            target.write_bytes(archive.read(member))
-            recipe = find_recipe(target)
-            for obj in recipe.load(target, kind, **options):
-                objects.append(obj.with_meta(source=f"{path}!{member.filename}"))
+        with limits.open_zip(path) as archive, tempfile.TemporaryDirectory() as tmp:
+            return _load_members(archive, path, Path(tmp), kind, options)
+    finally:
+        _ZIP_DEPTH.reset(token)
+
+
+def _load_members(archive, path, folder, kind, options) -> list:
+    members = sorted((m for m in archive.infolist() if not m.is_dir()
+                      and not Path(m.filename).name.startswith(".")), key=lambda m: m.filename)
+    if not members:
+        raise DataError("the zip archive is empty", source=path)
+    objects, inflated = [], 0
+    for member in members:
+        where = limits.member_source(path, member.filename)
+        if inflated + member.file_size > limits.ARCHIVE_CAP:
+            raise DataError(f"the members inflate to more than afmid's cap of "
+                            f"{limits.format_size(limits.ARCHIVE_CAP)} for one archive "
+                            f"({limits.format_size(inflated + member.file_size)} up to "
+                            "this member)", source=where)
+        target = folder / Path(member.filename).name
+        try:
+            inflated += limits.copy_member(archive, member, target, path, limit=min(
+                limits.MEMBER_CAP, limits.ARCHIVE_CAP - inflated))
+            objects.extend(_as_member(obj, target, where)
+                           for obj in find_recipe(target).load(target, kind, **options))
+        except DataError as exc:
+            raise limits.renamed(exc, target, where) from None
+        finally:
+            target.unlink(missing_ok=True)      # disk use stays within one member
     return objects
+
+
+def _as_member(obj, target: Path, where: str):
+    return obj.with_meta(source=limits.renamed_source(obj.meta.get("source"), target, where))
 
 
 # ----------------------------------------------------------------- registry
@@ -147,7 +184,7 @@ def _vendor():
 
 RECIPES: list[Recipe] = [
     Recipe("afmformats", "JPK, Asylum/Igor and HDF5 force files through afmformats",
-           lambda p, h: p.suffix.lower() in _vendor().SUFFIXES,
+           lambda p, h: _vendor().detects(p, h),
            lambda p, kind, **o: _vendor().load(p, kind, **o)),
     Recipe("nanosurf-nid", "Nanosurf .nid spectrum (thermal tune)",
            lambda p, h: is_nid(h), _load_nid),
@@ -161,9 +198,10 @@ RECIPES: list[Recipe] = [
 
 
 def find_recipe(path) -> Recipe:
+    """The first recipe that recognises ``path`` (by its first 4 kB and its name)."""
     path = Path(path)
     head = b""
-    if path.exists() and path.is_file():
+    if limits.is_regular_file(path):      # never open a device or FIFO
         with open(path, "rb") as fh:
             head = fh.read(4096)
     for recipe in RECIPES:
@@ -191,5 +229,6 @@ def load(path, kind=None, **options) -> tuple[Recipe, list]:
     """Load every data object in a file (of ``kind``, or the detected one)."""
     if kind is not None and kind not in KINDS:
         raise DataError(f"unknown kind {kind!r}; one of {KINDS}")
+    limits.require_regular_file(path)
     recipe = find_recipe(path)
     return recipe, recipe.load(Path(path), kind, **options)

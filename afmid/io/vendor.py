@@ -14,12 +14,20 @@ CRC, bad magic number, zlib errors).  The cached handle also keeps reading the f
 it was when first opened, after it is replaced on disk.  :func:`load` therefore reads
 every value while it holds the archive and closes it before returning, and never
 reuses an archive opened earlier (in this process or in the one it was forked from).
+
+afmformats trusts a JPK header's num-points and sizes arrays from it, so a JPK file goes
+to afmformats only after :func:`afmid.io.jpk.validate` has checked it within afmid's
+caps.  A JPK archive recognised by its content under another name (``.zip``, ``.csv``)
+is handed to afmformats, which picks its reader by suffix, through a link with a JPK
+suffix; errors and records still name the file as given.  igor2 logs the raw bytes of a
+truncated wave (some 100 kB) at error level: its logger is silenced during a read.
 """
 
 from __future__ import annotations
 
 import logging
 import os
+import tempfile
 import threading
 import warnings
 import zipfile
@@ -31,11 +39,12 @@ import numpy as np
 
 from ..data import CreepTrace
 from ..errors import DataError
-from . import jpk, nanoscope
+from . import jpk, limits, nanoscope
 from .kinds import assemble_force_curve, turning_point
 from .metadata import header_meta
 
 SUFFIXES = {".jpk-force", ".jpk-force-map", ".jpk-qi-data", ".jpk-qi-series", ".ibw", ".h5"}
+_QUIET_LOGGERS = ("afmformats", "igor2")
 _CREEP_MODALITIES = {"creep-compliance", "stress-relaxation"}
 _KEYS = ("spring constant", "sensitivity")
 
@@ -78,14 +87,35 @@ def _close_archives(path):
                 archive.close()
 
 
+def detects(path, head: bytes) -> bool:
+    """Whether this module reads ``path``: a vendor suffix, or a JPK archive by content."""
+    if Path(path).suffix.lower() in SUFFIXES:
+        return True
+    return head.startswith(b"PK\x03\x04") and jpk.is_jpk_archive(path)
+
+
+@contextmanager
+def _quiet_vendor_loggers():
+    """Silence afmformats' and igor2's loggers during a read, their levels restored after
+    (igor2 logs a truncated wave's bytes, 100 kB of them, to stderr)."""
+    loggers = [logging.getLogger(name) for name in _QUIET_LOGGERS]
+    levels = [logger.level for logger in loggers]
+    for logger in loggers:
+        logger.setLevel(logging.CRITICAL + 1)
+    try:
+        yield
+    finally:
+        for logger, level in zip(loggers, levels):
+            logger.setLevel(level)
+
+
 def _load_raw(path):
     """afmformats data list and the calibration keys that were placeholders."""
     afmformats = _afmformats(path)
-    logging.getLogger("afmformats").setLevel(logging.CRITICAL)
     placeholders: set[str] = set()
     for _ in range(2):
         try:
-            with warnings.catch_warnings():
+            with warnings.catch_warnings(), _quiet_vendor_loggers():
                 warnings.simplefilter("ignore")
                 override = {k: 1.0 for k in placeholders}
                 return afmformats.load_data(path, meta_override=override), placeholders
@@ -127,12 +157,30 @@ def load(path, kind=None, **options):
     """The curves (or creep records) of a vendor file, every array read from the file
     before this returns; no handle on the file stays open (see the module docstring).
     JPK force curves are read by :mod:`afmid.io.jpk` (its own archive, closed at once)."""
-    if kind in (None, "force") and jpk.is_jpk(path):
+    limits.require_regular_file(path)
+    is_jpk = jpk.is_jpk(path)
+    if kind in (None, "force") and is_jpk:
         try:
             with _readable_jpk(path):
                 return _native_jpk(path)[1]
         except jpk.Unsupported:
             pass                # creep records, uncalibrated files: afmformats reads them
+    if is_jpk:
+        with _readable_jpk(path):
+            jpk.validate(path)      # afmformats trusts the header's sizes
+    with _jpk_suffixed(path, is_jpk) as named:
+        try:
+            objects = _afmformats_load(named, kind, **options)
+        except DataError as exc:
+            if named == path:
+                raise
+            raise limits.renamed(exc, named, path) from None
+    if named == path:
+        return objects
+    return [obj.with_meta(source=str(path)) for obj in objects]
+
+
+def _afmformats_load(path, kind, **options):
     with _READ_LOCK:
         _close_archives(path)       # a handle opened earlier, or inherited across fork
         try:
@@ -141,11 +189,25 @@ def load(path, kind=None, **options):
             _close_archives(path)
 
 
+@contextmanager
+def _jpk_suffixed(path, is_jpk):
+    """``path``, or for a JPK archive without a JPK suffix a link to it that has one
+    (afmformats chooses its reader by suffix)."""
+    if not is_jpk or Path(path).suffix.lower() in jpk.SUFFIXES:
+        yield path
+        return
+    with tempfile.TemporaryDirectory(prefix="afmid-jpk-") as folder:
+        link = Path(folder) / (Path(path).stem + ".jpk-force")
+        link.symlink_to(os.path.realpath(path))
+        yield link
+
+
 def force_curves_part(path, indices):
     """(number of curves in the file, the force curves ``indices``) of a file whose
     reader reads part of it (JPK by :mod:`afmid.io.jpk`, Bruker NanoScope by
     :mod:`afmid.io.nanoscope`); None for any other file (read it whole).  A JPK archive
     stays open for the next chunk of the same map (``jpk.close_kept`` closes it)."""
+    limits.require_regular_file(path)
     if nanoscope.is_force_path(path):
         return nanoscope.read(path, indices)
     if not jpk.is_jpk(path):
@@ -212,7 +274,10 @@ def _readable_jpk(path):
     """A DataError naming the file for an archive that cannot be read."""
     try:
         yield
-    except (OSError, zipfile.BadZipFile, zlib.error, EOFError, KeyError, ValueError) as exc:
+    except DataError:
+        raise
+    except (OSError, zipfile.BadZipFile, zlib.error, EOFError, KeyError, ValueError,
+            RuntimeError, NotImplementedError) as exc:
         raise DataError(f"not a readable JPK archive ({type(exc).__name__}: {exc})",
                         source=path) from None
 
@@ -268,7 +333,8 @@ def _igor_force_curve(path, afmformats_error):
     """Asylum force waves that afmformats rejects (e.g. no 'Date' in the note), via igor2."""
     try:
         from igor2 import binarywave
-        wave = binarywave.load(str(path))["wave"]
+        with _quiet_vendor_loggers():
+            wave = binarywave.load(str(path))["wave"]
     except Exception:  # noqa: BLE001 - report afmformats' reason, the first reader's
         raise afmformats_error from None
     labels = [lb.decode("latin-1") for lb in wave["labels"][1]]
