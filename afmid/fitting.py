@@ -29,6 +29,7 @@ from scipy.optimize import least_squares
 from .errors import AfmidError, DataError, FitError
 from .export import jsonable, write_json
 from .plotting import get_axes
+from .selection import Selection, selection_lines
 
 __all__ = ["ParameterSpec", "LeastSquaresOutcome", "least_squares_fit",
            "damped_gauss_newton_fit", "covariance_from_jacobian",
@@ -566,7 +567,8 @@ class FitResult:
 
     def __init__(self, params, *, units=None, converged=True, residual=(), n_points=None,
                  n_varys=None, chi_square=None, chi_square_unit="", residual_unit="",
-                 warnings=(), data_range=None, method="", message="", source=None):
+                 warnings=(), data_range=None, method="", message="", source=None,
+                 selection=()):
         if converged:       # a result that says it converged never holds NaN
             check_finite_parameters(params, source=source)
         self.params = params
@@ -584,6 +586,7 @@ class FitResult:
         self.method = method
         self.message = message
         self.source = source
+        self.selection = list(selection)
 
     @property
     def reduced_chi_square(self) -> float:
@@ -622,6 +625,7 @@ class FitResult:
             lines.append(f"[[Correlations]] (|C| > {min_correl})")
             lines += correl
         lines += self._extra_report_lines()
+        lines += selection_lines(self.selection)
         lines.append("[[Warnings]]")
         lines += [f"    - {w}" for w in self.warnings] or ["    none"]
         return "\n".join(lines)
@@ -672,7 +676,8 @@ class FitResult:
                 "residual": self.residual if data else None,
                 "residual_unit": self.residual_unit,
                 "warnings": self.warnings, "data_range": self.data_range,
-                "method": self.method, "message": self.message}
+                "method": self.method, "message": self.message,
+                "selection": [s.to_dict() for s in self.selection]}
         return jsonable({**base, **self._extra_to_dict(data)})
 
     def _extra_to_dict(self, data) -> dict:
@@ -711,7 +716,9 @@ class FitResult:
                     residual_unit=data.get("residual_unit", ""),
                     warnings=data.get("warnings", ()), data_range=data.get("data_range"),
                     method=data.get("method", ""), message=data.get("message", ""),
-                    source=data.get("source"))
+                    source=data.get("source"),
+                    selection=[Selection.from_dict(d, source=source)
+                               for d in data.get("selection") or ()])
         from .result_schema import RequiredFields
         return cls._extra_from_dict(params, base, RequiredFields(data, source))
 
