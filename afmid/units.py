@@ -126,7 +126,9 @@ def _normalise(text: str) -> str:
         t = t.replace(old, new)
     t = re.sub(r"sqrt\s*\(\s*([A-Za-z]+)\s*\)", r"\1^0.5", t)
     t = re.sub(r"sqrt\s*([A-Za-z]+)", r"\1^0.5", t)
-    t = re.sub(r"\^\s*\(?\s*(-?[0-9.]+)\s*\)?", r"^\1", t)
+    # '(\s*)?' not '\(?\s*': two \s* around an optional '(' share a run of spaces in
+    # quadratically many ways when no number follows
+    t = re.sub(r"\^\s*(?:\(\s*)?(-?[0-9.]+)\s*\)?", r"^\1", t)
     return t
 
 
@@ -152,10 +154,24 @@ def _factor(token: str) -> tuple[float, tuple, float]:
     if not match:
         raise UnitError(f"cannot read unit factor {token!r}")
     scale, dims, offset = _symbol(match.group(1))
-    exp = float(match.group(2)) if match.group(2) else 1.0
+    try:
+        exp = float(match.group(2)) if match.group(2) else 1.0
+    except ValueError:   # '1..2'
+        raise UnitError(f"cannot read the power in {token!r}") from None
     if exp != 1.0 and offset:
         raise UnitError(f"power of an offset unit: {token!r}")
-    return scale ** exp, tuple(d * exp for d in dims), offset
+    return _power(scale, exp, token), tuple(d * exp for d in dims), offset
+
+
+def _power(scale: float, exp: float, text: str) -> float:
+    """``scale ** exp``, a UnitError (not OverflowError or 0.0) beyond the float range."""
+    try:
+        value = scale ** exp
+    except OverflowError:
+        value = math.inf
+    if not 0.0 < value < math.inf:
+        raise UnitError(f"unit scale out of range: {text!r}")
+    return value
 
 
 def parse_unit(text: str | None) -> Unit:
@@ -177,7 +193,7 @@ def parse_unit(text: str | None) -> Unit:
             f_scale, f_dims, f_offset = _factor(token)
             factors += 1
             offset = offset or f_offset
-            scale *= f_scale ** sign
+            scale = _power(scale * f_scale ** sign, 1.0, raw)
             dims = [d + sign * e for d, e in zip(dims, f_dims)]
     if factors == 0:
         raise UnitError(f"cannot read unit {raw!r}")

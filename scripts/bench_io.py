@@ -7,11 +7,19 @@ time includes reading the force column); pyfmreader for Bruker NanoScope files
 (afmid.io.nanoscope; pip install pyfmreader in the bench venv).  Prints a table with the ratio
 afmid / peer (lower is better); compare ratios within one run on a shared machine.
 
-    python scripts/bench_io.py
+A second table shows read time against file size for a good CSV, the same CSV with a
+bad cell near its end (the time to the DataError), and a file with one long comment
+line: time per MB stays about constant (the last column, per-MB time over that of the
+smallest size, stays near 1) when reading is linear in the size; quadratic reading
+would multiply it by the size ratio (30 at 300k rows against 10k).
+
+    python scripts/bench_io.py              # both tables
+    python scripts/bench_io.py --scaling    # only the size table (no data sets needed)
 """
 
 from __future__ import annotations
 
+import sys
 import tempfile
 import time
 import warnings
@@ -72,7 +80,57 @@ def nanoscope_rows():
     return rows
 
 
+SCALING_ROWS = (10_000, 30_000, 100_000, 300_000)
+SCALING_HEADER = "# spring constant: 0.1 N/m\nf (Hz),re,im\n"
+
+
+def scaling_files(folder: Path, rows: int) -> dict[str, Path]:
+    """A good FRF CSV of ``rows`` rows, the same with a bad cell 5 rows before its end,
+    and a short file after a comment line of ``20 * rows`` characters."""
+    lines = [f"{i + 1},{0.5 * i:.6g},{-0.25 * i:.6g}" for i in range(rows)]
+    good = "\n".join(lines) + "\n"
+    lines[rows - 5] = f"{rows - 4},abc,0"
+    files = {"good CSV": good, "bad cell near the end": "\n".join(lines) + "\n"}
+    paths = {}
+    for label, body in files.items():
+        paths[label] = folder / f"{label.replace(' ', '_')}_{rows}.csv"
+        paths[label].write_text(SCALING_HEADER + body)
+    paths["long comment line"] = folder / f"comment_{rows}.csv"
+    paths["long comment line"].write_text("# " + "a" * (20 * rows) + "\n" + SCALING_HEADER
+                                          + "\n".join(lines[:200]) + "\n")
+    return paths
+
+
+def _read(path):
+    try:
+        afmid.read_frf(path)
+    except afmid.DataError:
+        pass        # the bad file: the time is the time to the error
+
+
+def scaling_table():
+    """Print read time against file size; linear reading keeps ms/MB constant."""
+    results: dict[str, list] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for rows in SCALING_ROWS:
+            for label, path in scaling_files(Path(tmp), rows).items():
+                seconds = best_of(lambda: _read(path), repeat=3)
+                results.setdefault(label, []).append((rows, path.stat().st_size / 1e6,
+                                                      seconds))
+    print(f"\n{'read time vs size':<24} {'rows':>8} {'MB':>7} {'ms':>9} {'ms/MB':>8} "
+          f"{'per-MB ratio':>12}")
+    for label, entries in results.items():
+        base = entries[0][2] / entries[0][1]
+        for rows, size, seconds in entries:
+            per_mb = seconds / size
+            print(f"{label:<24} {rows:>8} {size:7.2f} {seconds * 1e3:9.1f} "
+                  f"{per_mb * 1e3:8.1f} {per_mb / base:12.2f}")
+
+
 def main():
+    if "--scaling" in sys.argv[1:]:
+        scaling_table()
+        return
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for n in (2_000, 20_000, 200_000):
@@ -109,6 +167,7 @@ def main():
     for label, peer_name, ours, peer in rows:
         print(f"{label:<{width}}  {peer_name:<22} {ours * 1e3:9.2f} {peer * 1e3:9.2f} "
               f"{ours / peer:6.2f}")
+    scaling_table()
 
 
 if __name__ == "__main__":

@@ -9,12 +9,13 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
 from ..errors import DataError
 from ..units import Unit, UnitError, parse_unit
-from .table import Column
+from .table import Column, shorten
 
 
 @dataclass(frozen=True)
@@ -45,11 +46,39 @@ class Mapped:
 _SEGMENT_PREFIX = re.compile(r"^(extend|approach|trace|retract|retrace|ext|ret)\b[ _:-]*")
 
 
+@lru_cache(maxsize=4096)   # each kind's detection normalises the same names again
 def normalise_name(name: str) -> str:
-    t = name.lower()
-    t = re.sub(r"\[[^\]]*\]", " ", t)
+    """A column name as role patterns see it.
+
+    Parameters
+    ----------
+    name : str
+        The column's name, e.g. 'Amplitude [AVG]_Ext'.
+
+    Returns
+    -------
+    str
+        Lower case, '[...]' dropped, '_-.' as spaces, runs of spaces as one:
+        'amplitude ext'.
+    """
+    t = _drop_bracketed(name.lower())
     t = re.sub(r"[_\-.]+", " ", t)
     return re.sub(r"\s+", " ", t).strip()
+
+
+def _drop_bracketed(text: str) -> str:
+    """Each '[...]' (to the first ']') as a space, like re.sub(r"\\[[^\\]]*\\]", " ")
+    but linear: that pattern rescans the rest of the text at every unclosed '['."""
+    parts, pos = [], 0
+    while True:
+        opening = text.find("[", pos)
+        closing = text.find("]", opening + 1) if opening >= 0 else -1
+        if closing < 0:
+            break
+        parts.extend((text[pos:opening], " "))
+        pos = closing + 1
+    parts.append(text[pos:])
+    return "".join(parts)
 
 
 def segment_prefix(name: str) -> tuple[str | None, str]:
@@ -70,8 +99,8 @@ def _unit_of(column: Column, override, source=None) -> Unit | None:
     try:
         return parse_unit(text)
     except UnitError as exc:
-        raise DataError(f"unknown unit {text!r} of column {column.label!r} ({exc})",
-                        source=source) from None
+        raise DataError(f"unknown unit {shorten(text)} of column {shorten(column.label)} "
+                        f"({shorten(str(exc), 120, quote=False)})", source=source) from None
 
 
 _NOT_A_GAIN = ("angle", "frequency", "angular_frequency", "time")
@@ -127,7 +156,7 @@ def _unknown_unit_check(role: Role, columns, source) -> None:
 
 
 def _unknown_unit(col: Column, role: Role, source):
-    raise DataError(f"unknown unit {col.unparsed_unit!r} in column {col.name!r} "
+    raise DataError(f"unknown unit {shorten(col.unparsed_unit)} in column {shorten(col.name)} "
                     f"(read as {role.name}); pass units={{'{role.name}': 'UNIT'}} "
                     "with a unit such as nm, V, nN, s, kHz, deg, dB or V^2/Hz", source=source)
 
@@ -187,7 +216,7 @@ def _safe_unit(col, override):
 
 
 def list_columns(columns, most: int = 8) -> str:
-    names = [repr(c.label) if c.label else f"#{c.index} (unnamed)" for c in columns]
+    names = [shorten(c.label) if c.label else f"#{c.index} (unnamed)" for c in columns]
     more = f", ... {len(names) - most} more" if len(names) > most else ""
     return ", ".join(names[:most]) + more
 

@@ -8,6 +8,7 @@ verbatim in ``meta['header']``.
 
 from __future__ import annotations
 
+import math
 import re
 
 import numpy as np
@@ -33,6 +34,10 @@ CALIBRATION_KEYS = {
 }
 
 
+_QUANTITY_OF = {spelling: quantity for quantity, (spellings, _, _) in CALIBRATION_KEYS.items()
+                for spelling in spellings}
+
+
 def normalise_key(key: str) -> tuple[str, str | None]:
     """'settings.temperature' -> ('temperature', None); 'k (N/m)' -> ('k', 'N/m')."""
     name, unit = split_name_unit(key)
@@ -40,8 +45,13 @@ def normalise_key(key: str) -> tuple[str, str | None]:
         head, _, tail = name.rpartition(",")
         if try_parse_unit(tail.strip()) is not None and tail.strip():
             name, unit = head, tail.strip()
-    name = re.split(r"[.>:]", name.strip().rstrip(":"))[-1] or name
-    return re.sub(r"[^a-z0-9]", "", name.lower()), unit
+    name = _KEY_PATH.split(name.strip().rstrip(":"))[-1] or name
+    return _NOT_KEY_CHARACTER.sub("", name.lower()), unit
+
+
+# compiled once: normalise_key runs for every header item of every file
+_KEY_PATH = re.compile(r"[.>:]")
+_NOT_KEY_CHARACTER = re.compile(r"[^a-z0-9]")
 
 
 def _default_unit(quantity: str, value: float) -> tuple[str, str | None]:
@@ -64,8 +74,7 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
         text = f"{item.value} {item.unit}" if item.unit else item.value
         header.setdefault(item.key, text.strip())
         key, key_unit = normalise_key(item.key)
-        quantity = next((q for q, (spellings, _, _) in CALIBRATION_KEYS.items()
-                         if key in spellings), None)
+        quantity = _QUANTITY_OF.get(key)
         if quantity is None:
             continue
         value, unit_text = split_value_unit(item.value)
@@ -82,6 +91,10 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
                             f"{expected}; ignored")
             continue
         si = float(unit.to_si(value))
+        if not math.isfinite(si):   # '1e999 N/m' parses to inf: never a constant
+            warnings.append(f"line {item.line}: {item.key} = {text.strip()!r} is not a "
+                            "finite number; ignored")
+            continue
         if quantity in found:
             if abs(si - found[quantity]) > 1e-9 * abs(found[quantity]):
                 warnings.append(f"line {item.line}: {item.key} = {text.strip()!r} conflicts "

@@ -8,9 +8,11 @@ per-kind readers map its columns to quantities.
 from __future__ import annotations
 
 import io
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -19,7 +21,8 @@ from ..units import try_parse_unit
 
 COMMENT_MARKS = ("#", "%", "//", "!")
 _NUMERIC_START = re.compile(r"^\s*[-+]?(\d|\.\d|nan\b|inf)", re.IGNORECASE)
-_KEY_VALUE = re.compile(r"^\s*([^:=\t;]*[^:=\t;\s0-9.+-][^:=\t;]*?)\s*[:=]\s*(.*)$")
+# a key holds some character that is no space, digit, sign or point ('1.5 = 3' is no key)
+_KEY_WORD = re.compile(r"[^\s0-9.+-]")
 
 DELIMITERS = {"tab": "\t", "semicolon": ";", "comma": ",", "whitespace": None}
 
@@ -90,8 +93,11 @@ def read_text(path) -> tuple[str, str]:
 
 
 def decode_bytes(raw: bytes, source) -> tuple[str, str]:
-    if not raw.strip():
-        raise DataError("file is empty", source=source)
+    """(text, encoding) of a file's bytes; DataError for binary content.
+
+    Blank content is text (its first kilobytes may be the blanks before the data, as
+    when the registry looks at a file's head); :func:`parse_table` reports an empty file.
+    """
     head = raw[:65536]
     if b"\x00" in head or _control_fraction(head) > 0.05:
         raise DataError("not a text file (binary content); if it is an instrument's own "
@@ -130,25 +136,41 @@ def to_float(text: str, decimal: str = ".") -> float | None:
 
 
 _SUPERSCRIPTS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+")
-_VALUE_WITH_UNIT = re.compile(
-    r"^\s*([-+]?(?:\d+[.,]?\d*|[.,]\d+)(?:[eE][-+]?\d+)?)"
-    r"(?:\s*[x×]\s*10\^?([-+]?\d+))?\s*(.*?)\s*$")
+# Only the number is matched; the unit is the stripped rest.  Each part has one way to
+# match a run of digits or spaces (no '\d+[.,]?\d*' or '\s*(.*?)\s*$'), so a long value
+# costs linear time, not quadratic.
+_VALUE_NUMBER = re.compile(
+    r"\s*([-+]?(?:\d+(?:[.,]\d*)?|[.,]\d+)(?:[eE][-+]?\d+)?)"
+    r"(?:\s*[x×]\s*10\^?([-+]?\d+))?")
 
 
 def split_value_unit(text: str) -> tuple[float | None, str]:
-    """'11.04 nm/V' -> (11.04, 'nm/V'); '4.5×10⁻¹⁰ V²/Hz' -> (4.5e-10, 'V²/Hz')."""
+    """Split a header value into its number and the unit after it.
+
+    Parameters
+    ----------
+    text : str
+        The value as written, e.g. '11.04 nm/V' or '4.5×10⁻¹⁰ V²/Hz'.
+
+    Returns
+    -------
+    tuple of (float or None, str)
+        (11.04, 'nm/V'), (4.5e-10, 'V²/Hz'); (None, text) when it does not start
+        with a number.  A number beyond the float range is ``inf`` or 0.0, never
+        an exception: the caller decides what a non-finite constant means.
+    """
     t = text.translate(_SUPERSCRIPTS) if "×" in text or "x10" in text else text
-    match = _VALUE_WITH_UNIT.match(t)
+    match = _VALUE_NUMBER.match(t)
     if not match:
         return None, text.strip()
-    number = match.group(1).replace(",", ".")
     try:
-        value = float(number)
+        value = float(match.group(1).replace(",", "."))
     except ValueError:
         return None, text.strip()
     if match.group(2):
-        value *= 10.0 ** int(match.group(2))
-    return value, match.group(3)
+        # float('1e<digits>') is inf or 0.0 past the range; 10.0 ** int() would raise
+        value *= float(f"1e{match.group(2)}")
+    return value, t[match.end():].strip()
 
 
 # ----------------------------------------------------------------- splitting
@@ -157,12 +179,17 @@ def _splitter(delimiter: str):
     if sep is None:
         return lambda line: line.split()
 
+    trailing = sep + _WHITESPACE
+
     def split(line: str) -> list[str]:
-        fields = [f.strip() for f in line.split(sep)]
-        while len(fields) > 1 and fields[-1] == "":
-            fields.pop()
-        return fields
+        # trailing empty fields dropped by one rstrip, not one pop per field
+        body = line.rstrip(trailing)
+        return [f.strip() for f in body.split(sep)] if body else [""]
     return split
+
+
+# every character str.strip() removes (all lie below U+3001)
+_WHITESPACE = "".join(c for c in map(chr, range(0x3001)) if c.isspace())
 
 
 def _numeric_fields(fields, decimal):
@@ -190,9 +217,9 @@ def _choose_format(lines: list[str], source) -> tuple[str, str]:
             if decimal == "," and delimiter == "comma":
                 continue
             ok = 0
-            for fields in rows:
-                if len(fields) == modal and all(v is not None for v in
-                                                _numeric_fields(fields, decimal)):
+            for fields in rows:  # all() stops at the first text cell of a long line
+                if len(fields) == modal and all(to_float(f, decimal) is not None
+                                                for f in fields):
                     ok += 1
             score = (ok / len(rows), modal > 1, modal)
             if best_score is None or score > best_score:
@@ -207,13 +234,14 @@ def parse_meta_line(text: str, split, line: int) -> list[MetaItem]:
     ``split`` is the data delimiter's splitter, or None for comment lines,
     whose free text is only split at tabs, semicolons, ':' or '='.
     """
-    match = _KEY_VALUE.match(text)
-    if match and match.group(1).strip():
-        value, unit = match.group(2).strip(), None
+    pair = _key_value(text)
+    if pair:
+        key, value = pair
+        unit = None
         if "\t" in value or ";" in value:
             parts = [p.strip() for p in re.split(r"[\t;]", value) if p.strip()]
             value, unit = (parts[0], parts[1]) if len(parts) == 2 else (value, None)
-        return [MetaItem(match.group(1).strip(), value, unit, line)]
+        return [MetaItem(key, value, unit, line)]
     if "\t" in text or ";" in text:
         fields = [f.strip() for f in re.split(r"[\t;]", text)]
     elif split is not None:
@@ -233,6 +261,23 @@ def parse_meta_line(text: str, split, line: int) -> list[MetaItem]:
     return [MetaItem(text.strip(), "", None, line)] if text.strip() else []
 
 
+def _key_value(text: str) -> tuple[str, str] | None:
+    """(key, value) of 'key: value' or 'key = value', split at the first ':' or '='.
+
+    None when the text before it is no key: empty, only numbers, or holding a ';'
+    or an inner tab (those separate fields).  String methods, not a regular
+    expression, so a long line without a separator costs linear time.
+    """
+    cuts = [p for p in (text.find(":"), text.find("=")) if p >= 0]
+    if not cuts:
+        return None
+    cut = min(cuts)
+    key = text[:cut].strip()
+    if not key or ";" in text[:cut] or "\t" in key or not _KEY_WORD.search(key):
+        return None
+    return key, text[cut + 1:].strip()
+
+
 def split_name_unit(label: str) -> tuple[str, str | None]:
     """'Extend Force(nN)' -> ('Extend Force', 'nN'); 'Amplitude [AVG] (m)' -> (..., 'm')."""
     label = label.strip().strip("'\"")
@@ -250,10 +295,13 @@ def _trailing_group(label: str) -> int | None:
         return None
     depth = 0
     for i in range(len(label) - 1, -1, -1):
-        depth += {")": 1, "]": 1, "(": -1, "[": -1}.get(label[i], 0)
+        depth += _BRACKET_DEPTH.get(label[i], 0)
         if depth == 0:
             return i
     return None
+
+
+_BRACKET_DEPTH = {")": 1, "]": 1, "(": -1, "[": -1}
 
 
 def list_items(value: str) -> list[str]:
@@ -289,8 +337,22 @@ class _Context:
 _SEGMENT_KEYS = {"segment", "segmentname", "segmenttype", "segmentstyle"}
 
 
-_FAST_MIN_ROWS = 50
-_NUMBER_CHARS = frozenset("0123456789+-.")
+_FAST_MIN_ROWS = 50      # a shorter run of data lines is read line by line
+_FIRST_PIECE = 1024      # lines handed to pandas at first; doubled after each clean piece
+_SLOW_WINDOW = 128       # a failing piece this short is read line by line
+# Runs of data lines: led by a number, no blank line inside (pandas would skip it and
+# the row numbers would no longer be line numbers).  The end of a run is found by one
+# search over the text for a newline not followed by a data line; the lookahead only
+# reads a line's leading blanks, so the search is linear in the text's length.
+_RUN_LINE = re.compile(r"[ \t]*[-+]?\.?\d")
+_RUN_BREAK = re.compile(r"\n(?![ \t]*[-+]?\.?\d)")
+
+
+@dataclass(frozen=True)
+class _Format:
+    delimiter: str
+    decimal: str
+    split: Callable[[str], list[str]]
 
 
 def _fast_rows(run: str, delimiter: str, decimal: str) -> np.ndarray | None:
@@ -302,7 +364,7 @@ def _fast_rows(run: str, delimiter: str, decimal: str) -> np.ndarray | None:
         frame = pd.read_csv(io.StringIO(run), sep=r"\s+" if sep is None else sep,
                             header=None, decimal=decimal, dtype=float, engine="c",
                             skipinitialspace=True, na_filter=True)
-    except (ValueError, pd.errors.ParserError):
+    except (ValueError, OverflowError, pd.errors.ParserError):
         return None
     data = frame.to_numpy()
     if sep is not None and data.shape[1] > 1 and np.isnan(data[:, -1]).all():
@@ -310,21 +372,133 @@ def _fast_rows(run: str, delimiter: str, decimal: str) -> np.ndarray | None:
     return data if np.isfinite(data).all() else None
 
 
-_NOT_NUMBER_LED = re.compile(r"^[ \t]*[^\s0-9+\-.]", re.MULTILINE)
+def _run_extent(text: str, offset: int) -> tuple[int, int]:
+    """(number of lines, end offset) of the run of data lines starting at ``offset``."""
+    match = _RUN_BREAK.search(text, offset)
+    end = match.end() if match else len(text)
+    n_lines = text.count("\n", offset, end)
+    if end == len(text) and not text.endswith("\n"):
+        n_lines += 1        # the last line of a file without a final newline
+    return n_lines, end
 
 
-def _run_end(text: str, offset: int) -> int:
-    """Character offset of the first line at or after ``offset`` not led by a number."""
-    match = _NOT_NUMBER_LED.search(text, offset)
-    return match.start() if match else len(text)
+def _clean_row(line: str, fmt: _Format, width: int | None) -> list[float] | None:
+    """The finite numbers of a data line of ``width`` fields, else None."""
+    fields = fmt.split(line)
+    if width is not None and len(fields) != width:
+        return None
+    row = []
+    for text in fields:
+        value = to_float(text, fmt.decimal)
+        if value is None or not math.isfinite(value):
+            return None
+        row.append(value)
+    return row
+
+
+def _clean_rows(lines, lo: int, hi: int, fmt: _Format, width: int) -> list[list[float]]:
+    """Rows of ``lines[lo:hi]`` read line by line, up to the first that is not clean."""
+    rows = []
+    for k in range(lo, hi):
+        row = _clean_row(lines[k], fmt, width)
+        if row is None:
+            break
+        rows.append(row)
+    return rows
+
+
+def _fast_piece(lines, lo: int, hi: int, fmt: _Format, width: int,
+                piece_text: str | None = None) -> np.ndarray | None:
+    """``lines[lo:hi]`` (whose text is ``piece_text``, if given) parsed by pandas, when
+    every line is a clean row of ``width``; else None."""
+    sep = DELIMITERS[fmt.delimiter]
+    first = lines[lo]
+    if (len(first.split()) if sep is None else first.count(sep) + 1) > width + 1:
+        return None  # pandas takes the width from the first line: empty fields would be NaN
+    if piece_text is None:
+        piece_text = "\n".join(lines[lo:hi])
+    data = _fast_rows(piece_text, fmt.delimiter, fmt.decimal)
+    return data if data is not None and data.shape[1] == width else None
+
+
+def _clean_prefix(lines, start: int, stop: int, fmt: _Format,
+                  span: tuple[str, int, int]) -> tuple[np.ndarray | None, int]:
+    """The longest stretch of ``lines[start:stop]`` that is clean rows of one width;
+    ``span`` is (text, first offset, end offset) of those lines in the whole text.
+
+    Returns (rows, count).  The whole stretch goes to pandas' C parser first (most
+    runs are clean); if it fails, pieces of doubling size do, and a piece that fails
+    is halved until the first bad line lies in a short window, which is read line by
+    line.  Every line is parsed a bounded number of times, so the time is linear in
+    the run's length (re-parsing the rest of the run for each line, as a plain
+    fallback does, is quadratic).  The caller raises at the bad line that follows a
+    clean stretch, so the whole-run attempt happens once per run.
+    """
+    first = _clean_row(lines[start], fmt, None)
+    if first is None:
+        return None, 0
+    width = len(first)
+    text, begin, end = span     # sliced only now: a line that is no data costs no copy
+    data = _fast_piece(lines, start, stop, fmt, width, text[begin:end])
+    if data is not None:
+        return data, stop - start
+    pieces = [np.array([first], dtype=float)]
+    lo, size = start + 1, _FIRST_PIECE
+    while lo < stop:
+        hi = min(lo + size, stop)
+        data = _fast_piece(lines, lo, hi, fmt, width) if hi - lo > _SLOW_WINDOW else None
+        if data is not None:
+            pieces.append(data)
+            lo, size = hi, 2 * size
+            continue
+        while hi - lo > _SLOW_WINDOW:       # the first bad line lies in [lo, hi)
+            mid = (lo + hi) // 2
+            data = _fast_piece(lines, lo, mid, fmt, width)
+            if data is None:
+                hi = mid
+            else:
+                pieces.append(data)
+                lo = mid
+        rows = _clean_rows(lines, lo, hi, fmt, width)
+        if rows:
+            pieces.append(np.array(rows, dtype=float))
+        lo += len(rows)
+        if lo < hi:
+            break                           # lines[lo] is the first bad line
+        size = _FIRST_PIECE                 # pandas and a line-by-line read disagreed
+    return np.vstack(pieces), lo - start
 
 
 def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
-    """Split decoded text into metadata and numeric blocks (see module docstring)."""
+    """Split decoded text into metadata and numeric blocks (see module docstring).
+
+    Parameters
+    ----------
+    text : str
+        The decoded file.
+    source
+        The file, named in every error.
+    encoding : str
+        The encoding the text was decoded with (recorded in the table).
+
+    Returns
+    -------
+    Table
+
+    Raises
+    ------
+    DataError
+        For a data row with a bad cell (naming its line and column), a ragged row,
+        a non-finite value, or a file without numeric rows.  The time is linear in
+        the length of the text, wherever the bad row lies.
+    """
+    if not text.strip():
+        raise DataError("file is empty", source=source)
     text = text.replace("\r\n", "\n").replace("\r", "\n")
     lines = text.split("\n")
     delimiter, decimal = _choose_format(lines, source)
     split = _splitter(delimiter)
+    fmt = _Format(delimiter, decimal, split)
     table = Table(str(source), encoding, delimiter, decimal)
     ctx = _Context()
     chunks: list[np.ndarray] = []
@@ -338,28 +512,37 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
             ctx.columns = ctx.units = None
         chunks = []
 
-    idx = offset = 0
+    def ragged(n_fields, line):
+        first_row_only = len(chunks) == 1 and chunks[0].shape[0] == 1
+        _raise_ragged(n_fields, line, ncols, start if first_row_only else None, lines, fmt,
+                      table)
+
+    idx = offset = run_stop = run_end = next_try = 0
     while idx < len(lines):
         line = lines[idx]
         i = idx + 1
-        idx += 1
         line_offset, offset = offset, offset + len(line) + 1
         stripped = line.strip()
         if not stripped:
+            idx += 1
             continue
-        if stripped[0] in _NUMBER_CHARS:
-            end = _run_end(text, line_offset)
-            n_lines = text.count("\n", line_offset, end)
-            if end == len(text) and not text.endswith("\n"):
-                n_lines += 1        # the last line of a file without a final newline
-            data = (_fast_rows(text[line_offset:end], delimiter, decimal)
-                    if n_lines >= _FAST_MIN_ROWS else None)
-            if data is not None and (not chunks or data.shape[1] == ncols):
+        if idx >= next_try and _RUN_LINE.match(line):
+            if idx >= run_stop:
+                n_lines, run_end = _run_extent(text, line_offset)
+                run_stop = idx + n_lines
+            next_try = idx + 1
+            data, count = (_clean_prefix(lines, idx, run_stop, fmt, (text, line_offset, run_end))
+                           if run_stop - idx >= _FAST_MIN_ROWS else (None, 0))
+            if count and (not chunks or data.shape[1] == ncols):
                 if not chunks:
                     start, ncols = i, data.shape[1]
                 chunks.append(data)
-                idx, offset = i - 1 + n_lines, end
+                offset = (run_end if idx + count == run_stop else
+                          line_offset + sum(map(len, lines[idx:idx + count])) + count)
+                idx += count
+                next_try = idx + 1      # lines[idx], if in the run, is a bad line
                 continue
+        idx += 1
         if stripped.startswith(COMMENT_MARKS):
             close_block(i - 1)
             _comment(stripped.lstrip("#%/! \t"), i, ctx, table)
@@ -373,16 +556,21 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
         values = _numeric_fields(fields, decimal) if _NUMERIC_START.match(line) else None
         if values is not None and all(v is not None for v in values):
             if chunks and len(values) != ncols:
-                raise DataError(f"ragged row: {len(values)} fields where the rows above "
-                                f"have {ncols}", source=source, line=i)
+                ragged(len(values), i)
             if not chunks:
                 start, ncols = i, len(values)
             chunks.append(np.array([values], dtype=float))
+            if not all(map(math.isfinite, values)):
+                _raise_non_finite(values, i, ctx, table)
             continue
         if chunks and values is not None:
+            if len(values) != ncols:
+                ragged(len(values), i)
             _raise_bad_row(fields, values, ncols, table, ctx, i)
         if chunks and _is_bad_cell_row(fields, ncols, lines, i, split, decimal):
             _raise_bad_row(fields, [to_float(f, decimal) for f in fields], ncols, table, ctx, i)
+        if not chunks and values is not None and _is_bad_first_row(values, lines, i, fmt):
+            _raise_bad_row(fields, values, len(values), table, ctx, i)
         close_block(i - 1)
         ctx.text_lines.append((i, fields, line))
     close_block(len(lines))
@@ -393,13 +581,50 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
     return table
 
 
+def _next_line(lines, line: int) -> str | None:
+    """The first non-blank line after 1-based ``line``, or None."""
+    for k in range(line, len(lines)):
+        if lines[k].strip():
+            return lines[k]
+    return None
+
+
+def _raise_ragged(n_fields, line, ncols, lone_first_line, lines, fmt, table):
+    """A row whose width differs from the block's.  When the block so far is a single
+    row and the next line has this row's width, that first row is the odd one."""
+    if lone_first_line is not None:
+        following = _next_line(lines, line)
+        if following is not None and len(fmt.split(following)) == n_fields:
+            raise DataError(f"ragged row: {ncols} fields where the rows below have "
+                            f"{n_fields}", source=table.source, line=lone_first_line)
+    raise DataError(f"ragged row: {n_fields} fields where the rows above have {ncols}",
+                    source=table.source, line=line)
+
+
+def _raise_non_finite(values, line, ctx, table):
+    columns = _header_columns(len(values), ctx, table)
+    c = next(j for j, v in enumerate(values) if not math.isfinite(v))
+    raise DataError(f"non-finite value {values[c]} in the data", source=table.source,
+                    line=line, column=columns[c].label if columns[c].name else c)
+
+
 def _raise_bad_row(fields, values, ncols, table, ctx, line):
     if len(values) != ncols:
         raise DataError(f"ragged row: {len(values)} fields where the rows above have {ncols}",
                         source=table.source, line=line)
     bad = next(j for j, v in enumerate(values) if v is None)
-    raise DataError(f"non-numeric cell {fields[bad]!r} in a data row", source=table.source,
-                    line=line, column=_column_name(table, ctx, bad))
+    raise DataError(f"non-numeric cell {shorten(fields[bad])} in a data row",
+                    source=table.source, line=line, column=_column_name(table, ctx, bad, ncols))
+
+
+def shorten(text: str, most: int = 60, quote: bool = True) -> str:
+    """Text for a message: ``repr(text)`` (or the text itself when ``quote`` is False),
+    cut after ``most`` characters with the full length said, so that a 200 kB cell
+    or name still makes a one-line error."""
+    show = repr if quote else str
+    if len(text) <= most:
+        return show(text)
+    return f"{show(text[:most])}... ({len(text)} characters)"
 
 
 def _segment_word(text: str) -> str | None:
@@ -437,22 +662,35 @@ def _is_bad_cell_row(fields, ncols, lines, i, split, decimal) -> bool:
     """A text row wedged between data rows with the data's width: a bad cell, not a header."""
     if len(fields) != ncols or all(to_float(f, decimal) is None for f in fields):
         return False
-    for nxt in lines[i:]:
-        if nxt.strip():
-            vals = _numeric_fields(split(nxt), decimal)
-            return len(vals) == ncols and all(v is not None for v in vals)
-    return False
+    nxt = _next_line(lines, i)  # no lines[i:]: a copy of the rest for each row is quadratic
+    if nxt is None:
+        return False
+    vals = _numeric_fields(split(nxt), decimal)
+    return len(vals) == ncols and all(v is not None for v in vals)
 
 
-def _column_name(table, ctx, index):
+def _is_bad_first_row(values, lines, i, fmt) -> bool:
+    """A row led by a number, mostly numbers, right above clean data rows of its width:
+    the block's first row with a bad cell, not a header or a note."""
+    numbers = sum(v is not None for v in values)
+    if 2 * numbers <= len(values):
+        return False
+    nxt = _next_line(lines, i)
+    return (nxt is not None and _RUN_LINE.match(nxt) is not None
+            and _clean_row(nxt, fmt, len(values)) is not None)
+
+
+def _column_name(table, ctx, index, ncols):
     names = ctx.columns
     if names is None and ctx.text_lines:
         names = ctx.text_lines[-1][1]
+        if table.delimiter == "whitespace" and len(names) > ncols:
+            names = _merge_unit_tokens(names)   # 'f (Hz) re im': '(Hz)' is f's unit
     return names[index] if names and index < len(names) else index
 
 
 def _make_block(chunks, start, last, ctx: _Context, table: Table, split) -> Block:
-    data = np.vstack(chunks)
+    data = chunks[0] if len(chunks) == 1 else np.vstack(chunks)
     columns = _header_columns(data.shape[1], ctx, table)
     for i, _, line in ctx.text_lines:  # text before the block, other than its header
         table.meta.extend(parse_meta_line(line, split, i))
@@ -467,13 +705,13 @@ def _make_block(chunks, start, last, ctx: _Context, table: Table, split) -> Bloc
 
 def _merge_unit_tokens(fields: list[str]) -> list[str]:
     """Whitespace-split 'freq (Hz) real imag' -> ['freq (Hz)', 'real', 'imag']."""
-    merged: list[str] = []
+    merged: list[list[str]] = []   # joined at the end: repeated += on a str is quadratic
     for token in fields:
-        if merged and re.fullmatch(r"[\(\[].*[\)\]]", token):
-            merged[-1] += " " + token
+        if merged and token[:1] in "([" and token[-1:] in ")]" and len(token) > 1:
+            merged[-1].append(token)
         else:
-            merged.append(token)
-    return merged
+            merged.append([token])
+    return [" ".join(parts) for parts in merged]
 
 
 def _header_columns(ncols: int, ctx: _Context, table: Table) -> list[Column]:
