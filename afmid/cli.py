@@ -646,7 +646,7 @@ def _add_creep_parser(sub) -> None:
     creep.add_argument("files", nargs="+", metavar="FILE")
     creep.add_argument("--order", type=int, default=3, metavar="N",
                        help="number of creep time constants (default 3)")
-    creep.add_argument("--law", default="lti", choices=["lti", "log"])
+    creep.add_argument("--law", default="auto", choices=["auto", "lti", "log"])
     creep.add_argument("--drift", default="auto", metavar="auto|none|baseline|joint|M_PER_S",
                        help="linear drift handling (default auto: only where identifiable)")
     creep.add_argument("--dt", type=float, default=1e-4, metavar="S",

@@ -1,12 +1,26 @@
 """Creep benchmark: speed and memory on a 400,000-point trace, residual creep vs order
-(1-5) for the LTI and logarithmic laws, and vs noise level.  Prints tables.
+(1-5) for the LTI and logarithmic laws, vs noise level, and the robustness of the
+default choice of law and drift on random records.  Prints tables.
 
-    OPENBLAS_NUM_THREADS=1 python scripts/bench_creep.py
+    OPENBLAS_NUM_THREADS=1 python scripts/bench_creep.py [--draws N] [--only robustness]
+
+Robustness: random open-loop step records across the range labs meet (baseline
+0.5-20 s, record 60-600 s after the step, 5-100 Hz (at least 8 baseline samples), fast response 50 nm - 2 um,
+0.1-0.5 % white noise, thermal drift 0-3 nm/min of either sign or none; LTI truth
+with three time constants spread over the record (>= 3x apart, the slowest record/20 -
+record/3) and 5-25 % creep, or the log law
+with gamma 1-5 %/decade from t0 = 0.01-0.1 s), fitted with the default call
+``fit_creep(trace)``; the residual creep is that of the fitted compensator on the
+TRUE noise-free plant over the record.  The former default (``law="lti"`` with the
+2-sigma baseline-slope rule) runs on the same draws for contrast.
 """
 
+import argparse
 import sys
 import time
 import tracemalloc
+import warnings
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -105,8 +119,134 @@ def real():
                   + ", ".join(f"{x:.3g}" for x in m.time_constants))
 
 
+# --------------------------------------------------------------------------- robustness
+
+BASELINES = {"0.5-3 s": (0.5, 3.0), "3-20 s": (3.0, 20.0)}
+GOAL = {"lti": 0.003, "log": 0.01}           # residual creep in >= 95 % of draws
+NEVER = 0.03
+
+
+def _log_uniform(rng, low, high):
+    return float(10 ** rng.uniform(np.log10(low), np.log10(high)))
+
+
+def random_record(rng, law, baseline, drifting):
+    """(trace, truth) of one random open-loop step record (see the module docstring)."""
+    record = _log_uniform(rng, 60.0, 600.0)
+    t_step = _log_uniform(rng, *BASELINES[baseline])
+    rate = _log_uniform(rng, max(5.0, 8.0 / t_step), 100.0)   # >= 8 baseline samples
+    fast = _log_uniform(rng, 50e-9, 2e-6)
+    noise = rng.uniform(0.001, 0.005) * fast
+    drift = rng.uniform(0.0, 3.0) * 1e-9 / 60 * rng.choice([-1.0, 1.0]) if drifting else 0.0
+    t_step = round(t_step * rate) / rate     # the command steps at a sample instant
+    t = np.arange(0.0, t_step + record, 1.0 / rate)
+    u = np.where(t >= t_step, 1.0, 0.0)
+    since = t - t_step
+    if law == "lti":
+        # the fastest term at least two samples long: faster creep is part of the step
+        # time constants at least 3x apart (closer ones are one term to any fit)
+        tau1 = _log_uniform(rng, max(0.05, 2.0 / rate), 0.5)
+        tau3 = _log_uniform(rng, record / 20, record / 3)
+        taus = np.array([tau1, _log_uniform(rng, 3 * tau1, max(tau3 / 3, 3.01 * tau1)), tau3])
+        fraction = rng.uniform(0.05, 0.25)
+        amounts = rng.dirichlet([2.0, 2.0, 2.0]) * fraction / (1 - fraction)
+        truth = {"law": "lti", "gain": fast, "amounts": amounts, "rates": 1 / taus}
+        y = creep.creep_step_response(t, fast, amounts, 1 / taus, step_time=t_step)
+    else:
+        gamma, t0 = rng.uniform(0.01, 0.05), _log_uniform(rng, 0.01, 0.1)
+        truth = {"law": "log", "gain": fast, "gamma": gamma, "t0": t0}
+        y = np.where(since >= 0, fast * (1 + gamma * np.log10(np.maximum(since, t0) / t0)),
+                     0.0)
+    truth.update(record=record, rate=rate, baseline=t_step, drift=drift, noise=noise / fast)
+    y = y + drift * t + noise * rng.standard_normal(len(t))
+    return CreepTrace(t, u, y, meta={"source": f"random {law}"}), truth
+
+
+def plant_residual(model, truth, dt=1e-2):
+    """Residual creep of the fitted compensator on the true noise-free plant."""
+    if truth["law"] == "lti":
+        plant = creep.creep_transfer_function(truth["gain"], truth["amounts"], truth["rates"])
+        return residual_creep(*compensated_step(plant, model.compensator(), truth["record"], dt))
+    tau = np.arange(0.0, truth["record"] + dt / 2, dt)
+    y = np.where(tau > 0, 1 + truth["gamma"] * np.log10(np.maximum(tau, truth["t0"])
+                                                        / truth["t0"]), 0.0)
+    _, zeros, poles = model._checked_roots()
+    return residual_creep(tau[1:], foh_cascade(y, dt, poles, zeros)[1:])
+
+
+def former_default(trace):
+    """The former default: law="lti" and the 2-sigma pre-step slope rule for the drift."""
+    from afmid.creep import choose_drift, prepare
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FutureWarning)
+        mode = choose_drift([prepare(trace)], "auto")["mode"]
+    return afmid.fit_creep(trace, law="lti", drift=mode)
+
+
+def oracle(trace, truth):
+    """The floor: the true law and the true drift given (what a perfect choice reaches)."""
+    return afmid.fit_creep(trace, law=truth["law"], drift=float(truth["drift"]))
+
+
+def _chosen(model):
+    return model.selection[0].chosen if model.selection else "-"
+
+
+def robustness(draws, seed=16):
+    print(f"\n== robustness of the default fit_creep(trace) on random records ({draws} draws "
+          "per row): residual creep (%) of its compensator on the TRUE plant; goal < "
+          f"{100 * GOAL['lti']:g} % (LTI) / < {100 * GOAL['log']:g} % (log) in >= 95 % of "
+          f"draws, never > {100 * NEVER:g} %")
+    print("columns: default (median, 95th percentile, max, draws above the goal) | former "
+          "default law='lti', 2-sigma baseline rule | true law and drift given | chosen")
+    print(f"{'law':>4} {'baseline':>9} {'drift':>8} | {'median':>7} {'p95':>7} {'max':>7} "
+          f"{'>goal':>5} | {'old med':>7} {'old p95':>7} {'old max':>7} {'>goal':>5} | "
+          f"{'true med':>8} {'true p95':>8} | chosen (count)")
+    rng = np.random.default_rng(seed)
+    totals = {"lti": [], "log": []}
+    old_totals = {"lti": [], "log": []}
+    start = time.perf_counter()
+    for law in ("lti", "log"):
+        for baseline in BASELINES:
+            for drifting in (False, True):
+                new, old, best, chosen = [], [], [], Counter()
+                for _ in range(draws):
+                    trace, truth = random_record(rng, law, baseline, drifting)
+                    model = afmid.fit_creep(trace)
+                    new.append(plant_residual(model, truth))
+                    chosen[_chosen(model)] += 1
+                    old.append(plant_residual(former_default(trace), truth))
+                    best.append(plant_residual(oracle(trace, truth), truth))
+                totals[law] += new
+                old_totals[law] += old
+                new, old = np.array(new), np.array(old)
+                print(f"{law:>4} {baseline:>9} {'thermal' if drifting else 'none':>8} | "
+                      f"{100 * np.median(new):>7.3f} {100 * np.percentile(new, 95):>7.3f} "
+                      f"{100 * new.max():>7.3f} {int(np.sum(new > GOAL[law])):>5d} | "
+                      f"{100 * np.median(old):>7.3f} {100 * np.percentile(old, 95):>7.3f} "
+                      f"{100 * old.max():>7.3f} {int(np.sum(old > GOAL[law])):>5d} | "
+                      f"{100 * np.median(best):>8.3f} {100 * np.percentile(best, 95):>8.3f} | "
+                      + ", ".join(f"{k} ({v})" for k, v in chosen.most_common()))
+    for law in ("lti", "log"):
+        new, old = np.array(totals[law]), np.array(old_totals[law])
+        print(f"{law}: default within goal in {100 * np.mean(new <= GOAL[law]):.1f} % of "
+              f"{len(new)} draws (max {100 * new.max():.3f} %); former default "
+              f"{100 * np.mean(old <= GOAL[law]):.1f} % (max {100 * old.max():.3f} %)")
+    print(f"({time.perf_counter() - start:.0f} s)")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--draws", type=int, default=8, help="random records per row")
+    parser.add_argument("--only", choices=["robustness"], default=None)
+    args = parser.parse_args(argv)
+    if args.only is None:
+        timing()
+        orders()
+        noise_levels()
+        real()
+    robustness(args.draws)
+
+
 if __name__ == "__main__":
-    timing()
-    orders()
-    noise_levels()
-    real()
+    main()

@@ -570,6 +570,90 @@ def memory_section(sizes, seed):
     return slope
 
 
+# ----------------------------------------------------------------------------- robustness
+
+def robust_case(kind, rng):
+    """One mode (Q 10-1000, f0 3-300 kHz) plus a complex constant background on a
+    linear or log grid of 150-800 points, 4-30 half-widths either side of the peak.
+    'leak': background 1-50 % of the peak, additive or relative noise (50/50);
+    'notch': background 1.1-10x the peak (an absorption dip of 10-90 %), additive
+    noise.  Noise 0.1-2 % (of |H| or of the median |H|).  The same generator as
+    tests/test_frf_selection.py, with more points allowed."""
+    q = 10 ** rng.uniform(1, 3)
+    f0 = 10 ** rng.uniform(3.5, 5.5)
+    width = rng.uniform(4, 30) * f0 / (2 * q)
+    n = int(rng.integers(150, 800))
+    lo, hi = f0 - min(width, 0.7 * f0), f0 + width
+    freq = np.linspace(lo, hi, n) if rng.uniform() < 0.5 else np.geomspace(lo, hi, n)
+    gain = 10 ** rng.uniform(-3, 1)
+    tau = rng.uniform(0, 1.5) / (TWO_PI * hi)
+    structure, theta = Structure.join(gain, tau, [(f0, 1 / (2 * q))])
+    peak = gain * q
+    phase = np.exp(1j * rng.uniform(-np.pi, np.pi))
+    if kind == "leak":
+        background = 10 ** rng.uniform(-2, -0.3) * peak * phase
+        relative = rng.uniform() < 0.5
+    else:
+        background = peak / rng.uniform(0.1, 0.9) * phase
+        relative = False
+    h = response(structure, theta, freq) + background
+    level = 10 ** rng.uniform(-3, -1.7)
+    sigma = level * (np.abs(h) if relative else np.median(np.abs(h)) * np.ones(n))
+    noise = sigma / np.sqrt(2) * (rng.standard_normal(n) + 1j * rng.standard_normal(n))
+    return {"frf": afmid.FrequencyResponse(freq, h + noise), "f0": f0, "q": q,
+            "noise": "relative" if relative else "additive", "n": n,
+            "background": abs(background) / peak}
+
+
+def robust_record(model, case):
+    modes = model.modes
+    row = modes.iloc[int(np.argmin(np.abs(np.log(modes["freq_hz"] / case["f0"]))))]
+    q_se = row["zeta_stderr"] / row["zeta"] * row["q_factor"]
+    chosen = {s.what: s.chosen for s in getattr(model, "selection", [])
+              if hasattr(s, "what")}
+    return {"order": int(modes["in_band"].sum()) == 1, "converged": bool(model.converged),
+            "q_ok": bool(abs(row["q_factor"] - case["q"]) < 2 * q_se),
+            "q_z": float((row["q_factor"] - case["q"]) / q_se) if q_se > 0 else np.nan,
+            "noise": chosen.get("noise model", "-"),
+            "background": bool(getattr(model.structure, "background", 0)),
+            "fallback": "fallback model" in chosen}
+
+
+def robustness_section(n_draws, seed):
+    """Order right and Q within 2 stderr over draws of both cases (issue 16)."""
+    print(f"\n== 6. Robustness: one mode on a background, default call, {n_draws} draws "
+          f"per case (Q 10-1000, background, noise level and grid drawn) ==")
+    rows = []
+    for kind in ("leak", "notch"):
+        recs, times, raised = [], [], 0
+        for draw in range(n_draws):
+            case = robust_case(kind, np.random.default_rng([seed, 16, draw]))
+            t = time.perf_counter()
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    recs.append({**robust_record(fit_frf(case["frf"]), case),
+                                 "truth_noise": case["noise"]})
+            except Exception:
+                raised += 1
+            times.append(time.perf_counter() - t)
+        order = np.mean([r["order"] for r in recs]) if recs else 0.0
+        q_ok = np.mean([r["q_ok"] for r in recs]) if recs else 0.0
+        conv = np.mean([r["converged"] for r in recs]) if recs else 0.0
+        noise_right = np.mean([r["noise"].startswith(r["truth_noise"]) for r in recs
+                               if r["noise"] != "-"] or [np.nan])
+        rows.append([kind, len(recs), raised, f"{order:.0%}", f"{q_ok:.0%}", f"{conv:.0%}",
+                     f"{noise_right:.0%}" if np.isfinite(noise_right) else "-",
+                     f"{np.mean([r['background'] for r in recs]):.0%}",
+                     f"{np.mean([r['fallback'] for r in recs]):.0%}",
+                     f"{np.median(times):.2f} / {np.max(times):.2f}",
+                     passfail(order >= 0.95 and q_ok >= 0.95)])
+    print(table(["case", "fitted", "raised", "1 mode in band", "Q within 2 se", "converged",
+                 "noise model right", "background kept", "fallback taken",
+                 "time median/max (s)", ">=95 % both"], rows))
+    return rows
+
+
 # ----------------------------------------------------------------------------- main
 
 def code_fingerprint():
@@ -591,10 +675,19 @@ def main(argv=None):
                         help="draws for scikit-rf (default: the same as afmid)")
     parser.add_argument("--seed", type=int, default=2024)
     parser.add_argument("--no-skrf", action="store_true")
+    parser.add_argument("--robust-draws", type=int, default=None,
+                        help="draws per case of the robustness section (30; --quick 12)")
+    parser.add_argument("--robust-only", action="store_true",
+                        help="only the robustness section (issue 16)")
     parser.add_argument("--_autofit", nargs=2, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args._autofit:
         autofit_child(int(args._autofit[0]), args._autofit[1] == "1")
+        return 0
+    robust_draws = args.robust_draws or (12 if args.quick else 30)
+    if args.robust_only:
+        pin_one_core()
+        robustness_section(robust_draws, args.seed)
         return 0
     n_draws = args.draws or (30 if args.quick else 200)
     skrf_draws = args.skrf_draws or n_draws
@@ -664,6 +757,7 @@ def main(argv=None):
     rows.append(["memory grows linearly: log-log slope 2k->32k <= 1.2", f"{slope:.3f}",
                  passfail(slope <= GOAL_MEMORY_SLOPE)])
     print(table(["goal", "measured", "result"], rows))
+    robustness_section(robust_draws, args.seed)
     print(f"\nbench wall time {time.perf_counter() - t_start:.0f} s")
     return 0
 

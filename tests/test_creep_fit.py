@@ -66,7 +66,7 @@ def test_ignoring_a_drift_costs_accuracy_and_a_long_baseline_recovers_it():
     drifting = simulate(1.0, drift=0.03 * GAIN / 400, t_step=100.0)
     ignored = afmid.fit_creep(drifting, drift="none")
     auto = afmid.fit_creep(drifting)
-    assert auto.drift["mode"] == "baseline"
+    assert auto.drift["mode"] in ("baseline", "joint")     # the baseline is data in both
     assert true_residual(auto) < 0.003 < true_residual(ignored)
 
 

@@ -444,3 +444,26 @@ def test_inspect_reports_a_reader_bug_as_one_file_failing(tmp_path, monkeypatch)
     assert not bad["ok"] and bad["internal"] and "ZeroDivisionError" in bad["error"]
     assert str(bug) in bad["error"] and "\n" not in bad["error"]
     assert good["ok"]
+
+
+@pytest.mark.parametrize("key, value", [
+    ("Scan Size", " " * 200_000 + "1" * 200_000 + " x"),
+    ("Scan Size", "1" * 400_000 + "x"),
+    ("@4:Z scale", "V " + " " * 400_000 + "x"),
+    ("@4:Image Data", "S " + "[" * 200_000 + '"' * 200_000),
+])
+def test_long_nanoscope_header_values_read_in_linear_time(tmp_path, key, value):
+    """Header patterns that backtracked from every space, digit or unclosed bracket took
+    seconds per 10 kB; a 400 kB value now costs milliseconds."""
+    if key == "Scan Size":          # a Force Volume map's height image
+        if not BRUKER_MAP.exists():
+            pytest.skip("../shared/data/real Force Volume map absent")
+        path = _bruker_with(tmp_path, key, value, source=BRUKER_MAP, section="Ciao image list")
+    else:
+        path = _bruker_with(tmp_path, key, value)
+    done = subprocess.run([sys.executable, "-c", _CHILD.format(limit=MEMORY_LIMIT), str(path)],
+                          capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert done.returncode == 0, done.stderr[-2000:]
+    result, seconds = json.loads(done.stdout)[str(path)]
+    assert not result.startswith("RAW"), result
+    assert seconds < 2, f"{seconds:.1f} s"

@@ -12,7 +12,8 @@ variances).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from warnings import warn
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import least_squares, lsq_linear
@@ -22,6 +23,7 @@ from afmid.data import CreepTrace, real_number
 from afmid.errors import DataError, FitError
 from afmid.fitting import ParameterSpec, build_parameters, least_squares_fit
 
+from . import select
 from .model import CreepModel
 from .step import StepInfo, _noise, find_step
 
@@ -31,6 +33,15 @@ DEFAULT_SKIP_S = 0.02       # the fast mechanical transient after the step
 MAX_ORDER = 8
 LOG_T0 = 1.0                # the log law's reference time (s): x0 is the response at 1 s
 DRIFT_MODES = ("auto", "none", "baseline", "joint")
+LAWS = ("lti", "log")
+# The slowest LTI time constant may reach this many records (an extrapolation) ...
+TAU_LIMIT = 5.0
+# ... but not when a drift model competes for the record (drift="auto", open loop): a
+# term slower than a third of the record cannot be told from a drift (physics.md
+# section 5; it is a ramp within the record), which is the drift candidates' to explain.
+# Without this a no-drift candidate absorbs a real drift into a slow term and wins on
+# its one parameter less (seen on random records: 0.4-1.8 % left on the true plant).
+TAU_LIMIT_WITH_DRIFT = 1.0 / 3.0
 # A baseline drift is used (single open-loop trace, drift="auto") when it is
 # significant at this many standard errors.
 DRIFT_SIGNIFICANCE = 2.0
@@ -56,19 +67,51 @@ class Prepared:
         return self.step.command_step
 
 
-def fit_creep(trace_or_traces, *, order=3, law="lti", drift="auto", skip=DEFAULT_SKIP_S,
+def fit_creep(trace_or_traces, *, order=3, law="auto", drift="auto", skip=DEFAULT_SKIP_S,
               bins_per_decade=BINS_PER_DECADE) -> CreepModel:
     """Fit a creep law to step record(s) (CreepTrace or a list of them, fitted jointly).
 
-    ``law="lti"``: G(s) = K (1 + sum c_i p_i/(s + p_i)) with ``order`` terms,
-    c_i >= 0 (so its zeros interlace the poles and the compensator is stable
-    and minimum phase), time constants free over [skip/2, 5 x record].
-    ``law="log"``: x0 [1 + gamma log10(t / 1 s)], with an ``order``-term LTI
-    approximation over the record for the filter.  ``drift``: "auto" (see
-    :func:`choose_drift`), "none", "baseline" (each trace's pre-step slope,
-    fixed, its uncertainty propagated), "joint" (one slope shared by all
-    traces, free in the fit) or a number (m/s, fixed).  ``skip``: seconds of
-    fast transient after the step that are left out.
+    Parameters
+    ----------
+    trace_or_traces : CreepTrace or list of CreepTrace
+        Step records; several are fitted jointly (one law, one shared drift).
+    order : int
+        Number of LTI creep terms (1-8): of the LTI law, or of the LTI
+        approximation of the log law that the filter is built from.
+    law : {"auto", "lti", "log"}
+        ``"lti"``: G(s) = K (1 + sum c_i p_i/(s + p_i)) with ``order`` terms,
+        c_i >= 0 (so its zeros interlace the poles and the compensator is stable
+        and minimum phase), time constants free over [skip/2, 5 x record].
+        ``"log"``: x0 [1 + gamma log10(t / 1 s)], with an ``order``-term LTI
+        approximation over the record for the filter.  ``"auto"`` (default):
+        both, decided together with the drift (see below).
+    drift : {"auto", "none", "baseline", "joint"} or float
+        ``"auto"`` (default): for an open-loop step, {no drift, a free drift
+        shared by the traces} and, where the pre-step baselines pin the slope
+        better than the joint fit does, the baselines' slopes held fixed, each
+        with every law tried; the lowest BIC on the binned record (pre-step
+        baseline included, each bin weighted by its own noise variance, see
+        :mod:`afmid.creep.select`) wins.  A closed-loop hold has no positional
+        drift ("none").  ``"none"``, ``"baseline"`` (each trace's pre-step
+        slope, fixed, its uncertainty propagated), ``"joint"`` (one slope shared
+        by all traces, free in the fit) or a number (m/s, fixed) force a choice.
+    skip : float
+        Seconds of fast transient after the step that are left out.
+    bins_per_decade : float
+        Log-time bins per decade of the hold.
+
+    Returns
+    -------
+    CreepModel
+        The chosen model; ``model.selection`` holds what was compared (every
+        candidate's score, admissibility and note) and why it won.
+
+    Raises
+    ------
+    DataError
+        Bad records or options.
+    FitError
+        When no candidate gives an invertible law.
     """
     traces = _as_traces(trace_or_traces)
     order = _check_order(order, law)
@@ -77,13 +120,15 @@ def fit_creep(trace_or_traces, *, order=3, law="lti", drift="auto", skip=DEFAULT
     prepared = [prepare(trace, skip=skip, bins_per_decade=bins_per_decade) for trace in traces]
     _check_consistent(prepared)
     sign = -1.0 if prepared[0].step.closed_loop else 1.0
-    drift_info = choose_drift(prepared, drift)
-    problem = _Problem(prepared, drift_info, sign)
-    if law == "lti":
-        outcome, specs = _fit_lti(problem, order)
-    else:
-        outcome, specs = _fit_log(problem)
-    return _result(problem, outcome, specs, law, order, skip, traces)
+    automatic = law == "auto" or (isinstance(drift, str) and drift == "auto")
+    if not automatic:
+        problem = _Problem(prepared, choose_drift(prepared, drift), sign)
+        outcome, specs = _fit_law(problem, law, order)
+        return _result(problem, outcome, specs, law, order, skip, traces)
+    laws = LAWS if law == "auto" else (law,)
+    model = _select_model(prepared, sign, laws, drift, order, skip, traces)
+    model.validation = [model.predict_residual(tr) for tr in traces]
+    return model
 
 
 # --------------------------------------------------------------------------- input
@@ -100,8 +145,8 @@ def _as_traces(trace_or_traces):
 
 
 def _check_order(order, law):
-    if law not in ("lti", "log"):
-        raise DataError(f"law must be 'lti' or 'log', got {law!r}")
+    if law not in ("auto",) + LAWS:
+        raise DataError(f"law must be 'auto', 'lti' or 'log', got {law!r}")
     try:
         order = int(order)
     except (TypeError, ValueError):
@@ -159,6 +204,11 @@ def _check_consistent(prepared):
 def choose_drift(prepared, drift):
     """How the linear drift is handled, and why: a dict with mode, values, reason.
 
+    For a given ``drift`` ("none", "baseline", "joint" or a number) this is what
+    :func:`fit_creep` uses.  ``"auto"`` here is the former rule (deprecated, it warns
+    with a FutureWarning; ``fit_creep(drift="auto")`` now compares the drift models by
+    a criterion on the whole record, see :mod:`afmid.creep.select`):
+
     A linear drift cannot be told from a creep term slower than a third of the
     record (physics.md section 5), so "auto" only estimates it where the
     record makes it identifiable: jointly, shared by the traces, when several
@@ -184,12 +234,14 @@ def choose_drift(prepared, drift):
     if drift == "baseline":
         return _drift("baseline", [b[0] for b in baseline], [b[1] for b in baseline],
                       "each trace's pre-step baseline slope, held fixed")
+    warn("choose_drift(..., 'auto') is the pre-step significance rule that "
+         "fit_creep(drift='auto') no longer uses (it compares the drift models by a "
+         "criterion on the whole record, see afmid.creep.select); it will be removed",
+         FutureWarning, stacklevel=2)
     amplitudes = np.array([p.amplitude for p in prepared])
     if prepared[0].step.closed_loop:
         return _drift("none", [0.0] * n, [0.0] * n,
-                      "closed-loop hold: the sensor loop holds the position, so there is no "
-                      "positional drift to remove; the command's pre-step trend "
-                      f"({_rates(baseline)}) is creep of earlier moves and was not removed")
+                      _CLOSED_LOOP_REASON.format(rates=_rates(baseline)))
     if n > 1 and amplitudes.max() >= 1.5 * amplitudes.min():
         return _drift("joint", [0.0] * n, [0.0] * n,
                       "one slope shared by the traces, identifiable jointly because the "
@@ -205,6 +257,169 @@ def choose_drift(prepared, drift):
                   f"({_rates(baseline)}) is not significant, and a free slope would trade off "
                   "against the slowest creep term; record a longer baseline or steps of "
                   "several amplitudes")
+
+
+def _fit_law(problem, law, order):
+    return _fit_lti(problem, order) if law == "lti" else _fit_log(problem)
+
+
+def _law_functions(problem, law, order):
+    """(residual, jacobian) of a law on the problem, in the fit's O(1) units."""
+    if law == "lti":
+        return (lambda v: _lti_residual(problem, v, order),
+                lambda v: _lti_jacobian(problem, v, order))
+    return lambda v: _log_residual(problem, v), lambda v: _log_jacobian(problem, v)
+
+
+def _likelihood_chi_square(problem, law, order, outcome, specs):
+    """The noise-weighted chi-square at its minimum near the fit: the fit weighs every
+    bin alike (every decade counts alike), the likelihood weighs each bin by its own
+    variance sigma^2/n; the criterion must compare the candidates at their maximum
+    likelihood, so each one is refined from its fit under those weights."""
+    residual, jacobian = _law_functions(problem, law, order)
+    w = 1.0 / np.sqrt(problem.variance)
+    at_fit = float(np.sum((outcome.residual * w) ** 2))
+    start = [replace(s, value=float(np.clip(v, s.min, s.max))) for s, v in
+             zip(specs, outcome.values)]
+    try:
+        ml = least_squares_fit(lambda v: residual(v) * w, lambda v: jacobian(v) * w[:, None],
+                               start, check=False, max_nfev=200, what="likelihood refinement")
+    except FitError:
+        return at_fit
+    return min(at_fit, float(ml.chi_square)) if np.isfinite(ml.chi_square) else at_fit
+
+
+# --------------------------------------------------------------------------- law and drift
+
+def _select_model(prepared, sign, laws, drift, order, skip, traces):
+    """Fit every candidate law x drift, score them (:mod:`.select`), return the winner
+    carrying the comparison as its Selection."""
+    auto_drift = isinstance(drift, str) and drift == "auto"
+    drifts = _drift_candidates(prepared, drift, sign)
+    limit = TAU_LIMIT_WITH_DRIFT if auto_drift and sign > 0 else TAU_LIMIT
+    fits = [_candidate(prepared, d, sign, law, order, skip, traces, tau_limit=limit)
+            for law in laws for d in drifts]
+    if auto_drift and sign > 0:
+        fits += _baseline_candidates(prepared, sign, laws, order, skip, traces, fits, limit)
+    what = ("creep law and drift" if len(laws) > 1 and len(fits) > len(laws) else
+            "creep law" if len(laws) > 1 else "creep drift")
+    chosen, selection, warnings = select.choose(
+        fits, what, single_reason=drifts[0]["reason"])
+    if chosen is None:
+        raise FitError(f"no creep law could be fitted and inverted ({selection.reason})",
+                       source=_sources_of(prepared))
+    model = chosen.payload
+    model.selection = [selection]
+    model.warnings = warnings + [w for w in model.warnings if w not in warnings]
+    if auto_drift and sign > 0:
+        model.drift = {**model.drift, "reason": _auto_drift_reason(chosen, fits, selection)}
+    return model
+
+
+def _drift_candidates(prepared, drift, sign):
+    """The drift records to try: none and a free one for "auto" on open-loop steps."""
+    if not (isinstance(drift, str) and drift == "auto"):
+        return [choose_drift(prepared, drift)]
+    n = len(prepared)
+    if sign < 0:
+        return [_drift("none", [0.0] * n, [0.0] * n, _CLOSED_LOOP_REASON.format(
+            rates=_rates([_baseline_slope(p) for p in prepared])))]
+    return [_drift("none", [0.0] * n, [0.0] * n, "not estimated"),
+            _drift("joint", [0.0] * n, [0.0] * n,
+                   "one slope shared by the traces, fitted jointly with the creep, "
+                   "the pre-step baselines included")]
+
+
+_LAW_NAMES = {"lti": "lti order {order}", "log": "log law"}
+_DRIFT_NAMES = {"none": "no drift", "joint": "free drift", "baseline": "baseline drift",
+                "fixed": "drift given"}
+
+
+def _candidate(prepared, drift_info, sign, law, order, skip, traces, note="", *,
+               tau_limit=TAU_LIMIT):
+    """One candidate fitted and scored; a failed fit is an inadmissible candidate."""
+    name = (_LAW_NAMES[law].format(order=order) + ", " + _DRIFT_NAMES[drift_info["mode"]])
+    try:
+        problem = _Problem(prepared, drift_info, sign, tau_limit=tau_limit)
+        outcome, specs = _fit_law(problem, law, order)
+        model = _result(problem, outcome, specs, law, order, skip, traces, validate=False)
+    except FitError as exc:
+        return select.Scored(name, law, drift_info["mode"], admissible=False,
+                             note=f"fit failed: {exc}")
+    _, bins, samples = select.noise_chi_square(problem, outcome.residual)
+    chi_square = _likelihood_chi_square(problem, law, order, outcome, specs)
+    estimated_drift = len(prepared) if drift_info["mode"] == "baseline" else 0
+    admissible, remark = _admissible(model, law, sign, problem)
+    return select.Scored(name, law, drift_info["mode"], chi_square=chi_square,
+                         n_params=outcome.n_varys + estimated_drift, n_bins=bins,
+                         n_samples=samples, admissible=admissible,
+                         note="; ".join(x for x in (note, remark) if x), payload=model)
+
+
+def _admissible(model, law, sign, problem):
+    """(admissible, note): a candidate must give a stable, minimum-phase compensator."""
+    if law == "log" and not sign * model.params["gamma"].value > 0:
+        return False, (f"gamma {model.params['gamma'].value:.3g}/decade has the wrong sign: "
+                       "no creep to compensate")
+    if not model._filter_ok():
+        return False, "its law cannot be inverted into a stable compensator"
+    if law != "lti":
+        return True, ""
+    slowest = float(model.time_constants.max())
+    if slowest > problem.record:
+        return True, (f"slowest time constant {slowest:.3g} s > the record "
+                      f"({problem.record:.3g} s): an extrapolation")
+    return True, ""
+
+
+def _baseline_candidates(prepared, sign, laws, order, skip, traces, fits, limit):
+    """Candidates with each trace's pre-step slope held fixed, for every law whose joint
+    fit pins the drift less well than the baselines do (stderr compared)."""
+    info = choose_drift(prepared, "baseline")
+    sd_base = float(np.max(info["stderr"]))
+    out = []
+    for law in laws:
+        joint = next(f for f in fits if f.law == law and f.drift_mode == "joint")
+        sd_joint = np.inf
+        if joint.payload is not None and joint.payload.params["drift"].stderr is not None:
+            sd_joint = float(joint.payload.params["drift"].stderr)
+        comparison = (f"the baselines pin the slope to +/- {sd_base * 1e9:.2g} nm/s, the "
+                      f"joint fit to +/- {sd_joint * 1e9:.2g} nm/s")
+        name = _LAW_NAMES[law].format(order=order) + ", " + _DRIFT_NAMES["baseline"]
+        if np.isfinite(sd_base) and sd_base < sd_joint:
+            out.append(_candidate(prepared, info, sign, law, order, skip, traces,
+                                  note=comparison, tau_limit=limit))
+        else:
+            out.append(select.Scored(name, law, "baseline", admissible=False,
+                                     note="not tried: " + comparison))
+    return out
+
+
+def _auto_drift_reason(chosen, fits, selection):
+    """Why the drift of the chosen candidate, against the other drift models of its law."""
+    scores = {c.name: c.score for c in selection.candidates}
+    rivals = sorted((scores[f.name], f.name) for f in fits if f.law == chosen.law
+                    and f.drift_mode != chosen.drift_mode and scores.get(f.name) is not None)
+    versus = (f"; {rivals[0][1]} scored {rivals[0][0] - scores[chosen.name]:.3g} higher"
+              if rivals else "")
+    if chosen.drift_mode == "none":
+        return ("no drift, chosen with the law by the criterion on the whole record (see "
+                "selection): a free drift is not identifiable beyond the noise here" + versus)
+    if chosen.drift_mode == "joint":
+        return ("one slope shared by the traces, fitted jointly with the creep (pre-step "
+                "baselines included), chosen with the law by the criterion" + versus)
+    return ("each trace's pre-step baseline slope, held fixed: the baselines pin it better "
+            "than the joint fit, and it won the criterion" + versus)
+
+
+def _sources_of(prepared):
+    return ", ".join(str(p.source) for p in prepared if p.source) or None
+
+
+_CLOSED_LOOP_REASON = (
+    "closed-loop hold: the sensor loop holds the position, so there is no positional drift "
+    "to remove; the command's pre-step trend ({rates}) is creep of earlier moves and was not "
+    "removed")
 
 
 def _drift(mode, values, stderr, reason):
@@ -231,8 +446,9 @@ def _baseline_slope(p):
 class _Problem:
     """Binned data of every trace and the residual of a law on them (O(1) units)."""
 
-    def __init__(self, prepared, drift_info, sign):
+    def __init__(self, prepared, drift_info, sign, *, tau_limit=TAU_LIMIT):
         self.prepared = prepared
+        self.tau_limit = float(tau_limit)
         self.sign = sign
         self.drift = drift_info
         self.free_drift = drift_info["mode"] == "joint"
@@ -335,7 +551,7 @@ def _varpro_start(problem, order):
 
 
 def _tau_bounds(problem):
-    return problem.first / 2.0, 5.0 * problem.record
+    return problem.first / 2.0, problem.tau_limit * problem.record
 
 
 def _lti_specs(problem, gain, amounts, taus, common):
@@ -482,7 +698,7 @@ def _covariance(problem, outcome, jacobian, warnings):
 
 # --------------------------------------------------------------------------- the result
 
-def _result(problem, outcome, specs, law, order, skip, traces):
+def _result(problem, outcome, specs, law, order, skip, traces, *, validate=True):
     warnings = list(outcome.warnings)
     if law == "lti":
         jac = lambda v: _lti_jacobian(problem, v, order)      # noqa: E731
@@ -513,7 +729,8 @@ def _result(problem, outcome, specs, law, order, skip, traces):
         message=outcome.message, source=_sources(problem),
         data_range={"time_since_step_s": [problem.first, problem.record],
                     "traces": len(problem.prepared)})
-    model.validation = [model.predict_residual(tr) for tr in traces]
+    if validate:
+        model.validation = [model.predict_residual(tr) for tr in traces]
     return model
 
 

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from afmid.data import FrequencyResponse, real_number
 from afmid.errors import DataError
 
-from . import identify, rational, search
+from . import fallback, identify, noise_choice, rational, records, search
 from .weights import prepare, with_model_magnitude
 from .identify import MIN_POINTS_PER_PARAMETER, TWO_PI
 from .model import ModalModel
@@ -24,17 +24,45 @@ HIDDEN_DELAY_PHASE = 0.3
 
 
 def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std=None,
-            n_averages=None, max_modes=DEFAULT_MAX_MODES, criterion="bic") -> ModalModel:
+            n_averages=None, max_modes=DEFAULT_MAX_MODES, criterion="bic",
+            background="auto") -> ModalModel:
     """Identify poles, zeros, DC gain and delay of ``frf`` (a FrequencyResponse).
 
-    ``n_modes``: number of complex pole pairs, or None to choose it by the
-    information criterion (``criterion``: "bic" or "aic") over 1..``max_modes``.
-    ``delay``: None or "auto" to estimate it, a number (s) to hold it fixed
-    (``0.0`` for none).  ``band=(lo, hi)`` in Hz.  Weights: by default from the
-    coherence (with ``n_averages`` or the file's averages the noise level is
-    absolute), else relative to |H|; ``weights=`` an array of per-point weights
-    (1/sigma) or "coherence" / "relative" / "uniform"; ``noise_std=`` a known
-    complex noise standard deviation per point (or one number).
+    Parameters
+    ----------
+    frf : FrequencyResponse
+        The measured response, in any unit (the fit divides out its median magnitude).
+    n_modes : int or None
+        Number of complex pole pairs, or None to choose it by the information
+        criterion over 1..``max_modes``.
+    delay : None, "auto" or float
+        None/"auto" estimates it; a number (s, >= 0) holds it fixed (``0.0``: none).
+    band : (float, float), optional
+        (lo, hi) in Hz.
+    weights : array, "coherence", "relative" or "uniform", optional
+        Per-point weights (1/sigma) or a noise model.  By default the coherence
+        (absolute with ``n_averages`` or the file's averages); without coherence the
+        noise model is chosen between "relative" (sigma ~ |H|) and additive
+        ("uniform", sigma constant) by the likelihood of the fits (see docs/frf.md).
+    noise_std : float or array, optional
+        A known complex noise standard deviation per point (or one number).
+    n_averages : int, optional
+        Averages behind the coherence.
+    max_modes : int
+        Top of the order scan.
+    criterion : {"bic", "aic"}
+        The information criterion of every automatic choice.
+    background : {"auto", "none", "constant"}
+        A complex constant added to the modal response (crosstalk, feed-through):
+        "auto" keeps it when the criterion says so, "none" never, "constant" always.
+
+    Returns
+    -------
+    ModalModel
+        With ``.selection``: one :class:`afmid.selection.Selection` per automatic
+        choice (noise model, order, background, pruning and growing steps, each
+        cancelling dipole tested, a fallback when one was taken), and
+        ``.search_log`` with the raw search record.
     """
     if not isinstance(frf, FrequencyResponse):
         raise DataError(f"fit_frf needs a FrequencyResponse, got {type(frf).__name__}")
@@ -42,27 +70,75 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     band = _checked_band(band, frf)
     n_modes, max_modes = _checked_orders(n_modes, max_modes, source)
     _check_choices(criterion, n_averages, source)
+    background = _checked_background(background, source)
     # the fit runs on H / scale, O(1) whatever the unit (1e-18 or 1e200), and only the
     # DC gain carries the unit back: thresholds and noise models then never meet
     # underflow or overflow
     scale = response_scale(frf)
-    data = prepare(_scaled_response(frf, scale), band=band,
-                   weights=_scaled_weights(weights, scale, source),
-                   noise_std=_scaled_noise(noise_std, scale, source), n_averages=n_averages)
+    scaled = _scaled_response(frf, scale)
+    prepare_args = dict(band=band, weights=_scaled_weights(weights, scale, source),
+                        noise_std=_scaled_noise(noise_std, scale, source),
+                        n_averages=n_averages)
+    data = prepare(scaled, **prepare_args)
     fit_delay, tau = _delay_setting(delay, data)
-    max_pairs = _max_pairs(data, n_modes, max_modes)
-    if fit_delay:
-        tau = identify.initial_delay(data, min(max_pairs, 6))
-    search_args = (fit_delay, n_modes, max_pairs, criterion)
-    best, selection = _search(data, tau, *search_args)
-    if fit_delay:
-        best, selection = _unless_delay_hidden(data, best, selection, search_args)
-    best, dipoles = search.drop_cancelling_dipoles(data, best)
-    selection["pruned"] += dipoles
+    settings = _Settings(fit_delay, tau, n_modes, _max_pairs(data, n_modes, max_modes),
+                         criterion, background)
+    fitted = _fit_under(data, settings)
+    if _noise_model_open(frf, weights, noise_std):
+        fitted = noise_choice.choose(fitted, lambda: _fit_under(
+            prepare(scaled, **{**prepare_args, "weights": "uniform"}), settings), criterion)
+    else:
+        fitted.selections.insert(0, noise_choice.stated(data))
+    return _result(frf, fitted, criterion, scale)
+
+
+@dataclass(frozen=True)
+class _Settings:
+    fit_delay: bool
+    tau: float
+    n_modes: int | None
+    max_pairs: int
+    criterion: str
+    background: str
+
+
+def _fit_under(data, settings):
+    """The whole identification under one noise model: delay start, order scan, ML,
+    background, pruning and growing, cancelling dipoles, final ML, fallback."""
+    criterion = settings.criterion
+    tau = settings.tau
+    if settings.fit_delay:
+        tau = identify.initial_delay(data, min(settings.max_pairs, 6))
+    search_args = (settings.fit_delay, settings.n_modes, settings.max_pairs, criterion,
+                   settings.background)
+    best, log = _search(data, tau, *search_args)
+    if settings.fit_delay:
+        best, log = _unless_delay_hidden(data, best, log, search_args)
+    best, dipoles = search.drop_cancelling_dipoles(data, best, kind=criterion)
+    log["cancelled"] = dipoles
+    log["pruned"] = log["pruned"] + [d for d in dipoles if d["accepted"]]
     data = with_model_magnitude(data, rational.response(best.structure, best.theta, data.freq))
-    final = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay,
+    final = identify.refine(data, best.structure, best.theta, fit_delay=settings.fit_delay,
                             max_nfev=500, ftol=identify.FINAL_FTOL)
-    return _result(frf, data, final, selection, criterion, scale)
+    fits = log.pop("_fits")
+    fitted = fallback.Fitted(data, final, log, [], [])
+    fitted.selections += records.search_selections(fitted, criterion)
+    return fallback.unless_inadmissible(fitted, fits, settings, criterion)
+
+
+def _checked_background(background, source):
+    choices = {"auto": "auto", "none": "none", "constant": "constant",
+               None: "none", False: "none", True: "constant"}
+    try:
+        return choices[background]
+    except (KeyError, TypeError):
+        raise DataError(f"background must be 'auto', 'none' or 'constant', got "
+                        f"{background!r}", source=source) from None
+
+
+def _noise_model_open(frf, weights, noise_std):
+    """Whether nothing states the noise model: no coherence, weights or noise level."""
+    return frf.coherence is None and weights is None and noise_std is None
 
 
 def _unless_delay_hidden(data, best, selection, search_args):
@@ -72,7 +148,7 @@ def _unless_delay_hidden(data, best, selection, search_args):
     if hidden * TWO_PI * data.freq[-1] <= HIDDEN_DELAY_PHASE:
         return best, selection
     again, again_selection = _search(data, best.theta[1] + hidden, *search_args)
-    criterion = search_args[-1]
+    criterion = search_args[3]
     if search.score(again, data, criterion) < search.score(best, data, criterion):
         return again, again_selection
     return best, selection
@@ -188,17 +264,26 @@ def _max_pairs(data, n_modes, max_modes):
     return max(1, min(int(max_modes), affordable))
 
 
-def _search(data, tau, fit_delay, n_modes, max_pairs, criterion):
+def _search(data, tau, fit_delay, n_modes, max_pairs, criterion, background="auto"):
     """Identify from the delay start ``tau``, then grow (automatic order only)."""
-    best, selection = _identify(data, tau, fit_delay, n_modes, max_pairs, criterion)
+    best, log = _identify(data, tau, fit_delay, n_modes, max_pairs, criterion, background)
+    log["grown"] = []
     if n_modes is None:     # a converged start, so that growing is judged fairly
         best = identify.refine(data, best.structure, best.theta, fit_delay=fit_delay)
-        best, selection["grown"] = search.grow(data, best, kind=criterion)
-    return best, selection
+        best, log["grown"] = search.grow(data, best, kind=criterion,
+                                         allow_background=background == "auto")
+        if any(step["accepted"] for step in log["grown"]):
+            # what was added (a background, a mode) can make other elements redundant
+            best, again = search.prune(data, best, kind=criterion,
+                                       keep_background=background != "auto",
+                                       allow_background=background != "none")
+            log["pruned"] = log["pruned"] + again
+    return best, log
 
 
-def _identify(data, tau, fit_delay, n_modes, max_pairs, criterion):
-    """Linear start at order(s), ML refinement, pruning: the best candidate and the log."""
+def _identify(data, tau, fit_delay, n_modes, max_pairs, criterion, background="auto"):
+    """Linear start at order(s), ML refinement, background, pruning: the best candidate
+    and the log."""
     if n_modes is None:
         fits, orders, best_index = identify.scan_orders(data, tau, max_pairs, kind=criterion)
     else:                   # grow to the asked order; every order is reported
@@ -207,30 +292,51 @@ def _identify(data, tau, fit_delay, n_modes, max_pairs, criterion):
         best_index = len(fits) - 1
     structure, theta = identify.modal_start(data, fits[best_index], tau, pole_pairs=n_modes)
     candidate = identify.refine(data, structure, theta, fit_delay=fit_delay, max_nfev=START_NFEV)
+    candidate, background_log = _background(data, candidate, criterion, background)
     candidate, pruned = search.prune(data, candidate, kind=criterion,
-                                       keep_pole_pairs=n_modes is not None)
-    selection = {"criterion": criterion, "orders": orders, "pruned": pruned,
-                 "delay_start_s": tau}
-    return candidate, selection
+                                     keep_pole_pairs=n_modes is not None,
+                                     keep_background=background != "auto",
+                                     allow_background=background != "none")
+    log = {"criterion": criterion, "orders": orders, "pruned": pruned,
+           "delay_start_s": tau, "background": background_log, "background_rule": background,
+           "scan_best": best_index + 1, "scan_top": len(orders) == max_pairs
+           and best_index == max_pairs - 1 and n_modes is None,
+           "_fits": (fits, tau)}
+    return candidate, log
 
 
-def _result(frf, data, candidate, selection, criterion, scale):
+def _background(data, candidate, criterion, rule):
+    """Add the background term when the rule asks or (``auto``) the criterion does."""
+    if rule == "none":
+        return candidate, None
+    if rule == "constant":
+        structure, theta = identify.with_background(data, candidate)
+        trial = identify.refine(data, structure, theta, fit_delay=candidate.fit_delay,
+                                max_nfev=START_NFEV)
+        return trial, {"added": "background", "criterion": search.score(trial, data, criterion),
+                       "criterion_before": search.score(candidate, data, criterion),
+                       "accepted": True}
+    return search.try_background(data, candidate, kind=criterion)
+
+
+def _result(frf, fitted, criterion, scale):
+    candidate, data = fitted.candidate, fitted.data
     outcome = candidate.outcome
     _unscale(outcome.params, scale)
     data = replace(data, h=data.h * scale, sigma=data.sigma * scale)
     converged = outcome.status > 0 and np.all(np.isfinite(outcome.values))
-    warnings = list(outcome.warnings)
+    warnings = list(fitted.warnings)
     if not converged:
         warnings.append(f"the maximum-likelihood fit did not converge ({outcome.message})")
-    params = outcome.params
     warnings += [w for w in outcome.warnings if w not in warnings]
-    selection = {**selection, "final_criterion": search.score(candidate, data, criterion)}
+    log = {**fitted.log, "final_criterion": search.score(candidate, data, criterion)}
     if not data.noise_known:
         warnings.append("noise level not known (no coherence with a number of averages, "
                         "no noise_std): the stderr follow the scatter of the residual")
-    return ModalModel(params, structure=candidate.structure, freq=data.freq, data=data.h,
-                      sigma=data.sigma, coherence=_coherence_in_band(frf, data),
-                      selection=selection, noise_basis=data.noise_basis,
+    return ModalModel(outcome.params, structure=candidate.structure, freq=data.freq,
+                      data=data.h, sigma=data.sigma, coherence=_coherence_in_band(frf, data),
+                      selection=fitted.selections, search_log=log,
+                      noise_basis=data.noise_basis,
                       units=outcome.units, converged=converged, residual=outcome.residual,
                       n_points=outcome.n_points, n_varys=outcome.n_varys,
                       chi_square=outcome.chi_square, chi_square_unit="",
@@ -242,13 +348,16 @@ def _result(frf, data, candidate, selection, criterion, scale):
 
 
 def _unscale(params, scale):
-    """The DC gain back in the response's unit (the fit ran on H / scale); the other
-    parameters and every correlation do not depend on it."""
-    gain = params["dc_gain"]
-    gain.set(value=gain.value * scale)
-    gain.init_value = None if gain.init_value is None else gain.init_value * scale
-    if gain.stderr is not None:
-        gain.stderr = gain.stderr * scale
+    """The DC gain and the background back in the response's unit (the fit ran on
+    H / scale); the other parameters and every correlation do not depend on it."""
+    for name in ("dc_gain", "background_re", "background_im"):
+        if name not in params:
+            continue
+        p = params[name]
+        p.set(value=p.value * scale)
+        p.init_value = None if p.init_value is None else p.init_value * scale
+        if p.stderr is not None:
+            p.stderr = p.stderr * scale
 
 
 def _coherence_in_band(frf, data):

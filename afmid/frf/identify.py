@@ -43,6 +43,9 @@ ZETA_PRIOR, ZETA_PRIOR_WIDTH = 0.01, np.log(100.0)
 # (a change of ~1e-3 in a chi-square of thousands: parameters within 0.03 sigma);
 # the final fit converges to FINAL_FTOL.
 SEARCH_FTOL, FINAL_FTOL = 1e-7, 1e-10
+# Smallest parameter scale of a background constant, in units of the response's
+# median magnitude (the unit the fit divides out).
+BACKGROUND_SCALE_FLOOR = 1e-3
 
 
 @dataclass
@@ -96,6 +99,35 @@ def criterion(chi_square, n_free, n_points, *, noise_known, kind="bic"):
     fit_term = chi_square if noise_known else n_real * np.log(chi_square / n_real)
     penalty = np.log(n_real) if kind == "bic" else 2.0
     return float(fit_term + penalty * n_free)
+
+
+def noise_log_determinant(data):
+    """2 sum_k ln sigma_k^2 over the complex points, each part's variance scaled by the
+    same unknown factor: the term of -2 ln L that :func:`criterion` leaves out because
+    it is the same for every model under one noise model.  Added to the criterion it
+    makes fits under different noise models (sigma constant, sigma ~ |H|) comparable."""
+    return float(4.0 * np.sum(np.log(data.sigma)))
+
+
+def with_background(data, candidate):
+    """(Structure, theta) of ``candidate`` plus a complex constant background, gain and
+    background started by linear least squares for the candidate's modal shape."""
+    structure, theta = candidate.structure, candidate.theta
+    if structure.background:
+        return structure, theta.copy()
+    unit = theta.copy()
+    unit[0] = 1.0
+    g = rational.response(structure, unit, data.freq) / data.sigma
+    w = 1.0 / data.sigma
+    # real unknowns [K, Re B, Im B] of K g + B = h, stacked real and imaginary parts
+    design = np.column_stack([g, w, 1j * w])
+    target = data.h / data.sigma
+    solution = np.linalg.lstsq(np.vstack([design.real, design.imag]),
+                               np.concatenate([target.real, target.imag]), rcond=None)[0]
+    gain, delay, pp, rp, zp, rz = structure.split(theta)
+    gain = solution[0] if solution[0] != 0 else gain
+    return Structure.join(gain, delay, pp, rp, zp, rz,
+                          background=complex(solution[1], solution[2]))
 
 
 def chi_square_for(score_value, n_free, n_points, *, noise_known, kind="bic"):
@@ -209,11 +241,15 @@ def _upper(values):
 
 
 def best_gain(data, structure, theta):
-    """The real K minimising the weighted error for the model's shape."""
+    """The real K minimising the weighted error for the model's shape (its background,
+    if any, held)."""
     unit = theta.copy()
     unit[0] = 1.0
+    background = structure.background_of(theta)
+    if background is not None:
+        unit[-2:] = 0.0
     g = rational.response(structure, unit, data.freq) / data.sigma
-    y = data.h / data.sigma
+    y = (data.h - (background or 0.0)) / data.sigma
     denominator = float(np.sum(np.abs(g) ** 2))
     if denominator == 0:
         raise FitError("the model shape is zero in the band", source=data.source)
@@ -249,7 +285,10 @@ def specs_for(structure, theta, data, *, fit_delay=True):
     f_high = float(data.freq[-1])
     specs = []
     for name, value in zip(names, theta):
-        if name == "dc_gain":
+        if name.startswith("background"):   # the fit runs on H / scale: O(1) or smaller
+            specs.append(ParameterSpec(name, value, "V/V",
+                                       scale=max(abs(value), BACKGROUND_SCALE_FLOOR)))
+        elif name == "dc_gain":
             specs.append(ParameterSpec(name, value, "V/V", scale=abs(value) or 1.0))
         elif name == "delay":
             specs.append(ParameterSpec(name, value, "s", scale=1.0 / (TWO_PI * f_high),

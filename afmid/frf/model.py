@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pandas as pd
 
@@ -13,6 +15,29 @@ from . import rational
 from .rational import TWO_PI, Structure
 
 
+class SelectionList(list):
+    """The result's Selection records; a string key reads the search log of earlier
+    versions (``model.selection["orders"]``) with a DeprecationWarning."""
+
+    def __init__(self, items, log):
+        super().__init__(items)
+        self._log = log
+
+    def __getitem__(self, key):
+        if isinstance(key, str):
+            warnings.warn("model.selection is now a list of Selection records; read the "
+                          f"search record as model.search_log[{key!r}]", DeprecationWarning,
+                          stacklevel=2)
+            return self._log[key]
+        return super().__getitem__(key)
+
+    def get(self, key, default=None):
+        """Deprecated dict-style access to the search log."""
+        warnings.warn("model.selection is now a list of Selection records; use "
+                      "model.search_log.get(...)", DeprecationWarning, stacklevel=2)
+        return self._log.get(key, default)
+
+
 class ModalModel(FitResult):
     """H(s) = K e^{-s tau} prod(zero factors) / prod(pole factors), fitted to an FRF.
 
@@ -20,24 +45,31 @@ class ModalModel(FitResult):
     ``mode<i>_zeta`` for every pole pair, ``zero<i>_freq``/``zero<i>_zeta`` for
     every zero pair, ``real_pole<i>_freq``/``real_zero<i>_freq`` for real roots
     (a real zero with a negative frequency lies in the right half plane), each
-    with its stderr from the Fisher information at the estimate.  ``.modes`` and
-    ``.zeros`` tabulate them; ``.selection`` lists the information criterion of
-    every order tried and the elements pruned, so the choice of order can be
-    checked.
+    with its stderr from the Fisher information at the estimate, and
+    ``background_re``/``background_im`` when a complex constant background was
+    fitted.  ``.modes`` and ``.zeros`` tabulate them.  ``.selection`` is the list of
+    :class:`afmid.selection.Selection` records of every automatic choice (noise
+    model, order, background, pruning and growing steps, cancelling dipoles,
+    fallback); ``.search_log`` the raw record of the search (criterion of every
+    order tried, every step).  Reading ``.selection["orders"]`` (the dict of
+    earlier versions) still works, with a DeprecationWarning.
     """
 
     kind = "frf_modal"
     title = "Modal FRF fit"
 
     def __init__(self, params, *, structure: Structure, freq=(), data=(), sigma=(),
-                 coherence=None, selection=None, noise_basis="", **base):
-        super().__init__(params, **base)
+                 coherence=None, selection=None, noise_basis="", search_log=None, **base):
+        if isinstance(selection, dict):     # the dict of earlier versions
+            search_log, selection = {**selection, **(search_log or {})}, None
+        super().__init__(params, selection=selection or (), **base)
         self.structure = structure
         self.freq = np.asarray(freq, float)
         self.data = np.asarray(data, complex)
         self.sigma = np.asarray(sigma, float)
         self.coherence = None if coherence is None else np.asarray(coherence, float)
-        self.selection = dict(selection or {})
+        self.search_log = dict(search_log or {})
+        self.selection = SelectionList(self.selection, self.search_log)
         self.noise_basis = noise_basis
 
     # ------------------------------------------------------------------ numbers
@@ -45,6 +77,12 @@ class ModalModel(FitResult):
     @property
     def theta(self) -> np.ndarray:
         return np.array([self.params[name].value for name in self.structure.names()])
+
+    @property
+    def background(self) -> complex:
+        """The complex constant background (crosstalk) in the response's unit; 0 without."""
+        value = self.structure.background_of(self.theta)
+        return 0j if value is None else value
 
     @property
     def dc_gain(self) -> float:
@@ -136,6 +174,10 @@ class ModalModel(FitResult):
         """python-control TransferFunction in s (rad/s); the delay left out or as a
         Pade approximant of order ``pade``."""
         import control
+        if self.structure.background:
+            warnings.warn("the fitted background (a complex constant: crosstalk that "
+                          "bypasses the loop) is not a real transfer function and is left "
+                          "out of to_tf/to_ss", UserWarning, stacklevel=2)
         _, _, pp, rp, zp, rz = self.structure.split(self.theta)
         numerator = self.dc_gain * rational.polynomial(zp, rz)
         denominator = rational.polynomial(pp, rp)
@@ -158,7 +200,7 @@ class ModalModel(FitResult):
         return frequency_scaled_state_space(self.to_tf(pade))
 
     def _extra_to_dict(self, data) -> dict:
-        out = {"structure": vars(self.structure), "selection": self.selection,
+        out = {"structure": vars(self.structure), "search_log": self.search_log,
                "noise_basis": self.noise_basis}
         if data:
             out.update(freq=self.freq, data_real=self.data.real, data_imag=self.data.imag,
@@ -171,8 +213,15 @@ class ModalModel(FitResult):
             data.get("data_imag") or [], float)
         return cls(params, structure=Structure(**data["structure"]),
                    freq=data.get("freq") or (), data=response, sigma=data.get("sigma") or (),
-                   coherence=data.get("coherence"), selection=data.get("selection"),
+                   coherence=data.get("coherence"), search_log=data.get("search_log"),
                    noise_basis=data.get("noise_basis", ""), **base)
+
+    @classmethod
+    def _from_checked_dict(cls, data, source):
+        """Files of earlier versions kept the search record as a dict under 'selection'."""
+        if isinstance(data.get("selection"), dict):
+            data = {**data, "search_log": data["selection"], "selection": []}
+        return super()._from_checked_dict(data, source)
 
     # ------------------------------------------------------------------ text
 
@@ -191,11 +240,15 @@ class ModalModel(FitResult):
             lines += ["[[Zeros]]", _indent(self.zeros.to_string(index=False))]
         if len(self.real_roots):
             lines += ["[[Real roots]]", _indent(self.real_roots.to_string(index=False))]
-        orders = self.selection.get("orders")
+        if self.structure.background:
+            b, sb = self._value("background_re"), self._value("background_im")
+            lines += ["[[Background]]", f"    complex constant {b[0]:.6g} {sb[0]:+.6g}j "
+                      f"(stderr {b[1]:.3g}, {sb[1]:.3g})"]
+        orders = self.search_log.get("orders")
         if orders:
-            lines += ["[[Order selection]] " + self.selection.get("criterion", ""),
+            lines += ["[[Order selection]] " + self.search_log.get("criterion", ""),
                       _indent(pd.DataFrame(orders).to_string(index=False))]
-        pruned = [p["dropped"] for p in self.selection.get("pruned", ()) if p["accepted"]]
+        pruned = [p["dropped"] for p in self.search_log.get("pruned", ()) if p["accepted"]]
         if pruned:
             lines.append("    dropped by the criterion: " + ", ".join(pruned))
         return lines

@@ -11,7 +11,10 @@ is described by the numbers an engineer reads off a Bode plot:
   real zero with f < 0 lies in the right half plane).
 
 The parameter vector, in SI, is ``[K, tau, f and zeta of every pole pair, f of
-every real pole, f and zeta of every zero pair, f of every real zero]``;
+every real pole, f and zeta of every zero pair, f of every real zero]``, followed,
+when ``Structure.background`` is 1, by the real and imaginary parts of a complex
+constant B added to the modal response (crosstalk or feed-through that bypasses the
+loop: H = K e^{-s tau} prod Q_z / prod Q_p + B, not delayed, in the unit of K);
 :class:`Structure` says how many of each.  ``log_response_gradient`` gives
 d ln H / d theta for every parameter at once (no per-point Python), which is all
 the Gauss-Newton and Fisher-information computations need: dH/d theta = H d ln H.
@@ -34,10 +37,12 @@ class Structure:
     real_poles: int = 0
     zero_pairs: int = 0
     real_zeros: int = 0
+    background: int = 0     # 1: a complex constant added to the response (2 parameters)
 
     @property
     def n_params(self) -> int:
-        return 2 + 2 * self.pole_pairs + self.real_poles + 2 * self.zero_pairs + self.real_zeros
+        return (2 + 2 * self.pole_pairs + self.real_poles + 2 * self.zero_pairs
+                + self.real_zeros + 2 * self.background)
 
     @property
     def n_poles(self) -> int:
@@ -56,10 +61,12 @@ class Structure:
         for i in range(1, self.zero_pairs + 1):
             names += [f"zero{i}_freq", f"zero{i}_zeta"]
         names += [f"real_zero{i}_freq" for i in range(1, self.real_zeros + 1)]
+        if self.background:
+            names += ["background_re", "background_im"]
         return names
 
     def units(self) -> dict:
-        return {name: ("V/V" if name == "dc_gain" else "s" if name == "delay"
+        return {name: ("V/V" if name in ("dc_gain", "background_re", "background_im") else "s" if name == "delay"
                        else "Hz" if name.endswith("freq") else "") for name in self.names()}
 
     def split(self, theta):
@@ -75,16 +82,28 @@ class Structure:
         real_zeros = theta[i:i + self.real_zeros]
         return theta[0], theta[1], pole_pairs, real_poles, zero_pairs, real_zeros
 
+    def background_of(self, theta):
+        """The complex background constant of a vector, or None without one."""
+        if not self.background:
+            return None
+        theta = np.asarray(theta, float)
+        return complex(theta[-2], theta[-1])
+
     @staticmethod
-    def join(gain, delay, pole_pairs=(), real_poles=(), zero_pairs=(), real_zeros=()):
-        """(Structure, theta) from the pieces (pairs as rows of (f, zeta))."""
+    def join(gain, delay, pole_pairs=(), real_poles=(), zero_pairs=(), real_zeros=(),
+             background=None):
+        """(Structure, theta) from the pieces (pairs as rows of (f, zeta); ``background``
+        a complex constant, or None for none)."""
         pole_pairs = np.asarray(pole_pairs, float).reshape(-1, 2)
         zero_pairs = np.asarray(zero_pairs, float).reshape(-1, 2)
         real_poles = np.asarray(real_poles, float).ravel()
         real_zeros = np.asarray(real_zeros, float).ravel()
-        structure = Structure(len(pole_pairs), len(real_poles), len(zero_pairs), len(real_zeros))
+        extra = [] if background is None else [complex(background).real,
+                                                complex(background).imag]
+        structure = Structure(len(pole_pairs), len(real_poles), len(zero_pairs), len(real_zeros),
+                              int(background is not None))
         theta = np.concatenate([[gain, delay], pole_pairs.ravel(), real_poles,
-                                zero_pairs.ravel(), real_zeros])
+                                zero_pairs.ravel(), real_zeros, extra])
         return structure, theta
 
 
@@ -109,7 +128,11 @@ def response(structure, theta, freq):
 
 
 def log_response_gradient(structure, theta, freq):
-    """(H, G) with G[:, k] = d ln H / d theta_k, shape (len(freq), n_params)."""
+    """(H, G) with G[:, k] = d ln H / d theta_k, shape (len(freq), n_params).
+
+    With a background B, G is (dH/d theta) / H: what every caller needs is H G =
+    dH/d theta, which stays finite where H passes through zero (a notch).
+    """
     return _evaluate(structure, theta, freq, gradient=True)
 
 
@@ -135,8 +158,23 @@ def _evaluate(structure, theta, freq, *, gradient):
     if gradient:
         G[0] = 1.0 / gain if gain != 0 else 0.0
         G[1] = -s
-        G = G.T
-    return h, G
+    if structure.background:
+        return _with_background(structure, theta, h, G)
+    return h, (G.T if gradient else None)
+
+
+def _with_background(structure, theta, modal, G):
+    """H = modal + B and, when asked, (dH/d theta)/H from the modal d ln H rows."""
+    h = modal + structure.background_of(theta)
+    if G is None:
+        return h, None
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(h != 0, modal / h, 0.0)
+        inverse = np.where(h != 0, 1.0 / h, 0.0)
+    n = structure.n_params - 2
+    G[:n] *= ratio
+    G[n], G[n + 1] = inverse, 1j * inverse
+    return h, G.T
 
 
 def _fill_columns(G, row, sign, values, q, x, paired):

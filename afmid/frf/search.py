@@ -12,7 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import rational
-from .identify import best_gain, criterion, chi_square_for, refine
+from .identify import (Candidate, best_gain, criterion, chi_square_for, refine,
+                       with_background)
 from .rational import TWO_PI, Structure
 
 # Evaluations allowed to a trial structure (pruning, growing): a trial that helps
@@ -33,7 +34,7 @@ def score(candidate, data, kind="bic"):
                      noise_known=data.noise_known, kind=kind)
 
 
-def removals(candidate, data, *, keep_pole_pairs=False):
+def removals(candidate, data, *, keep_pole_pairs=False, allow_background=True):
     """(label, structure, theta) for every element or pole-zero dipole one could drop,
     weakest first (largest relative stderr of its frequency)."""
     structure, theta = candidate.structure, candidate.theta
@@ -72,23 +73,49 @@ def removals(candidate, data, *, keep_pole_pairs=False):
              and abs(params[name].value) > data.freq[-1]]
     if len(above) > 1:      # zeros above the band trade with the delay together
         options.append((np.inf, above, "every zero above the band"))
+    background = structure.background_of(theta)
+    if background is not None:      # the background is a candidate like any element
+        options.append((OUTSIDE_RANK, [("background", 0)], "background"))
     options.sort(key=lambda item: -item[0])
     out = []
+    swap = in_band_with_background(data, candidate) if allow_background else None
+    if swap is not None:            # factors outside the band often mimic crosstalk
+        out.append(("every element outside the band, for a background", *swap, True))
     for rank, drop, label in options:
         kept = {k: np.delete(v, [i for kk, i in drop if kk == k], axis=0)
                 for k, v in pieces.items()}
         kept, label = _keep_proper(kept, label)
-        new_structure, new_theta = Structure.join(gain, delay, kept["pole_pairs"],
-                                                  kept["real_poles"], kept["zero_pairs"],
-                                                  kept["real_zeros"])
+        dropped_background = any(kind == "background" for kind, _ in drop)
+        new_structure, new_theta = Structure.join(
+            gain, delay, kept["pole_pairs"], kept["real_poles"], kept["zero_pairs"],
+            kept["real_zeros"], background=None if dropped_background else background)
         starts = [new_theta]
-        shift = sum(_delay_equivalent(kind, pieces[kind][i], data) for kind, i in drop)
+        shift = sum(_delay_equivalent(kind, pieces[kind][i], data) for kind, i in drop
+                    if kind in pieces)
         if shift and candidate.fit_delay:   # also start with its phase handed to the delay
             shifted = new_theta.copy()
             shifted[1] += shift
             starts.append(shifted)
         out.append((label, new_structure, starts, rank >= OUTSIDE_RANK))
     return out
+
+
+def in_band_with_background(data, candidate):
+    """(structure, [theta]) of the candidate's in-band factors plus a complex constant
+    background (started by linear least squares), or None when nothing lies outside
+    the band or there is no in-band pole pair."""
+    structure, theta = candidate.structure, candidate.theta
+    gain, delay, pp, rp, zp, rz = structure.split(theta)
+    inside = (lambda f: data.freq[0] <= abs(f) <= data.freq[-1])
+    keep_pp = [row for row in pp if inside(row[0])]
+    keep_zp = [row for row in zp if inside(row[0])][:len(keep_pp)]
+    n_outside = (len(pp) - len(keep_pp)) + (len(zp) - len(keep_zp)) + len(rp) + len(rz)
+    if not keep_pp or (n_outside == 0 and structure.background):
+        return None
+    shape, start = Structure.join(gain, delay, keep_pp, (), keep_zp, ())
+    probe = Candidate(shape, start, np.inf, fit_delay=candidate.fit_delay)
+    new_structure, new_theta = with_background(data, probe)
+    return new_structure, [new_theta]
 
 
 def _keep_proper(kept, label):
@@ -181,8 +208,8 @@ def _best_trial(data, structure, starts, fit_delay, max_nfev, kind, to_beat):
     return best, best_score
 
 
-def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
-          trial_nfev=TRIAL_NFEV):
+def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, keep_background=False,
+          allow_background=True, max_failures=2, trial_nfev=TRIAL_NFEV):
     """Drop elements while the information criterion improves: every element outside
     the band, then the weakest inside until ``max_failures`` trials did not help."""
     best = score(candidate, data, kind)
@@ -190,8 +217,11 @@ def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
     while True:
         improved = False
         failures = 0
-        for label, structure, starts, outside in removals(candidate, data,
-                                                          keep_pole_pairs=keep_pole_pairs):
+        for label, structure, starts, outside in removals(
+                candidate, data, keep_pole_pairs=keep_pole_pairs,
+                allow_background=allow_background):
+            if keep_background and label == "background":
+                continue
             trial, trial_score = _best_trial(data, structure, starts, candidate.fit_delay,
                                              trial_nfev, kind, best)
             log.append({"dropped": label, "criterion": trial_score, "accepted": trial_score < best})
@@ -206,31 +236,51 @@ def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, max_failures=2,
             return candidate, log
 
 
-def drop_cancelling_dipoles(data, candidate):
+def drop_cancelling_dipoles(data, candidate, *, kind="bic"):
     """Remove pole pairs whose nearest zero pair does not differ from them
     significantly (frequency and damping jointly, see ``DIPOLE_WALD_LIMIT``): such
-    a mode is not observable, whatever the criterion says about the noise it fits."""
-    log = []
+    a mode is not observable.  A removal is refitted and accepted only if the
+    information criterion does not get worse: an indistinguishable pair may still be
+    carrying something the data need (a background, a tail from outside the band).
+
+    Returns the candidate and one log entry per pair tested (accepted or not).
+    """
+    log, rejected = [], set()
     while True:
-        dipole = _cancelling_dipole(candidate)
+        dipole = _cancelling_dipole(candidate, rejected)
         if dipole is None:
             return candidate, log
         i, j = dipole
-        gain, delay, pp, rp, zp, rz = candidate.structure.split(candidate.theta)
-        structure, theta = Structure.join(gain, delay, np.delete(pp, i, axis=0), rp,
-                                          np.delete(zp, j, axis=0), rz)
-        theta[0] = best_gain(data, structure, theta)
-        candidate = refine(data, structure, theta, fit_delay=candidate.fit_delay)
+        structure = candidate.structure
+        gain, delay, pp, rp, zp, rz = structure.split(candidate.theta)
+        trial_structure, theta = Structure.join(
+            gain, delay, np.delete(pp, i, axis=0), rp, np.delete(zp, j, axis=0), rz,
+            background=structure.background_of(candidate.theta))
+        theta[0] = best_gain(data, trial_structure, theta)
+        trial = refine(data, trial_structure, theta, fit_delay=candidate.fit_delay)
+        before, after = score(candidate, data, kind), score(trial, data, kind)
+        accepted = after <= before
         log.append({"dropped": f"mode{i + 1}+zero{j + 1} (indistinguishable: they cancel)",
-                    "criterion": score(candidate, data), "accepted": True})
+                    "criterion": after, "criterion_before": before, "accepted": accepted})
+        if accepted:
+            candidate, rejected = trial, set()
+        else:           # keep the pair; pole and zero values identify it in the next round
+            rejected.add(_dipole_key(candidate, i, j))
 
 
-def _cancelling_dipole(candidate):
+def _dipole_key(candidate, i, j):
+    _, _, pp, _, zp, _ = candidate.structure.split(candidate.theta)
+    return (round(float(pp[i, 0]), 6), round(float(zp[j, 0]), 6))
+
+
+def _cancelling_dipole(candidate, rejected=()):
     outcome = candidate.outcome
     if outcome.covariance is None:
         return None
     _, _, pp, _, zp, _ = candidate.structure.split(candidate.theta)
     for i, j in _dipoles(_freqs(pp), _freqs(zp)):
+        if _dipole_key(candidate, i, j) in rejected:
+            continue
         if _coincidence_statistic(outcome, f"mode{i + 1}", f"zero{j + 1}") < DIPOLE_WALD_LIMIT:
             return i, j
     return None
@@ -256,9 +306,31 @@ def _coincidence_statistic(outcome, pole, zero):
         return np.inf
 
 
-def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV):
+def try_background(data, candidate, *, kind="bic", trial_nfev=TRIAL_NFEV):
+    """The candidate with a complex constant background added, if that lowers the
+    criterion (crosstalk, feed-through); else the candidate.  Returns (candidate, log)
+    with the criterion of both structures."""
+    before = score(candidate, data, kind)
+    if candidate.structure.background:
+        return candidate, {"added": "background", "criterion": before,
+                           "criterion_before": before, "accepted": False}
+    structure, theta = with_background(data, candidate)
+    trial, trial_score = _best_trial(data, structure, [theta], candidate.fit_delay,
+                                     2 * trial_nfev, kind, before)
+    accepted = trial_score < before
+    if accepted:
+        trial = _settled(data, trial)
+        trial_score = score(trial, data, kind)
+    return (trial if accepted else candidate), {
+        "added": "background", "criterion": trial_score, "criterion_before": before,
+        "accepted": accepted}
+
+
+def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV,
+         allow_background=False):
     """Add a pole pair where the residual is largest (alone, and with a zero pair
-    beside it) while the criterion improves: modes a poor start missed."""
+    beside it) or (``allow_background``) a background constant, while the criterion
+    improves: modes a poor start missed, crosstalk a pole-zero pair was mimicking."""
     best = score(candidate, data, kind)
     log = []
     for _ in range(max_rounds):
@@ -273,6 +345,11 @@ def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV):
                         "accepted": kept and trial_score < best})
             if kept and trial_score < best:
                 accepted, best = trial, trial_score
+        if not candidate.structure.background and allow_background:
+            trial, entry = try_background(data, candidate, kind=kind, trial_nfev=trial_nfev)
+            log.append(entry)
+            if entry["accepted"] and entry["criterion"] < best:
+                accepted, best = trial, entry["criterion"]
         if accepted is None:
             return candidate, log
         candidate = _settled(data, accepted)
@@ -298,4 +375,5 @@ def _with_pair(candidate, freq, with_zero, zeta=0.01):
     pp = np.vstack([pp, [[freq, zeta]]])
     if with_zero:
         zp = np.vstack([zp, [[freq * (1.0 + zeta), zeta]]])
-    return Structure.join(gain, delay, pp, rp, zp, rz)
+    return Structure.join(gain, delay, pp, rp, zp, rz,
+                          background=candidate.structure.background_of(candidate.theta))

@@ -52,7 +52,8 @@ _HEADER_SEARCH = 1 << 20      # headers are some 40 kB long
 _COUNT_FACTORS = (1, 256, 65536)
 _ADC_COUNTS = 32768                 # a 16-bit ADC count lies in [-32768, 32768)
 _LINE = re.compile(r"^\\@?(?:\d+:)?([^:]+):\s?(.*)$")
-_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+# unambiguous digit runs (no '\d+\.?\d*'), so no pattern backtracks quadratically
+_NUMBER = r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?"
 _VALUE = re.compile(rf"^V\s*(?:\[(?P<soft>[^\]]*)\])?\s*(?:\((?P<hard>[^)]*)\))?\s*"
                     rf"(?P<value>{_NUMBER})?")
 _LENGTH_PER_VOLT = {"nm/V": 1e-9, "~m/V": 1e-6, "um/V": 1e-6, "µm/V": 1e-6, "m/V": 1.0}
@@ -130,7 +131,7 @@ def _float(text):
 
 
 def _number_and_unit(text):
-    match = re.match(rf"^\s*V?\s*({_NUMBER})\s*(\S*)", text or "")
+    match = re.match(rf"^\s*(?:V\s*)?({_NUMBER})\s*(\S*)", text or "")
     return (None, "") if match is None else (float(match.group(1)), match.group(2))
 
 
@@ -247,16 +248,23 @@ class _Header:
 
 # --------------------------------------------------------------------------- channels
 
+def _enclosed(text: str, opening: str, closing: str) -> str | None:
+    """The text between the first ``opening`` and the next ``closing`` (None without
+    both); linear where a regular expression rescans from every unclosed ``opening``."""
+    start = text.find(opening)
+    end = text.find(closing, start + 1) if start >= 0 else -1
+    return None if end < 0 else text[start + 1:end]
+
+
 class _Channel:
     """One channel's place in the file and its scale (m per count)."""
 
     def __init__(self, header: _Header, section: dict, count: int, size: int):
         self.section = section
         image = _get(section, "Image Data", "")
-        bracket = re.search(r"\[([^\]]*)\]", image)
-        label = re.search(r'"([^"]*)"', image)
-        self.id = bracket.group(1) if bracket else image
-        self.label = label.group(1) if label else self.id
+        bracket, label = _enclosed(image, "[", "]"), _enclosed(image, '"', '"')
+        self.id = image if bracket is None else bracket
+        self.label = self.id if label is None else label
         self.offset = self._byte_count(header, "Data offset")
         length = self._byte_count(header, "Data length")
         per_curve = sum(header.points)

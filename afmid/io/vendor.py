@@ -235,10 +235,15 @@ def _load(path, kind, **options):
         try:           # afmformats reads the arrays of a record here, on first access
             objects.append(_creep(data, path, placeholders) if kind == "creep" else
                            _force_curve(data, path, placeholders, index, len(raw)))
-        except (zipfile.BadZipFile, zlib.error, OSError, EOFError) as exc:
+        except DataError:
+            raise
+        except BaseException as exc:  # afmformats' lazy reads raise BaseException subclasses
+            if isinstance(exc, (KeyboardInterrupt, SystemExit, GeneratorExit)):
+                raise
             name = "zlib.error" if isinstance(exc, zlib.error) else type(exc).__name__
+            first = str(exc).splitlines()[0] if str(exc) else "no message"
             raise DataError(f"afmformats could not read record {index} of this file "
-                            f"({name}: {exc})", source=path) from None
+                            f"({name}: {first})", source=path) from None
     return objects
 
 

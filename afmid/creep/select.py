@@ -1,0 +1,119 @@
+"""Which creep law and which drift model: one stated criterion over the whole record.
+
+``fit_creep(law="auto", drift="auto")`` fits every candidate ({LTI of the requested
+order, log law} x {no drift, free drift}, and a drift fixed from the pre-step
+baselines where they pin it better than the joint fit) to the same binned record,
+pre-step baseline bins included, and keeps the one with the lowest score here.
+
+Why this score.  The fit weighs every log-time bin alike so that every decade counts
+alike, but the bins do not carry equal information: a bin mean of n samples has the
+variance sigma^2 / n.  A criterion on the fit's own (equal) weights would count a
+one-sample bin at 0.02 s as much as a 5,000-sample bin at 300 s, which is not a
+likelihood of anything.  The honest likelihood of the binned record is the
+chi-square with each bin's own variance, chi2 = sum n_i r_i^2 / sigma^2: for white
+noise it is the likelihood of all the samples (up to a constant), because a bin mean
+is sufficient for a model that is smooth across the bin.  So
+
+    BIC = chi2 / c + k ln(N)
+
+with k the parameters estimated from the record (a drift taken from the baselines
+counts: it was estimated from them), N the number of samples behind the bins, and
+c = max(1, the smallest reduced chi-square chi2 / (bins - k) among the admissible
+candidates): when even the best candidate leaves more than the noise (correlated
+noise, a law that is neither LTI nor logarithmic), the likelihood differences are
+deflated by that factor (a quasi-likelihood BIC) instead of being read as sampling
+noise.  Lower is better.  A candidate that did not converge, or whose law cannot be
+inverted into a stable compensator, is not admissible whatever its score.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from afmid.selection import Candidate, Selection
+
+CRITERION = ("BIC on the log-time bins, pre-step baseline included: chi-square with each "
+             "bin's variance sigma^2/n (the likelihood of all the samples), over the best "
+             "candidate's reduced chi-square when it exceeds 1, + k ln(samples)")
+
+
+@dataclass
+class Scored:
+    """One candidate fit and what the criterion needs of it."""
+    name: str
+    law: str
+    drift_mode: str
+    chi_square: float = math.inf       # sum n r^2 / sigma^2 over the bins
+    n_params: int = 0
+    n_bins: int = 0
+    n_samples: int = 0
+    admissible: bool = True
+    note: str = ""
+    payload: object = field(default=None, repr=False)
+
+    @property
+    def reduced(self) -> float:
+        return self.chi_square / max(self.n_bins - self.n_params, 1)
+
+
+def overdispersion(candidates) -> float:
+    """c >= 1: the best admissible candidate's reduced chi-square, 1 when it fits to the noise."""
+    reduced = [c.reduced for c in candidates if c.admissible and math.isfinite(c.chi_square)]
+    return max(1.0, min(reduced)) if reduced else 1.0
+
+
+PENALTY = "bic"
+
+
+def bic(candidate, c) -> float:
+    """The criterion of one candidate for the overdispersion ``c`` (lower is better)."""
+    if not math.isfinite(candidate.chi_square):
+        return math.inf
+    per = {"bic": math.log(max(candidate.n_samples, 2)), "bicbins": math.log(candidate.n_bins),
+           "aic": 2.0}[PENALTY]
+    return candidate.chi_square / c + candidate.n_params * per
+
+
+def choose(candidates, what, *, single_reason=""):
+    """(the chosen candidate, its Selection, warnings) by :data:`CRITERION`.
+
+    Falls back to the best admissible candidate when the best-scoring one is not
+    admissible, and says so; None is chosen when no candidate is admissible.
+    """
+    c = overdispersion(candidates)
+    scores = [bic(x, c) for x in candidates]
+    admissible = [i for i, x in enumerate(candidates) if x.admissible and math.isfinite(scores[i])]
+    entries = tuple(Candidate(x.name, None if not math.isfinite(s) else float(s), x.admissible
+                              and math.isfinite(s), x.note) for x, s in zip(candidates, scores))
+    if not admissible:
+        reason = "no candidate was admissible: " + "; ".join(
+            f"{x.name}: {x.note or 'no score'}" for x in candidates)
+        return None, Selection(what, "none", CRITERION, reason, entries), []
+    best = min(admissible, key=lambda i: scores[i])
+    overall = min(range(len(candidates)), key=lambda i: scores[i])
+    warnings = []
+    if len(candidates) == 1:
+        reason = single_reason or "the only candidate"
+    else:
+        others = sorted((scores[i], candidates[i].name) for i in admissible if i != best)
+        reason = (f"lowest criterion, {others[0][0] - scores[best]:.3g} below {others[0][1]}"
+                  if others else "the only admissible candidate")
+        if c > 1.0:
+            reason += (f"; the best fit's reduced chi-square is {c:.3g} (> 1), so chi-square "
+                       "differences were divided by it")
+    if overall != best:
+        fallback = (f"the best-scoring {candidates[overall].name} was not admissible "
+                    f"({candidates[overall].note}); fell back to the best admissible candidate")
+        reason = fallback + "; " + reason
+        warnings.append(f"{what}: {fallback}")
+    return candidates[best], Selection(what, candidates[best].name, CRITERION, reason,
+                                       entries), warnings
+
+
+def noise_chi_square(problem, residual) -> tuple[float, int, int]:
+    """(chi2 with per-bin variances, bins, samples) of a residual in the fit's O(1) units."""
+    r = np.asarray(residual, float)
+    return float(np.sum(r * r / problem.variance)), len(r), int(round(float(np.sum(problem.n))))

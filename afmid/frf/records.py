@@ -1,0 +1,78 @@
+"""The structure search of fit_frf as Selection records (order, background, steps)."""
+
+from __future__ import annotations
+
+from afmid.selection import Candidate, Selection
+
+
+def describe(candidate, data) -> str:
+    """'2 pole pairs (1 in band), 1 zero pair, 0 real roots, background'."""
+    s = candidate.structure
+    _, _, pp, _, _, _ = s.split(candidate.theta)
+    in_band = sum(data.freq[0] <= f <= data.freq[-1] for f, _ in pp)
+    text = (f"{s.pole_pairs} pole pairs ({in_band} in band), {s.zero_pairs} zero pairs, "
+            f"{s.real_poles + s.real_zeros} real roots")
+    return text + (", background" if s.background else "")
+
+
+def search_selections(fitted, criterion) -> list:
+    """Order scan, background, pruning/growing steps and each dipole tested."""
+    log, data = fitted.log, fitted.data
+    name = criterion.upper() + (" (noise level known)" if data.noise_known else
+                                " (noise scale from the residual)")
+    out = [_order(log, name, fitted.candidate, data)]
+    if log.get("background") is not None:
+        out.append(_background(log, name))
+    steps = [_step(entry) for entry in log.get("pruned", ()) + log.get("grown", ())
+             if "(indistinguishable" not in entry.get("dropped", "")]
+    if steps:
+        accepted = sum(c.note == "accepted" for c in steps)
+        out.append(Selection("pruning and growing", describe(fitted.candidate, data), name,
+                             f"{accepted} of {len(steps)} trial steps accepted (each only "
+                             "when it lowered the criterion)", tuple(steps)))
+    out += [_dipole(entry, name) for entry in log.get("cancelled", ())]
+    return out
+
+
+def _order(log, name, candidate, data):
+    rows = log.get("orders") or []
+    best = log.get("scan_best", len(rows))
+    reason = f"lowest criterion of the vector-fit scan; after ML, pruning and growing: " \
+             f"{describe(candidate, data)}"
+    if log.get("scan_top"):
+        reason = "the criterion still fell at the top of the scan; " + reason
+    return Selection("model order (vector-fit scan)", f"{best} pole pairs", name, reason,
+                     tuple(Candidate(f"{r['pole_pairs']} pole pairs", r["criterion"])
+                           for r in rows))
+
+
+def _background(log, name):
+    entry = log["background"]
+    with_name, without = "complex constant background", "no background"
+    rule = log.get("background_rule", "auto")
+    chosen = with_name if entry["accepted"] else without
+    reason = ("asked for (background='constant')" if rule == "constant" else
+              f"criterion {entry['criterion']:.6g} with, {entry['criterion_before']:.6g} "
+              "without; pruning may still drop it")
+    return Selection("background term", chosen, name, reason,
+                     (Candidate(without, entry["criterion_before"]),
+                      Candidate(with_name, entry["criterion"])))
+
+
+def _step(entry):
+    label = ("drop " + entry["dropped"]) if "dropped" in entry else ("add " + entry["added"])
+    return Candidate(label, entry["criterion"], True,
+                     "accepted" if entry["accepted"] else "rejected")
+
+
+def _dipole(entry, name):
+    label = entry["dropped"].split(" ")[0]
+    kept, dropped = f"keep {label}", f"drop {label}"
+    chosen = dropped if entry["accepted"] else kept
+    reason = ("pole and zero pairs indistinguishable (Wald test); removal refitted and "
+              + ("accepted: the criterion did not get worse" if entry["accepted"] else
+                 f"rejected: the criterion got worse by "
+                 f"{entry['criterion'] - entry['criterion_before']:.4g}"))
+    return Selection(f"cancelling dipole {label}", chosen, name, reason,
+                     (Candidate(kept, entry["criterion_before"]),
+                      Candidate(dropped, entry["criterion"])))

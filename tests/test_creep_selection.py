@@ -1,0 +1,197 @@
+"""fit_creep's default: law and drift decided together by one criterion on the whole record.
+
+The random records come from scripts/bench_creep.py (which runs more draws): baselines
+0.5-20 s, thermal drift 0-3 nm/min or none, LTI or log law, 0.1-0.5 % noise, record
+length, time constants / gamma and sample rate varied; the residual creep is that of
+the fitted compensator on the TRUE noise-free plant.
+"""
+
+import sys
+import warnings
+
+import numpy as np
+import pytest
+
+import afmid
+from afmid import CreepTrace, FitError
+from afmid.creep import choose_drift, prepare
+from afmid.creep import select
+from afmid.creep.fit import _baseline_slope
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+try:
+    import bench_creep as bench
+finally:
+    sys.path.remove(str(ROOT / "scripts"))
+
+FAST = 90e-9            # fast response of the issue's example (m)
+LOG_TRUTH = {"law": "log", "gain": FAST, "gamma": 0.03, "t0": 0.1, "record": 400.0}
+
+
+def issue_record(seed=38):
+    """The issue's case: a log-law step, 2 s baseline, 400 s at 10 Hz, 0.2 % noise, a
+    true drift of 0.0015 nm/s; with seed 38 the baseline's noise slope is -0.17 nm/s,
+    2.2 standard errors: the former rule takes it."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(0.0, 402.0, 0.1)
+    since = t - 2.0
+    y = np.where(since >= 0, FAST * (1 + 0.03 * np.log10(np.maximum(since, 0.1) / 0.1)), 0.0)
+    y = y + 0.0015e-9 * t + 0.002 * FAST * rng.standard_normal(len(t))
+    return CreepTrace(t, np.where(since >= 0, 1.0, 0.0), y, meta={"source": "issue example"})
+
+
+def former_rule(trace):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FutureWarning)
+        return choose_drift([prepare(trace)], "auto")["mode"]
+
+
+# --------------------------------------------------------------------------- the issue's case
+
+def test_issue_example_is_not_extrapolated_into_a_slow_time_constant():
+    trace = issue_record()
+    slope, stderr = _baseline_slope(prepare(trace))
+    assert 2.0 < abs(slope) / stderr < 2.5 and slope < 0          # the trap is there
+    assert former_rule(trace) == "baseline"
+    old = afmid.fit_creep(trace, law="lti", drift="baseline")       # the former default
+    assert old.time_constants.max() > 1000.0
+    assert bench.plant_residual(old, LOG_TRUTH) > 0.05
+    model = afmid.fit_creep(trace)
+    assert model.law == "log" and model.drift["mode"] != "baseline"
+    assert model.time_constants.max() < LOG_TRUTH["record"]
+    assert bench.plant_residual(model, LOG_TRUTH) < 0.01
+    choice = model.selection[0]
+    assert choice.what == "creep law and drift" and choice.chosen.startswith("log law")
+    assert choice.margin is not None and choice.margin > 0
+
+
+# --------------------------------------------------------------------------- over noise draws
+
+def _draws(law, n, seed):
+    rng = np.random.default_rng(seed)
+    rows = []
+    for i in range(n):
+        baseline = list(bench.BASELINES)[i % 2]
+        trace, truth = bench.random_record(rng, law, baseline, drifting=bool(i // 2 % 2))
+        rows.append((trace, truth))
+    return rows
+
+
+@pytest.mark.parametrize("law, seed, least", [("lti", 3, 12), ("log", 4, 14)])
+def test_default_meets_the_goal_on_random_records(law, seed, least):
+    """16 random records per law: the default within the goal (0.3 % LTI, 1 % log) in
+    at least ``least`` (measured: 13 and 16), never above 3 %; the former default
+    (law="lti", 2-sigma baseline rule) fails on the same records (measured: 7/16 LTI
+    within the goal, up to 7 %; log up to 9 %)."""
+    rows = _draws(law, 16, seed)
+    new = np.array([bench.plant_residual(afmid.fit_creep(tr), truth) for tr, truth in rows])
+    old = np.array([bench.plant_residual(bench.former_default(tr), truth)
+                    for tr, truth in rows])
+    goal = bench.GOAL[law]
+    assert np.sum(new <= goal) >= least, np.round(100 * new, 3)
+    assert new.max() < bench.NEVER, np.round(100 * new, 3)
+    assert np.sum(old <= goal) < least or old.max() > bench.NEVER    # the test bites
+
+
+# --------------------------------------------------------------------------- what is recorded
+
+def _lti_record(seed=0, drift=0.0, baseline=10.0):
+    rng = np.random.default_rng(seed)
+    t = np.arange(0.0, baseline + 300.0, 0.05)
+    y = afmid.models.creep.creep_step_response(t, 1e-7, [0.05, 0.06, 0.04],
+                                               [1 / 0.3, 1 / 5.0, 1 / 60.0], step_time=baseline)
+    y = y + drift * t + 0.002 * 1e-7 * rng.standard_normal(len(t))
+    return CreepTrace(t, np.where(t >= baseline, 1.0, 0.0), y, meta={"source": "lti sim"})
+
+
+def test_a_real_drift_is_found_and_the_comparison_is_reported(tmp_path):
+    model = afmid.fit_creep(_lti_record(drift=2e-9 / 60))
+    choice = model.selection[0]
+    assert choice.chosen == "lti order 3, free drift" and model.drift["mode"] == "joint"
+    assert model.params["drift"].value == pytest.approx(2e-9 / 60, rel=0.1)
+    names = [c.name for c in choice.candidates]
+    assert names[:4] == ["lti order 3, no drift", "lti order 3, free drift",
+                         "log law, no drift", "log law, free drift"]
+    assert "BIC" in choice.criterion and "sigma^2/n" in choice.criterion
+    text = model.report()
+    assert "[[Selection]]" in text and "lti order 3, free drift" in text
+    afmid.save(model, tmp_path / "m.json")
+    again = afmid.load(tmp_path / "m.json")
+    assert again.selection[0].chosen == choice.chosen
+    assert [c.score for c in again.selection[0].candidates] == pytest.approx(
+        [c.score for c in choice.candidates], nan_ok=True)
+
+
+def test_no_drift_when_there_is_none_and_the_reason_says_so():
+    model = afmid.fit_creep(_lti_record(seed=1))
+    assert model.selection[0].chosen == "lti order 3, no drift"
+    assert model.drift["mode"] == "none" and "not identifiable" in model.drift["reason"]
+
+
+def test_explicit_options_keep_working_and_narrow_the_comparison():
+    trace = _lti_record(seed=2, drift=1e-9 / 60)
+    lti = afmid.fit_creep(trace, law="lti")                    # drift still automatic
+    assert lti.selection[0].what == "creep drift"
+    assert all(c.name.startswith("lti") for c in lti.selection[0].candidates)
+    log = afmid.fit_creep(trace, drift="none")                 # the law still automatic
+    assert log.selection[0].what == "creep law" and len(log.selection[0].candidates) == 2
+    fixed = afmid.fit_creep(trace, law="log", drift="joint")   # nothing automatic
+    assert fixed.selection == [] and fixed.law == "log" and fixed.drift["mode"] == "joint"
+    given = afmid.fit_creep(trace, law="lti", drift=1e-9 / 60)
+    assert given.drift["mode"] == "fixed" and given.selection == []
+
+
+def test_closed_loop_compares_laws_without_a_drift():
+    open_loop = _lti_record(seed=3)
+    t, y = open_loop.t, open_loop.y
+    # a sensor loop holds the position; the command creeps (1/G of the open-loop law)
+    command = np.where(t >= 10.0, 2.0 - y / 1e-7, 0.0)
+    held = np.where(t >= 10.0, 1.0, 0.0) + 1e-4 * np.random.default_rng(3).standard_normal(
+        len(t))
+    model = afmid.fit_creep(CreepTrace(t, command, held, meta={"source": "held"}))
+    assert model.closed_loop and model.drift["mode"] == "none"
+    assert "closed-loop" in model.drift["reason"]
+    assert model.selection[0].what == "creep law"
+    assert {c.name for c in model.selection[0].candidates} == {
+        "lti order 3, no drift", "log law, no drift"}
+
+
+def test_choose_drift_auto_is_deprecated():
+    with pytest.warns(FutureWarning, match="no longer"):
+        choose_drift([prepare(_lti_record())], "auto")
+
+
+# --------------------------------------------------------------------------- the criterion
+
+def _scored(name, chi2, k, admissible=True, note=""):
+    return select.Scored(name, "lti", "none", chi_square=chi2, n_params=k, n_bins=100,
+                         n_samples=10000, admissible=admissible, note=note)
+
+
+def test_criterion_is_a_bic_with_the_overdispersion_divided_out():
+    a, b = _scored("a", 100.0, 3), _scored("b", 90.0, 4)
+    chosen, choice, _ = select.choose([a, b], "test")
+    # 100 + 3 ln 1e4 = 127.6 against 90 + 4 ln 1e4 = 126.8: b wins by 0.79
+    assert chosen is b and choice.margin == pytest.approx(100 - 90 - np.log(1e4), rel=1e-9)
+    # misfit: the best reduced chi-square is 4, so the 40 chi-square gain is worth 10
+    a, b = _scored("a", 400.0, 3), _scored("b", 384.0, 4)
+    chosen, choice, _ = select.choose([a, b], "test")
+    assert chosen is a and "divided" in choice.reason
+
+
+def test_best_inadmissible_candidate_falls_back_and_says_so():
+    best = _scored("best", 50.0, 3, admissible=False, note="not invertible")
+    other = _scored("other", 120.0, 3)
+    chosen, choice, warns = select.choose([best, other], "creep law and drift")
+    assert chosen is other and "fell back" in choice.reason and warns
+    none, choice, _ = select.choose([best], "creep law and drift")
+    assert none is None and "no candidate" in choice.reason
+
+
+def test_no_admissible_candidate_is_a_fit_error(monkeypatch):
+    from afmid.creep import fit as creep_fit
+    monkeypatch.setattr(creep_fit, "_admissible", lambda *a: (False, "refused for the test"))
+    with pytest.raises(FitError, match="no creep law.*refused for the test"):
+        afmid.fit_creep(_lti_record())

@@ -1,0 +1,186 @@
+"""fit_frf's automatic choices (noise model, order, background, pruning) on data it was
+not tuned to: a high-Q mode on a leakage background and an absorption (notch)
+resonance on a large background, over noise draws, Q, grids and levels."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+import afmid
+from afmid import DataError, FrequencyResponse
+from afmid.frf import fit_frf, search
+from afmid.frf.rational import Structure, response
+from afmid.models.noise import add_frf_noise
+from afmid.selection import Selection
+
+
+def simulated_case(kind, rng):
+    """One mode (Q 10-1000, f0 3-300 kHz) plus a complex constant background, on a
+    linear or log grid of 150-500 points, 4-30 half-widths either side.
+
+    'leak': background 1-50 % of the peak, additive or relative noise;
+    'notch': background 1.1-10x the peak (a dip of 10-90 %), additive noise.
+    """
+    q = 10 ** rng.uniform(1, 3)
+    f0 = 10 ** rng.uniform(3.5, 5.5)
+    width = rng.uniform(4, 30) * f0 / (2 * q)
+    n = int(rng.integers(150, 500))
+    lo, hi = f0 - min(width, 0.7 * f0), f0 + width
+    freq = np.linspace(lo, hi, n) if rng.uniform() < 0.5 else np.geomspace(lo, hi, n)
+    gain = 10 ** rng.uniform(-3, 1)
+    tau = rng.uniform(0, 1.5) / (2 * np.pi * hi)
+    structure, theta = Structure.join(gain, tau, [(f0, 1 / (2 * q))])
+    peak = gain * q
+    phase = np.exp(1j * rng.uniform(-np.pi, np.pi))
+    if kind == "leak":
+        background = 10 ** rng.uniform(-2, -0.3) * peak * phase
+        relative = rng.uniform() < 0.5
+    else:
+        background = peak / rng.uniform(0.1, 0.9) * phase
+        relative = False
+    h = response(structure, theta, freq) + background
+    level = 10 ** rng.uniform(-3, -1.7)
+    sigma = level * (np.abs(h) if relative else np.median(np.abs(h)) * np.ones(n))
+    noise = sigma / np.sqrt(2) * (rng.standard_normal(n) + 1j * rng.standard_normal(n))
+    return FrequencyResponse(freq, h + noise), f0, q
+
+
+def _fit(frf, **kws):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return fit_frf(frf, **kws)
+
+
+def _outcome(model, f0, q):
+    """(one in-band mode, Q within 2 stderr of the truth, converged)."""
+    modes = model.modes
+    in_band = modes[modes["in_band"]]
+    row = modes.iloc[int(np.argmin(np.abs(np.log(modes["freq_hz"] / f0))))]
+    q_stderr = row["zeta_stderr"] / row["zeta"] * row["q_factor"]
+    return len(in_band) == 1, abs(row["q_factor"] - q) < 2 * q_stderr, model.converged
+
+
+@pytest.mark.parametrize("kind, draws, min_order, min_q", [("leak", 10, 8, 8),
+                                                          ("notch", 10, 8, 8)])
+def test_order_and_q_over_draws(kind, draws, min_order, min_q):
+    """Order right and Q within 2 stderr in at least 8 of 10 draws.  The goal is 95 %;
+    this bar is what the current rule holds on these draws (see docs/frf.md for the
+    bench over more draws) and fails the old rule (one in-band mode in 5-6 of 10)."""
+    results = [_outcome(_fit(frf), f0, q) for frf, f0, q in
+               (simulated_case(kind, np.random.default_rng([16, i])) for i in range(draws))]
+    order, q_ok, converged = np.array(results).T
+    assert order.sum() >= min_order, results
+    assert q_ok.sum() >= min_q, results
+    assert converged.sum() >= min_order, results
+
+
+def test_every_automatic_choice_is_a_selection_in_report_and_file(tmp_path):
+    frf, _, _ = simulated_case("leak", np.random.default_rng([16, 1]))
+    model = _fit(frf)
+    whats = [s.what for s in model.selection]
+    assert all(isinstance(s, Selection) for s in model.selection)
+    for what in ("noise model", "model order (vector-fit scan)", "background term"):
+        assert what in whats
+    text = model.report()
+    assert "[[Selection]]" in text and "noise model:" in text
+    assert ("[[Background]]" in text) == bool(model.structure.background)
+    path = tmp_path / "m.json"
+    afmid.save(model, path)
+    back = afmid.load(path)
+    assert back.selection == model.selection
+    assert back.structure == model.structure
+    np.testing.assert_allclose(back.response(frf.freq), model.response(frf.freq))
+
+
+def test_old_dict_access_warns():
+    frf, _, _ = simulated_case("leak", np.random.default_rng([16, 1]))
+    model = _fit(frf, n_modes=1)
+    with pytest.warns(DeprecationWarning, match="search_log"):
+        assert model.selection["orders"][-1]["pole_pairs"] == 1
+    assert model.search_log["orders"][-1]["pole_pairs"] == 1
+
+
+def _two_mode(seed, *, additive):
+    freq = np.geomspace(200.0, 5e3, 400)
+    structure, theta = Structure.join(0.5, 10e-6, [(800.0, 0.01), (2500.0, 0.05)],
+                                      zero_pairs=[(1500.0, 0.03)])
+    h = response(structure, theta, freq)
+    rng = np.random.default_rng(seed)
+    if additive:
+        sigma = 0.01 * np.median(np.abs(h))
+        noise = sigma / np.sqrt(2) * (rng.standard_normal(len(h)) + 1j * rng.standard_normal(len(h)))
+        return FrequencyResponse(freq, h + noise), structure
+    return FrequencyResponse(freq, add_frf_noise(h, 0.01, rng)), structure
+
+
+def _noise_choice(model):
+    return next(s for s in model.selection if s.what == "noise model").chosen
+
+
+@pytest.mark.parametrize("additive, expected", [(True, "additive"), (False, "relative")])
+def test_noise_model_follows_the_scatter(additive, expected):
+    """Constant-sigma and |H|-proportional noise on a response spanning 20x in |H|."""
+    chosen = [_noise_choice(_fit(_two_mode(seed, additive=additive)[0]))
+              for seed in range(4)]
+    assert all(c.startswith(expected) for c in chosen), chosen
+
+
+def test_coherence_states_the_noise_model():
+    frf, _ = _two_mode(0, additive=False)
+    with_coherence = FrequencyResponse(frf.freq, frf.response, np.full(len(frf.freq), 0.99))
+    model = _fit(with_coherence, n_averages=10)
+    assert _noise_choice(model).startswith("coherence")
+
+
+def test_a_dipole_removal_that_worsens_the_criterion_is_rejected(monkeypatch):
+    """Declare every pole-zero pair 'cancelling' (Wald limit infinite): the old rule
+    dropped the 800 Hz mode with the 1500 Hz zero; the refit check keeps them."""
+    frf, structure = _two_mode(3, additive=False)
+    sigma = 0.01 * np.abs(response(structure, Structure.join(
+        0.5, 10e-6, [(800.0, 0.01), (2500.0, 0.05)], zero_pairs=[(1500.0, 0.03)])[1],
+        frf.freq))
+    monkeypatch.setattr(search, "DIPOLE_WALD_LIMIT", np.inf)
+    dipoles = search._dipoles
+    monkeypatch.setattr(search, "_dipoles", lambda p, z, ratio=1.5: dipoles(p, z, ratio=4.0))
+    model = _fit(frf, noise_std=sigma)
+    assert model.structure.pole_pairs == 2 and model.structure.zero_pairs == 1
+    tested = [s for s in model.selection if s.what.startswith("cancelling dipole")]
+    assert tested and all(s.chosen.startswith("keep") for s in tested)
+    assert all(s.margin is not None and s.margin > 0 for s in tested)
+
+
+@pytest.mark.parametrize("unit", [1e-18, 1e30])
+def test_any_unit_gives_the_same_modes_and_background(unit):
+    frf, f0, q = simulated_case("leak", np.random.default_rng([16, 2]))
+    base = _fit(frf)
+    scaled = _fit(FrequencyResponse(frf.freq, frf.response * unit))
+    assert scaled.structure == base.structure
+    np.testing.assert_allclose(scaled.modes["freq_hz"], base.modes["freq_hz"], rtol=1e-7)
+    np.testing.assert_allclose(scaled.modes["zeta"], base.modes["zeta"], rtol=1e-5)
+    assert abs(scaled.background / unit - base.background) <= 1e-6 * abs(base.background)
+
+
+def test_background_option():
+    frf, _, _ = simulated_case("leak", np.random.default_rng([16, 4]))
+    assert _fit(frf, background="none").structure.background == 0
+    assert _fit(frf, n_modes=1, background="constant").structure.background == 1
+    with pytest.raises(DataError, match="background"):
+        fit_frf(frf, background="sometimes")
+    with pytest.raises(DataError, match="negative"):
+        fit_frf(frf, delay=-1e-6)
+
+
+def test_background_gradient_matches_finite_differences():
+    from afmid.frf.rational import log_response_gradient
+    structure, theta = Structure.join(0.3, 1e-5, [(380.0, 0.003)], [3000.0],
+                                      [(400.0, -0.004)], background=0.2 - 0.7j)
+    freq = np.geomspace(50.0, 2e4, 200)
+    h, gradient = log_response_gradient(structure, theta, freq)
+    for k in range(len(theta)):
+        step = 1e-6 * max(abs(theta[k]), 1e-9)
+        shifted = theta.copy()
+        shifted[k] += step
+        numeric = (response(structure, shifted, freq) - h) / step
+        np.testing.assert_allclose(h * gradient[:, k], numeric, rtol=1e-3,
+                                   atol=1e-6 * np.abs(numeric).max())
