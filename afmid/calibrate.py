@@ -211,7 +211,7 @@ def _contact_numbers(out):
     for item in out:
         name = item["name"]
         for setpoint, both in item["stiffness"].items():
-            for segment, ks in both.items():
+            for segment, ks in both.segments.items():
                 numbers[f"{name} k_s {segment} at {setpoint * 1e9:.3g} nN (N/m)"] = (
                     ks.value, ks.stderr)
                 numbers[f"{name} k_s/k_c {segment} at {setpoint * 1e9:.3g} nN"] = (
@@ -256,7 +256,7 @@ def _advice_step(run):
     setpoints = frf["setpoints"]
     if any(s is None or s not in first for s in setpoints):
         raise _Missing("needs a set-point in every FRF file's header to pair it with k_s")
-    stiffness = [first[s]["approach"].value for s in setpoints]
+    stiffness = [first[s].value for s in setpoints]     # the approach's
     advice = advise(frf["models"], labels=frf["labels"], pixels=run.inputs["pixels"],
                     invols=invols, spring_constant=k_c, contact_stiffness=stiffness,
                     setpoint_force=setpoints)

@@ -6,7 +6,8 @@ The data flow reads top to bottom (physics.md section 6, docs/thermal.md)::
                                              or m^2/Hz, a file, (freq, psd) arrays, an
                                              amplitude density, or a deflection time
                                              series through Welch)
-           -> band around mode 1            (_find_peak, _auto_band)
+           -> band around mode 1            (_find_peak, _auto_band_fit: grown in line
+                                             widths by strip and k-stability tests)
            -> Whittle maximum likelihood    (_whittle_fit: Fisher scoring)
            -> uncertainties                 (_covariance: inverse Fisher information,
                                              sandwich form for correlated bins)
@@ -45,19 +46,27 @@ from .fitting import FitResult, ParameterSpec, build_parameters
 from .models.noise import (BOLTZMANN, RECTANGULAR_MODE1_FACTOR, V_SHAPED_MODE1_FACTOR,
                            sho_psd)
 from .plotting import get_axes
+from .selection import Candidate, Selection
 
 __all__ = ["calibrate_thermal", "ThermalCalibration", "LEVER_FACTORS", "welch_spectrum",
-           "LOW_Q_WARNING", "BAND_LINEWIDTHS", "MIN_BINS"]
+           "LOW_Q_WARNING", "BAND_LINEWIDTHS", "BAND_STEPS", "MIN_BINS"]
 
 # Optical-lever factor beta in k = beta k_B T / <z*_1^2>, by lever shape (physics.md
 # section 6).  'deflection': a sensor of the true tip deflection (interferometer).
 LEVER_FACTORS = {"rectangular": RECTANGULAR_MODE1_FACTOR, "v-shaped": V_SHAPED_MODE1_FACTOR,
                  "deflection": 0.9707}
 LOW_Q_WARNING = 5.0         # below this Q (liquid) the SHO model is warned about
-BAND_LINEWIDTHS = 10.0      # auto band: f0 +- this many full widths f0/Q ...
-BAND_MAX_RATIO = 2.0        # ... but inside [f0/2, 2 f0] (1/f below, mode 2 above)
+BAND_LINEWIDTHS = 10.0      # the fixed half-width (line widths f0/Q) of afmid <= 0.x;
+                            # now one of the BAND_STEPS the automatic band grows through
+BAND_STEPS = (1.25, 2.5, 5.0, 10.0, 20.0, 40.0, 80.0)   # half-widths tried, in f0/Q
+BAND_MAX_RATIO = 4.0        # the band stays inside [f0/4, 4 f0] (mode 2 is at >= 6.3 f0)
+BAND_TEST_P = 1e-3          # a strip is "not predicted" below this p-value
+K_TEST_MAX_VARIANCE = 0.1 ** 2   # k-stability test only once ln k is known to 10 %
+BAND_PASSES = 3             # self-consistency passes of the band rule (f0, Q -> band)
 MIN_BINS = 20               # fewer bins in the band cannot determine 4 parameters
 MAX_K_RELATIVE_STDERR = 0.5  # a k less certain than this is no calibration (noise)
+MODE1_AREA_SHARE = 0.25     # peak finder: a maximum at 1/MODE2_RATIO of the largest
+MODE2_RATIO = (5.5, 9.5)    # with this share of its area is mode 1 (see _find_peak)
 PEAK_LIKELIHOOD_RATIO = 25.0  # SHO vs power-law background: ~3.7e-6 for chi^2(2)
 _NAMES = ("f0", "Q", "spring_constant", "floor")
 
@@ -364,7 +373,16 @@ def _find_peak(freq, psd, n_averages):
                                           np.minimum(peaks + 1, len(level) - 1)))[0]
     excess = means[peaks] * (1.0 - 10 ** -prominence)
     area = excess * centres[peaks] * np.maximum(widths, 1.0)
+    # mode 1: the largest area, unless a maximum at 1/MODE2_RATIO of its frequency holds
+    # at least MODE1_AREA_SHARE of that area: a beam's mode 2 (6.3 f1 in air, up to ~9 f1
+    # in liquid) shows ~0.3 of mode 1's apparent variance, so the noise of a few
+    # averages can make it look the largest
     best = int(np.argmax(area))
+    ratio = centres[peaks[best]] / centres[peaks]
+    below = np.flatnonzero((ratio >= MODE2_RATIO[0]) & (ratio <= MODE2_RATIO[1])
+                           & (area >= MODE1_AREA_SHARE * area[best]))
+    if len(below):
+        best = int(below[np.argmax(area[below])])
     coarse = centres[peaks[best]]
     # refine on the bins: smoothed with a running mean of ~16/n bins (at least 3, so
     # that one high bin does not set the height); the width from the excess area,
@@ -393,14 +411,274 @@ def _find_peak(freq, psd, n_averages):
     return {"f0": f0, "height": height, "base": base, "fwhm": fwhm, "one_over_f": one_over_f}
 
 
-def _auto_band(freq, f0, Q, one_over_f):
-    """f0 +- BAND_LINEWIDTHS f0/Q, kept inside [f0/2, 2 f0] and above twice the 1/f
-    knee (but never closer to f0 than 3 line widths)."""
-    width = BAND_LINEWIDTHS * f0 / Q
-    guard = min(2.0 * one_over_f, f0 - 3.0 * f0 / Q)
-    lo = max(f0 - width, f0 / BAND_MAX_RATIO, guard, freq[0])
-    hi = min(f0 + width, f0 * BAND_MAX_RATIO, freq[-1])
+def _band_edges(freq, f0, Q, w_lo, w_hi):
+    """The band f0/(1 + w_lo/Q) .. f0 (1 + w_hi/Q): w half-widths in line widths f0/Q
+    on a log-symmetric scale (f0 -+ w f0/Q for w << Q, never below 0 for low Q), within
+    [f0/BAND_MAX_RATIO, BAND_MAX_RATIO f0] and the data."""
+    lo = max(f0 / (1.0 + w_lo / Q), f0 / BAND_MAX_RATIO, float(freq[0]))
+    hi = min(f0 * (1.0 + w_hi / Q), f0 * BAND_MAX_RATIO, float(freq[-1]))
     return float(lo), float(hi)
+
+
+class _Fit(NamedTuple):
+    """A Whittle fit on the bins f, S of the band lo..hi."""
+    lo: float
+    hi: float
+    f: np.ndarray
+    S: np.ndarray
+    theta: np.ndarray
+    value: float
+    M: np.ndarray
+    G: np.ndarray
+
+
+def _fit_bins(freq, psd, lo, hi, theta, c, source):
+    inside = (freq >= lo) & (freq <= hi)
+    f, S = freq[inside], psd[inside]
+    theta = np.array(theta, float)
+    if not np.all(_model_and_gradient(theta, f, c)[0] > 0):
+        theta[3] = 0.0          # a negative floor from a narrower band: restart it at 0
+    theta, value, M, G = _whittle_fit(f, S, c, theta, source=source)
+    return _Fit(lo, hi, f, S, theta, value, M, G)
+
+
+def _start_problem(fit, spectrum):
+    """Why a band cannot start the growth ('' if it can): the tests that follow
+    extrapolate its fit linearly, which needs k known to 10 % and a floor not
+    significantly negative (a floor the band does not pin swings the prediction)."""
+    cov = _covariance(fit.G, _bin_variance(fit, spectrum.n_averages),
+                      np.asarray(spectrum.correlation, float))
+    if cov is None or not cov[2, 2] <= K_TEST_MAX_VARIANCE:
+        return "k not pinned to 10 % in this band"
+    scale = float(np.median(fit.M))     # the floor is internal in SI, scaled here
+    if fit.theta[3] < -2.0 * math.sqrt(max(cov[3, 3], 0.0)) or fit.theta[3] < -0.5 * scale:
+        return "floor significantly negative in this band"
+    return ""
+
+
+def _log_k_variance(fit, spectrum):
+    cov = _covariance(fit.G, _bin_variance(fit, spectrum.n_averages),
+                      np.asarray(spectrum.correlation, float))
+    return float(cov[2, 2]) if cov is not None and cov[2, 2] > 0 else math.inf
+
+
+def _k_stable(narrow, wide, spectrum):
+    """(p, z): is the change of ln k from the narrower to the wider band noise?  For
+    nested bands Var(difference) = var_narrow - var_wide (at least a tenth of
+    var_narrow, so nearly equal bands are not over-tested)."""
+    from scipy.stats import norm
+
+    v_n, v_w = _log_k_variance(narrow, spectrum), _log_k_variance(wide, spectrum)
+    if not v_n <= K_TEST_MAX_VARIANCE:  # the narrower band barely determines k: its
+        return 1.0, 0.0                 # Gaussian stderr is no yardstick yet
+    sigma = math.sqrt(max(v_n - v_w, 0.1 * v_n))
+    z = float((wide.theta[2] - narrow.theta[2]) / sigma)
+    return float(2.0 * norm.sf(abs(z))), z
+
+
+def _bin_variance(fit, n):
+    """Var(S/M) per bin: the measured scatter about the fit, at least 1/n."""
+    u = fit.S / fit.M - 1.0
+    measured = float(np.mean(u ** 2) * len(u) / max(len(u) - 4, 1))
+    return max(measured, 1.0 / n) if n else measured
+
+
+def _strip_test(fit, f, S, c, variance, rho):
+    """Does ``fit`` (made on a narrower band) predict the bins f, S just outside it?
+
+    The strip is cut into up to 4 groups of consecutive bins; their mean ratios
+    S/M - 1 have covariance diag(noise) + Gbar C Gbar^T (bin noise with the window's
+    correlation, plus the narrower fit's parameter uncertainty C propagated through
+    the mean gradient Gbar of ln M), and X = rbar^T Sigma^-1 rbar is chi^2(groups)
+    when the model holds there.  Returns (X, p, mean ratio).
+    """
+    from scipy.stats import chi2
+
+    M, G = _model_and_gradient(fit.theta, f, c)
+    if not np.all(M > 0):       # a negative floor the narrower band did not pin down:
+        return 0.0, 1.0, math.nan   # it predicts nothing there, so nothing disagrees
+    ratio = S / M
+    groups = np.array_split(np.arange(len(f)), int(np.clip(len(f) // 10, 1, 4)))
+    rbar = np.array([ratio[g].mean() - 1.0 for g in groups])
+    gbar = np.array([G[g].mean(axis=0) for g in groups])
+    noise = np.array([variance / len(g) * (1.0 + 2.0 * sum(
+        r * (1.0 - j / len(g)) for j, r in enumerate(rho, start=1) if j < len(g)))
+        for g in groups])
+    cov = _covariance(fit.G, variance, rho)
+    sigma = np.diag(noise) + (gbar @ cov @ gbar.T if cov is not None else 0.0)
+    try:
+        statistic = float(rbar @ np.linalg.solve(sigma, rbar))
+    except np.linalg.LinAlgError:
+        return math.inf, 0.0, float(ratio.mean())
+    return statistic, float(chi2.sf(statistic, len(groups))), float(ratio.mean())
+
+
+def _band_name(freq, f0, Q, i_lo, i_hi):
+    lo, hi = _band_edges(freq, f0, Q, BAND_STEPS[i_lo], BAND_STEPS[i_hi])
+    return (f"-{BAND_STEPS[i_lo]:g}/+{BAND_STEPS[i_hi]:g} line widths, "
+            f"{lo:.6g}-{hi:.6g} Hz")
+
+
+def _grow_band(spectrum, f0, Q, theta, c):
+    """One pass of the band rule at the given f0, Q (docs/thermal.md, "Band").
+
+    Start at the narrowest step that holds MIN_BINS bins and fits; then, each side on
+    its own, double the half-width while the strip it adds is predicted by the fit on
+    the narrower band (:func:`_strip_test`, p >= BAND_TEST_P).  A side stops at the
+    first strip that disagrees (1/f noise, a second mode, a non-SHO peak), at the cap
+    [f0/BAND_MAX_RATIO, BAND_MAX_RATIO f0], at the data's edge or at the last step.
+    Returns (the fits along the path as (i_lo, i_hi, fit), candidates, stop reasons).
+    """
+    freq, psd, source = spectrum.freq, spectrum.psd, spectrum.source
+    rho = np.asarray(spectrum.correlation, float)
+    candidates, path = [], []
+    for i in range(len(BAND_STEPS)):
+        lo, hi = _band_edges(freq, f0, Q, BAND_STEPS[i], BAND_STEPS[i])
+        count = int(np.count_nonzero((freq >= lo) & (freq <= hi)))
+        name = _band_name(freq, f0, Q, i, i)
+        if count < MIN_BINS:
+            candidates.append(Candidate(name, None, False, f"{count} bins (< {MIN_BINS})"))
+            continue
+        try:
+            start = _fit_bins(freq, psd, lo, hi, theta, c, source)
+        except FitError as exc:
+            candidates.append(Candidate(name, None, False, f"fit failed: {exc.reason}"))
+            continue
+        problem = _start_problem(start, spectrum)
+        if problem and i < len(BAND_STEPS) - 1:
+            candidates.append(Candidate(name, None, False, problem))
+            theta = start.theta
+            continue
+        path.append((i, i, start))
+        candidates.append(Candidate(name, 0.0, True, f"start: narrowest band that fits "
+                                                     f"and pins k and the floor ({count} bins)"))
+        break
+    if not path:
+        raise FitError(f"no resonance resolved: no band around the peak found near "
+                       f"{f0:.5g} Hz holds {MIN_BINS} bins and fits (a noise spike, or a "
+                       "resolution too coarse for the resonance); pass band=(lo, hi)",
+                       source=source)
+    i_lo, i_hi, fit = path[0]
+    stops = {}
+    while len(stops) < 2:
+        trial = {"low": i_lo, "high": i_hi}
+        notes, scores = [], []
+        for side in ("low", "high"):
+            if side in stops:
+                continue
+            j = trial[side] + 1
+            if j >= len(BAND_STEPS):
+                stops[side] = f"the last step (+-{BAND_STEPS[-1]:g} line widths)"
+                continue
+            old = _band_edges(freq, f0, Q, BAND_STEPS[i_lo], BAND_STEPS[i_hi])
+            new = _band_edges(freq, f0, Q, BAND_STEPS[j], BAND_STEPS[j])
+            k = 0 if side == "low" else 1
+            if abs(new[k] - old[k]) <= 1e-9 * old[k]:
+                stops[side] = ("the data's edge" if new[k] in (freq[0], freq[-1])
+                               else f"the cap f0{'/' if k == 0 else ' x '}{BAND_MAX_RATIO:g}")
+                continue
+            strip = ((freq >= new[0]) & (freq < old[0]) if k == 0
+                     else (freq > old[1]) & (freq <= new[1]))
+            if not strip.any():
+                trial[side] = j
+                continue
+            _, p, mean = _strip_test(fit, freq[strip], psd[strip], c,
+                                     _bin_variance(fit, spectrum.n_averages), rho)
+            where = (f"{side} strip {freq[strip][0]:.5g}-{freq[strip][-1]:.5g} Hz: p = {p:.2g}"
+                     f", mean S/M {mean:.3g}")
+            score = -math.log10(max(p, 1e-300))
+            if p < BAND_TEST_P:
+                stops[side] = f"the strip it would add disagrees ({where})"
+                candidates.append(Candidate(
+                    _band_name(freq, f0, Q, j if k == 0 else i_lo, j if k == 1 else i_hi),
+                    score, False, f"not predicted by the narrower fit: {where}"))
+            else:
+                trial[side] = j
+                scores.append(score)
+                notes.append(where)
+        if (trial["low"], trial["high"]) == (i_lo, i_hi):
+            break
+        grown = _grow_step(spectrum, f0, Q, fit, (i_lo, i_hi), (trial["low"], trial["high"]),
+                           c, candidates, stops, max(scores, default=0.0), "; ".join(notes))
+        if grown is None:
+            break
+        i_lo, i_hi, fit = grown
+        path.append(grown)
+    return path, candidates, stops
+
+
+def _grow_step(spectrum, f0, Q, fit, current, trial, c, candidates, stops, score, note):
+    """Fit the grown band and keep it only if k did not move beyond noise
+    (:func:`_k_stable`, p >= BAND_TEST_P); when both sides grew and k moved, each side
+    is tried alone.  Returns (i_lo, i_hi, fit) or None (both sides stopped)."""
+    freq, psd = spectrum.freq, spectrum.psd
+    options = [trial]
+    if trial[0] != current[0] and trial[1] != current[1]:
+        options += [(trial[0], current[1]), (current[0], trial[1])]
+    for option in options:
+        lo, hi = _band_edges(freq, f0, Q, BAND_STEPS[option[0]], BAND_STEPS[option[1]])
+        name = _band_name(freq, f0, Q, *option)
+        try:
+            wide = _fit_bins(freq, psd, lo, hi, fit.theta, c, spectrum.source)
+        except FitError as exc:
+            candidates.append(Candidate(name, None, False, f"fit failed: {exc.reason}"))
+            continue
+        p, z = _k_stable(fit, wide, spectrum)
+        if p >= BAND_TEST_P:
+            for k, side in enumerate(("low", "high")):
+                if option[k] == current[k] and trial[k] != current[k]:
+                    stops[side] = (f"k moving by {z:+.1f} sigma when both sides grew to "
+                                   f"{_band_name(freq, f0, Q, *trial)}")
+            candidates.append(Candidate(name, score, True, note + f"; k moved {z:+.2f} sigma"))
+            return option[0], option[1], wide
+        candidates.append(Candidate(name, -math.log10(max(p, 1e-300)), False,
+                                    f"k moved {z:+.1f} sigma from the narrower band"))
+    for k, side in enumerate(("low", "high")):
+        if trial[k] != current[k]:
+            stops[side] = "k moving beyond noise (or a failed fit) on the grown band"
+    return None
+
+
+def _auto_band_fit(spectrum, peak, Q0, c):
+    """The band rule iterated to self-consistency: f0 and Q (hence the line width
+    that sets the band) are taken from the previous pass's fit until the chosen band
+    no longer moves (at most BAND_PASSES passes)."""
+    freq = spectrum.freq
+    f0, Q = peak["f0"], Q0
+    theta, previous = None, None
+    for attempt in range(BAND_PASSES):
+        if theta is None:
+            lo, hi = _band_edges(freq, f0, Q, BAND_STEPS[0], BAND_STEPS[0])
+            inside = (freq >= lo) & (freq <= hi)
+            theta = _start(peak, Q0, freq[inside], spectrum.psd[inside], c)
+        path, candidates, stops = _grow_band(spectrum, f0, Q, theta, c)
+        i_lo, i_hi, fit = path[-1]
+        new_f0, new_Q = np.exp(fit.theta[:2])
+        # settled: the refit f0, Q put the chosen steps' edges within 1 % of the band
+        # used, or the same steps were chosen twice running
+        settled = (np.allclose(_band_edges(freq, new_f0, new_Q, BAND_STEPS[i_lo],
+                                           BAND_STEPS[i_hi]), (fit.lo, fit.hi), rtol=1e-2)
+                   or previous == (i_lo, i_hi))
+        if settled or attempt == BAND_PASSES - 1:
+            break
+        f0, Q, theta, previous = new_f0, new_Q, fit.theta, (i_lo, i_hi)
+    reason = (f"grown to -{BAND_STEPS[i_lo]:g}/+{BAND_STEPS[i_hi]:g} line widths f0/Q "
+              f"(f0 {f0:.6g} Hz, Q {Q:.4g}, pass {attempt + 1}"
+              + ("" if settled else ", not settled: the last pass's band is used")
+              + f"); low side stopped by {stops.get('low', '?')}; high side stopped by "
+              f"{stops.get('high', '?')}")
+    selection = Selection(
+        "fit band", _band_name(freq, f0, Q, i_lo, i_hi),
+        "widest band grown from f0 -+ 1.25 line widths f0/Q by doubling each side's "
+        "half-width while the added strip follows the fit on the narrower band "
+        f"(chi-square of its group means, p >= {BAND_TEST_P:g}) and k stays within noise "
+        f"of it (nested-fit difference, p >= {BAND_TEST_P:g}), within "
+        f"[f0/{BAND_MAX_RATIO:g}, {BAND_MAX_RATIO:g} f0] and the data; score -log10 p of "
+        "the strip test",
+        reason, tuple(candidates))
+    steps = {"steps": (i_lo, i_hi), "f0": float(f0), "Q": float(Q), "stops": stops}
+    return _BandFit(fit.lo, fit.hi, "automatic", fit.f, fit.S, fit.theta, fit.value, fit.M,
+                    fit.G, selection, steps)
 
 
 # =========================================================================== fit
@@ -548,8 +826,11 @@ def calibrate_thermal(spectrum_or_trace, *, temperature=None, invols=None, facto
     ``factor``: the optical-lever factor beta of k = beta k_B T/<z*_1^2>; default
     from ``lever`` ('rectangular' 0.8174, 'v-shaped' 0.764, 'deflection' 0.9707 for a
     sensor of the true tip deflection).  ``band``: (lo, hi) in Hz, else chosen around
-    the first mode (f0 +- 10 f0/Q within [f0/2, 2 f0], above the 1/f noise; see
-    docs/thermal.md).  ``n_averages``: periodograms averaged per bin; default from
+    the first mode by a stated rule: grown in line widths f0/Q from f0 -+ 1.25 f0/Q
+    while the added strips follow the narrower fit and k stays within noise, inside
+    [f0/4, 4 f0], iterated on the fitted f0, Q; recorded in ``.selection``, with the
+    band sensitivity in ``.band_sensitivity`` and where the fit disagrees in
+    ``.misfit`` (docs/thermal.md).  ``n_averages``: periodograms averaged per bin; default from
     the metadata, the Welch segments, or estimated from the scatter (warned).
 
     Raises :class:`DataError` for unusable input (missing temperature or InvOLS,
@@ -572,13 +853,19 @@ def calibrate_thermal(spectrum_or_trace, *, temperature=None, invols=None, facto
     # accepted only now, on the final (possibly widened) stderr: a noise "peak" whose
     # Fisher stderr looked small but whose scatter widens it is no resonance
     _check_resolved(fit, uncertainty, spectrum, source)
+    misfit = _misfit(fit.f, u, spectrum.n_averages)
+    if uncertainty.widened:
+        warnings.append(_misfit_warning(misfit))
+    sensitivity = _band_sensitivity(spectrum, fit, uncertainty, c, warnings)
+    uncertainty = _with_band_systematic(uncertainty, sensitivity, fit.theta)
     params, fisher_stderr = _parameters(fit.theta, uncertainty, warnings)
     resolution = float(np.median(np.diff(fit.f)))
     warnings += _diagnostics(fit.theta, resolution)
     return _build_result(spectrum, fit, uncertainty, params, u, resolution,
                          warnings=warnings, temperature=temperature,
                          temperature_origin=temperature_origin, factor=factor,
-                         lever=lever, fisher_stderr=fisher_stderr)
+                         lever=lever, fisher_stderr=fisher_stderr,
+                         band_sensitivity=sensitivity, misfit=misfit)
 
 
 # --------------------------------------------------------------------------- steps
@@ -594,6 +881,8 @@ class _BandFit(NamedTuple):
     value: float
     M: np.ndarray
     G: np.ndarray
+    selection: Selection | None = None
+    steps: dict | None = None     # automatic band: chosen steps, the f0, Q they used
 
 
 class _Uncertainty(NamedTuple):
@@ -605,6 +894,7 @@ class _Uncertainty(NamedTuple):
     basis: str
     dispersion: float
     rho_data: np.ndarray
+    widened: bool = False
 
 
 def _physical(theta):
@@ -638,51 +928,22 @@ def _fit_mode1(spectrum, band, c):
         except FitError as exc:     # name the file
             raise FitError(exc.reason, source=source) from None
         Q0 = max(peak["f0"] / peak["fwhm"], 0.7)
-        lo, hi = _auto_band(freq, peak["f0"], Q0, peak["one_over_f"])
-        return _fit_in_band(freq, psd, (lo, hi), peak, Q0, c, refine=True, source=source)
+        return _auto_band_fit(spectrum, peak, Q0, c)
     lo, hi = _check_band(band, freq, source)
     inside = (freq >= lo) & (freq <= hi)
     if inside.sum() < MIN_BINS:
         raise DataError(f"the band {lo:g}-{hi:g} Hz holds {int(inside.sum())} bins; at "
                         f"least {MIN_BINS} are needed", source=source)
-    peak = _band_peak(freq[inside], psd[inside], n_guess, source, (lo, hi))
+    f, S = freq[inside], psd[inside]
+    peak = _band_peak(f, S, n_guess, source, (lo, hi))
     Q0 = max(peak["f0"] / peak["fwhm"], 0.7)
-    return _fit_in_band(freq, psd, (lo, hi), peak, Q0, c, refine=False, source=source)
-
-
-def _fit_in_band(freq, psd, band, peak, Q0, c, *, refine, source):
-    """Whittle fit in ``band``.  With ``refine`` (an automatic band, centred on the
-    rough peak) refit up to twice on the band of the fitted f0 and Q, until it
-    stops moving."""
-    lo, hi = band
-    theta = None
-    for attempt in range(3 if refine else 1):
-        inside = (freq >= lo) & (freq <= hi)
-        f, S = freq[inside], psd[inside]
-        if len(f) < MIN_BINS and refine:
-            raise FitError(f"no resonance resolved: the peak found near {peak['f0']:.5g} Hz "
-                           f"gives a band ({lo:g}-{hi:g} Hz) of only {len(f)} bins (at least "
-                           f"{MIN_BINS} are needed): a noise spike, or a resolution too "
-                           "coarse for the resonance; pass band=(lo, hi)", source=source)
-        if len(f) < MIN_BINS:
-            raise DataError(f"the band around the peak ({lo:g}-{hi:g} Hz) holds {len(f)} "
-                            f"bins; at least {MIN_BINS} are needed (the spectrum's "
-                            "resolution is too coarse for this resonance)", source=source)
-        if theta is None:
-            theta = _start(peak, Q0, f, S, c)
-        try:
-            theta, value, M, G = _whittle_fit(f, S, c, theta, source=source)
-        except FitError as exc:
-            raise FitError(f"no resonance resolved in the band {lo:.5g}-{hi:.5g} Hz "
-                           f"({exc.reason}); pass band=(lo, hi) around the first mode or "
-                           "check the spectrum", source=source) from None
-        if refine:
-            f0, Q = np.exp(theta[:2])
-            new = _auto_band(freq, f0, Q, peak["one_over_f"])
-            if np.allclose(new, (lo, hi), rtol=1e-3) or attempt == 2:
-                break
-            lo, hi = new
-    return _BandFit(lo, hi, "automatic" if refine else "given", f, S, theta, value, M, G)
+    try:
+        fit = _fit_bins(freq, psd, lo, hi, _start(peak, Q0, f, S, c), c, source)
+    except FitError as exc:
+        raise FitError(f"no resonance resolved in the band {lo:.5g}-{hi:.5g} Hz "
+                       f"({exc.reason}); pass band=(lo, hi) around the first mode or "
+                       "check the spectrum", source=source) from None
+    return _BandFit(lo, hi, "given", fit.f, fit.S, fit.theta, fit.value, fit.M, fit.G)
 
 
 def _check_resolved(fit, uncertainty, spectrum, source):
@@ -802,7 +1063,7 @@ def _uncertainties(G, u, n, rho_model, warnings):
         warnings.append(f"the bins scatter only {dispersion:.3g}x the variance that {n:g} "
                         "averages imply: more averages (or a smoothed spectrum) than "
                         "assumed; the stderr may be too large")
-    return _Uncertainty(cov, fisher_cov, basis, dispersion, rho_data)
+    return _Uncertainty(cov, fisher_cov, basis, dispersion, rho_data, cov is not fisher_cov)
 
 
 def _fisher_basis(n, rho_model):
@@ -857,8 +1118,120 @@ def _diagnostics(theta, resolution):
     return out
 
 
+# --------------------------------------------------------------------------- band checks
+
+def _band_sensitivity(spectrum, fit, uncertainty, c, warnings):
+    """k, Q and f0 refitted on the band one step narrower and one step wider on each
+    side (a factor 2 in half-width, within the caps), as force fits' range_sensitivity.
+
+    A change of k is flagged (``beyond``) and warned about when it exceeds both the
+    stated stderr of k and 3 sigma of the difference of nested fits,
+    sqrt(|var_other - var|): then the band, not noise, moves k by more than the
+    uncertainty says.  {} for a given band.
+    """
+    if fit.steps is None:
+        return {}
+    freq, psd = spectrum.freq, spectrum.psd
+    f0, Q = fit.steps["f0"], fit.steps["Q"]
+    i_lo, i_hi = fit.steps["steps"]
+    k = float(np.exp(fit.theta[2]))
+    var = float(uncertainty.cov[2, 2]) if uncertainty.cov is not None else math.nan
+    stated = k * math.sqrt(var) if var > 0 else math.nan
+    out = {}
+    last = len(BAND_STEPS) - 1
+    for label, step in (("narrower", -1), ("wider", +1)):
+        j_lo, j_hi = (min(max(i + step, 0), last) for i in (i_lo, i_hi))
+        lo, hi = _band_edges(freq, f0, Q, BAND_STEPS[j_lo], BAND_STEPS[j_hi])
+        if np.allclose((lo, hi), (fit.lo, fit.hi), rtol=1e-9):
+            continue
+        if np.count_nonzero((freq >= lo) & (freq <= hi)) < MIN_BINS:
+            continue
+        try:
+            other = _fit_bins(freq, psd, lo, hi, fit.theta, c, spectrum.source)
+        except FitError:
+            out[label] = {"band_hz": [lo, hi], "failed": True}
+            continue
+        cov = _covariance(other.G, _bin_variance(other, spectrum.n_averages),
+                          np.asarray(spectrum.correlation, float))
+        var_other = float(cov[2, 2]) if cov is not None else math.nan
+        f0_o, Q_o, k_o, _ = _physical(other.theta)
+        sigma = k * math.sqrt(abs(var_other - var)) if math.isfinite(var_other) else math.nan
+        beyond = bool(abs(k_o - k) > stated and abs(k_o - k) > 3.0 * sigma)
+        out[label] = {"band_hz": [lo, hi], "spring_constant": k_o,
+                      "spring_constant_stderr": k_o * math.sqrt(var_other)
+                      if var_other > 0 else None,
+                      "Q": Q_o, "f0": f0_o, "k_change": k_o / k - 1.0,
+                      "Q_change": Q_o / float(np.exp(fit.theta[1])) - 1.0,
+                      "noise_sigma": sigma / k if math.isfinite(sigma) else None,
+                      "beyond": beyond}
+        if beyond:
+            warnings.append(
+                f"k changes by {100 * (k_o / k - 1):+.1f} % (Q by "
+                f"{100 * out[label]['Q_change']:+.1f} %) on the {label} band "
+                f"{lo:.5g}-{hi:.5g} Hz, more than its stated stderr "
+                f"({100 * stated / k:.2g} %) and than noise explains "
+                f"({abs(k_o - k) / sigma:.1f} sigma): the model does not describe the "
+                "band's edges, and the band systematics exceed the stated uncertainty")
+    return out
+
+
+def _with_band_systematic(uncertainty, sensitivity, theta):
+    """Add the largest flagged band change of k to its variance (in quadrature): a
+    result whose k moves with the band beyond noise states that in its stderr."""
+    changes = [abs(math.log1p(s["k_change"])) for s in sensitivity.values()
+               if s.get("beyond")]
+    if not changes or uncertainty.cov is None:
+        return uncertainty
+    cov = uncertainty.cov.copy()
+    cov[2, 2] += max(changes) ** 2
+    return uncertainty._replace(cov=cov, basis=uncertainty.basis + "; k's variance "
+                                f"includes the band sensitivity ({100 * max(changes):.2g} %) "
+                                "in quadrature")
+
+
+def _misfit(f, u, n, sub_bands=8):
+    """Where the fit disagrees with the data: the excess chi-square n sum u^2 - N by
+    sub-band of equal bin count, and the run of same-sign residuals u = S/M - 1 whose
+    mean is most significant (chi-square n (sum u)^2 / L of its mean shift)."""
+    n = float(n)
+    total_excess = float(n * np.sum(u ** 2) - len(u))
+    rows = []
+    for g in np.array_split(np.arange(len(u)), min(sub_bands, max(len(u) // 5, 1))):
+        chi = float(n * np.sum(u[g] ** 2))
+        rows.append({"band_hz": [float(f[g[0]]), float(f[g[-1]])], "bins": int(len(g)),
+                     "chi_square": chi, "excess": chi - len(g),
+                     "mean_ratio": float(1.0 + u[g].mean())})
+    sign = np.sign(u)
+    cuts = np.flatnonzero(np.diff(sign) != 0) + 1
+    best, best_score = None, -1.0
+    for run in np.split(np.arange(len(u)), cuts):
+        score = float(n * u[run].sum() ** 2 / len(run))
+        if score > best_score:
+            best, best_score = run, score
+    worst = max(rows, key=lambda r: r["excess"])
+    return {"sub_bands": rows, "total_excess": total_excess, "worst_band_hz": worst["band_hz"],
+            "worst_share": (worst["excess"] / total_excess if total_excess > 0 else None),
+            "run_hz": [float(f[best[0]]), float(f[best[-1]])], "run_bins": int(len(best)),
+            "run_mean_ratio": float(1.0 + u[best].mean()), "run_chi_square": best_score}
+
+
+def _misfit_warning(misfit):
+    worst = max(misfit["sub_bands"], key=lambda r: r["excess"])
+    share = misfit["worst_share"]
+    side = "above" if worst["mean_ratio"] > 1 else "below"
+    return (f"the spectrum disagrees with the SHO + floor most at "
+            f"{worst['band_hz'][0]:.6g}-{worst['band_hz'][1]:.6g} Hz (excess chi-square "
+            f"{worst['excess']:.4g}" + (f", {100 * share:.0f} % of the total" if share else "")
+            + f"; data {side} the model there on average, mean S/M {worst['mean_ratio']:.3g}); "
+            f"largest run of same-sign residuals {misfit['run_hz'][0]:.6g}-"
+            f"{misfit['run_hz'][1]:.6g} Hz ({misfit['run_bins']} bins, mean S/M "
+            f"{misfit['run_mean_ratio']:.3g}): a shoulder, a second peak or a background "
+            "the model lacks")
+
+
 def _build_result(spectrum, fit, uncertainty, params, u, resolution, *, warnings,
-                  temperature, temperature_origin, factor, lever, fisher_stderr):
+                  temperature, temperature_origin, factor, lever, fisher_stderr,
+                  band_sensitivity=None, misfit=None):
     n, n_bins = spectrum.n_averages, len(fit.f)
     f0, Q, _, _ = _physical(fit.theta)
     record = n / resolution     # T_record = n/df: the precision limit (docs/thermal.md)
@@ -880,6 +1253,8 @@ def _build_result(spectrum, fit, uncertainty, params, u, resolution, *, warnings
         dispersion=uncertainty.dispersion,
         bin_correlation=[float(r) for r in uncertainty.rho_data[:5]],
         fisher_stderr=fisher_stderr, precision_floor=floor_relative,
+        band_sensitivity=band_sensitivity, misfit=misfit,
+        selection=[fit.selection] if fit.selection is not None else [],
         freq=fit.f, psd=fit.S, context=_log_groups(spectrum.freq, spectrum.psd, n,
                                                     per_decade=60))
 
@@ -1006,8 +1381,11 @@ class ThermalCalibration(FitResult):
     ``temperature`` (K), ``invols`` (m/V, None for spectra already in metres),
     ``factor`` (optical-lever beta) and ``lever``, ``estimation`` (the Welch record
     for time-series input), ``vendor`` (the instrument's own fit found in the header)
-    and ``warnings``.  ``freq``/``psd`` are the fitted bins (m^2/Hz); ``model(f)``
-    evaluates the fit.
+    and ``warnings``.  ``selection`` records how an automatic band was chosen (every
+    band tried); ``band_sensitivity`` holds k, Q, f0 refitted one step narrower and
+    wider (``k_change``, ``Q_change``, ``beyond``: beyond the stated uncertainty);
+    ``misfit`` the excess chi-square by sub-band and the largest same-sign run.
+    ``freq``/``psd`` are the fitted bins (m^2/Hz); ``model(f)`` evaluates the fit.
     """
 
     kind = "thermal_calibration"
@@ -1016,13 +1394,14 @@ class ThermalCalibration(FitResult):
     _EXTRA = ("temperature", "temperature_origin", "invols", "invols_origin", "factor",
               "lever", "n_averages", "n_averages_origin", "input_unit", "estimation",
               "vendor", "stderr_basis", "dispersion", "bin_correlation", "fisher_stderr",
-              "precision_floor")
+              "precision_floor", "band_sensitivity", "misfit")
 
     def __init__(self, params, *, temperature, factor, n_averages, temperature_origin="",
                  invols=None, invols_origin=None, lever="rectangular", n_averages_origin="",
                  input_unit="", estimation=None, vendor=None, stderr_basis="",
                  dispersion=None, bin_correlation=(), fisher_stderr=None,
-                 precision_floor=None, freq=(), psd=(), context=((), ()), **base):
+                 precision_floor=None, band_sensitivity=None, misfit=None, freq=(), psd=(),
+                 context=((), ()), **base):
         super().__init__(params, **base)
         self.temperature = float(temperature)
         self.temperature_origin = temperature_origin
@@ -1040,6 +1419,8 @@ class ThermalCalibration(FitResult):
         self.bin_correlation = list(bin_correlation)
         self.fisher_stderr = dict(fisher_stderr or {})
         self.precision_floor = precision_floor
+        self.band_sensitivity = dict(band_sensitivity or {})
+        self.misfit = dict(misfit or {})
         self.freq = np.asarray(freq, float)
         self.psd = np.asarray(psd, float)
         self.context = (np.asarray(context[0], float), np.asarray(context[1], float))
@@ -1124,6 +1505,7 @@ class ThermalCalibration(FitResult):
                          f"{e['n_segments']} segments, resolution {e['resolution_hz']:.4g} Hz, "
                          f"ENBW {e['enbw_hz']:.4g} Hz, {e['n_averages']:.4g} equivalent "
                          "averages")
+        lines += self._band_lines()
         if self.vendor:
             lines.append("[[Instrument's own fit in the header]]")
             for name, mine, unit in (("spring_constant", k, "N/m"), ("f0", self.f0, "Hz"),
@@ -1137,6 +1519,32 @@ class ThermalCalibration(FitResult):
                              f" (afmid's factor {self.factor:.4g}; for a vendor that multiplies "
                              "k by it, like JPK, the ratio of the factors alone is "
                              f"{self.factor / self.vendor['correction_factor']:.4g})")
+        return lines
+
+    def _band_lines(self):
+        """[[Band sensitivity]] and [[Misfit]] blocks (empty when not computed)."""
+        lines = []
+        if self.band_sensitivity:
+            lines.append("[[Band sensitivity]] (k, Q refitted one step narrower / wider)")
+            for label, s in self.band_sensitivity.items():
+                lo, hi = s["band_hz"]
+                if s.get("failed"):
+                    lines.append(f"    {label} {lo:.6g}-{hi:.6g} Hz: the fit failed")
+                    continue
+                noise = s.get("noise_sigma")
+                lines.append(f"    {label} {lo:.6g}-{hi:.6g} Hz: k {s['k_change']:+.2%}, "
+                             f"Q {s['Q_change']:+.2%}"
+                             + (f" (noise explains +-{noise:.2%})" if noise else "")
+                             + (" BEYOND the stated uncertainty" if s.get("beyond") else ""))
+        if self.misfit and self.misfit.get("sub_bands"):
+            m = self.misfit
+            worst = max(m["sub_bands"], key=lambda r: r["excess"])
+            lines.append("[[Misfit]] (excess chi-square n sum(S/M-1)^2 - bins, by sub-band)")
+            lines.append(f"    worst {worst['band_hz'][0]:.6g}-{worst['band_hz'][1]:.6g} Hz: "
+                         f"excess {worst['excess']:.4g} of {m['total_excess']:.4g}, mean S/M "
+                         f"{worst['mean_ratio']:.4g}; largest same-sign run "
+                         f"{m['run_hz'][0]:.6g}-{m['run_hz'][1]:.6g} Hz ({m['run_bins']} bins, "
+                         f"mean S/M {m['run_mean_ratio']:.4g})")
         return lines
 
     # ------------------------------------------------------------------ export

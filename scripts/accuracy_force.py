@@ -127,7 +127,7 @@ def contact_stiffness_case(law, k, setpoint, draws, seed):
     errors, z_scores = [], []
     for _ in range(draws):
         curve, _, _ = noisy_curve(law, k, 0.2e-9, span, 5000, rng)
-        for result in afmid.contact_stiffness(curve, setpoint).values():
+        for result in afmid.contact_stiffness(curve, setpoint).segments.values():
             errors.append(result.value / truth - 1)
             z_scores.append((result.value - truth) / result.stderr)
     return truth / k, np.array(errors), np.array(z_scores)

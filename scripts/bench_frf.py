@@ -572,17 +572,17 @@ def memory_section(sizes, seed):
 
 # ----------------------------------------------------------------------------- robustness
 
-def robust_case(kind, rng):
+def robust_case(kind, rng, most_points=800):
     """One mode (Q 10-1000, f0 3-300 kHz) plus a complex constant background on a
-    linear or log grid of 150-800 points, 4-30 half-widths either side of the peak.
+    linear or log grid of 150 to ``most_points`` points, 4-30 half-widths either side.
     'leak': background 1-50 % of the peak, additive or relative noise (50/50);
     'notch': background 1.1-10x the peak (an absorption dip of 10-90 %), additive
-    noise.  Noise 0.1-2 % (of |H| or of the median |H|).  The same generator as
-    tests/test_frf_selection.py, with more points allowed."""
+    noise.  Noise 0.1-2 % (of |H| or of the median |H|).  tests/test_frf_selection.py
+    draws its cases here (with at most 500 points)."""
     q = 10 ** rng.uniform(1, 3)
     f0 = 10 ** rng.uniform(3.5, 5.5)
     width = rng.uniform(4, 30) * f0 / (2 * q)
-    n = int(rng.integers(150, 800))
+    n = int(rng.integers(150, most_points))
     lo, hi = f0 - min(width, 0.7 * f0), f0 + width
     freq = np.linspace(lo, hi, n) if rng.uniform() < 0.5 else np.geomspace(lo, hi, n)
     gain = 10 ** rng.uniform(-3, 1)

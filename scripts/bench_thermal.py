@@ -40,10 +40,112 @@ def row(label, ks, ses, k, seconds):
             f"| {100 * np.mean(np.abs(z) < 2):.0f} | {1e3 * seconds:.1f} |")
 
 
+# ----------------------------------------------------------------- robustness
+
+ROBUST_Q = (1.0, 3.0, 10.0, 100.0, 1000.0)
+PLACEMENTS = {"low": 0.1, "middle": 0.35, "high": 0.85}   # f0 / (file's top frequency)
+BACKGROUNDS = ("white", "1/f", "mode 2", "1/f + mode 2")
+AVERAGES = (1, 4, 32, 256)
+
+
+def robust_spectrum(Q, placement, background, n, rng, f0=30e3, k=0.1):
+    """A file's spectrum from df to f0/placement: mode 1 (and mode 2 at 6.27 f0, Q2 =
+    2 Q, with its optical-lever weight), a white floor at 2 % of mode 1's DC level,
+    and 1/f noise equal to 30 % of that DC level at f0/4."""
+    top = f0 / PLACEMENTS[placement]
+    df = min(f0 / (10 * Q), top / 2000)
+    freq = np.arange(1, int(top / df) + 1) * df
+    dc = noise.sho_psd(0.0, f0, Q, k / FACTOR, T)
+    modes = [f0, 6.27 * f0] if "mode 2" in background else [f0]
+    model = noise.thermal_psd(freq, modes, [Q, 2 * Q][:len(modes)], k, T, white=0.02 * dc)
+    if "1/f" in background:
+        model = model + 0.3 * dc * (f0 / 4) / freq
+    return freq, noise.chi_square_spectrum(model, n, rng)
+
+
+def load_reference(path):
+    """An older afmid/thermal.py as module afmid._thermal_reference (its relative
+    imports resolve inside afmid)."""
+    import importlib.util
+    import sys
+    spec = importlib.util.spec_from_file_location("afmid._thermal_reference", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    return module.calibrate_thermal
+
+
+def robust_row(Q, placement, background, draws, rng, before=None, k=0.1):
+    """[errors, z, warned, failures] for afmid and for the reference."""
+    out = {"now": ([], [], [], 0), "before": ([], [], [], 0)}
+    for i in range(draws):
+        n = AVERAGES[i % len(AVERAGES)]
+        freq, psd = robust_spectrum(Q, placement, background, n, rng, k=k)
+        for label, fn in (("now", calibrate_thermal), ("before", before)):
+            if fn is None:
+                continue
+            errors, z, warned, failed = out[label]
+            try:
+                r = fn((freq, psd), unit="m^2/Hz", temperature=T, n_averages=n)
+            except Exception:
+                out[label] = (errors, z, warned, failed + 1)
+                continue
+            errors.append(r.spring_constant / k - 1)
+            z.append((r.spring_constant - k) / r.spring_constant_stderr)
+            warned.append(any("band systematics" in w for w in r.warnings))
+    return out
+
+
+def robust_cells(errors, z, warned, failed):
+    if not errors:
+        return f"- | - | - | - | {failed}"
+    e = np.abs(np.asarray(errors)) * 100
+    return (f"{np.median(e):.2f} | {np.percentile(e, 95):.2f} | "
+            f"{100 * np.mean(np.abs(np.asarray(z)) < 2):.0f} | {100 * np.mean(warned):.0f} "
+            f"| {failed}")
+
+
+def robust(draws, before_path=None):
+    before = load_reference(before_path) if before_path else None
+    rng = np.random.default_rng(16)
+    head = ("| Q | peak at f0/top | background | abs k error median (%) | 95th (%) | "
+            "coverage 2 stderr (%) | band warning (%) | failed |")
+    if before:
+        head += " before: median (%) | 95th (%) | coverage (%) | warned | failed |"
+    print(head)
+    print("|" + "---|" * (head.count("|") - 1))
+    totals = {"now": [], "before": []}
+    for Q in ROBUST_Q:
+        for placement, frac in PLACEMENTS.items():
+            for background in BACKGROUNDS:
+                out = robust_row(Q, placement, background, draws, rng, before)
+                line = f"| {Q:g} | {frac:g} | {background} | " + robust_cells(*out["now"]) + " |"
+                if before:
+                    line += " " + robust_cells(*out["before"]) + " |"
+                print(line, flush=True)
+                for label in totals:
+                    totals[label].append(out[label])
+    for label, rows in totals.items():
+        z = np.concatenate([r[1] for r in rows]) if rows and any(r[1] for r in rows) else []
+        if len(z):
+            e = np.abs(np.concatenate([r[0] for r in rows])) * 100
+            print(f"{label}: all rows coverage {100 * np.mean(np.abs(z) < 2):.1f} % of "
+                  f"{len(z)} fits, |k error| median {np.median(e):.2f} %, 95th "
+                  f"{np.percentile(e, 95):.2f} %, failures {sum(r[3] for r in rows)}")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--draws", type=int, default=50)
+    parser.add_argument("--draws", type=int, default=None)
+    parser.add_argument("--robust", action="store_true",
+                        help="the robustness table of the automatic band")
+    parser.add_argument("--before", default=None,
+                        help="an older afmid/thermal.py to compare with (--robust)")
     args = parser.parse_args(argv)
+    if args.robust:
+        robust(args.draws or 24, args.before)
+        return
+    args.draws = args.draws or 50
     rng = np.random.default_rng(7)
     print("| case | bias of k (%) | spread (%) | median stderr (%) | within 2 stderr (%) "
           "| ms per fit |")

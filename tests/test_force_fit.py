@@ -525,15 +525,17 @@ def test_real_cell_curve_hertz_fit():
 @pytest.mark.parametrize("model", ["jkr", "dmt"])
 def test_adhesive_fit_of_a_rigid_reference_says_E_star_is_not_determined(model):
     """The glass reference curve: the contact branch is a straight line within the noise,
-    so JKR/DMT refuse it with a clear reason instead of a non-converged solver."""
+    so JKR/DMT say E_star is not determined (a lower bound, issue 16: w still comes
+    from the pull-off) with a clear reason instead of a non-converged solver."""
     from afmid import read_force_curves
     curves = read_force_curves(DATASETS.parent / "sim" / "A_glass_reference_curve.txt")
     curve = curves[0] if isinstance(curves, (list, tuple)) else curves
-    with pytest.raises(FitError, match="does not determine E_star") as caught:
-        fit_contact(curve, model, tip_radius=10e-9)
-    message = str(caught.value)
+    result = fit_contact(curve, model, tip_radius=10e-9)
+    assert result.modulus_bound == "lower" and result.stderr["E_star"] is None
+    message = [s for s in result.selection if s.what == "E_star"][0].reason
     assert "within the deflection noise" in message and "too stiff for this lever" in message
     assert "did not converge" not in message
+    assert any("lower bound" in w for w in result.warnings)
 
 
 def test_a_wild_trial_step_is_rejected_not_an_overflow():

@@ -117,9 +117,13 @@ CASES = {name: (curve, model, R) for name, curve, model, R in cases()}
 
 
 @pytest.mark.parametrize("name", sorted(SNAPSHOT))
-def test_fit_agrees_with_the_previous_preprocessing(name):
+def test_fit_agrees_with_the_previous_preprocessing(name, monkeypatch):
     if name not in CASES:
         pytest.skip("real file not available")
+    # the snapshot predates the free-region baseline rule (issue 16), which shortens the
+    # baseline range of the real map curves by design; what is compared here is the
+    # speed-ups, so the rule is held at the default range (its first candidate only)
+    monkeypatch.setattr("afmid.force.preprocess.REGION_SHARES", (1.0,))
     curve, model, R = CASES[name]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

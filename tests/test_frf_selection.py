@@ -2,6 +2,7 @@
 not tuned to: a high-Q mode on a leakage background and an absorption (notch)
 resonance on a large background, over noise draws, Q, grids and levels."""
 
+import sys
 import warnings
 
 import numpy as np
@@ -14,36 +15,17 @@ from afmid.frf.rational import Structure, response
 from afmid.models.noise import add_frf_noise
 from afmid.selection import Selection
 
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from bench_frf import robust_case  # noqa: E402
+
 
 def simulated_case(kind, rng):
-    """One mode (Q 10-1000, f0 3-300 kHz) plus a complex constant background, on a
-    linear or log grid of 150-500 points, 4-30 half-widths either side.
-
-    'leak': background 1-50 % of the peak, additive or relative noise;
-    'notch': background 1.1-10x the peak (a dip of 10-90 %), additive noise.
-    """
-    q = 10 ** rng.uniform(1, 3)
-    f0 = 10 ** rng.uniform(3.5, 5.5)
-    width = rng.uniform(4, 30) * f0 / (2 * q)
-    n = int(rng.integers(150, 500))
-    lo, hi = f0 - min(width, 0.7 * f0), f0 + width
-    freq = np.linspace(lo, hi, n) if rng.uniform() < 0.5 else np.geomspace(lo, hi, n)
-    gain = 10 ** rng.uniform(-3, 1)
-    tau = rng.uniform(0, 1.5) / (2 * np.pi * hi)
-    structure, theta = Structure.join(gain, tau, [(f0, 1 / (2 * q))])
-    peak = gain * q
-    phase = np.exp(1j * rng.uniform(-np.pi, np.pi))
-    if kind == "leak":
-        background = 10 ** rng.uniform(-2, -0.3) * peak * phase
-        relative = rng.uniform() < 0.5
-    else:
-        background = peak / rng.uniform(0.1, 0.9) * phase
-        relative = False
-    h = response(structure, theta, freq) + background
-    level = 10 ** rng.uniform(-3, -1.7)
-    sigma = level * (np.abs(h) if relative else np.median(np.abs(h)) * np.ones(n))
-    noise = sigma / np.sqrt(2) * (rng.standard_normal(n) + 1j * rng.standard_normal(n))
-    return FrequencyResponse(freq, h + noise), f0, q
+    """bench_frf's robustness case (one mode on a background, see there), at most 500
+    points: (frf, f0, Q)."""
+    case = robust_case(kind, rng, most_points=500)
+    return case["frf"], case["f0"], case["q"]
 
 
 def _fit(frf, **kws):

@@ -26,7 +26,7 @@ from pathlib import Path
 
 from ..errors import AfmidError, DataError, FitError
 
-__all__ = ["fit_many", "plot_map"]
+__all__ = ["fit_many", "plot_map", "check_tilts"]
 
 _GRID = ("position_x", "position_y", "grid_index_x", "grid_index_y")
 _FSYNC_INTERVAL = 1.0     # s between fsyncs of the results file (every chunk is written whole)
@@ -53,6 +53,9 @@ def _result_row(path, index, curve, fit, stiffness) -> dict:
         row[f"{name}_stderr"] = stderr[name]
     row["adhesion_force"] = fit.adhesion_force
     row["pull_off_force"] = fit.pull_off.force if fit.pull_off else None
+    # the baseline tilt, compared across a map's curves after the batch (_check_tilts)
+    row["tilt"] = fit.data_range.get("baseline_tilt")
+    row["tilt_stderr"] = fit.data_range.get("baseline_tilt_stderr")
     for segment, result in (stiffness or {}).items():
         row[f"k_s_{segment}"] = result.value
         row[f"k_s_{segment}_stderr"] = result.stderr
@@ -117,10 +120,8 @@ def _fitted_row(file, index, curve, fit, opts) -> dict:
 
     try:
         stiffness = None
-        if opts["setpoint"] is not None:
-            stiffness = contact_stiffness(curve, opts["setpoint"], segment="both")
-            if not isinstance(stiffness, dict):
-                stiffness = {stiffness.segment: stiffness}
+        if opts["setpoint"] is not None:        # the segments the curve has
+            stiffness = contact_stiffness(curve, opts["setpoint"]).segments
         return _result_row(file, index, curve, fit, stiffness)
     except Exception as exc:   # noqa: BLE001 - reported in the row
         return _error_row(file, index, exc, curve)
@@ -1125,10 +1126,66 @@ def fit_many(curves_or_paths, model="hertz", *, tip_radius, poisson=None, half_a
             _CACHE.clear()
         from ..io import jpk
         jpk.close_kept()
-    return _results_table(sink.rows, order)
+    return check_tilts(_results_table(sink.rows, order))
 
 
-_UNITS = {"E_star": "Pa", "youngs_modulus": "Pa", "work_of_adhesion": "J/m$^2$",
+TILT_SPREADS = 5.0      # a tilt this many (robust spread + own stderr) off the map's median
+MIN_MAP_CURVES = 4
+
+
+def check_tilts(table):
+    """Flag the curves of a map whose baseline tilt disagrees with the map's.
+
+    The tilt is mostly an optical artefact of the z motion, so the curves of one map
+    (one lever, one file) share it up to a scatter; a curve whose line took in a force
+    before the contact (a short approach) stands out.  Per file with at least
+    MIN_MAP_CURVES fitted curves: the median tilt m, the spread tau (1.4826 x the median
+    absolute deviation: the outliers do not widen it) and, per curve,
+    z = |tilt - m| / sqrt(tau^2 + tilt_stderr^2) (column ``tilt_spreads``).  A curve
+    with z > TILT_SPREADS (5) gets ``tilt_outlier`` True, and a UserWarning names them.
+    The rows' own ``warnings`` stay those of their fits (a row is the same whether its
+    curve was fitted in a map or alone).  Adds ``tilt_outlier`` and ``tilt_spreads``
+    (and ``tilt``/``tilt_stderr`` when missing, as NaN); the numbers are in
+    ``table.attrs["tilt_check"]`` {file: {median, spread, outliers}}.
+    """
+    import warnings
+
+    import numpy as np
+
+    for column in ("tilt", "tilt_stderr"):
+        if column not in table:
+            table[column] = np.nan
+    table["tilt_outlier"] = False
+    table["tilt_spreads"] = np.nan
+    checks = {}
+    if table.empty:
+        return table
+    for file, rows in table.groupby("file", sort=False):
+        tilt = rows["tilt"].astype(float)
+        ok = tilt.notna()
+        if ok.sum() < MIN_MAP_CURVES:
+            continue
+        values = tilt[ok].to_numpy()
+        stderr = rows.loc[ok, "tilt_stderr"].astype(float).fillna(0.0).to_numpy()
+        median = float(np.median(values))
+        spread = float(1.4826 * np.median(np.abs(values - median)))
+        score = np.abs(values - median) / np.sqrt(spread ** 2 + stderr ** 2 + 1e-300)
+        flagged = rows.index[ok][score > TILT_SPREADS]
+        checks[file] = {"median": median, "spread": spread,
+                        "outliers": [int(table.at[i, "curve"]) for i in flagged]}
+        table.loc[rows.index[ok], "tilt_spreads"] = score
+        table.loc[flagged, "tilt_outlier"] = True
+        if len(flagged):
+            curves = ", ".join(str(c) for c in checks[file]["outliers"])
+            warnings.warn(f"{file}: the baseline tilt of curve(s) {curves} disagrees with the "
+                          f"map's (median {median:.3g}, spread {spread:.2g}) beyond "
+                          f"{TILT_SPREADS:g} spreads: a force before the contact may be in "
+                          "their baseline (a longer approach helps)", UserWarning, stacklevel=3)
+    table.attrs["tilt_check"] = checks
+    return table
+
+
+_UNITS = {"tilt": "m/m", "tilt_stderr": "m/m", "E_star": "Pa", "youngs_modulus": "Pa", "work_of_adhesion": "J/m$^2$",
           "lam": "1", "contact_point": "m", "adhesion_force": "N", "pull_off_force": "N",
           "position_x": "m", "position_y": "m", "n_warnings": "1"}
 

@@ -9,16 +9,19 @@ baseline tilt (virtual deflection) rides on the contact branch too.
 
 from __future__ import annotations
 
+import warnings as _warnings
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from ..errors import DataError, FitError
 from ..export import jsonable
-from ..fitting import autocorrelation_inflation
+from ..fitting import FitResult, autocorrelation_inflation
+from ..selection import Candidate, Selection
 from .preprocess import prepare, reference_from_sweep
 
-__all__ = ["InvolsResult", "ContactStiffness", "fit_invols", "contact_stiffness"]
+__all__ = ["InvolsResult", "ContactStiffness", "SegmentStiffness", "fit_invols",
+           "contact_stiffness"]
 
 INVOLS_FIT_RANGE = (0.2, 0.9)       # of the contact deflection range, above the baseline
 MIN_FIT_POINTS = 5
@@ -231,8 +234,8 @@ def _range_sensitivity(z, signal) -> float:
 # --------------------------------------------------------------------------- contact stiffness
 
 @dataclass(frozen=True)
-class ContactStiffness:
-    """Contact stiffness k_s at a set-point force from the local slope of deflection vs z.
+class SegmentStiffness:
+    """Contact stiffness k_s on one segment at a set-point force, from the local slope.
 
     ``value`` k_s (N/m) and ``stderr``; ``ratio`` k_s/k_c and ``ratio_stderr``; ``slope``
     s = d(deflection)/dz at the set-point (m/m, relative to the hard slope 1) and
@@ -241,7 +244,8 @@ class ContactStiffness:
     interval (m); ``segment``; ``setpoint`` (N); ``n_points``; ``spring_constant``;
     ``invols_source`` 'curve' (the curve's own InvOLS, whose error is not in the stderr)
     or 'reference'; ``invols_sensitivity`` = 1/(1 - s) = 1 + k_s/k_c, the relative change
-    of k_s per relative InvOLS error; ``warnings``.
+    of k_s per relative InvOLS error; ``warnings``.  (Until 0.2 this was the type
+    ``contact_stiffness`` returned for one segment, named ``ContactStiffness``.)
     """
 
     value: float
@@ -275,29 +279,187 @@ class ContactStiffness:
     def to_dict(self) -> dict:
         return jsonable(asdict(self))
 
+    @classmethod
+    def from_dict(cls, data) -> "SegmentStiffness":
+        """Rebuild from :meth:`to_dict` (lists back to tuples)."""
+        fields = dict(data)
+        for key in ("window", "z_window", "warnings"):
+            fields[key] = tuple(fields.get(key) or ())
+        return cls(**fields)
 
-def contact_stiffness(curve, setpoint, *, segment="both", window=None, invols_reference=None,
-                      flip_sign=False):
+
+_SEGMENT_FIELDS = ("ratio", "ratio_stderr", "slope", "slope_stderr", "window", "z_window",
+                   "segment", "setpoint", "spring_constant", "invols_source",
+                   "invols_sensitivity")
+
+
+class ContactStiffness(FitResult):
+    """k_s at a set-point on the segments of a curve (see :func:`contact_stiffness`).
+
+    ``approach`` and ``retract`` are :class:`SegmentStiffness` (None when the curve has
+    no such segment, or it was not asked for or could not be measured: ``selection``
+    says which and why).  ``value``, ``stderr`` (a number: k_s's), ``ratio``,
+    ``ratio_stderr``, ``slope``, ``slope_stderr``, ``window``, ``z_window``,
+    ``segment``, ``setpoint``, ``spring_constant``, ``invols_source`` and
+    ``invols_sensitivity`` are those of the approach (the loading branch a set-point
+    is reached on), or of the retract when only it is there.  ``params`` holds
+    ``k_s``, ``k_s_ratio`` and ``slope`` of that segment and ``k_s_retract``,
+    ``k_s_ratio_retract``, ``slope_retract`` (or ``..._approach``) of the other;
+    ``segments`` is {name: SegmentStiffness} of those present.  ``report()``,
+    ``to_dict()`` and ``afmid.save``/``afmid.load`` work as for every result.
+
+    Indexing (``result["approach"]``) and ``keys()``/``items()``, the dict this
+    function returned until 0.2, still work for one release with a DeprecationWarning.
+    """
+
+    kind = "contact_stiffness"
+    title = "Contact stiffness"
+
+    def __init__(self, params, *, approach=None, retract=None, **base):
+        super().__init__(params, **base)
+        self.approach = approach
+        self.retract = retract
+        primary = approach if approach is not None else retract
+        if primary is None:
+            raise DataError("a contact stiffness result needs at least one segment",
+                            source=base.get("source"))
+        self._primary = primary
+
+    # the numbers of the primary segment, as the single-segment result had them
+    @property
+    def value(self) -> float:
+        return self._primary.value
+
+    @property
+    def stderr(self) -> float:          # a number, as before (params hold the others)
+        return self._primary.stderr
+
+    def __getattr__(self, name):
+        primary = self.__dict__.get("_primary")
+        if name in _SEGMENT_FIELDS and primary is not None:
+            return getattr(primary, name)
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
+    @property
+    def values(self) -> dict:
+        """{parameter: value} in SI, as every result has; calling it, ``values()``, gives
+        the SegmentStiffness of the old dict (deprecated)."""
+        return _CallableValues(super().values, self)
+
+    @property
+    def segments(self) -> dict:
+        """{name: SegmentStiffness} of the segments measured, approach first."""
+        return {s.segment: s for s in (self.approach, self.retract) if s is not None}
+
+    # ------------------------------------------------------------------ the old dict
+    def _deprecated(self, what):
+        _warnings.warn(f"contact_stiffness returns one ContactStiffness now; {what} of the "
+                       "old dict is deprecated (use .approach / .retract / .segments, or "
+                       "as_dict=True for one release)", DeprecationWarning, stacklevel=3)
+
+    def __getitem__(self, name):
+        self._deprecated(f"result[{name!r}]")
+        return self.segments[name]
+
+    def keys(self):
+        self._deprecated("keys()")
+        return self.segments.keys()
+
+    def items(self):
+        self._deprecated("items()")
+        return self.segments.items()
+
+    def __repr__(self):
+        parts = ", ".join(f"{s.segment} {s.value:.4g} N/m" for s in self.segments.values())
+        return f"<ContactStiffness k_s {parts} at {self.setpoint * 1e9:.4g} nN>"
+
+    # ------------------------------------------------------------------ text and export
+    def _header_items(self):
+        items = [("set-point", f"{self.setpoint:.4g} N"),
+                 ("spring constant", f"{self.spring_constant:.4g} N/m"),
+                 ("segments", ", ".join(self.segments) or "none"),
+                 ("InvOLS from", self.invols_source)]
+        return items + super()._header_items()
+
+    def _extra_report_lines(self):
+        lines = ["[[Segments]]"]
+        for seg in self.segments.values():
+            lines += ["    " + line for line in seg.report().splitlines()]
+        return lines
+
+    def _extra_to_dict(self, data) -> dict:
+        return {"segments": {name: seg.to_dict() for name, seg in self.segments.items()}}
+
+    @classmethod
+    def _extra_from_dict(cls, params, base, data):
+        saved = data["segments"]
+        if not isinstance(saved, dict):
+            raise DataError("field 'segments' must be an object", source=data.source)
+        segments = {name: SegmentStiffness.from_dict(seg) for name, seg in saved.items()}
+        return cls(params, approach=segments.get("approach"),
+                   retract=segments.get("retract"), **base)
+
+
+class _CallableValues(dict):
+    """The parameter values of a ContactStiffness; called, the old dict's ``values()``."""
+
+    def __init__(self, values, result):
+        super().__init__(values)
+        self._result = result
+
+    def __call__(self):
+        self._result._deprecated("values()")
+        return self._result.segments.values()
+
+
+def contact_stiffness(curve, setpoint, *, segment="auto", window=None, invols_reference=None,
+                      flip_sign=False, as_dict=False):
     """k_s (N/m) at the set-point force from the local contact slope, springs in series.
 
-    ``setpoint`` is the force (N, relative to the free lever).  ``segment`` 'approach',
-    'retract' or 'both' (a dict of the two: their difference is the plastic-deformation
-    signature of seed V-C).  ``window``: the force interval fitted, either a relative
-    half-width around the set-point (default 0.5) or an absolute (low, high) in N.  The
-    deflection in the window is fitted with a quadratic in z and s is its derivative
-    where it meets the set-point, corrected for the window's curvature bias by a
-    shrunk cubic (see ``_slope_at``).  Then k_s = k_c s/(1 - s), stderr
+    Parameters
+    ----------
+    curve : ForceCurve
+        With a spring constant.
+    setpoint : float
+        The force (N, relative to the free lever).
+    segment : {'auto', 'both', 'approach', 'retract'}
+        'auto' (default): every segment the curve has (approach-only and retract-only
+        exports included); a segment that cannot be measured is left out with a
+        warning when another one can.  'both' demands both (their difference is the
+        plastic-deformation signature of seed V-C); 'approach' or 'retract' one.
+    window : float or (float, float), optional
+        The force interval fitted: a relative half-width around the set-point
+        (default 0.5) or an absolute (low, high) in N.
+    invols_reference : float or InvolsResult, optional
+        InvOLS (m/V) from a hard reference with the same lever (:func:`fit_invols`):
+        recalibrates the curve first and adds its stderr.  Without it the curve's own
+        InvOLS is assumed (and the result says so).
+    flip_sign : bool
+        Negate an inverted deflection.
+    as_dict : bool
+        Deprecated: return what this function returned until 0.2 (a dict
+        {segment: SegmentStiffness} for 'auto'/'both', one SegmentStiffness for a
+        named segment), with a DeprecationWarning.
+
+    Returns
+    -------
+    ContactStiffness
+        ``.approach``/``.retract`` (None when absent); ``.value``, ``.stderr``,
+        ``.ratio`` of the approach (of the retract on a retract-only curve); the
+        segments used as a ``Selection`` in ``.selection``.
+
+    Notes
+    -----
+    The deflection in the window is fitted with a quadratic in z and s is its
+    derivative where it meets the set-point, corrected for the window's curvature bias
+    by a shrunk cubic (see ``_slope_at``).  Then k_s = k_c s/(1 - s), stderr
     k_c sigma_s/(1 - s)^2, where sigma_s holds the fit noise and the baseline tilt's
     stderr (the tilt is removed from s).  As s -> 1 the propagation blows up: when
     s + 2 sigma_s >= 1 the result warns that k_s is only bounded below, and s >= 1 is a
-    FitError, never an infinite or negative k_s.
-
-    s is relative to the hard-surface slope, which is 1 in m/m only if the curve's InvOLS
-    is right; a relative InvOLS error e becomes a relative k_s error of about
-    e (1 + k_s/k_c), so stiff contacts (k_s/k_c ~ 150) need the InvOLS to 0.05 % for 10 %.
-    ``invols_reference`` (m/V, or an :class:`InvolsResult` from :func:`fit_invols` on a
-    hard reference with the same lever) recalibrates the curve first and adds its stderr.
-    Without it the report says the curve's own InvOLS is assumed.
+    FitError, never an infinite or negative k_s.  s is relative to the hard-surface
+    slope, which is 1 in m/m only if the curve's InvOLS is right; a relative InvOLS
+    error e becomes a relative k_s error of about e (1 + k_s/k_c), so stiff contacts
+    (k_s/k_c ~ 150) need the InvOLS to 0.05 % for 10 %.
     """
     source = curve.source
     k_c = curve.spring_constant
@@ -307,15 +469,93 @@ def contact_stiffness(curve, setpoint, *, segment="both", window=None, invols_re
     setpoint = float(setpoint)
     if not np.isfinite(setpoint):
         raise DataError(f"the set-point must be a finite force (N), got {setpoint}", source=source)
+    if segment not in ("auto", "both", "approach", "retract"):
+        raise DataError(f"segment must be 'auto', 'both', 'approach' or 'retract', got "
+                        f"{segment!r}", source=source)
     curve, relative_invols_error, invols_source = _recalibrated(curve, invols_reference)
-    names = ("approach", "retract") if segment == "both" else (segment,)
-    if any(name not in ("approach", "retract") for name in names):
-        raise DataError(f"segment must be 'approach', 'retract' or 'both', got {segment!r}",
-                        source=source)
-    results = {name: _stiffness_on(prepare(curve, name, flip_sign=flip_sign), setpoint,
-                                   window, relative_invols_error, invols_source)
-               for name in names}
-    return results if segment == "both" else results[segment]
+    names, absent = _segments_asked(curve, segment)
+    measured, failed = {}, {}
+    for name in names:
+        try:
+            measured[name] = _stiffness_on(prepare(curve, name, flip_sign=flip_sign),
+                                           setpoint, window, relative_invols_error,
+                                           invols_source)
+        except (DataError, FitError) as exc:
+            if segment != "auto":
+                raise
+            failed[name] = exc
+    if segment == "auto" and not measured:      # every segment failed: the first reason
+        raise next(iter(failed.values()))
+    if as_dict:
+        _warnings.warn("contact_stiffness(..., as_dict=True) returns the old dict and goes "
+                       "away in the next release: use the ContactStiffness result "
+                       "(.approach, .retract, .segments)", DeprecationWarning, stacklevel=2)
+        return measured if segment in ("auto", "both") else measured[segment]
+    return _stiffness_result(measured, failed, absent, segment, setpoint, source)
+
+
+def _segments_asked(curve, segment):
+    """(names to measure, {name: why not} of the others) for ``segment``."""
+    present = [name for name in ("approach", "retract") if getattr(curve, name) is not None]
+    if segment == "auto":
+        asked = present
+    else:
+        asked = ["approach", "retract"] if segment == "both" else [segment]
+        missing = [name for name in asked if name not in present]
+        if missing:
+            raise DataError(f"the curve has no {' or '.join(missing)} segment"
+                            + (" (segment='auto' uses the segments the curve has)"
+                               if segment == "both" else ""), source=curve.source)
+    if not asked:
+        raise DataError("the curve has neither an approach nor a retract segment",
+                        source=curve.source)
+    absent = {name: ("not in the curve" if name not in present else "not asked for")
+              for name in ("approach", "retract") if name not in asked}
+    return asked, absent
+
+
+def _stiffness_result(measured, failed, absent, segment, setpoint, source):
+    """The ContactStiffness of the measured segments, the choice recorded."""
+    import lmfit
+
+    primary = measured.get("approach") or measured.get("retract")
+    params = lmfit.Parameters()
+    units = {}
+    for seg in measured.values():
+        tail = "" if seg is primary else f"_{seg.segment}"
+        for name, value, stderr, unit in (("k_s", seg.value, seg.stderr, "N/m"),
+                                          ("k_s_ratio", seg.ratio, seg.ratio_stderr, ""),
+                                          ("slope", seg.slope, seg.slope_stderr, "m/m")):
+            params.add(name + tail, value=value, vary=False)
+            params[name + tail].stderr = stderr
+            units[name + tail] = unit
+    chosen = " and ".join(measured)
+    notes = {**{n: f"left out: {exc}" for n, exc in failed.items()}, **absent}
+    candidates = tuple(Candidate(name, None, name in measured, notes.get(name, "measured"))
+                       for name in ("approach", "retract"))
+    reason = (f"the value is the {primary.segment}'s"
+              + (" (the loading branch the set-point is reached on)"
+                 if primary.segment == "approach" else " (the curve has no usable approach)"))
+    if failed:
+        reason += "; " + "; ".join(f"the {n} could not be measured" for n in failed)
+    selection = Selection("segments", chosen,
+                          "the segments the curve has" if segment == "auto" else
+                          f"segment={segment!r} as asked", reason, candidates)
+    warnings = []
+    for seg in measured.values():
+        prefix = f"{seg.segment}: " if len(measured) > 1 else ""
+        warnings += [prefix + w for w in seg.warnings]
+    warnings += [f"the {n} is left out: {getattr(exc, 'reason', exc)}"
+                 for n, exc in failed.items()]
+    return ContactStiffness(
+        params, approach=measured.get("approach"), retract=measured.get("retract"),
+        units=units, converged=True, n_points=primary.n_points, n_varys=3,
+        chi_square=0.0, warnings=list(dict.fromkeys(warnings)),
+        data_range={"segment": primary.segment, "force_min": primary.window[0],
+                    "force_max": primary.window[1], "z_min": primary.z_window[0],
+                    "z_max": primary.z_window[1], "points": primary.n_points},
+        method="local quadratic of deflection vs z at the set-point (shrunk cubic bias "
+               "correction), springs in series", source=source, selection=[selection])
 
 
 def _recalibrated(curve, invols_reference):
@@ -370,7 +610,7 @@ def _stiffness_on(prepared, setpoint, window, relative_invols_error, invols_sour
         warnings.append(f"s relies on the curve's own InvOLS: a 0.3 % InvOLS error moves k_s by "
                         f"{0.3 / soft:.2g} %; pass invols_reference= from a hard-surface curve")
     warnings.extend(prepared.warnings)
-    return ContactStiffness(value=float(value), stderr=float(k_c * slope_stderr / soft ** 2),
+    return SegmentStiffness(value=float(value), stderr=float(k_c * slope_stderr / soft ** 2),
                             ratio=float(ratio), ratio_stderr=float(slope_stderr / soft ** 2),
                             slope=float(slope), slope_stderr=slope_stderr,
                             window=(float(force[pick].min()), float(force[pick].max())),

@@ -65,9 +65,11 @@ from ..models.contact import (MODELS, ContactLaw, cone_force, contact_stiffness,
                               maugis_dimensionless_derivatives, maugis_scales,
                               pull_off_force, pyramid_force)
 from ..plotting import get_axes
+from ..selection import Candidate, Selection
 from .preprocess import prepare_with_companion
 
 __all__ = ["fit_contact", "ContactFit", "ForceEvent", "find_pull_off", "find_pull_in",
+           "modulus_lower_bound",
            "DEFAULT_SEGMENT"]
 
 ADHESIVE = ("dmt", "jkr", "maugis")
@@ -1132,6 +1134,10 @@ class ContactFit(FitResult):
     ``lam_profile`` holds the profile likelihood of lambda and ``lam_interval`` its
     68 % and 95 % intervals; ``range_sensitivity`` is the relative change of each
     parameter when only the shallower half of the indentation is fitted.
+    ``modulus_bound`` is "lower" when the curve does not determine E_star (a hard
+    sample with adhesion): ``E_star`` is then a lower bound (fixed, no stderr; the rule
+    is in ``selection`` and the warnings) and only the work of adhesion, from the
+    pull-off, and the contact point are measured; None otherwise.
     """
 
     kind = "contact"
@@ -1140,8 +1146,9 @@ class ContactFit(FitResult):
     def __init__(self, params, *, model, tip_radius, spring_constant, segment, fit_range,
                  half_angle=None, poisson=None, adhesion_force=None, pull_off=None,
                  pull_in=None, lam_profile=None, lam_interval=None, range_sensitivity=None,
-                 curve_data=None, **base):
+                 curve_data=None, modulus_bound=None, **base):
         super().__init__(params, **base)
+        self.modulus_bound = modulus_bound
         self.model = model
         self.tip_radius = tip_radius
         self.half_angle = half_angle
@@ -1214,6 +1221,8 @@ class ContactFit(FitResult):
             items.append(("Poisson ratio", f"{self.poisson:.4g}"))
         items += [("spring constant", _si(self.spring_constant, "N/m")),
                   ("segment", self.segment),
+                  *([("E_star", f"a {self.modulus_bound} bound only (not determined)")]
+                    if self.modulus_bound else []),
                   ("fit range", f"z = {self.fit_range[0]:.6g} .. {self.fit_range[1]:.6g} m")]
         return items + super()._header_items()
 
@@ -1248,6 +1257,7 @@ class ContactFit(FitResult):
                 "pull_in": None if self.pull_in is None else self.pull_in.to_dict(),
                 "lam_profile": self.lam_profile, "lam_interval": self.lam_interval,
                 "range_sensitivity": self.range_sensitivity,
+                "modulus_bound": self.modulus_bound,
                 "curve_data": self.curve_data if data else {},
                 "curve_data_units": {"z": "m", "force": "N", "fit_z": "m", "fit_force": "N",
                                      "model_force": "N"}}
@@ -1262,6 +1272,7 @@ class ContactFit(FitResult):
                    pull_off=event(data.get("pull_off")), pull_in=event(data.get("pull_in")),
                    lam_profile=data.get("lam_profile"), lam_interval=data.get("lam_interval"),
                    range_sensitivity=data.get("range_sensitivity"),
+                   modulus_bound=data.get("modulus_bound"),
                    curve_data=data.get("curve_data"), **base)
 
     # ------------------------------------------------------------------ figure
@@ -1337,17 +1348,21 @@ def fit_contact(curve, model, *, tip_radius, poisson=None, segment=None, fit_ran
     index = _window(seen["prepared"], model, fit_range, seen["pull_off"], seen["pull_in"],
                     source)
     law = _make_law(model, R, half_angle)
-    problem, index, z0 = _problem(seen, law, index, model, contact_z)
-    fit = _fit_model(problem, law, z0, seen["pull_off"], source, model)
-
-    prepared, outcome = seen["prepared"], fit["outcome"]
-    reference = "approach" if curve.approach is not None else "retract"
-    baseline_part = _baseline_covariance(problem, outcome, prepared.baseline,
-                                         shares_baseline=prepared.name == reference)
-    derived = (() if poisson is None else
-               (("youngs_modulus", "E_star", 1.0 - poisson ** 2),))   # rigid tip
-    params, fit_warnings = _parameters(outcome, fit.get("stderr"), baseline_part, derived)
-    _check_modulus_determined(params, problem, model, source)
+    try:
+        problem, index, z0 = _problem(seen, law, index, model, contact_z)
+        fit = _fit_model(problem, law, z0, seen["pull_off"], source, model)
+        prepared, outcome = seen["prepared"], fit["outcome"]
+        reference = "approach" if curve.approach is not None else "retract"
+        baseline_part = _baseline_covariance(problem, outcome, prepared.baseline,
+                                             shares_baseline=prepared.name == reference)
+        derived = (() if poisson is None else
+                   (("youngs_modulus", "E_star", 1.0 - poisson ** 2),))   # rigid tip
+        params, fit_warnings = _parameters(outcome, fit.get("stderr"), baseline_part, derived)
+        _check_modulus_determined(params, problem, model, source)
+    except _RigidContact as rigid:
+        if model not in ADHESIVE:       # nothing else is measured: the FitError stands
+            raise
+        return _rigid_adhesion_fit(seen, index, model, R, poisson, rigid)
     warnings = list(getattr(prepared, "warnings", ())) + fit_warnings + fit["warnings"]
     sensitivity = _range_sensitivity(problem, outcome, model, source, warnings)
     _check_contact_inside(params, problem, warnings)
@@ -1414,9 +1429,24 @@ def _result(params, seen, problem, index, fit, sensitivity, warnings, **settings
                     "last_index": int(index[-1]), "points": len(index),
                     "z_min": z_range[0], "z_max": z_range[1],
                     "force_min": float(measured.min()), "force_max": float(measured.max()),
-                    "deflection_noise": problem.noise},
+                    "deflection_noise": problem.noise, **_baseline_range(prepared)},
         method=f"least squares, {settings['model']} with the lever in equilibrium",
-        message=outcome.message, source=prepared.source)
+        message=outcome.message, source=prepared.source,
+        selection=_baseline_selection(prepared))
+
+
+def _baseline_selection(prepared) -> list:
+    """[the baseline region's Selection] of a prepared segment (empty when none)."""
+    chosen = getattr(prepared.baseline, "selection", None)
+    return [] if chosen is None else [chosen]
+
+
+def _baseline_range(prepared) -> dict:
+    """The baseline's tilt (m/m) and its stderr, and its fitted z range, for a results
+    table (a map's tilts are compared across curves, see afmid.force.batch)."""
+    b = prepared.baseline
+    return {"baseline_tilt": float(b.tilt), "baseline_tilt_stderr": float(b.tilt_stderr),
+            "baseline_z_start": float(b.z_start), "baseline_z_end": float(b.z_end)}
 
 
 def _check_inputs(model, tip_radius, half_angle, poisson, source):
@@ -2152,6 +2182,12 @@ def _variance(outcome, k):
     return float(outcome.covariance[varied.index(k), varied.index(k)])
 
 
+class _RigidContact(FitError):
+    """The curve does not determine E_star (a contact far stiffer than the lever).  An
+    adhesive model turns it into a result with w from the pull-off and E_star a lower
+    bound (:func:`_rigid_adhesion_fit`); for the others it is the FitError it is."""
+
+
 def _check_modulus_determined(params, problem, model, source):
     """FitError when the curve does not determine E_star (stderr missing or above the value).
 
@@ -2163,7 +2199,7 @@ def _check_modulus_determined(params, problem, model, source):
         return
     force = float(np.max(problem.k * problem.d))
     depth = float(np.max(problem.z - params.values["contact_point"] - problem.d))
-    raise FitError(f"E_star is not determined by this curve ({value:.3g} Pa +/- "
+    raise _RigidContact(f"E_star is not determined by this curve ({value:.3g} Pa +/- "
                    f"{'unknown' if stderr is None else f'{stderr:.3g}'}): the largest "
                    f"force {force:.3g} N comes with an indentation of only {depth:.3g} m "
                    f"(deflection noise {problem.noise:.2g} m); the sample is too stiff for "
@@ -2216,7 +2252,7 @@ def _check_contact_curved(problem, z0, model, source):
     top = int(np.argmax(force))
     depth = float(z[top] - z0 - d[top])
     linear = (1.0 - slope) * float(z[top] - z0)
-    raise FitError(
+    raise _RigidContact(
         f"the curve does not determine E_star for {model}: its contact branch is a straight "
         f"line in z within the deflection noise (slope {slope:.4f}, r.m.s. residual "
         f"{rms:.2g} m against noise {problem.noise:.2g} m over {len(z)} points), so at the "
@@ -2236,3 +2272,168 @@ def _check_contact_inside(params, problem, warnings):
 
 def _unique(items):
     return list(dict.fromkeys(items))
+
+
+# --------------------------------------------------------------------------- rigid contact
+
+# the load-controlled pull-off is -factor pi R w (physics.md section 1); on a contact far
+# stiffer than the lever the Maugis-Dugdale lambda ~ E*^(-2/3) goes to 0: DMT's factor
+PULL_OFF_FACTOR = {"dmt": 2.0, "maugis": 2.0, "jkr": 1.5}
+BOUND_SIGMAS = 2.0          # the E* lower bound: indentation at the largest force, in sigma_d
+
+
+def modulus_lower_bound(model, tip_radius, work_of_adhesion, force, noise,
+                        sigmas=BOUND_SIGMAS) -> float:
+    """The E* (Pa) at which ``model``'s indentation at the load ``force`` (N) equals
+    ``sigmas`` deflection-noise sigmas ``noise`` (m): a softer sample would have shown
+    at least that much indentation on a branch that shows none beyond the noise.
+
+    DMT (and Maugis-Dugdale, whose lambda goes to 0 as E* grows): Hertz under the load
+    F + 2 pi R w, so E* = 3 (F + 2 pi R w) / (4 sqrt(R) (s sigma)^(3/2)).  JKR: the
+    indentation a^2/R - sqrt(2 pi w a/E*) at that load, solved for E* by bisection in
+    log E* (it falls monotonically with E*).
+    """
+    R, w, F = float(tip_radius), float(work_of_adhesion), float(force)
+    depth = sigmas * float(noise)
+    if model != "jkr":
+        load = F + 2.0 * np.pi * R * w
+        return float(3.0 * load / (4.0 * np.sqrt(R) * depth ** 1.5)) if load > 0 else 0.0
+
+    def indentation(E):
+        K = 4.0 * E / 3.0
+        g = np.sqrt(6.0 * np.pi * w * K)
+        x = (g + np.sqrt(g * g + 4.0 * (K / R) * F)) / (2.0 * K / R)     # a^(3/2)
+        a = x ** (2.0 / 3.0)
+        return a * a / R - np.sqrt(2.0 * np.pi * w * a / E)
+
+    low, high = 1e-3, 1e15
+    if not indentation(high) < depth < indentation(low):
+        return 0.0
+    for _ in range(100):
+        middle = np.sqrt(low * high)
+        low, high = (middle, high) if indentation(middle) > depth else (low, middle)
+    return float(np.sqrt(low * high))
+
+
+def _rigid_adhesion_fit(seen, index, model, R, poisson, cause) -> ContactFit:
+    """The result for an adhesive model on a contact that does not determine E_star.
+
+    The work of adhesion comes from the measured pull-off, w = -F_po / (c pi R) with
+    c = 2 (DMT; Maugis-Dugdale, whose lambda goes to 0 on a rigid contact) or 1.5 (JKR),
+    its stderr from one sample's force noise, the baseline offset's stderr and the
+    branch slope's.  A rigid branch has slope 1 in true metres, so its fitted slope b
+    is the curve's sensitivity error (what :func:`~afmid.force.fit_invols` measures):
+    deflections and forces are read divided by b (said in a warning when b differs
+    from 1 beyond 2 stderr; a stale InvOLS otherwise scales w by b).  E_star
+    is the lower bound of :func:`modulus_lower_bound` at the largest force, fixed and
+    without stderr; the contact point is the tip position z - d where a straight line
+    through the contact branch reaches the pull-off force (zero indentation there for
+    DMT), with the line's stderr.
+    """
+    import lmfit
+
+    prepared, pull_off = seen["prepared"], seen["pull_off"]
+    source, k = prepared.source, float(prepared.spring_constant)
+    z, d = np.asarray(prepared.z)[index], np.asarray(prepared.deflection)[index]
+    if len(z) < MIN_CONTACT_POINTS:
+        raise cause
+    # a rigid branch has slope 1 in true metres: its slope b is the curve's sensitivity
+    # error (what fit_invols measures), so deflections and forces are read as d/b
+    slope, slope_stderr = _branch_slope(z, d, _noise(prepared))
+    if not 0.5 < slope < 2.0:
+        raise cause
+    scale = 1.0 / slope
+    d = d * scale
+    noise = _noise(prepared) * scale
+    pull_force = pull_off.force * scale
+    factor = PULL_OFF_FACTOR[model]
+    w = -pull_force / (factor * np.pi * R)
+    w_relative = float(np.hypot(k * np.hypot(noise, prepared.baseline.offset_stderr * scale)
+                                / abs(pull_force), slope_stderr / slope))
+    w_stderr = w * w_relative
+    force_max = float(np.max(k * d))
+    E_bound = modulus_lower_bound(model, R, w, force_max, noise)
+    if not (w > 0 and E_bound > 0):
+        raise cause
+    z0, z0_stderr, line = _line_contact_point(z, d, pull_force / k, noise)
+    params = lmfit.Parameters()
+    params.add("E_star", value=E_bound, vary=False)
+    if poisson is not None:
+        params.add("youngs_modulus", expr=f"E_star*{1.0 - poisson ** 2!r}")
+    params.add("work_of_adhesion", value=w, vary=False)
+    params["work_of_adhesion"].stderr = w_stderr
+    if model == "maugis":
+        params.add("lam", value=LAM_RANGE[0], vary=False)
+    params.add("contact_point", value=z0, vary=False)
+    params["contact_point"].stderr = z0_stderr
+    rule = (f"the E* at which the {'JKR' if model == 'jkr' else 'DMT'} indentation at the "
+            f"largest force {force_max:.3g} N equals {BOUND_SIGMAS:g} deflection-noise "
+            f"sigmas ({BOUND_SIGMAS * noise:.2g} m)")
+    warnings = list(prepared.warnings) + [
+        f"E_star is not determined (the contact branch is rigid within the noise): "
+        f"E_star = {E_bound:.3g} Pa is a lower bound only ({rule}); the work of adhesion "
+        f"comes from the pull-off, w = -F_po/({factor:g} pi R)"]
+    if abs(slope - 1.0) > 2.0 * slope_stderr:
+        warnings.append(f"the rigid branch's slope is {slope:.4f} +/- {slope_stderr:.2g}, not 1: "
+                        f"the curve's InvOLS is {100 * (slope - 1):+.2f} % off, so its "
+                        f"deflections and forces (pull-off, w) are read divided by the slope "
+                        "(calibrate the InvOLS with fit_invols on this curve)")
+    if model == "jkr":
+        warnings.append("a contact this stiff is DMT-like (Tabor's lambda -> 0): JKR's "
+                        "1.5 pi R w gives w 4/3 of DMT's; fit 'dmt' for a hard reference")
+    if model == "maugis":
+        warnings.append(f"lambda is fixed at {LAM_RANGE[0]:g} (the DMT end): on a rigid "
+                        "contact lambda ~ E*^(-2/3) goes to 0, and w uses DMT's 2 pi R w")
+    selection = Selection(
+        "E_star", "lower bound", rule,
+        f"a fit cannot determine E_star: {cause.reason}",
+        (Candidate("fitted E_star", None, False, "not determined by the curve"),
+         Candidate("lower bound", None, True, f"{E_bound:.4g} Pa")))
+    model_force = k * line
+    measured = k * d        # in the slope-corrected scale
+    residual = measured - model_force
+    z_range = (float(z.min()), float(z.max()))
+    units = {name: UNITS[name] for name in params}
+    return ContactFit(
+        params, model=model, tip_radius=R, half_angle=None, poisson=poisson,
+        spring_constant=k, segment=prepared.name, fit_range=z_range,
+        adhesion_force=seen["adhesion"] * scale,
+        pull_off=ForceEvent(pull_off.z, pull_force, pull_off.force_after * scale,
+                            pull_off.index, pull_off.segment),
+        pull_in=seen["pull_in"], modulus_bound="lower",
+        curve_data={"z": prepared.z, "force": prepared.force * scale, "fit_z": z,
+                    "fit_force": measured, "model_force": model_force},
+        units=units, converged=True, residual=residual, n_points=len(z), n_varys=2,
+        chi_square=float(np.sum((residual / (k * noise)) ** 2)),
+        chi_square_unit="(baseline noise)^2", residual_unit="N", warnings=_unique(warnings),
+        data_range={"segment": prepared.name, "first_index": int(index[0]),
+                    "last_index": int(index[-1]), "points": len(index),
+                    "z_min": z_range[0], "z_max": z_range[1],
+                    "force_min": float(measured.min()), "force_max": float(measured.max()),
+                    "deflection_noise": noise, **_baseline_range(prepared)},
+        method=f"rigid contact: w from the pull-off ({factor:g} pi R w), E_star a lower bound",
+        message="E_star not determined", source=source,
+        selection=_baseline_selection(prepared) + [selection])
+
+
+def _branch_slope(z, d, noise):
+    """(slope, stderr) of the straight line d = a + b z through a rigid branch."""
+    zc = z - float(np.mean(z))
+    szz = float(zc @ zc)
+    slope = float(zc @ d) / szz
+    return slope, float(noise / np.sqrt(szz))
+
+
+def _line_contact_point(z, d, d_pull_off, noise):
+    """(z0, stderr, line values): the tip position z - d where the line d = a + b z
+    through the branch reaches the pull-off deflection, by the delta method."""
+    zc = z - float(np.mean(z))
+    szz = float(zc @ zc)
+    b = float(zc @ d) / szz
+    a = float(np.mean(d))                       # at z = mean(z)
+    z_hit = float(np.mean(z)) + (d_pull_off - a) / b
+    z0 = z_hit - d_pull_off
+    var_a, var_b = noise ** 2 / len(z), noise ** 2 / szz
+    offset = z_hit - float(np.mean(z))
+    stderr = float(np.sqrt(var_a + offset ** 2 * var_b) / abs(b))
+    return float(z0), stderr, a + b * zc

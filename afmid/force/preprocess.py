@@ -30,6 +30,7 @@ import numpy as np
 from ..errors import DataError
 from ..fitting import autocorrelation_inflation
 from ..plotting import get_axes
+from ..selection import Candidate, Selection
 
 __all__ = ["Baseline", "ContactEstimate", "PreparedSegment", "fit_baseline",
            "estimate_contact_point", "locate_contact", "check_deflection_sign",
@@ -43,6 +44,12 @@ _MAD_TO_SIGMA = 1.4826
 _THEIL_SEN_POINTS = 64      # subsample for the starting line: 2,016 pairwise slopes
 _SCALE_POINTS = 1024        # subsample for the scale inside the IRLS iterations
 _ROUGH_POINTS = 2048        # subsample for the rough line that finds the contact (long sweeps)
+# The free region of the baseline (see _BaselineFit.final): the default range is shrunk
+# from the contact end, by these shares of its z span, while the line's residual bends
+# by TREND_SIGMAS or more of its (correlation-widened) stderr.
+TREND_SIGMAS = 3.0
+REGION_SHARES = (1.0, 0.8, 0.64, 0.5, 0.4, 0.32, 0.25)
+MIN_REGION_POINTS = 40
 
 
 # --------------------------------------------------------------------------- statistics
@@ -315,6 +322,13 @@ class Baseline:
     enters every slope measured in contact (InvOLS, contact stiffness).  ``tail``: on an
     adhesive approach, the van der Waals attraction fitted with the line (its
     deflection at ``z_end``; a real force, so :meth:`evaluate` leaves it out).
+    ``selection``: how the fitted range was chosen (a :class:`~afmid.selection.Selection`
+    over the candidate ranges, see :func:`fit_baseline`; None for a range given by the
+    caller); ``trimmed`` is True when the default range was shortened because its near
+    end bends (a force before the contact), and ``untrimmed`` is then the line of the
+    default range, against which the contact point is located (a smooth pre-contact
+    force is not the contact: measured against the free baseline, it would cross the
+    contact threshold hundreds of nanometres early).
     """
 
     offset: float
@@ -326,13 +340,24 @@ class Baseline:
     offset_stderr: float = 0.0
     tilt_stderr: float = 0.0
     tail: float = 0.0
+    selection: Selection | None = None
+    trimmed: bool = False
+    untrimmed: "Baseline | None" = None
 
     def evaluate(self, z) -> np.ndarray:
         """Baseline deflection at ``z``: offset + tilt (z - z_start)."""
         return self.offset + self.tilt * (np.asarray(z, dtype=float) - self.z_start)
 
     def to_dict(self) -> dict:
-        return {k: (int(v) if k == "n_points" else float(v)) for k, v in asdict(self).items()}
+        out = {k: (int(v) if k == "n_points" else float(v)) for k, v in asdict(self).items()
+               if k not in ("selection", "trimmed", "untrimmed")}
+        out["trimmed"] = bool(self.trimmed)
+        out["selection"] = None if self.selection is None else self.selection.to_dict()
+        if self.untrimmed is not None:
+            out["untrimmed"] = {"offset": float(self.untrimmed.offset),
+                                "tilt": float(self.untrimmed.tilt),
+                                "z_end": float(self.untrimmed.z_end)}
+        return out
 
 
 def fit_baseline(z, deflection, *, contact_index=None, fraction=None, source=None) -> Baseline:
@@ -359,11 +384,13 @@ def _baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, s
     """(Baseline, ContactEstimate or None): the baseline iterations of :func:`fit_baseline`,
     with the refined contact point of the final corrected curve when ``refine``."""
     z, d = _arrays(z, deflection, source)
+    select = fraction is None           # a range the caller gives is taken as it is
     fraction = BASELINE_FRACTION if fraction is None else float(fraction)
     if not 0.0 < fraction <= 1.0:
         raise DataError(f"fraction must lie in (0, 1], got {fraction}", source=source)
     if contact_index is not None:
-        return _baseline_before(z, d, int(contact_index), fraction, source), None
+        return _baseline_before(z, d, int(contact_index), fraction, source,
+                                select_region=select), None
     # a rough line (no statistics: it only finds the contact), then the final range,
     # refitted only if the contact moved the range by more than 2 % of its points
     fit = _BaselineFit(z, d, _rough_contact_index(z, d), 0.5, source, rough=True)
@@ -379,7 +406,7 @@ def _baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, s
             fit = _BaselineFit(z, d, contact.index, fraction, source, start=fit.baseline,
                                surface=_surface(contact))
             fitted = (contact.index, _surface(contact))
-    baseline = fit.final()
+    baseline = fit.final(select_region=select)
     if not refine:
         return baseline, None
     return baseline, _final_contact(z, d, baseline, None if moved else (corrected, contact),
@@ -390,9 +417,10 @@ def _final_contact(z, d, baseline, last, source) -> ContactEstimate:
     """The refined contact of the curve corrected by the final ``baseline``; ``last`` =
     (corrected, estimate) when the last pass located it on that very line
     (:meth:`_BaselineFit.final` keeps the line's numbers), else None."""
-    if last is not None:
+    if last is not None:        # located on the default range's line, as a trimmed one wants
         return _refined(z, last[0], last[1])
-    return locate_contact(z, d - baseline.evaluate(z), noise=baseline.noise, source=source)
+    local = baseline.untrimmed or baseline
+    return locate_contact(z, d - local.evaluate(z), noise=local.noise, source=source)
 
 
 def _surface(contact):
@@ -423,7 +451,7 @@ def _rough_contact_index(z, d) -> int:
 
 
 def _baseline_before(z, d, contact_index, fraction, source, *, start=None,
-                     surface=None) -> Baseline:
+                     surface=None, select_region=True) -> Baseline:
     """Robust line on the first ``fraction`` of the z span before ``contact_index``.
 
     ``surface`` = (Z0, landing index): the contact of an approach with a snap-in.  The
@@ -435,7 +463,7 @@ def _baseline_before(z, d, contact_index, fraction, source, *, start=None,
     close to the answer (warm start of the fit).
     """
     return _BaselineFit(z, d, contact_index, fraction, source, start=start,
-                        surface=surface).final()
+                        surface=surface).final(select_region=select_region)
 
 
 def _rough_stride(n_fit) -> int:
@@ -501,13 +529,85 @@ class _BaselineFit:
         n_fit = _fit_length(self.z, contact_index, self.fraction)[1]
         return surface == self.surface and abs(n_fit - self.n_fit) <= 0.02 * self.n_fit
 
-    def final(self) -> Baseline:
-        """The Baseline with the stderr of its offset and tilt (offset, tilt and noise
-        those of :attr:`baseline`, to the last bit)."""
+    def final(self, select_region=True) -> Baseline:
+        """The Baseline with the stderr of its offset and tilt.
+
+        ``select_region``: fit it only where the approach is free (the rule below);
+        False keeps the range of this fit (offset, tilt and noise those of
+        :attr:`baseline`, to the last bit).
+
+        The rule.  A pre-contact force (electrostatic double layer, hydrodynamic drag,
+        van der Waals without a snap-in) bends the deflection in the last part of the
+        approach; a line through it takes the bend as tilt, and the tilt, removed from
+        the whole curve, takes nanometres off the contact branch (a real 4 x 4 map:
+        two short approaches 4-13 times the tilt of the others, 2 nm at the contact).
+        A free lever's deflection is a straight line in z, so the range is accepted
+        while the bend of the line's residual in the half of the range nearer the
+        contact (a quadratic coefficient there, the far half free to bend on its own,
+        Huber-clipped, stderr widened for correlated residuals:
+        :func:`_bend_statistic`) stays
+        within TREND_SIGMAS (3) stderr; else the range is shortened
+        from the contact end to the next of REGION_SHARES (80 %, 64 %, ... 25 % of its
+        z span, at least MIN_REGION_POINTS points) and tested again.  The first range
+        that passes is taken; when none does, the shortest (the farthest from the
+        contact, so the least of the force) with a warning in the selection's reason.
+        A fit with the van der Waals tail column (a snap-in) models its pre-contact
+        force already and keeps its range.  On white noise the rule keeps the default
+        range in 99.7 % of curves (|t| < 3).
+        """
         line = self.line
         if line.cov is None:
             line = _finish(line, self.z[:self.n_fit], self.tail)
-        return self._baseline(line)
+        if not select_region or self.tail is not None:
+            return self._baseline(line)
+        return self._free_region(line)
+
+    def _free_region(self, line) -> Baseline:
+        """The Baseline of the first range of REGION_SHARES whose line does not bend."""
+        z, d = self.z, self.d
+        span = z[self.n_fit - 1] - z[0]
+        candidates, chosen = [], None
+        n_fit, current = self.n_fit, line
+        for share in REGION_SHARES:
+            if share < 1.0:
+                n_fit = int(np.searchsorted(z[:self.n_fit], z[0] + share * span,
+                                            side="right"))
+                if n_fit < MIN_REGION_POINTS:
+                    break
+                current = robust_line(z[:n_fit], d[:n_fit], start=(line.intercept, line.slope),
+                                      statistics=False)
+                current = _finish(current, z[:n_fit])
+            bend = _bend_statistic(z[:n_fit], current)
+            fit = (n_fit, current, share, bend)
+            candidates.append(fit)
+            if abs(bend) < TREND_SIGMAS:
+                chosen = fit
+                break
+        reason = ""
+        if chosen is None:
+            chosen = candidates[-1]
+            reason = (f"every range bends beyond {TREND_SIGMAS:g} stderr: the deflection "
+                      "trends over the whole free approach, so the tilt may still hold part "
+                      "of a pre-contact force (a longer approach would separate them)")
+        n_fit, current, share, bend = chosen
+        if not reason:
+            reason = ("the default range is straight within the noise" if share == 1.0 else
+                      f"the longer ranges bend toward the contact (|t| >= {TREND_SIGMAS:g}): "
+                      "a pre-contact force; the baseline stops "
+                      f"{(z[self.n_fit - 1] - z[n_fit - 1]) * 1e9:.4g} nm earlier")
+        names = [_region_name(s, z[0], z[n - 1]) for n, _, s, _ in candidates]
+        selection = Selection(
+            "baseline region", names[candidates.index(chosen)],
+            f"largest of the ranges {', '.join(f'{s:.0%}' for s in REGION_SHARES)} of the "
+            f"free approach whose line residual does not bend at its contact end "
+            f"(|t| < {TREND_SIGMAS:g}: quadratic on the near half, stderr widened for "
+            "correlation)", reason,
+            tuple(Candidate(name, abs(t), abs(t) < TREND_SIGMAS, f"t = {t:+.2f}")
+                  for name, (_, _, _, t) in zip(names, candidates)))
+        untrimmed = self._baseline(line) if share < 1.0 else None
+        self.n_fit, self.line = n_fit, current
+        return replace(self._baseline(current), selection=selection, trimmed=share < 1.0,
+                       untrimmed=untrimmed)
 
     def _baseline(self, line) -> Baseline:
         z_start = float(self.z[0])
@@ -519,6 +619,49 @@ class _BaselineFit:
                         offset_stderr=line.value_stderr(z_start) if stderr else 0.0,
                         tilt_stderr=float(line.slope_stderr) if stderr else 0.0,
                         tail=float(line.tail))
+
+
+def _region_name(share, z_start, z_end) -> str:
+    return f"{share:.0%} of the default range ({(z_end - z_start) * 1e9:.4g} nm)"
+
+
+def _bend_statistic(x, line: _Line) -> float:
+    """t of the bend of ``line``'s residual in the contact half of its range (x, its y).
+
+    The Huber-clipped residual is regressed on 1, u, u_-^2, u_-^3, u_-^4 and u_+^2 (u in
+    [-1, 1] over the range, u_- = min(u, 0), u_+ = max(u, 0)): a quadratic bend of the
+    half nearer the contact, and a quartic freedom for the far half.  t is the u_+^2
+    coefficient over its stderr, widened for correlated residuals.  A force before the
+    contact bends the near half; a start-of-ramp transient or drift at the far end goes
+    to the far columns (with a single u_-^2 a sharp transient leaked into the near
+    column and made the range shrink from the wrong end), and the shared line keeps the
+    power of the whole range.  A straight line gives |t| < 3 in 99.7 % of white-noise
+    draws.
+    """
+    x = np.asarray(x, dtype=float)
+    X = np.empty((6, len(x)))                  # rows: 1, u, u_-^2, u_-^3, u_-^4, u_+^2
+    u = X[1]
+    np.subtract(x, 0.5 * (x[0] + x[-1]), out=u)
+    u /= max(0.5 * abs(x[-1] - x[0]), 1e-300)
+    X[0] = 1.0
+    np.minimum(u, 0.0, out=X[3])
+    np.multiply(X[3], X[3], out=X[2])
+    np.multiply(X[2], X[3], out=X[3])
+    np.multiply(X[2], X[2], out=X[4])
+    np.maximum(u, 0.0, out=X[5])
+    X[5] *= X[5]
+    clip = HUBER_K * line.sigma
+    psi = np.clip(line.residual, -clip, clip)
+    try:
+        inverse = np.linalg.inv(X @ X.T)
+    except np.linalg.LinAlgError:
+        return 0.0
+    coef = inverse @ (X @ psi)
+    rest = psi - coef @ X
+    variance = float(rest @ rest) / max(len(x) - 6, 1) * inverse[-1, -1]
+    if not variance > 0:
+        return 0.0
+    return float(coef[-1] / np.sqrt(variance) / autocorrelation_inflation(rest)[0])
 
 
 def _tail_column(x, line: _Line, surface_z, jump):

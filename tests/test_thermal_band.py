@@ -1,0 +1,208 @@
+"""Thermal tune, issue 16: the automatic fit band (a stated rule recorded as a Selection,
+independent of where the peak sits in the file), its band sensitivity, where a
+misfitting spectrum disagrees, and mode 1 chosen over mode 2."""
+
+import numpy as np
+import pytest
+
+import afmid
+from afmid.models import noise
+from afmid.thermal import BAND_STEPS, calibrate_thermal
+
+from conftest import SHARED_REAL
+
+T = 298.15
+FACTOR = noise.RECTANGULAR_MODE1_FACTOR
+JPK = (SHARED_REAL / "thermal_noise"
+       / "PFQNM-H2O-thermal-noise-data_vDeflection_2022.01.12-11.37.51.tnd")
+
+
+def spectrum(Q, *, top_ratio=1 / 0.35, n=32, background="white", rng=None, f0=30e3,
+             k=0.1):
+    """mode 1 (+ mode 2 at 6.27 f0, Q2 = 2Q; + 1/f at 30 % of the DC level at f0/4) and
+    a white floor at 2 % of the DC level, from df up to top_ratio * f0."""
+    top = f0 * top_ratio
+    df = min(f0 / (10 * Q), top / 2000)
+    freq = np.arange(1, int(top / df) + 1) * df
+    dc = noise.sho_psd(0.0, f0, Q, k / FACTOR, T)
+    modes = [f0, 6.27 * f0] if "mode 2" in background else [f0]
+    model = noise.thermal_psd(freq, modes, [Q, 2 * Q][:len(modes)], k, T, white=0.02 * dc)
+    if "1/f" in background:
+        model = model + 0.3 * dc * (f0 / 4) / freq
+    return freq, noise.chi_square_spectrum(model, n, rng)
+
+
+def fit(freq, psd, n, **kw):
+    return calibrate_thermal((freq, psd), unit="m^2/Hz", temperature=T, n_averages=n, **kw)
+
+
+# ----------------------------------------------------------------- the rule
+
+def test_band_is_a_recorded_selection_in_line_widths():
+    freq, psd = spectrum(30.0, rng=1)
+    r = fit(freq, psd, 32)
+    (s,) = r.selection
+    assert s.what == "fit band" and "line widths" in s.criterion
+    assert s.chosen in [c.name for c in s.candidates]
+    assert len(s.candidates) >= 3          # the start and the steps it grew through
+    assert r.data_range["band_origin"] == "automatic"
+    # each edge is f0/(1 + w/Q) or f0 (1 + w/Q) for a step w of BAND_STEPS, or the cap
+    # [f0/4, 4 f0], or the data's edge
+    lo = [r.f0 / (1 + w / r.Q) for w in BAND_STEPS] + [r.f0 / 4, freq[0]]
+    hi = [r.f0 * (1 + w / r.Q) for w in BAND_STEPS] + [4 * r.f0, freq[-1]]
+    assert min(abs(r.band[0] / e - 1) for e in lo) < 0.03
+    assert min(abs(r.band[1] / e - 1) for e in hi) < 0.03
+    text = r.report()
+    assert "[[Selection]]" in text and "fit band" in text
+    back = afmid.FitResult.from_dict(r.to_dict())
+    assert back.selection[0].chosen == s.chosen
+    assert back.band_sensitivity.keys() == r.band_sensitivity.keys()
+
+
+@pytest.mark.parametrize("Q", [3.0, 30.0, 300.0])
+def test_band_does_not_depend_on_where_the_peak_sits(Q):
+    # the same oscillator in files whose range puts f0 at 10 %, 35 % or 85 % of the top:
+    # the band, in units of f0, is the same wherever the data do not cut it
+    bands = []
+    for ratio in (1 / 0.1, 1 / 0.35, 1 / 0.85):
+        freq, psd = spectrum(Q, top_ratio=ratio, n=256, rng=3)
+        r = fit(freq, psd, 256)
+        bands.append((r.band[0] / 30e3, r.band[1] / 30e3, freq[-1] / 30e3))
+        assert abs(r.spring_constant / 0.1 - 1) < 4 * r.spring_constant_stderr / 0.1
+    lows = [b[0] for b in bands]
+    assert max(lows) / min(lows) - 1 < 0.05
+    widest = bands[0][1]
+    for _, hi, top in bands[1:]:        # the same edge, or the data's edge that cuts it
+        assert hi == pytest.approx(min(widest, top), rel=0.05)
+
+
+# ----------------------------------------------------------------- over noise draws
+
+CASES = [(Q, bg) for Q in (3.0, 30.0, 300.0) for bg in ("white", "1/f", "mode 2")]
+
+
+@pytest.fixture(scope="module")
+def draws():
+    rng = np.random.default_rng(1616)
+    out = {}
+    for Q, bg in CASES:
+        rows = []
+        for i in range(12):
+            n = (4, 32, 256)[i % 3]
+            freq, psd = spectrum(Q, n=n, background=bg, rng=rng,
+                                 top_ratio=(1 / 0.1, 1 / 0.35, 1 / 0.85)[(i // 3) % 3])
+            r = fit(freq, psd, n)
+            warned = any("band systematics" in w for w in r.warnings)
+            rows.append(((r.spring_constant - 0.1) / r.spring_constant_stderr, warned,
+                         r.spring_constant / 0.1 - 1))
+        out[Q, bg] = np.array(rows)
+    return out
+
+
+def test_k_within_its_stderr_of_truth_with_the_automatic_band(draws):
+    # 108 fits over Q 3-300, peak placement and white / 1/f / mode-2 backgrounds,
+    # 4-256 averages: k within 2 stderr of truth in >= 88 % (binomial sd ~2 % at 95 %)
+    z = np.concatenate([rows[:, 0] for rows in draws.values()])
+    assert np.mean(np.abs(z) < 2) >= 0.88
+    assert np.mean(np.abs(z) < 3) >= 0.96
+    for (Q, bg), rows in draws.items():
+        assert np.mean(np.abs(rows[:, 0]) < 2) >= 0.66, (Q, bg)
+
+
+def test_band_sensitivity_is_quiet_on_clean_spectra(draws):
+    # white floor only: the model holds, the band does not move k beyond noise
+    warned = np.concatenate([rows[:, 1] for (Q, bg), rows in draws.items() if bg == "white"])
+    assert np.mean(warned) <= 0.1
+
+
+def test_band_sensitivity_warns_when_the_band_moves_k():
+    # a Q 3 lever under strong 1/f noise, many averages: the SHO + floor cannot follow
+    # the background, so k moves with the band beyond noise; the result says so and
+    # its stderr carries the band change
+    rng = np.random.default_rng(5)
+    warned, covered = 0, 0
+    for _ in range(8):
+        freq = np.arange(1, 6000) * 25.0
+        dc = noise.sho_psd(0.0, 30e3, 3.0, 0.1 / FACTOR, T)
+        model = noise.sho_psd(freq, 30e3, 3.0, 0.1 / FACTOR, T, 0.02 * dc) + dc * 3e3 / freq
+        r = fit(freq, noise.chi_square_spectrum(model, 256, rng), 256)
+        hit = any("band systematics" in w for w in r.warnings)
+        warned += hit
+        covered += abs(r.spring_constant - 0.1) < 2 * r.spring_constant_stderr
+        assert set(r.band_sensitivity) <= {"narrower", "wider"} and r.band_sensitivity
+        for side in r.band_sensitivity.values():
+            assert side["band_hz"][0] < side["band_hz"][1]
+        if hit:
+            assert "band sensitivity" in r.stderr_basis
+            assert "[[Band sensitivity]]" in r.report()
+    assert warned >= 4
+    assert covered >= 6
+
+
+# ----------------------------------------------------------------- mode 1, not mode 2
+
+def test_mode_one_is_chosen_over_mode_two_with_one_average():
+    rng = np.random.default_rng(9)
+    f0s = []
+    for _ in range(16):
+        freq, psd = spectrum(10.0, n=1, background="mode 2", rng=rng, top_ratio=10.0)
+        f0s.append(fit(freq, psd, 1).f0)
+    assert np.all(np.abs(np.array(f0s) / 30e3 - 1) < 0.1)
+
+
+# ----------------------------------------------------------------- where it misfits
+
+def _shoulder(rng):
+    freq = np.arange(1, 6000) * 5.0
+    model = (noise.sho_psd(freq, 15e3, 100.0, 0.1 / FACTOR, T, 2e-27)
+             + noise.sho_psd(freq, 14.55e3, 100.0, 2.0 / FACTOR, T))
+    return freq, noise.chi_square_spectrum(model, 1000, rng)
+
+
+def test_the_automatic_band_stops_at_a_shoulder():
+    # 1000 averages of an SHO with a shoulder 3 line widths below f0: the strip that
+    # would take the shoulder in is not predicted, so the band stops before it
+    freq, psd = _shoulder(np.random.default_rng(2))
+    r = fit(freq, psd, 1000)
+    assert r.band[0] > 14.6e3
+    assert "disagrees" in r.selection[0].reason
+    assert r.spring_constant == pytest.approx(0.1, rel=0.03)
+
+
+def test_a_shoulder_is_located():
+    # the same spectrum on a band that holds the shoulder: reduced chi-square 10+, the
+    # stderr are widened and the result says where the spectrum disagrees
+    freq, psd = _shoulder(np.random.default_rng(2))
+    shoulder = 14.55e3
+    r = fit(freq, psd, 1000, band=(13.5e3, 16.5e3))
+    assert r.reduced_chi_square > 5
+    m = r.misfit
+    lo, hi = m["worst_band_hz"]
+    run_lo, run_hi = m["run_hz"]
+    assert lo - 60 <= shoulder <= hi + 60 or run_lo - 60 <= shoulder <= run_hi + 60
+    assert any("disagrees with the SHO" in w for w in r.warnings)
+    assert "[[Misfit]]" in r.report()
+    assert afmid.FitResult.from_dict(r.to_dict()).misfit["worst_band_hz"] == [lo, hi]
+
+
+def test_clean_spectrum_has_no_misfit_warning():
+    freq, psd = spectrum(30.0, n=64, rng=4)
+    r = fit(freq, psd, 64)
+    assert not any("disagrees with the SHO" in w for w in r.warnings)
+    assert r.misfit["sub_bands"] and r.misfit["total_excess"] < 10 * np.sqrt(2 * r.n_points)
+
+
+# ----------------------------------------------------------------- the real file
+
+@pytest.mark.skipif(not JPK.exists(), reason="../shared real data not present")
+def test_real_jpk_water_spectrum_band_and_sensitivity():
+    r = afmid.calibrate_thermal(JPK, factor=0.9)
+    (s,) = r.selection
+    assert s.what == "fit band" and any(not c.admissible for c in s.candidates)
+    # the strips beyond the chosen band lie ~40 % under the SHO's extrapolation: the
+    # SHO misfits a lever in water; within the band k is stable to a few %
+    assert r.band_sensitivity
+    for side in r.band_sensitivity.values():
+        assert abs(side["k_change"]) < 0.08
+    assert 0.038 < r.spring_constant < 0.046
+    assert any("poor model" in w for w in r.warnings)
