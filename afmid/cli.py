@@ -29,12 +29,17 @@ def _draw_bar(label: str, done: int, total: int) -> None:
 
 
 def progress(items, label: str):
-    """Yield items, drawing a progress bar on stderr when it is a terminal."""
+    """Yield items, drawing a progress bar on stderr when it is a terminal; otherwise
+    each item goes to the ``afmid.progress`` logger only (a pipe stays quiet)."""
+    import logging
     items = list(items)
-    show = sys.stderr.isatty() and len(items) > 1
+    show = _isatty(sys.stderr) and len(items) > 1
+    logger = logging.getLogger("afmid.progress")
     for i, item in enumerate(items, start=1):
         if show:
             _draw_bar(label, i, len(items))
+        else:
+            logger.info("%s %d/%d: %s", label, i, len(items), item)
         yield item
 
 
@@ -155,21 +160,22 @@ def _map_figures(table, model, outdir, stems, outputs):
 
 
 def _force_summary(row) -> str:
-    def fmt(name, scale, unit):
+    from .numbers import format_quantity
+
+    def fmt(name, unit):
         value = row.get(name)
         if value is None or value != value:
             return ""
         err = row.get(f"{name}_stderr")
-        err = f" ± {err * scale:.3g}" if err == err and err is not None else " (no stderr)"
-        return f" {name}={value * scale:.4g}{err} {unit}"
+        missing = "" if err is not None and err == err else " (no stderr)"
+        return f" {name}={format_quantity(value, err, unit)}{missing}"
 
-    text = (f"{row['file']} [{int(row['curve'])}]" + fmt("E_star", 1e-6, "MPa")
-            + fmt("work_of_adhesion", 1e3, "mJ/m^2") + fmt("lam", 1, "")
-            + fmt("contact_point", 1e9, "nm"))
+    text = (f"{row['file']} [{int(row['curve'])}]" + fmt("E_star", "Pa")
+            + fmt("work_of_adhesion", "J/m^2") + fmt("lam", "") + fmt("contact_point", "m"))
     for segment in ("approach", "retract"):
-        if row.get(f"k_s_{segment}") == row.get(f"k_s_{segment}"):
-            if row.get(f"k_s_{segment}") is not None:
-                text += f" k_s({segment})={row[f'k_s_{segment}']:.4g} N/m"
+        value = row.get(f"k_s_{segment}")
+        if value is not None and value == value:
+            text += f" k_s({segment})={format_quantity(value, None, 'N/m')}"
     return text
 
 
@@ -264,12 +270,16 @@ def _frf_label(frf, stem):
 
 
 def _frf_summary(path, model) -> str:
+    from .numbers import format_quantity
     status = "" if model.converged else "  NOT CONVERGED"
-    modes = ", ".join(f"{r.freq_hz:.5g} Hz (zeta {r.zeta:.3g})"
+    modes = ", ".join(f"{format_quantity(r.freq_hz, r.freq_hz_stderr, 'Hz')} "
+                      f"(zeta {format_quantity(r.zeta, r.zeta_stderr)})"
                       for r in model.modes.itertuples() if r.in_band)
+    delay = model.params["delay"]
     return (f"{path}: {model.structure.pole_pairs} mode(s) [{modes}], "
-            f"{model.structure.zero_pairs} zero pair(s), DC gain {model.dc_gain:.4g}, "
-            f"delay {model.delay * 1e6:.3g} us{status}")
+            f"{model.structure.zero_pairs} zero pair(s), DC gain "
+            f"{format_quantity(model.dc_gain, model.params['dc_gain'].stderr, 'V/V')}, "
+            f"delay {format_quantity(delay.value, delay.stderr, 's')}{status}")
 
 
 def _cmd_creep(args) -> int:
@@ -410,13 +420,18 @@ def _write_thermal_outputs(result, outdir, stem, overwrite):
 
 
 def _thermal_summary(path, result) -> str:
+    from .numbers import format_quantity
     k, sk = result.spring_constant, result.spring_constant_stderr
-    err = f" ± {sk:.2g}" if sk else " (no stderr)"
+    missing = "" if sk else " (no stderr)"
     vendor = result.vendor.get("spring_constant")
-    versus = f" (file states {vendor:.4g} N/m)" if vendor else ""
+    versus = f" (file states {format_quantity(vendor, None, 'N/m')})" if vendor else ""
     low_q = "  LOW Q: SHO model poor" if result.Q < 5 else ""
-    return (f"{path}: k = {k:.4g}{err} N/m{versus}, f0 = {result.f0:.5g} Hz, "
-            f"Q = {result.Q:.3g}, band {result.band[0]:.5g}-{result.band[1]:.5g} Hz, "
+    f0, q = result.params["f0"], result.params["Q"]
+    return (f"{path}: k = {format_quantity(k, sk, 'N/m')}{missing}{versus}, "
+            f"f0 = {format_quantity(f0.value, f0.stderr, 'Hz')}, "
+            f"Q = {format_quantity(q.value, q.stderr)}, band "
+            f"{format_quantity(result.band[0], None, 'Hz')} to "
+            f"{format_quantity(result.band[1], None, 'Hz')}, "
             f"{result.n_averages:g} averages ({result.n_averages_origin}){low_q}")
 
 
@@ -436,15 +451,34 @@ def _cmd_calibrate(args) -> int:
     return EXIT_DATA if failed else EXIT_OK
 
 
-def _step_printer():
-    """Print each calibration step as it starts (the chain takes tens of seconds)."""
+def _step_printer(stream=None, steps=("invols", "thermal", "frf", "contact", "creep",
+                                         "advice")):
+    """Show each calibration step as it starts (the chain takes tens of seconds): on a
+    terminal as ``[  0.8 s] 2/6 thermal ...`` on stderr; otherwise (a pipe, a log file,
+    a test) only to the ``afmid`` logger, so that scripts see a quiet stderr."""
+    import logging
     import time
 
+    stream = sys.stderr if stream is None else stream
+    tty = _isatty(stream)
     start = time.perf_counter()
+    logger = logging.getLogger("afmid.calibrate")
 
     def show(name):
-        print(f"[{time.perf_counter() - start:5.1f} s] {name} ...", file=sys.stderr, flush=True)
+        number = f"{steps.index(name) + 1}/{len(steps)} " if name in steps else ""
+        text = f"[{time.perf_counter() - start:5.1f} s] {number}{name} ..."
+        if tty:
+            print(text, file=stream, flush=True)
+        else:
+            logger.info("calibrate step %s%s", number, name)
     return show
+
+
+def _isatty(stream) -> bool:
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError):    # closed or replaced streams
+        return False
 
 
 DEMO_PAIR = "B_pdms"      # the bundled pair whose zeros flip across its set-points

@@ -28,6 +28,7 @@ from scipy.optimize import least_squares
 
 from .errors import AfmidError, DataError, FitError
 from .export import jsonable, write_json
+from .numbers import format_number, format_parts, format_quantity
 from .plotting import get_axes
 from .selection import Selection, selection_lines
 
@@ -506,11 +507,14 @@ def _check_solution(solution, chi_square, source, what):
 # --------------------------------------------------------------------------- the result
 
 def _format_value(value, stderr, unit):
-    unit = f" {unit}" if unit else ""
-    if stderr is None:
-        return f"{value:.6g}{unit} +/- (not estimated)"
-    relative = f" ({100 * stderr / abs(value):.2g} %)" if value else ""
-    return f"{value:.6g} +/- {stderr:.3g}{unit}{relative}"
+    """'3.2847 ± 0.0019 MPa (0.059 %)': afmid's one number format (afmid.numbers),
+    the relative error after it; a missing stderr is said, not hidden."""
+    text = format_quantity(value, stderr, unit)
+    if stderr is None or not math.isfinite(stderr):
+        return f"{text} (stderr not estimated)"
+    if value and math.isfinite(value):
+        text += f" ({format_number(100 * stderr / abs(value), None, 2)} %)"
+    return text
 
 
 def _params_to_dict(params, units):
@@ -630,6 +634,46 @@ class FitResult:
         lines += [f"    - {w}" for w in self.warnings] or ["    none"]
         return "\n".join(lines)
 
+    def _repr_html_(self) -> str:
+        """The result in a notebook: parameters in afmid's number format, warnings, the
+        automatic choices one line each, and a small figure (never an error: a plot
+        that fails is left out)."""
+        import html as _html
+        rows = "".join(
+            f"<tr><td>{_html.escape(name)}</td><td style='text-align:right'>"
+            f"{_html.escape(number)}</td><td>{_html.escape(unit)}</td></tr>"
+            for name, number, unit in self._html_rows())
+        title = _html.escape(self.title + (f" {self.source}" if self.source else ""))
+        parts = [f"<div class='afmid-result'><strong>{title}</strong>",
+                 f"<div>{_html.escape(self._html_status())}</div>",
+                 "<table><tr><th>parameter</th><th>value</th><th>unit</th></tr>"
+                 f"{rows}</table>"]
+        parts += [f"<div style='background:#fff4e0;border-left:4px solid #e90;"
+                  f"padding:2px 6px'>&#9888; {_html.escape(w)}</div>" for w in self.warnings]
+        parts += [f"<div><em>{_html.escape(s.what)}</em>: {_html.escape(s.chosen)} "
+                  f"(by {_html.escape(s.criterion)})</div>" for s in self.selection]
+        image = _inline_figure(self)
+        if image:
+            parts.append(f"<img alt='{title}' style='max-width:26rem' "
+                         f"src='data:image/png;base64,{image}'>")
+        return "\n".join(parts + ["</div>"])
+
+    def _html_rows(self):
+        """(name, number, unit shown) per parameter, derived ones marked."""
+        out = []
+        for name, p in self.params.items():
+            number, unit = format_parts(p.value, p.stderr, self.units.get(name, ""))
+            if not (p.vary or p.expr):
+                number += " (fixed)"
+            out.append((name, number, unit))
+        return out
+
+    def _html_status(self):
+        status = "converged" if self.converged else "NOT converged"
+        return (f"{status}; {self.n_points} points, {self.n_varys} free parameters, "
+                f"reduced chi-square {format_number(self.reduced_chi_square)}"
+                + (f" {self.chi_square_unit}" if self.chi_square_unit else ""))
+
     def _header_items(self):
         items = [("converged", "yes" if self.converged else "no")]
         if self.method:
@@ -637,8 +681,8 @@ class FitResult:
         items.append(("points", self.n_points))
         items.append(("free parameters", self.n_varys))
         unit = f" {self.chi_square_unit}" if self.chi_square_unit else ""
-        items.append(("chi-square", f"{self.chi_square:.4g}{unit}"))
-        items.append(("reduced chi-square", f"{self.reduced_chi_square:.4g}{unit}"))
+        items.append(("chi-square", f"{format_number(self.chi_square)}{unit}"))
+        items.append(("reduced chi-square", f"{format_number(self.reduced_chi_square)}{unit}"))
         if self.data_range:
             items.append(("data range", ", ".join(f"{k} {_describe(v)}"
                                                   for k, v in self.data_range.items())))
@@ -760,10 +804,44 @@ class FitResult:
 
 def _describe(value):
     if isinstance(value, float):
-        return f"{value:.6g}"
+        return format_number(value, None, 6)
     if isinstance(value, (list, tuple)):
         return "[" + ", ".join(_describe(v) for v in value) + "]"
     return str(value)
+
+
+def _inline_figure(result, width=4.2, height=2.8, dpi=60):
+    """The result's own plot as a small base64 PNG for a notebook, or "" when it has
+    no plot or plotting fails (a display must never raise)."""
+    import base64
+    import io
+    plot = getattr(result, "plot", None)
+    if plot is None:
+        return ""
+    import matplotlib
+    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
+    before = set(plt.get_fignums())
+    try:
+        with matplotlib.rc_context({"figure.figsize": (width, height)}):
+            figure = _figure_of(plot())
+        if not isinstance(figure, Figure):
+            return ""
+        buffer = io.BytesIO()
+        figure.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
+        return base64.b64encode(buffer.getvalue()).decode("ascii")
+    except Exception:       # noqa: BLE001 - no data kept, a backend missing: no figure
+        return ""
+    finally:                # a notebook would show a figure left open a second time
+        for number in set(plt.get_fignums()) - before:
+            plt.close(number)
+
+
+def _figure_of(drawn):
+    """The figure behind what a plot() returned (an Axes, a list of them, a Figure)."""
+    if isinstance(drawn, (list, tuple, np.ndarray)):
+        drawn = np.ravel(drawn)[0] if len(drawn) else None
+    return getattr(drawn, "figure", drawn)
 
 
 def save(result, path, *, overwrite: bool = False, note: str = ""):

@@ -1,7 +1,10 @@
 """Self-contained reports: one HTML file with its figures embedded, and Markdown.
 
-A :class:`Report` is a list of sections, each with paragraphs, key-value tables
-(numbers with their uncertainty and unit) and matplotlib figures.  ``write(outdir)``
+A :class:`Report` opens with a summary card (:class:`Card`: each step's status, its
+one-line reason, its answers with the warnings under the number they concern, files
+to download) and goes on in sections, each with paragraphs, tables (HTML tables with
+the unit in a column or in each header, numbers in afmid's one format,
+:mod:`afmid.numbers`), matplotlib figures and folded full-text reports.  ``write(outdir)``
 renders ``report.html`` (figures as base64 PNG, inline CSS, no external links: it
 opens offline in any browser) and ``report.md`` (figures as PNG files beside it),
 atomically, refusing to overwrite unless asked.
@@ -20,6 +23,10 @@ from urllib.parse import quote
 
 from .errors import DataError
 from .export import atomic_write_bytes, atomic_write_text
+from .numbers import column_unit, format_parts, format_quantity, format_scaled, header
+
+__all__ = ["Report", "Section", "Card", "Answer", "format_quantity", "frame_grid",
+           "markdown_escape"]
 
 _CSS = """
 body { font-family: system-ui, sans-serif; max-width: 60rem; margin: 2rem auto;
@@ -35,6 +42,20 @@ figure img { max-width: 100%; border: 1px solid #dde; }
 figcaption { font-size: .9rem; color: #555; }
 pre { background: #f6f6fa; padding: .6rem; overflow-x: auto; font-size: .85rem; }
 .warn { background: #fff4e0; border-left: 4px solid #e90; padding: .4rem .8rem; }
+.card { border: 2px solid #446; border-radius: 6px; padding: .2rem 1rem 1rem;
+        background: #fbfbfe; }
+.card table { width: 100%; margin: .3rem 0; }
+.card td, .card th { padding: .12rem .5rem; }
+.card h2 { margin: .6rem 0 .2rem; }
+.card th.step { background: #e4e6f2; font-weight: 600; }
+.badge { display: inline-block; min-width: 4.5rem; text-align: center; border-radius: 3px;
+         padding: 0 .4rem; margin-right: .5rem; color: #fff; font-size: .85rem; }
+.badge.ok { background: #2a7a2a; } .badge.warning { background: #c77700; }
+.badge.failed { background: #b02020; } .badge.skipped { background: #777; }
+tr.callout td { background: #fff4e0; border-left: 4px solid #e90; font-size: .9rem; }
+.scroll { overflow-x: auto; }
+td.unit { color: #555; }
+details { margin: .6rem 0; } summary { cursor: pointer; color: #335; }
 """
 
 
@@ -49,32 +70,45 @@ _RENDER_CHECK = """<script>window.addEventListener('load', function () {
 });</script>"""
 
 
-def format_quantity(value, stderr=None, unit="", digits=4) -> str:
-    """'1.234e-08 +/- 2.1e-10 m' style text; 'n/a' for None/NaN."""
-    if value is None or (isinstance(value, float) and not math.isfinite(value)):
-        return "n/a"
-    if isinstance(value, str):
-        return value
-    text = f"{value:.{digits}g}"
-    if stderr is not None and math.isfinite(stderr):
-        text += f" +/- {stderr:.2g}"
-    return f"{text} {unit}".strip()
-
-
 @dataclass
 class Section:
+    """One part of a report: paragraphs, tables (units in their headers), figures."""
+
     title: str
     paragraphs: list = field(default_factory=list)
-    tables: list = field(default_factory=list)        # (caption, [(name, text), ...])
+    tables: list = field(default_factory=list)        # (caption, [(name, value, unit), ...])
     figures: list = field(default_factory=list)       # (name, caption, png bytes)
     warnings: list = field(default_factory=list)
+    grids: list = field(default_factory=list)         # (caption, [header...], [[cell...]])
+    details: list = field(default_factory=list)       # (summary line, preformatted text)
 
     def text(self, paragraph):
+        """Add a paragraph (text with line breaks keeps its layout)."""
         self.paragraphs.append(str(paragraph))
         return self
 
     def table(self, caption, rows):
-        self.tables.append((caption, [(str(k), str(v)) for k, v in rows]))
+        """Add a quantity | value | unit table.
+
+        Parameters
+        ----------
+        caption : str
+        rows : iterable
+            ``(name, value, stderr, si_unit)`` (formatted here, in the unit people use)
+            or ``(name, text)`` for a value that is already text.
+        """
+        self.tables.append((caption, [_quantity_row(row) for row in rows]))
+        return self
+
+    def grid(self, caption, columns, rows):
+        """Add a table of several columns; ``columns`` are the headers (with units)."""
+        self.grids.append((caption, [str(c) for c in columns],
+                           [[str(cell) for cell in row] for row in rows]))
+        return self
+
+    def detail(self, summary, text):
+        """Add preformatted text folded away under ``summary`` (a full text report)."""
+        self.details.append((str(summary), str(text)))
         return self
 
     def figure(self, name, caption, fig):
@@ -87,16 +121,114 @@ class Section:
         return self
 
 
+def _quantity_row(row):
+    if len(row) == 2:
+        return str(row[0]), str(row[1]), ""
+    name, value, stderr, unit = row
+    number, shown = format_parts(value, stderr, unit)
+    return str(name), number, shown
+
+
+def frame_grid(frame, columns):
+    """Header and rows of a table of ``frame`` in the one number format.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+    columns : list of tuple
+        ``(column, label, si_unit, stderr_column or None)``; a column of text or bools
+        is shown as text (yes/no), a numeric one in one unit per column (its header).
+
+    Returns
+    -------
+    (list of str, list of list of str)
+    """
+    headers, cells = [], []
+    for column, label, unit, stderr_column in columns:
+        values = list(frame[column])
+        errors = list(frame[stderr_column]) if stderr_column else [None] * len(values)
+        if unit is None or not any(_is_number(v) for v in values):
+            headers.append(label)
+            cells.append([_text_cell(v) for v in values])
+            continue
+        factor, shown = column_unit(values, unit)
+        headers.append(header(label, shown))
+        cells.append([format_scaled(v, e, factor) if _is_number(v) and math.isfinite(v)
+                      else _text_cell(v) for v, e in zip(values, errors)])
+    return headers, [list(row) for row in zip(*cells)]
+
+
+def _is_number(value):
+    import numbers
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, _np_bool()))
+
+
+def _np_bool():
+    import numpy as np
+    return np.bool_
+
+
+def _text_cell(value):
+    if isinstance(value, (bool, _np_bool())):
+        return "yes" if value else "no"
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "—"
+    return str(value)
+
+
+@dataclass
+class Answer:
+    """One number of the summary card, with the warnings that concern it."""
+
+    name: str
+    value: object
+    stderr: float | None = None
+    unit: str = ""
+    warnings: list = field(default_factory=list)
+
+
+@dataclass
+class Card:
+    """One step on the summary card: its status, a one-line reason, its answers and
+    files a reader can download from the page."""
+
+    title: str
+    status: str                                      # ok, warning, failed, skipped
+    reason: str = ""
+    answers: list = field(default_factory=list)
+    downloads: list = field(default_factory=list)    # (label, file name, text)
+
+    def answer(self, name, value, stderr=None, unit="", warnings=()):
+        """Add a number (SI value, stderr and unit) and the warnings next to it."""
+        self.answers.append(Answer(name, value, stderr, unit, list(warnings)))
+        return self
+
+    def download(self, label, filename, text):
+        """Offer ``text`` as the file ``filename`` (embedded in the page)."""
+        self.downloads.append((str(label), str(filename), str(text)))
+        return self
+
+
 @dataclass
 class Report:
+    """A titled report: a summary card first, then one section per step."""
+
     title: str
     intro: str = ""
     sections: list = field(default_factory=list)
+    summary: list = field(default_factory=list)      # Card, in order
 
     def section(self, title) -> Section:
+        """A new section, appended."""
         section = Section(title)
         self.sections.append(section)
         return section
+
+    def card(self, title, status, reason="") -> Card:
+        """A new step on the summary card, appended."""
+        card = Card(title, status, reason)
+        self.summary.append(card)
+        return card
 
     # ------------------------------------------------------------------ HTML
 
@@ -106,6 +238,8 @@ class Report:
                  f"<h1>{html.escape(self.title)}</h1>"]
         if self.intro:
             parts.append(f"<p>{html.escape(self.intro)}</p>")
+        if self.summary:
+            parts += _html_card(self.summary)
         for section in self.sections:
             parts += _html_section(section)
         parts.append(_RENDER_CHECK)
@@ -121,6 +255,8 @@ class Report:
         lines = [f"# {markdown_escape(self.title)}", ""]
         if self.intro:
             lines += [markdown_escape(self.intro), ""]
+        if self.summary:
+            lines += _markdown_card(self.summary, figure_dir)
         for section in self.sections:
             lines += _markdown_section(section, figure_dir)
         return "\n".join(lines)
@@ -133,6 +269,9 @@ class Report:
         for section in self.sections:
             for name, _, png in section.figures:
                 atomic_write_bytes(outdir / figure_dir / f"{name}.png", png)
+        for card in self.summary:          # the Markdown links its downloads beside
+            for _, filename, text in card.downloads:
+                atomic_write_text(outdir / figure_dir / filename, text)
         html_path = atomic_write_text(outdir / "report.html", self.to_html())
         md_path = atomic_write_text(outdir / "report.md", self.to_markdown(figure_dir))
         return {"html": html_path, "markdown": md_path}
@@ -171,12 +310,43 @@ def _markdown_section(section, figure_dir):
         lines += (_code_block(paragraph) if "\n" in paragraph
                   else [markdown_escape(paragraph), ""])
     for caption, rows in section.tables:
-        lines += [f"**{markdown_escape(caption)}**", "", "| quantity | value |", "|---|---|"]
-        lines += [f"| {markdown_escape(k)} | {markdown_escape(v)} |" for k, v in rows] + [""]
+        lines += _markdown_table(caption, ["quantity", "value", "unit"], rows)
+    for caption, columns, rows in section.grids:
+        lines += _markdown_table(caption, columns, rows)
     for name, caption, _ in section.figures:
         target = quote(f"{figure_dir}/{name}.png")       # a name with spaces or ( ) stays one link
         lines += [f"![{markdown_escape(caption)}]({target})", "",
                   f"*{markdown_escape(caption)}*", ""]
+    for summary, text in section.details:
+        lines += [f"**{markdown_escape(summary)}**", ""] + _code_block(text)
+    return lines
+
+
+def _markdown_table(caption, columns, rows):
+    lines = [f"**{markdown_escape(caption)}**", ""] if caption else []
+    lines += ["| " + " | ".join(markdown_escape(c) for c in columns) + " |",
+              "|" + "---|" * len(columns)]
+    lines += ["| " + " | ".join(markdown_escape(c) for c in row) + " |" for row in rows]
+    return lines + [""]
+
+
+def _markdown_card(cards, figure_dir):
+    lines = ["## Summary", ""]
+    for card in cards:
+        reason = f": {card.reason}" if card.reason else ""
+        lines += [f"**{markdown_escape(card.title)}** \\[{card.status}\\]"
+                  f"{markdown_escape(reason)}", ""]
+        rows = []
+        for answer in card.answers:
+            number, shown = format_parts(answer.value, answer.stderr, answer.unit)
+            rows.append([answer.name, number, shown])
+        if rows:
+            lines += _markdown_table("", ["quantity", "value", "unit"], rows)
+        for answer in card.answers:
+            lines += [f"> **Warning ({markdown_escape(answer.name)}):** {markdown_escape(w)}"
+                      for w in answer.warnings] + ([""] if answer.warnings else [])
+        for label, filename, _ in card.downloads:
+            lines += [f"[{markdown_escape(label)}]({quote(f'{figure_dir}/{filename}')})", ""]
     return lines
 
 
@@ -199,14 +369,55 @@ def _html_section(section):
         tag = "pre" if "\n" in paragraph else "p"     # reports and tables keep their layout
         parts.append(f"<{tag}>{html.escape(paragraph)}</{tag}>")
     for caption, rows in section.tables:
-        body = "".join(f"<tr><td>{html.escape(k)}</td><td class='num'>{html.escape(v)}</td></tr>"
-                       for k, v in rows)
-        parts.append(f"<table><caption>{html.escape(caption)}</caption>"
-                     f"<tr><th>quantity</th><th>value</th></tr>{body}</table>")
+        parts.append(_html_table(caption, ["quantity", "value", "unit"], rows))
+    for caption, columns, rows in section.grids:
+        parts.append(_html_table(caption, columns, rows))
     for name, caption, png in section.figures:
         data = base64.b64encode(png).decode("ascii")
         parts.append(f"<figure id='{html.escape(name)}'><img alt='{html.escape(caption)}' "
                      f"src='data:image/png;base64,{data}'><figcaption>{html.escape(caption)}"
                      "</figcaption></figure>")
+    for summary, text in section.details:
+        parts.append(f"<details><summary>{html.escape(summary)}</summary>"
+                     f"<pre>{html.escape(text)}</pre></details>")
     parts.append("</section>")
     return parts
+
+
+def _html_table(caption, columns, rows):
+    """A table in a box that scrolls sideways rather than overflow the page."""
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
+    body = "".join("<tr>" + "".join(_html_cell(cell, i) for i, cell in enumerate(row)) + "</tr>"
+                   for row in rows)
+    caption = f"<caption>{html.escape(caption)}</caption>" if caption else ""
+    return f"<div class='scroll'><table>{caption}<tr>{head}</tr>{body}</table></div>"
+
+
+def _html_cell(text, index):
+    numeric = index > 0 and bool(re.match(r"^[-(]?[0-9]", text))
+    css = " class='num'" if numeric else ""
+    return f"<td{css}>{html.escape(text)}</td>"
+
+
+def _html_card(cards):
+    """The summary card: each step's status and reason, its answers with the
+    warnings right under the number they concern, and its downloads."""
+    rows = ["<tr><th>quantity</th><th>value</th><th>unit</th></tr>"]
+    for card in cards:
+        reason = f" {html.escape(card.reason)}" if card.reason else ""
+        rows.append(f"<tr class='step {card.status}'><th class='step' colspan='3'>"
+                    f"<span class='badge {card.status}'>{card.status}</span>"
+                    f"{html.escape(card.title)}{':' if reason else ''}{reason}</th></tr>")
+        for answer in card.answers:
+            number, shown = format_parts(answer.value, answer.stderr, answer.unit)
+            rows.append(f"<tr class='answer'><td>{html.escape(answer.name)}</td>"
+                        f"{_html_cell(number, 1)}<td class='unit'>{html.escape(shown)}</td></tr>")
+            rows += [f"<tr class='callout'><td colspan='3'>&#9888; {html.escape(w)}</td></tr>"
+                     for w in answer.warnings]
+        for label, filename, text in card.downloads:
+            href = "data:text/csv;charset=utf-8," + quote(text)
+            rows.append(f"<tr class='download'><td colspan='3'><a download='{html.escape(filename)}'"
+                        f" href='{href}'>{html.escape(label)}</a> ({html.escape(filename)})"
+                        "</td></tr>")
+    return ["<section class='card' id='summary'><h2>Summary</h2>",
+            f"<table>{''.join(rows)}</table></section>"]

@@ -45,7 +45,7 @@ from .errors import DataError, FitError
 from .fitting import FitResult, ParameterSpec, build_parameters
 from .models.noise import (BOLTZMANN, RECTANGULAR_MODE1_FACTOR, V_SHAPED_MODE1_FACTOR,
                            sho_psd)
-from .plotting import get_axes
+from .plotting import finish, frequency_scale, get_axes, quantity, si_scale
 from .selection import Candidate, Selection
 
 __all__ = ["calibrate_thermal", "ThermalCalibration", "LEVER_FACTORS", "welch_spectrum",
@@ -1568,22 +1568,46 @@ class ThermalCalibration(FitResult):
     # ------------------------------------------------------------------ figure
 
     def plot(self, ax=None):
-        """Data (the whole spectrum in grey, the fitted bins), fit and band, log axes."""
+        """Amplitude spectral density with the fit band shaded and the SHO + floor fit.
+
+        Drawn as sqrt(PSD) in m/√Hz with an engineering prefix (pm/√Hz), the unit
+        noise floors are quoted in, on log axes; the frequency in kHz above 10 kHz.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Drawn into when given, else a new figure.
+
+        Returns
+        -------
+        matplotlib Axes
+        """
         ax = get_axes(ax)
+        shown = self.psd if len(self.psd) else self.context[1]
+        amplitude, a_unit = si_scale(np.sqrt(np.max(shown)) if len(shown) else 1.0, "m")
+        fscale, f_unit = frequency_scale(self.freq if len(self.freq) else self.context[0])
         if len(self.context[0]):
-            ax.loglog(self.context[0], self.context[1], "-", color="0.7", lw=0.8,
-                      label="spectrum (log-binned)")
+            ax.loglog(np.asarray(self.context[0]) * fscale,
+                      np.sqrt(self.context[1]) * amplitude, "-", color="0.65", lw=0.8,
+                      label="whole spectrum (log-binned)")
         if len(self.freq):
-            ax.loglog(self.freq, self.psd, ".", ms=2, color="C0", label="fitted bins")
             lo, hi = self.band
+            ax.axvspan(lo * fscale, hi * fscale, color="C1", alpha=0.1, lw=0, label="fit band")
+            ax.loglog(np.asarray(self.freq) * fscale, np.sqrt(self.psd) * amplitude, ".",
+                      ms=2, color="C0", label="fitted bins")
             grid = np.geomspace(lo, hi, 800)
-            ax.loglog(grid, self.model(grid), "-", color="C1", lw=1.5,
-                      label=f"SHO + floor: k = {self.spring_constant:.4g} N/m, "
-                            f"f0 = {self.f0:.5g} Hz, Q = {self.Q:.3g}")
-            ax.axvspan(lo, hi, color="C1", alpha=0.08, lw=0, label="fit band")
-        ax.set_xlabel("frequency (Hz)")
-        ax.set_ylabel("PSD (m$^2$/Hz)")
-        ax.legend(loc="best", fontsize="small")
+            ax.loglog(grid * fscale, np.sqrt(self.model(grid)) * amplitude, "-", color="C3",
+                      lw=1.6, label=self._fit_label())
+        ax.set_xlabel(f"frequency ({f_unit})")
+        ax.set_ylabel(f"deflection noise ({a_unit}/√Hz)")
         if self.source:
-            ax.set_title(Path(str(self.source)).name, fontsize="small")
+            ax.set_title(Path(str(self.source)).name)
+        finish(ax, legend_loc="upper left")   # the low-frequency floor leaves room there
         return ax
+
+    def _fit_label(self):
+        f0, q = self.params["f0"], self.params["Q"]
+        parts = [f"k_c = {quantity(self.spring_constant, self.spring_constant_stderr, 'N/m')}",
+                 f"f0 = {quantity(f0.value, f0.stderr, 'Hz')}",
+                 f"Q = {quantity(q.value, q.stderr)}"]
+        return "SHO + floor fit\n" + ", ".join(parts)

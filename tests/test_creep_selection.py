@@ -195,3 +195,13 @@ def test_no_admissible_candidate_is_a_fit_error(monkeypatch):
     monkeypatch.setattr(creep_fit, "_admissible", lambda *a: (False, "refused for the test"))
     with pytest.raises(FitError, match="no creep law.*refused for the test"):
         afmid.fit_creep(_lti_record())
+
+
+def test_a_time_constant_at_a_third_of_the_record_stays_inside_its_bound():
+    """The bundled LTI traces (tau 0.5/8/120 s, 345 s records, shared drift): the
+    default finds the slow term without it sitting on the drift-competition limit."""
+    traces = [afmid.read_creep(p) for p in sorted((ROOT / "datasets" / "sim").glob("creep_lti_*.tsv"))]
+    model = afmid.fit_creep(traces)
+    taus = sorted(p.value for name, p in model.params.items() if name.startswith("tau"))
+    assert taus == pytest.approx([0.5, 8.0, 120.0], rel=0.05)
+    assert not any("at a bound" in w for w in model.warnings), model.warnings

@@ -388,13 +388,15 @@ def test_maugis_result_keeps_its_profile_through_json():
 
 
 def test_report_names_every_parameter_with_its_unit_and_the_data_used():
+    from afmid.numbers import display_unit
     _, curve = simulated("dmt", w=W, hamaker=1e-19)
     result = fit_contact(curve, "dmt", tip_radius=R, poisson=0.5)
     report = result.report()
     lines = report.splitlines()
     for name, unit in result.units.items():
         line = next(line for line in lines if line.strip().startswith(name))
-        assert f" {unit}" in line and "+/-" in line
+        shown = display_unit(unit, result.values[name])[1]    # issue 18: prefixed, with ±
+        assert f" {shown}" in line and "±" in line
     assert "retract" in report and "fit range" in report and "pull-off" in report
     assert "[[Correlations]]" in report and "[[Warnings]]" in report
 

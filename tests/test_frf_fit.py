@@ -174,7 +174,7 @@ def test_report_and_plots(fits):
     assert "[[Modes]]" in text and "[[Order selection]]" in text
     import matplotlib
     matplotlib.use("Agg")
-    assert len(model.plot()) == 4
+    assert len(model.plot()) == 3      # no coherence measured: no coherence panel (issue 18)
     model.plot_pz()
 
 

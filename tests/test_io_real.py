@@ -94,12 +94,15 @@ def test_chiaro_latin1_text_in_zip():
 
 def test_ntmdt_text_without_header_needs_columns():
     path = TEST_DATA / "fmt-ntmdt-txt-fd_2015_01_17_gel4-0,1_mQ_adh_6B_Curve_DFL_Height_51.txt"
-    with pytest.raises(DataError, match="3 numeric columns but no header"):
-        afmid.io.read_any(path)
-    curve = afmid.read_force_curve(path, columns={"z": 0, "deflection": 1},
-                                   units={"z": "nm", "deflection": "V"})
-    assert len(curve) == 1000
-    assert curve.approach.z[0] == pytest.approx(-7999.9482e-9)  # decimal comma
+    with pytest.raises(DataError, match="deflection"):
+        afmid.io.read_any(path)      # the file states no unit for its DFL signal
+    # approach and retract side by side over one height column (issue 14): all
+    # 1,644 points, as afmformats reads them, not the approach's 1,000 rows
+    curve = afmid.read_force_curve(path, units={"deflection": "V"})
+    assert len(curve) == 1644
+    # a height, negated to an extension; the 178 rows of repeated padding at the deep
+    # end of each deflection column dropped (decimal commas read)
+    assert curve.approach.z[-1] == pytest.approx(6574.5322e-9, rel=1e-12)
 
 
 def test_nanosurf_nid_thermal_matches_header_peak():

@@ -37,11 +37,14 @@ LAWS = ("lti", "log")
 # The slowest LTI time constant may reach this many records (an extrapolation) ...
 TAU_LIMIT = 5.0
 # ... but not when a drift model competes for the record (drift="auto", open loop): a
-# term slower than a third of the record cannot be told from a drift (physics.md
-# section 5; it is a ramp within the record), which is the drift candidates' to explain.
-# Without this a no-drift candidate absorbs a real drift into a slow term and wins on
-# its one parameter less (seen on random records: 0.4-1.8 % left on the true plant).
-TAU_LIMIT_WITH_DRIFT = 1.0 / 3.0
+# term much slower than the record is a ramp within it, which is the drift
+# candidates' to explain (physics.md section 5).  Without a limit a no-drift candidate
+# absorbs a real drift into a slow term and wins on its one parameter less (seen on
+# random records: 0.4-1.8 % left on the true plant).  Half the record, not the third
+# physics.md names as the edge of identifiability: a real time constant at a third of
+# the record (the bundled LTI traces: 120 s in 345 s) must stay inside the bound, and
+# the random-record table is the same at 1/3 and 1/2 (scripts/bench_creep.py).
+TAU_LIMIT_WITH_DRIFT = 0.5
 # A baseline drift is used (single open-loop trace, drift="auto") when it is
 # significant at this many standard errors.
 DRIFT_SIGNIFICANCE = 2.0

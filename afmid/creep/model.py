@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import control
+from pathlib import Path
+
 import numpy as np
 from scipy.optimize import brentq, least_squares, lsq_linear
 
 from afmid.errors import DataError, FitError
 from afmid.fitting import FitResult
 from afmid.models.creep import FirstOrderCascade, creep_zeros
-from afmid.plotting import get_axes
+from afmid.plotting import finish, get_axes
 
 from .validate import RESIDUAL_AFTER_S, foh_cascade, residual_creep
 
@@ -311,30 +313,55 @@ class CreepModel(FitResult):
     # ------------------------------------------------------------------ figures
 
     def plot(self, ax=None):
-        """Data and fit in log time (top), uncompensated vs compensated steps (bottom)."""
+        """Seed Fig. 21: each step against log time with the fitted law (top), and each
+        step before and after compensation (bottom), curves labelled by their trace.
+
+        Parameters
+        ----------
+        ax : pair of matplotlib Axes, optional
+            None for a new figure.
+
+        Returns
+        -------
+        list of matplotlib Axes
+            [fit, compensation].
+        """
         axes = get_axes(ax, nrows=2)
         ax_fit, ax_comp = axes
-        K, amounts, rates = self.measured_law()
+        K, _, _ = self.measured_law()
+        names = self._trace_names()
         for k, curve in enumerate(self.curves):
             tau = np.asarray(curve["tau"], float)
             b = self.params[f"baseline{k + 1}"].value
-            scale = curve["amplitude"] * K
-            ax_fit.semilogx(tau, (np.asarray(curve["response"]) - b) / scale, ".", ms=3,
-                            label=f"data {k + 1}")
-            ax_fit.semilogx(tau, self._normalised_law(tau), "k-", lw=1)
+            ax_fit.semilogx(tau, (np.asarray(curve["response"]) - b) / (curve["amplitude"] * K),
+                            ".", ms=3, color=f"C{k % 10}", label=names[k])
+        if self.curves:
+            tau = np.geomspace(*_tau_range(self.curves), 400)
+            ax_fit.semilogx(tau, self._normalised_law(tau), "k-", lw=1.2, label=f"{self.law} fit")
         ax_fit.set_xlabel("time since step (s)")
-        ax_fit.set_ylabel("response / fast response")
-        ax_fit.legend(loc="best", fontsize="small")
-        for row in self.validation:
+        ax_fit.set_ylabel("response / fast response (1)")
+        for k, row in enumerate(self.validation):
             tau = np.asarray(row["tau"], float)
-            ax_comp.plot(tau, np.asarray(row["uncompensated"]), "-", lw=1,
-                         label=f"uncompensated ({100 * row['uncompensated_creep']:.2f} %)")
-            ax_comp.plot(tau, np.asarray(row["compensated"]), "-", lw=1.5,
-                         label=f"compensated ({100 * row['residual_creep']:.2f} %)")
+            name = names[k] if k < len(names) else Path(str(row["source"])).name
+            ax_comp.semilogx(tau, np.asarray(row["uncompensated"]), "--", lw=1,
+                             color=f"C{k % 10}",
+                             label=f"{name}: raw, creeps {100 * row['uncompensated_creep']:.2f} %")
+            ax_comp.semilogx(tau, np.asarray(row["compensated"]), "-", lw=1.8,
+                             color=f"C{k % 10}",
+                             label=f"{name}: compensated, {100 * row['residual_creep']:.2f} %")
         ax_comp.set_xlabel("time since step (s)")
-        ax_comp.set_ylabel("step response / fast response")
-        ax_comp.legend(loc="best", fontsize="small")
+        ax_comp.set_ylabel("step response / fast response (1)")
+        finish(ax_fit, ax_comp, legend_loc="upper left")
         return axes
+
+    def _trace_names(self):
+        """'file, step a' per fitted trace (the validation rows carry the file names)."""
+        sources = [row.get("source") for row in self.validation]
+        names = []
+        for k, curve in enumerate(self.curves):
+            file = Path(str(sources[k])).name if k < len(sources) and sources[k] else f"trace {k + 1}"
+            names.append(f"{file}, step {curve['amplitude']:.3g}")
+        return names
 
     def _normalised_law(self, tau):
         if self.law == "log":
@@ -435,3 +462,9 @@ def _check_discrete(discrete, dt, source):
         raise FitError(f"at dt = {dt:g} s the direct-form filter rounds a zero onto or "
                        f"outside the unit circle (|z| = {zeros.max():.12f}): not minimum "
                        "phase; use compensator_sections", source=source)
+
+
+def _tau_range(curves):
+    taus = np.concatenate([np.asarray(c["tau"], float) for c in curves])
+    taus = taus[taus > 0]
+    return float(taus.min()), float(taus.max())

@@ -64,7 +64,7 @@ from ..models.contact import (MODELS, ContactLaw, cone_force, contact_stiffness,
                               jkr_branch, maugis_dimensionless,
                               maugis_dimensionless_derivatives, maugis_scales,
                               pull_off_force, pyramid_force)
-from ..plotting import get_axes
+from ..plotting import finish, get_axes, si_scale
 from ..selection import Candidate, Selection
 from .preprocess import prepare_with_companion
 
@@ -1277,39 +1277,130 @@ class ContactFit(FitResult):
 
     # ------------------------------------------------------------------ figure
 
-    def plot(self, ax=None):
-        """Data, fit, contact point and pull-off (top) and the force residual (bottom).
+    def plot(self, ax=None, *, zoom=True):
+        """Force against piezo extension with the fit, the contact point and the residual.
 
-        ``ax``: None (new figure), a pair of Axes, or one Axes (no residual panel).
+        Parameters
+        ----------
+        ax : Axes or pair of Axes, optional
+            None (new figure: force on top, residual below), a pair of Axes, or one
+            Axes (no residual panel).
+        zoom : bool
+            Limit the x axis to the fit window plus a margin (a long baseline
+            would squeeze the contact into a sliver); an inset then shows the
+            whole curve with the zoomed window boxed.
+
+        Returns
+        -------
+        Axes or list of Axes
+            [force, residual], or the one force Axes.
         """
-        axes = get_axes(ax, nrows=2) if ax is None else ax
+        axes = get_axes(ax, nrows=2, height_ratios=(2.2, 1.0))
         top, bottom = (axes[0], axes[1]) if isinstance(axes, (list, tuple)) else (axes, None)
-        data, nN = self.curve_data, 1e9
-        span = float(np.ptp(data["z"])) if "z" in data else abs(self.fit_range[1]
-                                                                  - self.fit_range[0])
-        zs, z_unit = (1e9, "nm") if span < 2e-6 else (1e6, "µm")
-        if "z" in data:
-            top.plot(data["z"] * zs, data["force"] * nN, ".", ms=2, color="0.6",
-                     label=f"{self.segment} data")
-        if "fit_z" in data:
-            top.plot(data["fit_z"] * zs, data["model_force"] * nN, "-", color="C3",
-                     label=f"{self.model} fit")
-        top.axvline(self.contact_point * zs, color="C0", ls="--", lw=1, label="contact point")
-        if self.pull_off is not None:
-            top.plot(self.pull_off.z * zs, self.pull_off.force * nN, "v", color="C2",
-                     label="pull-off")
-        top.set_ylabel("force (nN)")
-        top.legend(fontsize="small")
+        data = self.curve_data
+        window = self._zoom_window() if zoom else None
+        span = (window[1] - window[0]) if window is not None else _data_span(data, self)
+        zs, z_unit = si_scale(span, "m")
+        fs, f_unit = si_scale(_force_span(data, window), "N")
+        self._draw_force(top, zs, fs, f_unit)
         label = f"z piezo extension ({z_unit})"
         if bottom is not None and "fit_z" in data:
-            bottom.plot(data["fit_z"] * zs, self.residual * nN, ".", ms=2)
+            bottom.plot(data["fit_z"] * zs, self.residual * fs, ".", ms=2, color="C0")
             bottom.axhline(0.0, color="k", lw=0.8)
-            bottom.set_ylabel("residual (nN)")
+            bottom.set_ylabel(f"residual ({f_unit})")
             bottom.set_xlabel(label)
         else:
             top.set_xlabel(label)
+        if window is not None:
+            _zoom_to(top, data, window, zs, fs)
+            if _whole_much_wider(data, window):
+                self._draw_overview(top, window, fs)
+        finish(top, bottom, legend_loc="lower right")
         return [top, bottom] if bottom is not None else top
 
+    def _draw_force(self, axis, zs, fs, f_unit):
+        data = self.curve_data
+        if "z" in data:
+            axis.plot(data["z"] * zs, data["force"] * fs, ".", ms=2, color="0.6",
+                      label=f"{self.segment} data")
+        if "fit_z" in data:
+            axis.plot(data["fit_z"] * zs, data["model_force"] * fs, "-", color="C3", lw=1.8,
+                      label=f"{self.model} fit")
+        axis.axvline(self.contact_point * zs, color="C0", ls="--", lw=1.2,
+                     label="contact point")
+        if self.pull_off is not None:
+            axis.plot(self.pull_off.z * zs, self.pull_off.force * fs, "v", color="C2", ms=7,
+                      label="pull-off")
+        axis.set_ylabel(f"force ({f_unit})")
+
+    def _zoom_window(self):
+        """(low, high) z in m: the fitted points, the contact point and the pull-off,
+        widened by a quarter of their extent on each side."""
+        data = self.curve_data
+        marks = [self.contact_point, *self.fit_range]
+        if "fit_z" in data and len(data["fit_z"]):
+            marks += [float(np.min(data["fit_z"])), float(np.max(data["fit_z"]))]
+        if self.pull_off is not None:
+            marks.append(self.pull_off.z)
+        marks = [m for m in marks if m is not None and np.isfinite(m)]
+        lo_data, hi_data = -np.inf, np.inf
+        if "z" in data and len(data["z"]):
+            lo_data, hi_data = float(np.min(data["z"])), float(np.max(data["z"]))
+            marks = [min(max(m, lo_data), hi_data) for m in marks]   # open-ended fit_range
+        low, high = min(marks), max(marks)
+        margin = 0.25 * (high - low) if high > low else 1e-9
+        # no margin past the ends of the data: it would only show empty axes
+        return max(low - margin, lo_data), min(high + margin, hi_data)
+
+    def _draw_overview(self, top, window, fs):
+        """The whole curve in an inset (upper left, where a contact branch rises
+        to the right leaves room), the zoom window shaded."""
+        data = self.curve_data
+        zs, z_unit = si_scale(_data_span(data, self), "m")
+        inset = top.inset_axes([0.03, 0.5, 0.34, 0.44])
+        inset.plot(data["z"] * zs, data["force"] * fs, "-", lw=0.6, color="0.5")
+        inset.axvspan(window[0] * zs, window[1] * zs, color="C1", alpha=0.25, lw=0)
+        inset.set_title(f"whole curve (z in {z_unit}), zoom shaded", fontsize=8, pad=2)
+        inset.tick_params(labelsize=7)
+        inset.set_facecolor("white")
+        return inset
+
+def _data_span(data, fit):
+    if "z" in data and len(data["z"]):
+        return float(np.ptp(data["z"]))
+    return abs(fit.fit_range[1] - fit.fit_range[0])
+
+
+def _force_span(data, window):
+    """The largest |force| (N) shown: inside the window when zoomed."""
+    if "force" not in data or not len(data["force"]):
+        return 1e-9
+    force = np.asarray(data["force"], float)
+    if window is not None and "z" in data:
+        inside = (data["z"] >= window[0]) & (data["z"] <= window[1])
+        force = force[inside] if inside.any() else force
+    return float(np.max(np.abs(force)))
+
+
+def _whole_much_wider(data, window):
+    """Whether the zoom hides most of the curve (then an inset shows all of it)."""
+    return "z" in data and len(data["z"]) and _data_span(data, None) > 1.6 * (window[1]
+                                                                           - window[0])
+
+
+def _zoom_to(axis, data, window, zs, fs):
+    """x limits to the window; y limits to the points inside it (autoscale would keep
+    the whole baseline's range)."""
+    axis.set_xlim(window[0] * zs, window[1] * zs)
+    if "z" not in data:
+        return
+    z, force = np.asarray(data["z"], float), np.asarray(data["force"], float)
+    inside = (z >= window[0]) & (z <= window[1])
+    if not inside.any():
+        return
+    low, high = float(force[inside].min()), float(force[inside].max())
+    pad = 0.06 * (high - low) if high > low else 1e-12
+    axis.set_ylim((low - pad) * fs, (high + pad) * fs)
 
 def _si(value, unit):
     return "none" if value is None else f"{value:.4g} {unit}"

@@ -5,7 +5,7 @@ export as python-control systems."""
 from .estimate import estimate_frf, frf_noise_std, read_sweep
 from .fit import fit_frf
 from .model import ModalModel
-from .tracking import plot_flipping, track_modes
+from .tracking import plot_flipping, plot_pole_zero, track_modes
 
 __all__ = ["estimate_frf", "frf_noise_std", "read_sweep", "fit_frf", "ModalModel",
-           "track_modes", "plot_flipping"]
+           "track_modes", "plot_flipping", "plot_pole_zero"]

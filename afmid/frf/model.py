@@ -9,7 +9,7 @@ import pandas as pd
 
 from afmid.errors import FitError
 from afmid.fitting import FitResult
-from afmid.plotting import get_axes
+from afmid.plotting import coherence_measured, finish, frequency_scale, get_axes
 
 from . import rational
 from .rational import TWO_PI, Structure
@@ -256,29 +256,68 @@ class ModalModel(FitResult):
     # ------------------------------------------------------------------ figures
 
     def plot(self, ax=None):
-        """Bode magnitude and phase of data and fit, the residual and the coherence."""
-        axes = get_axes(ax, nrows=4, sharex=True)
-        ax_mag, ax_phase, ax_res, ax_coh = axes
+        """Bode magnitude and phase of data and fit, modes and zeros marked, the residual,
+        and the coherence where it was measured.
+
+        Modes (pole pairs) in the band are marked x and zero pairs o on the fitted
+        magnitude.  The coherence panel is drawn only for a measured coherence: none
+        is stored, or a constant one (a file stating its noise level, as the bundled
+        sweeps do) says nothing per frequency.
+
+        Parameters
+        ----------
+        ax : list of matplotlib Axes, optional
+            Three (magnitude, phase, residual) or four (and coherence) Axes; None for
+            a new figure with as many panels as there is something to show.
+
+        Returns
+        -------
+        list of matplotlib Axes
+            [magnitude, phase, residual] and the coherence Axes when drawn.
+        """
+        measured = coherence_measured(self.coherence)
+        axes = get_axes(ax, nrows=4 if measured else 3, sharex=True,
+                        height_ratios=(2.0, 1.3, 1.0, 0.8)[:4 if measured else 3])
+        ax_mag, ax_phase, ax_res = axes[:3]
+        fs, f_unit = frequency_scale(self.freq)
         model = self.response(self.freq)
-        ax_mag.loglog(self.freq, np.abs(self.data), ".", ms=2, label="data")
-        ax_mag.loglog(self.freq, np.abs(model), "-", lw=1, label="fit")
-        ax_mag.set_ylabel("|H|")
-        ax_mag.legend(loc="best", fontsize="small")
-        ax_phase.semilogx(self.freq, np.degrees(np.unwrap(np.angle(self.data))), ".", ms=2)
-        ax_phase.semilogx(self.freq, np.degrees(np.unwrap(np.angle(model))), "-", lw=1)
-        ax_phase.set_ylabel("phase (deg)")
+        f = self.freq * fs
+        ax_mag.loglog(f, np.abs(self.data), ".", ms=2, color="0.55", label="data")
+        ax_mag.loglog(f, np.abs(model), "-", lw=1.4, color="C0", label="fit")
+        self._mark_roots(ax_mag, fs)
+        ax_mag.set_ylabel("|H| (V/V)")
+        ax_phase.semilogx(f, np.degrees(np.unwrap(np.angle(self.data))), ".", ms=2,
+                          color="0.55")
+        ax_phase.semilogx(f, np.degrees(np.unwrap(np.angle(model))), "-", lw=1.4, color="C0")
+        ax_phase.set_ylabel("phase (°)")
         normalised = self.error * np.sqrt(2.0) / self.sigma     # unit variance per part
-        ax_res.semilogx(self.freq, normalised.real, ".", ms=2, label="Re")
-        ax_res.semilogx(self.freq, normalised.imag, ".", ms=2, label="Im")
-        ax_res.set_ylabel("normalised residual")
-        if self.coherence is not None:
-            ax_coh.semilogx(self.freq, self.coherence)
-        ax_coh.set_ylabel("coherence")
-        ax_coh.set_xlabel("frequency (Hz)")
-        for f in self.modes["freq_hz"]:
-            if self._in_band(f):
-                ax_mag.axvline(f, color="0.8", lw=0.6, zorder=0)
-        return axes
+        ax_res.semilogx(f, normalised.real, ".", ms=2, label="Re")
+        ax_res.semilogx(f, normalised.imag, ".", ms=2, label="Im")
+        ax_res.set_ylabel("residual (σ)")
+        if measured and len(axes) > 3:
+            axes[3].semilogx(f, self.coherence, "-", lw=1, color="C2")
+            axes[3].set_ylabel("coherence γ² (1)")
+            axes[3].set_ylim(min(0.0, float(np.min(self.coherence))), 1.05)
+        elif len(axes) > 3:
+            axes[3].set_visible(False)       # the caller's fourth panel: nothing to show
+        axes[2 if not (measured and len(axes) > 3) else 3].set_xlabel(f"frequency ({f_unit})")
+        finish(*axes[:3], legend_loc="lower left")
+        if measured and len(axes) > 3:
+            finish(axes[3], legend=False)
+        return list(axes) if measured else list(axes[:3])
+
+    def _mark_roots(self, axis, fs):
+        """x at each in-band mode and o at each in-band zero pair, on the fitted curve."""
+        for table, marker, name in ((self.modes, "x", "mode (pole pair)"),
+                                    (self.zeros, "o", "zero pair")):
+            if not len(table):
+                continue
+            freq = table["freq_hz"].to_numpy(float)[table["in_band"].to_numpy(bool)]
+            if not len(freq):
+                continue
+            axis.plot(freq * fs, np.abs(self.response(freq)), marker, ms=9, mew=1.8,
+                      mfc="none", color="C3" if marker == "x" else "C1", ls="none",
+                      label=name)
 
     def plot_pz(self, ax=None):
         """Pole-zero map in Hz (x: -Re/2pi, y: Im/2pi)."""

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from afmid.errors import DataError
-from afmid.plotting import get_axes
+from afmid.plotting import finish, frequency_scale, get_axes
 
 # Modes of different FRFs within this log-frequency distance are one physical mode.
 MATCH_TOLERANCE = 0.05
@@ -192,3 +192,143 @@ def _positions(labels):
     except (TypeError, ValueError):
         return list(range(len(labels)))
     return values if len(set(values)) == len(values) else list(range(len(labels)))
+
+
+def plot_pole_zero(models, labels=None, *, ax=None, table=None, tolerance=MATCH_TOLERANCE):
+    """Pole-zero map of several fitted models (one per set-point) in the s-plane, in Hz.
+
+    Seed Figs. 10-11 in one picture: each model's in-band poles (x) and zero pairs (o)
+    in its own colour, upper half-plane only (the lower is its mirror), every zero
+    joined to the pole of its mode, and each mode whose zero crossed its pole between
+    two measurements called out with the labels on either side of the flip.
+
+    Parameters
+    ----------
+    models : sequence of ModalModel
+        In the order to compare them (e.g. increasing set-point).
+    labels : sequence, optional
+        One per model (set-points, k_s/k_c); default 0, 1, ...
+    ax : matplotlib Axes, optional
+        Drawn into when given, else a new figure.
+    table : DataFrame, optional
+        ``track_modes(models, labels)`` when already computed.
+    tolerance : float
+        Relative frequency distance within which modes are one track.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    models = list(models)
+    labels = list(range(len(models))) if labels is None else list(labels)
+    table = track_modes(models, labels, tolerance=tolerance) if table is None else table
+    notes = _flip_notes(table)[:2]          # two zoomed insets fit beside the map
+    ax = _map_axes() if ax is None and notes else get_axes(ax)
+    scale, unit = frequency_scale([r.imag / TWO_PI for m in models for r in _in_band(m, True)])
+    for k, (label, model) in enumerate(zip(labels, models)):
+        _draw_roots(ax, model, str(label), f"C{k % 10}", scale)
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xlabel(f"real part σ/2π ({unit})")
+    ax.set_ylabel(f"imaginary part ω/2π ({unit})")
+    for slot, note in enumerate(notes):
+        _call_out(ax, note, models, labels, slot)
+    ax.set_title("poles (x) and zeros (o) in the measured band")
+    finish(ax, legend=False)
+    ax.legend(loc="upper right", fontsize=9, title="set-point", title_fontsize=9)
+    return ax
+
+
+TWO_PI = 2.0 * np.pi
+
+
+def _in_band(model, poles):
+    """Upper-half-plane poles (or zeros) whose frequency |s|/2pi is in the model's band."""
+    roots = np.asarray(model.poles if poles else model.zeros_s)
+    roots = roots[roots.imag > 0]
+    low, high = model.band if len(model.band) else (0.0, np.inf)
+    freq = np.abs(roots) / TWO_PI
+    return roots[(freq >= low) & (freq <= high)]
+
+
+def _draw_roots(ax, model, label, colour, scale):
+    poles, zeros = _in_band(model, True), _in_band(model, False)
+    to_hz = scale / TWO_PI
+    ax.plot(poles.real * to_hz, poles.imag * to_hz, "x", ms=9, mew=1.8, color=colour,
+            ls="none", label=label)
+    ax.plot(zeros.real * to_hz, zeros.imag * to_hz, "o", ms=8, mew=1.5, mfc="none",
+            color=colour, ls="none")
+    for zero in zeros:                  # which pole each zero pairs with, and on which side
+        if len(poles):
+            pole = poles[np.argmin(np.abs(np.log(np.abs(poles) / abs(zero))))]
+            ax.plot(np.array([pole.real, zero.real]) * to_hz,
+                    np.array([pole.imag, zero.imag]) * to_hz, "-", lw=0.8, color=colour,
+                    alpha=0.6)
+
+
+def _flip_notes(table):
+    """One note per mode track whose zero changed side: (pole Hz, zeta, text)."""
+    notes = []
+    for track, group in table.groupby("track", sort=False):
+        group = group.reset_index(drop=True)
+        sided = [i for i, side in enumerate(group["side"]) if isinstance(side, str)]
+        for before, after in zip(sided[:-1], sided[1:]):
+            if group.at[after, "side"] == group.at[before, "side"]:
+                continue
+            row = group.loc[after]
+            notes.append((float(row["pole_freq_hz"]), float(row["pole_zeta"]),
+                          f"{track}: the zero flips from {group.at[before, 'side']} to "
+                          f"{row['side']} its pole\nbetween {group.at[before, 'label']} and "
+                          f"{row['label']}"))
+    return notes
+
+
+def _map_axes():
+    """A figure whose map leaves its right part to the zoomed insets of flipping modes."""
+    import matplotlib.pyplot as plt
+
+    from afmid.plotting import FIGURE_WIDTH
+    fig = plt.figure(figsize=(FIGURE_WIDTH, 4.6))
+    return fig.add_axes([0.1, 0.12, 0.5, 0.78])
+
+
+def _call_out(ax, note, models, labels, slot):
+    """A zoom on the flipping mode beside the map (its pole and zero are too close to
+    tell apart at the map's scale), in Hz, the note as its title."""
+    freq, zeta, text = note
+    centre = complex(-zeta * freq, freq * np.sqrt(max(1.0 - zeta ** 2, 0.0))) * TWO_PI
+    inset = ax.inset_axes([1.2, 0.56 - 0.6 * slot, 0.75, 0.38])
+    near = []
+    for k, (label, model) in enumerate(zip(labels, models)):
+        roots = _Roots(model, centre)
+        near += list(roots.poles) + list(roots.zeros_s)
+        _draw_roots(inset, roots, str(label), f"C{k % 10}", 1.0)
+    if near:
+        near = np.array(near) / TWO_PI
+        pad_x = max(np.ptp(near.real), 1e-9) * 0.3
+        pad_y = max(np.ptp(near.imag), 1e-9) * 0.3
+        inset.set_xlim(near.real.min() - pad_x, near.real.max() + pad_x)
+        inset.set_ylim(near.imag.min() - pad_y, near.imag.max() + pad_y)
+    inset.set_title(text + " (zoom, Hz)", fontsize=8, pad=3)
+    inset.tick_params(labelsize=7)
+    inset.set_facecolor("lightyellow")
+    inset.set_gid("flip-zoom")
+    ax.annotate(f"{freq:.4g} Hz", xy=(centre.real / TWO_PI * _axis_scale(ax),
+                                      centre.imag / TWO_PI * _axis_scale(ax)),
+                xytext=(8, 8), textcoords="offset points", fontsize=8,
+                bbox={"boxstyle": "round", "fc": "lightyellow", "ec": "0.6"})
+    return inset
+
+
+def _axis_scale(ax):
+    return 1e-3 if "(kHz)" in ax.get_ylabel() else 1.0
+
+
+class _Roots:
+    """A model's in-band roots restricted to one mode's neighbourhood (for an inset)."""
+
+    def __init__(self, model, centre):
+        def keep(roots):
+            roots = np.asarray(roots)
+            roots = roots[roots.imag > 0]           # the upper half-plane, as on the map
+            return roots[np.abs(np.log(np.abs(roots) / abs(centre))) < MATCH_TOLERANCE]
+        self.poles, self.zeros_s, self.band = keep(model.poles), keep(model.zeros_s), model.band

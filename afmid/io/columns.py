@@ -1,8 +1,11 @@
 """Map a table's columns to the quantities a reader needs ("roles").
 
-Each role is recognised by its name (with the usual synonyms) and by its unit;
-the user's ``columns=`` and ``units=`` overrides win over detection.  When a
-file is ambiguous the error lists what was found and how to pass ``columns=``.
+Each column's name is read by the grammar (:mod:`afmid.io.grammar`) into a quantity,
+a direction and a unit; a role is recognised by its name patterns, by the grammar's
+quantity words and by its unit, in that order.  The user's ``columns=`` and
+``units=`` overrides win over detection.  Two columns that fit one role are never
+merged: one is taken by a stated rule and a warning names both.  When a file lacks
+a role the error lists what was found and how to pass ``columns=``.
 """
 
 from __future__ import annotations
@@ -15,17 +18,29 @@ import numpy as np
 
 from ..errors import DataError
 from ..units import Unit, UnitError, parse_unit
+from .grammar import ParsedName, describe, parse_name, tokenize
 from .table import Column, shorten
 
 
 @dataclass(frozen=True)
 class Role:
+    """A quantity a reader needs, and how a column is recognised as it.
+
+    ``patterns`` are regular expressions fullmatched against the column's name as the
+    grammar reads it without direction and unit (:attr:`ParsedName.base`, e.g.
+    'calc ramp'); ``words`` are the grammar's quantity readings that identify the
+    role ('z', 'magnitude', ...); ``by_unit`` the unit quantities that do when no
+    name does.
+    """
+
     name: str
-    patterns: tuple[str, ...]          # regexes on the normalised column name
+    patterns: tuple[str, ...]          # regexes on the parsed base name
     quantities: tuple[str, ...]        # unit quantities accepted ('' = no unit given)
     by_unit: tuple[str, ...] = ()      # unit quantities that identify it without a name
     required: bool = True
     exclude: tuple[str, ...] = ("fit", "model")
+    words: tuple[str, ...] = ()        # grammar quantities that identify it
+    weak: tuple[str, ...] = ()         # patterns tried only when nothing else fits
 
 
 @dataclass
@@ -35,65 +50,57 @@ class Mapped:
     role: str
     column: Column
     unit: Unit | None
+    source: object = None      # the file, named in errors about the column's values
 
     def describe(self) -> dict:
-        return {"column": self.column.label or f"#{self.column.index}",
-                "index": self.column.index,
-                "unit": self.unit.text if self.unit else None,
-                "si_unit": self.unit.si_symbol if self.unit else None}
-
-
-_SEGMENT_PREFIX = re.compile(r"^(extend|approach|trace|retract|retrace|ext|ret)\b[ _:-]*")
+        parsed = parse(self.column)
+        out = {"column": self.column.label or f"#{self.column.index}",
+               "index": self.column.index,
+               "unit": self.unit.text if self.unit else None,
+               "si_unit": self.unit.si_symbol if self.unit else None}
+        if parsed.direction:
+            out["direction"] = parsed.direction
+        if parsed.unknown:
+            out["not_understood"] = list(parsed.unknown)
+        return out
 
 
 @lru_cache(maxsize=4096)   # each kind's detection normalises the same names again
 def normalise_name(name: str) -> str:
-    """A column name as role patterns see it.
+    """A column name as ``columns=`` overrides are compared with it.
 
     Parameters
     ----------
     name : str
-        The column's name, e.g. 'Amplitude [AVG]_Ext'.
+        The column's name, e.g. 'Deflection [bwd]_Ext'.
 
     Returns
     -------
     str
-        Lower case, '[...]' dropped, '_-.' as spaces, runs of spaces as one:
-        'amplitude ext'.
+        Lower case, brackets and '_-.' as spaces, runs of spaces as one:
+        'deflection bwd ext'.  The words inside brackets are kept: dropping them
+        made 'Deflection [bwd]' the same column as 'Deflection'.
     """
-    t = _drop_bracketed(name.lower())
-    t = re.sub(r"[_\-.]+", " ", t)
+    t = re.sub(r"[_\-.\[\]]+", " ", name.lower())
     return re.sub(r"\s+", " ", t).strip()
 
 
-def _drop_bracketed(text: str) -> str:
-    """Each '[...]' (to the first ']') as a space, like re.sub(r"\\[[^\\]]*\\]", " ")
-    but linear: that pattern rescans the rest of the text at every unclosed '['."""
-    parts, pos = [], 0
-    while True:
-        opening = text.find("[", pos)
-        closing = text.find("]", opening + 1) if opening >= 0 else -1
-        if closing < 0:
-            break
-        parts.extend((text[pos:opening], " "))
-        pos = closing + 1
-    parts.append(text[pos:])
-    return "".join(parts)
+def parse(column: Column) -> ParsedName:
+    """The grammar's reading of a column (its name, with the header's unit)."""
+    return parse_name(column.name, column.unit)
 
 
 def segment_prefix(name: str) -> tuple[str | None, str]:
-    """'Extend Z-Sense' -> ('approach', 'z sense')."""
-    t = normalise_name(name)
-    match = _SEGMENT_PREFIX.match(t)
-    if not match:
-        return None, t
-    word = match.group(1)
-    seg = "approach" if word in ("extend", "approach", "trace", "ext") else "retract"
-    return seg, t[match.end():].strip()
+    """(direction, the name without direction and unit): 'Extend Z-Sense' ->
+    ('approach', 'z sense'); 'Calc_Ramp_Rt_nm' -> ('retract', 'calc ramp')."""
+    parsed = parse_name(name)
+    return parsed.direction, parsed.base
 
 
 def _unit_of(column: Column, override, source=None) -> Unit | None:
-    text = override if override is not None else column.unit
+    # the header's unit, or the grammar's from the name ('freq_kHz', 'S21(DB)', 't / ms',
+    # 'PSD_V2_per' + '(Hz)')
+    text = override if override is not None else parse(column).unit
     if text is None:
         return None
     try:
@@ -115,42 +122,79 @@ def _accepts(role: Role, unit: Unit | None) -> bool:
 
 
 def map_columns(columns: list[Column], roles: list[Role], *, source, overrides=None,
-                units=None, kind: str, names=None) -> dict[str, Mapped]:
-    """Assign columns to roles; raise DataError naming what was found when it can't."""
+                units=None, kind: str, warnings: list | None = None) -> dict[str, Mapped]:
+    """Assign columns to roles.
+
+    Parameters
+    ----------
+    columns : list of Column
+        The candidate columns (a side-by-side segment passes only its own).
+    roles : list of Role
+        In order of assignment; a column serves one role.
+    source
+        The file, named in errors.
+    overrides, units : dict, optional
+        ``columns=`` and ``units=`` of the reader; they win over detection.
+    kind : str
+        The kind of file, for messages.
+    warnings : list, optional
+        Receives a line for every role that two or more columns could fill (which
+        was taken, by which rule).
+
+    Returns
+    -------
+    dict of str to Mapped
+
+    Raises
+    ------
+    DataError
+        When a required role has no column, or a column's unit is unknown or of the
+        wrong kind; the message lists the columns found and how to pass ``columns=``.
+    """
     overrides = _normalise_overrides(overrides, roles, source)
     units = dict(units or {})
-    names = names or {c.index: normalise_name(c.name) for c in columns}
+    warnings = [] if warnings is None else warnings
     result: dict[str, Mapped] = {}
     taken: set[int] = set()
     for role in roles:
-        column = None
         if role.name in overrides:
             column = _find_column(columns, overrides[role.name], source, role.name)
         else:
-            column = _detect(role, columns, names, taken, units)
+            column = _detect(role, columns, taken, units, warnings)
         if column is None:
             _unknown_unit_check(role, columns, source)
             if role.required:
-                raise DataError(_missing_message(role, columns, kind), source=source)
+                raise DataError(missing_message(role, columns, kind), source=source)
             continue
         unit = _unit_of(column, units.get(role.name, units.get(column.name)), source)
-        if unit is None and column.unparsed_unit is not None:
+        if unit is None and _unread_unit(column):
             _unknown_unit(column, role, source)
         if not _accepts(role, unit) and role.name not in overrides:
             raise DataError(f"column {column.label!r} looks like {role.name} but its unit "
                             f"{unit.text!r} is not a {' or '.join(role.quantities)}",
                             source=source)
         taken.add(column.index)
-        result[role.name] = Mapped(role.name, column, unit)
+        result[role.name] = Mapped(role.name, column, unit, source)
     return result
+
+
+def _unread_unit(col: Column) -> bool:
+    """Whether the trailing '(...)' of a name that is no unit holds words the grammar
+    did not read either: '(nanometres)' is an unknown unit, '(bwd)', '(REAL)' and
+    '(measured)' are words of the name."""
+    if col.unparsed_unit is None:
+        return False
+    unknown = set(parse_name(col.name).unknown)
+    return any(tok in unknown for tok, _, _ in tokenize(col.unparsed_unit)) or \
+        not tokenize(col.unparsed_unit)
 
 
 def _unknown_unit_check(role: Role, columns, source) -> None:
     """A column named like the role but with a unit afmid does not know: say so."""
     for col in columns:
-        if col.unparsed_unit is None:
+        if not _unread_unit(col) or parse_name(col.name).unit is not None:
             continue
-        base = normalise_name(col.name[:col.name.rindex(col.unparsed_unit) - 1])
+        base = parse_name(col.name[:col.name.rindex(col.unparsed_unit) - 1]).base
         if any(re.fullmatch(p, base) for p in role.patterns):
             _unknown_unit(col, role, source)
 
@@ -175,37 +219,91 @@ def _normalise_overrides(overrides, roles, source) -> dict:
 
 
 def _find_column(columns, key, source, role) -> Column:
+    """The column ``columns={role: key}`` names: by index, by its exact name or label
+    (any case), else by its normalised name; two columns that fit equally are an error."""
     if isinstance(key, (int, np.integer)):
         if 0 <= key < len(columns):
             return columns[key]
         raise DataError(f"columns={{'{role}': {key}}}: the file has {len(columns)} columns",
                         source=source)
-    wanted = normalise_name(str(key))
-    for col in columns:
-        if wanted in (normalise_name(col.name), normalise_name(col.label)):
-            return col
+    text = str(key).strip().lower()
+    for matches in ([c for c in columns if text in (c.name.lower(), c.label.lower())],
+                    [c for c in columns if normalise_name(text) in
+                     (normalise_name(c.name), normalise_name(c.label))]):
+        if len(matches) == 1:
+            return matches[0]
+        if matches:
+            raise DataError(f"columns={{'{role}': {key!r}}} fits columns "
+                            f"{[c.label for c in matches]}; pass the full label or the "
+                            "index", source=source)
     raise DataError(f"columns={{'{role}': {key!r}}}: no such column; found "
                     f"{[c.label for c in columns]}", source=source)
 
 
-def _detect(role: Role, columns, names, taken, units) -> Column | None:
+def _name_fits(role: Role, parsed: ParsedName) -> int | None:
+    """How a column's name fits a role: 0 by a name pattern, 1 by a grammar quantity
+    word, 2 by a weak pattern (a name that means the role only when no column says
+    it better: JPK's piezo 'height' as a creep command), None not at all."""
+    base = parsed.base
+    if not base or any(re.search(x, base) for x in role.exclude):
+        return None
+    if any(re.fullmatch(p, base) for p in role.patterns):
+        return 0
+    if role.words and set(parsed.quantities) & set(role.words):
+        return 1
+    if any(re.fullmatch(p, base) for p in role.weak):
+        return 2
+    return None
+
+
+def _detect(role: Role, columns, taken, units, warnings) -> Column | None:
+    """The column for ``role``: by name pattern, else by quantity word, else by unit.
+    Two or more candidates of the best kind are never merged: one is taken by
+    :func:`_prefer` and the warning names them all."""
+    tiers: tuple[list, list, list, list] = ([], [], [], [])
     for col in columns:
-        name = names[col.index]
-        if col.index in taken or not name:
+        if col.index in taken:
             continue
-        if any(re.search(x, name) for x in role.exclude):
+        parsed = parse(col)
+        fit = _name_fits(role, parsed)
+        if fit is not None:
+            if _accepts(role, _safe_unit(col, units.get(role.name, units.get(col.name)))):
+                tiers[fit].append(col)
             continue
-        if any(re.fullmatch(p, name) for p in role.patterns):
-            unit = _safe_unit(col, units.get(role.name, units.get(col.name)))
-            if _accepts(role, unit):
-                return col
-    for col in columns:
-        if col.index in taken or any(re.search(x, names[col.index]) for x in role.exclude):
+        if parsed.base and any(re.search(x, parsed.base) for x in role.exclude):
             continue
         unit = _safe_unit(col, units.get(col.name))
         if unit is not None and unit.quantity in role.by_unit:
-            return col
+            tiers[3].append(col)
+    for found in tiers:
+        if found:
+            return _prefer(role, found, warnings)
     return None
+
+
+def _prefer(role: Role, found: list[Column], warnings: list) -> Column:
+    """One of several columns that fit a role, by a stated rule: an S21 transmission
+    before other S-parameters, the approach (forward) sweep before the retract
+    (backward), else the first in the file.  The choice is a warning."""
+    if len(found) == 1:
+        return found[0]
+
+    def rank(col):
+        parsed = parse(col)
+        return (parsed.channel not in (None, "S21"), parsed.direction == "retract")
+
+    chosen = min(found, key=rank)       # min() keeps file order among equal ranks
+    parsed = parse(chosen)
+    if parsed.channel == "S21":
+        rule = "S21, the transmission, by default"
+    elif parsed.direction == "approach" and any(parse(c).direction == "retract" for c in found):
+        rule = "the approach/forward sweep"
+    else:
+        rule = "the first in the file"
+    names = ", ".join(repr(c.label) for c in found)
+    warnings.append(f"columns {names} all read as {role.name}: took {chosen.label!r} "
+                    f"({rule}); pass columns={{'{role.name}': NAME_OR_INDEX}} for another")
+    return chosen
 
 
 def _safe_unit(col, override):
@@ -223,11 +321,25 @@ def list_columns(columns, most: int = 8) -> str:
 
 def name_matches(columns, roles) -> int:
     """How many roles some column is named like: how plausible a kind is for a table."""
-    names = [normalise_name(segment_prefix(c.name)[1]) for c in columns]
-    return sum(any(re.fullmatch(p, n) for p in r.patterns for n in names if n) for r in roles)
+    parsed = [parse(c) for c in columns]
+    return sum(any(_name_fits(r, p) is not None for p in parsed) for r in roles)
 
 
-def _missing_message(role: Role, columns, kind: str) -> str:
+def unused_columns(columns, mappings) -> str | None:
+    """A warning naming the columns no role took, with what the grammar read in each
+    (nothing a file holds goes unmentioned), or None."""
+    used = {m.column.index for mapping in mappings for m in mapping.values()}
+    left = [describe(parse(c)) if c.name else f"#{c.index} (unnamed)"
+            for c in columns if c.index not in used]
+    if not left:
+        return None
+    more = f"; ... {len(left) - 6} more" if len(left) > 6 else ""
+    return "columns not used: " + "; ".join(shorten(x, 80, quote=False) for x in left[:6]) + more
+
+
+def missing_message(role: Role, columns, kind: str) -> str:
+    """What a DataError says when no column is ``role``: the columns found and how to
+    pass ``columns=`` and ``units=``."""
     found = list_columns(columns)
     return (f"cannot tell which column is the {role.name} of this {kind} file; found "
             f"{len(columns)} columns: {found}. Pass columns={{'{role.name}': NAME_OR_INDEX, ...}}"
@@ -236,8 +348,16 @@ def _missing_message(role: Role, columns, kind: str) -> str:
 
 def column_values(mapped: Mapped, data: np.ndarray, *, default_unit: str | None = None,
                   source=None) -> np.ndarray:
-    """The column's values in SI (a missing unit falls back to ``default_unit``)."""
+    """The column's values in SI (a missing unit falls back to ``default_unit``).
+
+    An empty cell (NaN: a label column's numbers, a shorter side-by-side segment's
+    tail) in a column a reader uses is a DataError naming the column and the row."""
     values = data[:, mapped.column.index]
+    source = source if source is not None else mapped.source
+    if not np.isfinite(values).all():
+        row = int(np.flatnonzero(~np.isfinite(values))[0])
+        raise DataError(f"column {mapped.column.label!r} ({mapped.role}) has an empty or "
+                        f"non-numeric cell in row {row + 1} of its data", source=source)
     unit = mapped.unit
     if unit is None:
         if default_unit is None:

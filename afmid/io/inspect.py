@@ -61,7 +61,9 @@ def inspect_file(path, kind=None, **options) -> dict:
                 "error": f"{path}: internal error reading this file ({type(exc).__name__}: "
                          f"{first_line}); please report it"}
     first = objects[0]
-    report.update(ok=True, recipe=recipe.name, format=first.meta.get("format", recipe.description),
+    fmt = first.meta.get("format", recipe.description)
+    report.update(ok=True, recipe=recipe.name, format=fmt,
+                  header_structure=str(fmt).partition("; header: ")[2] or None,
                   kind=first.meta.get("kind", kind), records=len(objects),
                   record=describe(first))
     if len(objects) > 1:
@@ -74,9 +76,13 @@ def format_report(report: dict) -> str:
     if not report["ok"]:
         return f"{report['file']}\n  cannot read: {report['error']}"
     rec = report["record"]
+    # the text reader's format ends with the header structure it picked (afmid.io.headers)
+    fmt, _, header = str(report["format"]).partition("; header: ")
     lines = [report["file"],
-             f"  kind: {report['kind']}   format: {report['format']}   recipe: {report['recipe']}",
-             f"  records: {report['records']}   points (first): {rec['points']}"]
+             f"  kind: {report['kind']}   format: {fmt}   recipe: {report['recipe']}"]
+    if header:
+        lines.append(f"  header: {header}")
+    lines.append(f"  records: {report['records']}   points (first): {rec['points']}")
     for role, col in rec["columns"].items():
         unit = col.get("unit") or "-"
         si = f" -> {col['si_unit']}" if col.get("si_unit") and col.get("si_unit") != unit else ""

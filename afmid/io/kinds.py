@@ -12,58 +12,64 @@ from ..data import (APPROACH, MIN_POINTS, RETRACT, CreepTrace, ForceCurve,
                     FrequencyResponse, Segment, ThermalSpectrum)
 from ..errors import DataError
 from ..units import parse_unit
-from .columns import (Role, column_values, list_columns, map_columns, name_matches,
-                      segment_prefix)
+from .columns import (Role, column_values, list_columns, map_columns, missing_message,
+                      name_matches, parse, unused_columns)
+from .grammar import parse_name
 from .metadata import recognise
 from .table import Block, Table
 
 _FREQ = Role("freq", (r"f", r"freq", r"frequency", r"frequencies", r"freq hz", r"omega", r"w"),
              ("frequency", "angular_frequency"), by_unit=("frequency", "angular_frequency"),
-             required=False, exclude=("fit", "shift", "center", "centre", "resonance"))
+             required=False, exclude=("fit", "shift", "center", "centre", "resonance"),
+             words=("frequency",))
 _CENTER = Role("center_frequency", (r"cent(er|re) frequency", r"carrier frequency"),
                ("frequency",), required=False)
 _SHIFT = Role("frequency_shift", (r"frequency shift", r"df", r"delta f"), ("frequency",),
               required=False)
 
 FORCE_ROLES = [
-    Role("z", (r"z", r"height", r"height \(measured\)", r"height \(piezo\)", r"z ?sens(e|or)?",
+    Role("z", (r"z", r"height", r"height measured", r"height piezo", r"z ?sens(e|or)?",
                r"zsnsr", r"piezo", r"piezo (position|extension|height)", r"z (position|piezo|"
                r"extension|rel|height|sensor)", r"extension", r"ramp", r"distance",
-               r"measured height", r"capacitive sensor height", r"zpiezo"), ("length",)),
+               r"measured height", r"capacitive sensor height", r"zpiezo"), ("length",),
+         words=("z",)),
     Role("deflection", (r"v?deflection", r"defl", r"dfl", r"cantilever", r"cantilever deflection",
                         r"vertical deflection", r"deflection error", r"tip deflection",
                         r"vdefl", r"t b", r"tb", r"top bottom", r"top minus bottom",
-                        r"vertical", r"a b"), ("length", "voltage"), required=False),
+                        r"vertical", r"a b"), ("length", "voltage"), required=False,
+         words=("deflection",)),
     Role("force", (r"force", r"load", r"tip force"), ("force",), by_unit=("force",),
-         required=False),
+         required=False, words=("force",)),
     Role("time", (r"t", r"time", r"seconds", r"segment time", r"series time"), ("time",),
-         by_unit=("time",), required=False),
+         by_unit=("time",), required=False, words=("time",)),
     Role("segment", (r"segment", r"segment index", r"segment number"), ("dimensionless",),
-         required=False),
+         required=False, words=("segment",)),
 ]
 FRF_ROLES = [
     _FREQ, _CENTER, _SHIFT,
     Role("real", (r"re", r"real", r"real part", r"re h", r"h real", r"real h"), ("*",),
-         required=False),
+         required=False, words=("real",)),
     Role("imag", (r"im", r"imag", r"imaginary", r"imaginary part", r"im h", r"h imag",
-                  r"imag h"), ("*",), required=False),
+                  r"imag h"), ("*",), required=False, words=("imag",)),
     Role("magnitude", (r"mag", r"magnitude", r"amplitude", r"amp", r"gain", r"abs",
-                       r"\|h\|", r"h", r"response", r"modulus", r"magnitude db", r"gain db"),
-         ("*",), by_unit=("gain_db",), required=False),
+                       r"h", r"response", r"modulus", r"magnitude db", r"gain db"),
+         ("*",), by_unit=("gain_db",), required=False, words=("magnitude",)),
     Role("phase", (r"phase", r"ph", r"angle", r"arg", r"phi", r"phase shift"),
-         ("angle", "dimensionless"), by_unit=("angle",), required=False),
+         ("angle", "dimensionless"), by_unit=("angle",), required=False, words=("phase",)),
     Role("coherence", (r"coh", r"coherence", r"gamma2", r"gamma\^2", r"gamma squared"),
-         ("dimensionless",), required=False),
+         ("dimensionless",), required=False, words=("coherence",)),
 ]
 CREEP_ROLES = [
     Role("t", (r"t", r"time", r"seconds", r"segment time", r"series time"), ("time",),
-         by_unit=("time",)),
+         by_unit=("time",), words=("time",), required=False),   # or the sample rate
     Role("u", (r"u", r"input", r"command", r"voltage", r"drive", r"setpoint", r"piezo voltage",
-               r"v ?in", r"excitation", r"height \(piezo\)", r"demand", r"control"),
-         ("voltage", "length"), by_unit=("voltage",)),
+               r"v ?in", r"excitation", r"height piezo", r"demand", r"control"),
+         ("voltage", "length"), by_unit=("voltage",), words=("command",),
+         weak=(r"height",)),   # JPK: 'height' (piezo, m) beside 'measuredHeight'
+
     Role("y", (r"y", r"output", r"sensor", r"displacement", r"position", r"height",
-               r"height \(measured\)", r"z", r"measured", r"measured height", r"z sensor"),
-         ("length",), by_unit=("length",)),
+               r"height measured", r"z", r"measured", r"measured height", r"z sensor"),
+         ("length",), by_unit=("length",), words=("displacement", "z")),
 ]
 THERMAL_ROLES = [
     _FREQ,
@@ -72,7 +78,7 @@ THERMAL_ROLES = [
                  r"spectrum", r"noise", r"thermal", r"vdeflection", r"density", r"amplitude",
                  r"spectrum fft"),
          ("psd_voltage", "psd_length", "asd_voltage", "asd_length"),
-         by_unit=("psd_voltage", "psd_length", "asd_voltage", "asd_length")),
+         by_unit=("psd_voltage", "psd_length", "asd_voltage", "asd_length"), words=("psd",)),
 ]
 
 
@@ -80,18 +86,22 @@ THERMAL_ROLES = [
 # estimation; not in READERS, so kind detection of the other files is unchanged
 SWEEP_ROLES = [
     Role("t", (r"t", r"time", r"seconds", r"elapsed time", r"time stamp"), ("time",),
-         by_unit=("time",), required=False),
+         by_unit=("time",), required=False, words=("time",)),
     Role("u", (r"u", r"in", r"input", r"excitation", r"drive", r"command", r"reference",
                r"ref", r"source", r"stimulus", r"actuator", r"v ?in", r"(input|excitation|"
-               r"drive|command|piezo) (voltage|signal)", r"piezo", r"piezo voltage"), ("*",)),
+               r"drive|command|piezo) (voltage|signal)", r"piezo", r"piezo voltage"), ("*",),
+         words=("command",)),
     Role("y", (r"y", r"out", r"output", r"response", r"deflection", r"v?deflection", r"defl",
                r"psd", r"photodiode", r"vertical deflection", r"measured", r"sensor",
-               r"(output|response|sensor|psd) (voltage|signal)", r"v ?out"), ("*",)),
+               r"(output|response|sensor|psd) (voltage|signal)", r"v ?out"), ("*",),
+         words=("displacement", "deflection")),
 ]
 
 
 # ----------------------------------------------------------------- shared
 def base_meta(table: Table, kind: str, mapping: dict, extra_warnings=()) -> dict:
+    """The meta every reader records: source, format, columns read, header constants,
+    and every warning (the table's, the header's, the reader's)."""
     constants, header, warnings = recognise(table.meta)
     meta = {"source": table.source, "kind": kind, "format": table.describe(),
             "columns": {r: m.describe() for r, m in mapping.items()},
@@ -114,6 +124,31 @@ def _single_block(table: Table, kind: str) -> Block:
     lines += ", ..." if len(table.blocks) > 4 else ""
     raise DataError(f"{len(table.blocks)} data blocks with different columns ({lines}); a "
                     f"{kind} file holds one table", source=table.source)
+
+
+def numeric_columns(block: Block) -> list:
+    """The block's columns without its text (label) columns.
+
+    A block may carry ``labels`` (column index -> the text of each row), the segment
+    names of a label column; its numbers in ``data`` are NaN and serve no role."""
+    labels = getattr(block, "labels", None) or {}
+    return [c for c in block.columns if c.index not in labels]
+
+
+def _column_notes(columns, mappings, warnings: list) -> None:
+    """Warn about the columns no role took and the name parts of the used ones that
+    the grammar did not understand: what a file holds is read, or said to be unread."""
+    left = unused_columns(columns, mappings)
+    if left:
+        warnings.append(left)
+    seen = set()
+    for mapping in mappings:
+        for m in mapping.values():
+            unknown = parse(m.column).unknown
+            if unknown and m.column.index not in seen:
+                seen.add(m.column.index)
+                warnings.append(f"column {m.column.label!r} ({m.role}): name parts not "
+                                f"understood: {' '.join(unknown)}")
 
 
 def _unit_warning(mapped, default: str, warnings: list) -> str:
@@ -148,9 +183,10 @@ def _phase(mapped, data, warnings) -> np.ndarray:
 
 def frf_from_table(table: Table, *, columns=None, units=None) -> FrequencyResponse:
     block = _single_block(table, "frequency-response")
-    mapping = map_columns(block.columns, FRF_ROLES, source=table.source, overrides=columns,
-                          units=units, kind="frequency-response")
     warnings: list[str] = []
+    mapping = map_columns(numeric_columns(block), FRF_ROLES, source=table.source,
+                          overrides=columns, units=units, kind="frequency-response",
+                          warnings=warnings)
     data = block.data
     freq = _frequency(mapping, data, table.source, warnings)
     if "real" in mapping and "imag" in mapping:
@@ -166,6 +202,7 @@ def frf_from_table(table: Table, *, columns=None, units=None) -> FrequencyRespon
     coherence = (column_values(mapping["coherence"], data, default_unit="1")
                  if "coherence" in mapping else None)
     freq, response, coherence = _ascending(freq, response, coherence, warnings)
+    _column_notes(block.columns, [mapping], warnings)
     meta = base_meta(table, "frf", mapping, warnings)
     gain_unit = mapping.get("real", mapping.get("magnitude")).unit
     meta["response_unit"] = gain_unit.si_symbol if gain_unit else "1"
@@ -184,9 +221,10 @@ def _ascending(freq, *arrays_and_warnings):
 # ----------------------------------------------------------------- thermal
 def thermal_from_table(table: Table, *, columns=None, units=None) -> ThermalSpectrum:
     block = _single_block(table, "thermal-spectrum")
-    mapping = map_columns(block.columns, THERMAL_ROLES, source=table.source,
-                          overrides=columns, units=units, kind="thermal-spectrum")
     warnings: list[str] = []
+    mapping = map_columns(numeric_columns(block), THERMAL_ROLES, source=table.source,
+                          overrides=columns, units=units, kind="thermal-spectrum",
+                          warnings=warnings)
     freq = _frequency(mapping, block.data, table.source, warnings)
     psd_col = mapping["psd"]
     if psd_col.unit is None:
@@ -199,10 +237,7 @@ def thermal_from_table(table: Table, *, columns=None, units=None) -> ThermalSpec
         values = values ** 2
         warnings.append(f"amplitude density {psd_col.unit.text!r} squared to a PSD")
     unit = "V^2/Hz" if quantity.endswith("voltage") else "m^2/Hz"
-    others = [c.label for c in block.columns if c.index not in
-              {m.column.index for m in mapping.values()}]
-    if others:
-        warnings.append(f"other columns not used: {others}")
+    _column_notes(block.columns, [mapping], warnings)
     freq, values = _ascending(freq, values, warnings)
     meta = base_meta(table, "thermal", mapping, warnings)
     return ThermalSpectrum(freq, values, unit=unit, meta=meta)
@@ -211,11 +246,10 @@ def thermal_from_table(table: Table, *, columns=None, units=None) -> ThermalSpec
 # ----------------------------------------------------------------- creep
 def creep_from_table(table: Table, *, columns=None, units=None) -> CreepTrace:
     block = _single_block(table, "creep")
-    mapping = map_columns(block.columns, CREEP_ROLES, source=table.source, overrides=columns,
-                          units=units, kind="creep")
     warnings: list[str] = []
-    t = column_values(mapping["t"], block.data,
-                      default_unit=_unit_warning(mapping["t"], "s", warnings))
+    mapping = map_columns(numeric_columns(block), CREEP_ROLES, source=table.source,
+                          overrides=columns, units=units, kind="creep", warnings=warnings)
+    t = _creep_time(table, block, mapping, warnings)
     u = column_values(mapping["u"], block.data,
                       default_unit=_unit_warning(mapping["u"], "V", warnings))
     y = column_values(mapping["y"], block.data, source=table.source)
@@ -223,8 +257,23 @@ def creep_from_table(table: Table, *, columns=None, units=None) -> CreepTrace:
     if mapping["u"].unit.quantity not in ("length", "voltage"):
         raise DataError(f"the command column {mapping['u'].column.label!r} must be in V "
                         "(or m of nominal extension)", source=table.source)
+    _column_notes(block.columns, [mapping], warnings)
     meta = base_meta(table, "creep", mapping, warnings)
     return CreepTrace(t, u, y, u_unit=u_unit, meta=meta)
+
+
+def _creep_time(table, block, mapping, warnings) -> np.ndarray:
+    """The time column in s, or, in a record without one (LabVIEW with X_Columns No,
+    a data recorder), the samples times the header's sample interval."""
+    if "t" in mapping:
+        return column_values(mapping["t"], block.data,
+                             default_unit=_unit_warning(mapping["t"], "s", warnings))
+    rate = recognise(table.meta)[0].get("sample_rate")
+    if not rate or not np.isfinite(rate) or rate <= 0:
+        raise DataError(missing_message(CREEP_ROLES[0], numeric_columns(block), "creep")
+                        + "; or state the sample rate in the header", source=table.source)
+    warnings.append(f"no time column: t from the header's sample rate ({rate:g} Hz)")
+    return np.arange(block.n_rows) / rate
 
 
 # ----------------------------------------------------------------- force curves
@@ -232,6 +281,8 @@ def force_curve_from_table(table: Table, *, columns=None, units=None) -> ForceCu
     warnings: list[str] = []
     pieces = _force_pieces(table, columns, units, warnings)
     mapping = pieces[0][1]
+    if len(table.blocks) == 1:
+        _column_notes(table.blocks[0].columns, [mp for _, mp, _ in pieces], warnings)
     meta = base_meta(table, "force", mapping, warnings)
     if any(mp is not mapping for _, mp, _ in pieces):
         meta["columns"] = {f"{seg}.{r}": m.describe() for seg, mp, _ in pieces
@@ -243,41 +294,143 @@ def force_curve_from_table(table: Table, *, columns=None, units=None) -> ForceCu
 
 
 def _force_pieces(table, columns, units, warnings):
-    """[(segment name, column mapping, rows)] for every segment in the file."""
-    kw = dict(source=table.source, overrides=columns, units=units, kind="force-curve")
+    """[(segment name, column mapping, rows)] for every segment in the file, from the
+    first layout that applies: labelled blocks, two unlabelled blocks, a label column,
+    side-by-side segment columns, a numeric segment column, the turning point of z."""
+    kw = dict(source=table.source, overrides=columns, units=units, kind="force-curve",
+              warnings=warnings)
     labelled = [b for b in table.blocks if b.segment in (APPROACH, RETRACT)]
     if labelled:
         if len(labelled) < len(table.blocks):
             warnings.append(f"{len(table.blocks) - len(labelled)} data block(s) without a "
                             "segment label (e.g. pauses) are not part of the curve")
-        return [(b.segment, map_columns(b.columns, FORCE_ROLES, **kw), b.data)
+        return [(b.segment, map_columns(numeric_columns(b), FORCE_ROLES, **kw), b.data)
                 for b in labelled]
     if len(table.blocks) == 2 and not columns:
         warnings.append("two unlabelled data blocks: taken as approach then retract")
-        return [(name, map_columns(b.columns, FORCE_ROLES, **kw), b.data)
+        return [(name, map_columns(numeric_columns(b), FORCE_ROLES, **kw), b.data)
                 for name, b in zip((APPROACH, RETRACT), table.blocks)]
     block = _single_block(table, "force-curve")
-    prefixed = _split_by_prefix(block, kw)
-    if prefixed:
-        return prefixed
-    mapping = map_columns(block.columns, FORCE_ROLES, **kw)
+    pieces = _split_by_labels(block, kw) or _split_side_by_side(block, kw)
+    if pieces:
+        return pieces
+    mapping = map_columns(numeric_columns(block), FORCE_ROLES, **kw)
     return _split_rows(mapping, block.data, table.source, warnings)
 
 
-def _split_by_prefix(block, kw):
+def _split_by_labels(block, kw):
+    """Rows split by a text column whose cells name the segment ('approach'/'retract',
+    'Extend'/'Retract', quoted or not); rows of other labels (a pause) are left out,
+    with a warning.  A text column that names no segment is reported unused."""
+    labels = getattr(block, "labels", None) or {}
+    warnings = kw["warnings"]
+    for index, cells in labels.items():
+        names = np.array([_label_direction(str(c)) or "" for c in cells])
+        if not (names != "").any():
+            continue
+        mapping = map_columns(numeric_columns(block), FORCE_ROLES, **kw)
+        label = block.columns[index].label or f"#{index}"
+        others = sorted({str(c).strip() for c, n in zip(cells, names) if not n})
+        if others:
+            warnings.append(f"rows labelled {others[:5]} in column {label!r} are not "
+                            "approach or retract: left out")
+        warnings.append(f"segments from the label column {label!r}")
+        return [(seg, mapping, block.data[names == seg]) for seg in (APPROACH, RETRACT)
+                if (names == seg).any()]
+    return None
+
+
+def _label_direction(cell: str) -> str | None:
+    """'approach', 'retract' or None for one label cell ('"Extend"', 'retrace', 'pause')."""
+    return parse_name(cell.strip().strip("'\"")).direction
+
+
+def _split_side_by_side(block, kw):
+    """Approach and retract as separate columns ('Calc_Ramp_Ex_nm', 'Defl_V_Rt',
+    'Extend Z-Sense', 'Deflection [bwd]'): the grammar's direction of each column
+    groups them; a column without a direction (a shared time) belongs to both.  The
+    shorter segment may end in empty cells (NaN), which are cut off."""
     groups: dict[str, list] = {}
-    for col in block.columns:
-        seg, _ = segment_prefix(col.name)
-        if seg:
-            groups.setdefault(seg, []).append(col)
+    shared = []
+    for col in numeric_columns(block):
+        direction = parse(col).direction
+        (groups.setdefault(direction, []) if direction else shared).append(col)
+    if len(groups) == 1:
+        shared = _unmarked_partners(groups, shared, kw["warnings"])
     if len(groups) < 2 or kw["overrides"]:
         return None
     pieces = []
-    for seg, cols in groups.items():
-        names = {c.index: segment_prefix(c.name)[1] for c in cols}
-        mapping = map_columns(cols, FORCE_ROLES, names=names, **kw)
-        pieces.append((seg, mapping, block.data))
+    for seg in (APPROACH, RETRACT):
+        mapping = map_columns(groups[seg] + shared, FORCE_ROLES, **kw)
+        pieces.append((seg, mapping, _filled_rows(block, mapping, seg, kw["source"])))
+    if _same_way(pieces):
+        pieces = [(seg, mp, _time_order(seg, mp, rows, kw["warnings"]))
+                  for seg, mp, rows in pieces]
     return pieces
+
+
+def _trend(values) -> float:
+    n = max(len(values) // 10, 1)
+    return float(np.mean(values[-n:]) - np.mean(values[:n]))
+
+
+def _same_way(pieces) -> bool:
+    """Whether z runs the same way in both segments' rows: then the rows are not both
+    in time order (written against one z axis, or each from the turning point outward).
+    In time order the approach and the retract run opposite ways."""
+    trends = [_trend(rows[:, mp["z"].column.index]) for _, mp, rows in pieces]
+    return all(trends) and (trends[0] > 0) == (trends[1] > 0)
+
+
+def _time_order(seg, mapping, rows, warnings) -> np.ndarray:
+    """A side-by-side segment's rows in time order.  The turning point is where the tip
+    presses hardest: the end of the segment with the larger deflection (or force).
+    The approach ends there and the retract starts there; a segment written the other
+    way round is reversed, with a warning."""
+    signal = mapping.get("deflection", mapping.get("force"))
+    if signal is None or len(rows) < 2 * MIN_POINTS:
+        return rows
+    values = rows[:, signal.column.index]
+    step, spread = _trend(values), np.ptp(values)
+    if spread == 0 or abs(step) < 0.1 * spread:
+        return rows                     # no contact at either end: the order stands
+    if (step > 0) == (seg == APPROACH):
+        return rows
+    warnings.append(f"the {seg} columns run backwards in time (the end of larger "
+                    "deflection is the turning point): reversed")
+    return rows[::-1]
+
+
+def _unmarked_partners(groups, shared, warnings) -> list:
+    """Where only one direction is marked ('Deflection' beside 'Deflection [bwd]', the
+    Nanonis style), an unmarked column of the same name is the other direction; the
+    rest stay shared.  Returns the shared columns; ``groups`` gains the partners."""
+    (marked, cols), = groups.items()
+    bases = {parse(c).base for c in cols}
+    partners = [c for c in shared if parse(c).base in bases]
+    if partners:
+        other = RETRACT if marked == APPROACH else APPROACH
+        groups[other] = partners
+        warnings.append(f"columns {[c.label for c in partners]} carry no direction beside "
+                        f"their {marked} twins {[c.label for c in cols]}: read as {other}")
+    return [c for c in shared if c not in partners]
+
+
+def _filled_rows(block, mapping, seg, source) -> np.ndarray:
+    """The rows of a side-by-side segment: up to its last row with every used column
+    filled.  An empty (NaN) cell before that is a DataError naming row and column."""
+    used = sorted({m.column.index for m in mapping.values()})
+    filled = np.isfinite(block.data[:, used]).all(axis=1)
+    if not filled.any():
+        raise DataError(f"the {seg} columns hold no complete row", source=source)
+    n = int(np.flatnonzero(filled)[-1]) + 1
+    if not filled[:n].all():
+        row = int(np.flatnonzero(~filled[:n])[0])
+        col = next(block.columns[j] for j in used if not np.isfinite(block.data[row, j]))
+        raise DataError(f"empty cell in row {row + 1} of the data (line "
+                        f"{block.first_line + row}), column {col.label!r}, before the end "
+                        f"of the {seg} segment", source=source)
+    return block.data[:n]
 
 
 def _split_rows(mapping, data, source, warnings):
@@ -401,9 +554,10 @@ def sweep_from_table(table: Table, *, columns=None, units=None):
     header's sample rate (``meta['sample_rate']``, Hz).
     """
     block = _single_block(table, "sweep-record")
-    mapping = map_columns(block.columns, SWEEP_ROLES, source=table.source, overrides=columns,
-                          units=units, kind="sweep-record")
     warnings: list[str] = []
+    mapping = map_columns(numeric_columns(block), SWEEP_ROLES, source=table.source,
+                          overrides=columns, units=units, kind="sweep-record",
+                          warnings=warnings)
     data = block.data
     t = (column_values(mapping["t"], data,
                        default_unit=_unit_warning(mapping["t"], "s", warnings))

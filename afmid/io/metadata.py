@@ -19,11 +19,15 @@ from .table import MetaItem, split_name_unit, split_value_unit
 # quantity -> (normalised key spellings, expected unit quantity, SI unit when none is written)
 CALIBRATION_KEYS = {
     "spring_constant": ({"springconstant", "k", "kc", "springconst", "forceconstant",
-                         "cantileverspringconstant", "springconstantk", "kcantilever"},
+                         "cantileverspringconstant", "springconstantk", "kcantilever",
+                         "stiffness", "cantileverstiffness", "nominalspringconstant",
+                         "calibratedspringconstant", "leverspringconstant"},
                         "stiffness", "N/m"),
     "invols": ({"sensitivity", "deflectionsensitivity", "invols", "deflsens",
                 "deflsensitivity", "deflectionsens", "opticalleversensitivity",
-                "invertedopticallevelsensitivity", "sens", "defl.sens"},
+                "invertedopticallevelsensitivity", "sens", "defl.sens", "deflinvols",
+                "deflectioninvols", "invertedopticalleversensitivity",
+                "deflectionsensitivityinvols"},
                "sensitivity", None),
     "temperature": ({"temperature", "cantilevertemperature", "temp", "sampletemperature"},
                     "temperature", None),
@@ -73,14 +77,18 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
     for item in items:
         text = f"{item.value} {item.unit}" if item.unit else item.value
         header.setdefault(item.key, text.strip())
-        key, key_unit = normalise_key(item.key)
+        key, key_unit = normalise_key(item.key.strip().strip("'\""))
         quantity = _QUANTITY_OF.get(key)
         if quantity is None:
+            _warn_unknown_constant(item, key, text, warnings)
             continue
-        value, unit_text = split_value_unit(item.value)
+        value, unit_text = vendor_value(item.value.strip().strip("'\""))
         if value is None:
+            warnings.append(f"line {item.line}: {item.key} = {text.strip()!r} looks like "
+                            f"a {quantity.replace('_', ' ')} but its value is no number; "
+                            "ignored")
             continue
-        unit_text = (item.unit or unit_text or key_unit or "").strip().strip("[]()").strip()
+        unit_text = (item.unit or unit_text or key_unit or "").strip().strip("'\"[]()").strip()
         note = None
         if not unit_text:
             unit_text, note = _default_unit(quantity, value)
@@ -108,6 +116,50 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
         found[quantity] = si
         origin[quantity] = f"{item.key} = {text.strip()!r} (line {item.line})"
     return found, header, warnings
+
+
+# keys that name a calibration constant in a spelling afmid does not take: said, not
+# skipped ('SpringConstantError', 'DeflSensitivityAmp' are not the constant itself)
+_CONSTANT_LIKE = re.compile(r"springconst|invols|deflsens|deflectionsens")
+
+
+def _warn_unknown_constant(item: MetaItem, key: str, text: str, warnings: list) -> None:
+    if _CONSTANT_LIKE.search(key) and split_value_unit(item.value)[0] is not None:
+        warnings.append(f"line {item.line}: {item.key} = {text.strip()!r} looks like a "
+                        "calibration constant but is not one afmid knows; kept in "
+                        "meta['header'], pass spring_constant=/invols= to use it")
+
+
+def vendor_value(text: str) -> tuple[float | None, str]:
+    """A header value's number and unit, in the vendors' forms.
+
+    Parameters
+    ----------
+    text : str
+        '0.12', '25.3 nm/V', or a NanoScope value parameter: a type letter, then any
+        '[soft scale]' and '(hard scale)' groups, then the value
+        ('V 25.3 nm/V', 'V [Sens. DeflSens] (0.0003 V/LSB) 1.5 V').
+
+    Returns
+    -------
+    tuple of (float or None, str)
+        The number and the unit after it; (None, text) when there is no number.
+    """
+    value, unit = split_value_unit(text)
+    if value is not None:
+        return value, unit
+    rest = text.strip()
+    if len(rest) > 2 and rest[0].isalpha() and rest[1] == " ":
+        rest = rest[2:].lstrip()        # NanoScope's parameter type: V, S or C
+    while rest[:1] in ("[", "("):       # scale groups before the value
+        close = rest.find("]" if rest[0] == "[" else ")")
+        if close < 0:
+            break
+        rest = rest[close + 1:].lstrip()
+    if rest == text.strip():
+        return None, text.strip()
+    value, unit = split_value_unit(rest)
+    return (value, unit) if value is not None else (None, text.strip())
 
 
 def header_setpoint(meta) -> str | None:

@@ -42,7 +42,9 @@ def _load_text(path, kind, *, columns=None, units=None, text=None, **_):
         text, encoding = decode_bytes(raw, path)
     else:
         encoding = "utf-8"
-    if text.lstrip()[:1] in ("{", "[") and _is_json(text):
+    head = text[:4096]                  # no lstrip() of the whole text: a copy of it
+    first = len(head) - len(head.lstrip())
+    if text[first:first + 1] in ("{", "[") and _is_json(text):
         raise DataError("a JSON document (results or metadata), not a measurement export",
                         source=path)
     table = parse_table(text, path, encoding)
@@ -127,6 +129,19 @@ def _load_nanoscope(path, kind, **_):
     return nanoscope.read(path)[1]
 
 
+def _is_nanoscope_text_export(path) -> bool:
+    """NanoScope Analysis' ASCII export with its header: the header text, then rows
+    of text numbers where a force file has binary counts."""
+    with open(path, "rb") as fh:
+        raw = fh.read(1 << 20)      # NanoScope headers are tens of kB
+    end = raw.find(b"\\*File list end")
+    if end < 0:
+        return False
+    tail = raw[end + 15:end + 15 + 4096]
+    return bool(tail.strip()) and b"\x00" not in tail and all(
+        32 <= b < 127 or b in (9, 10, 13) for b in tail)
+
+
 # ----------------------------------------------------------------- zip
 # How many archives the current read is inside (a zip member that is itself a zip).
 _ZIP_DEPTH = contextvars.ContextVar("afmid_zip_depth", default=0)
@@ -189,7 +204,8 @@ RECIPES: list[Recipe] = [
     Recipe("nanosurf-nid", "Nanosurf .nid spectrum (thermal tune)",
            lambda p, h: is_nid(h), _load_nid),
     Recipe("bruker", "Bruker NanoScope force curve or Force Volume map (.spm, .001, ...)",
-           lambda p, h: nanoscope.is_nanoscope(h), _load_nanoscope),
+           lambda p, h: nanoscope.is_nanoscope(h) and not _is_nanoscope_text_export(p),
+           _load_nanoscope),
     Recipe("zip", "zip archive of files afmid reads",
            lambda p, h: h.startswith(b"PK\x03\x04"), _load_zip),
     Recipe("text", "delimited text export (CSV, TSV, whitespace; any lab layout)",

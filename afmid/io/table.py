@@ -10,6 +10,7 @@ from __future__ import annotations
 import io
 import math
 import re
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -18,6 +19,7 @@ import numpy as np
 
 from ..errors import DataError
 from ..units import try_parse_unit
+from . import headers
 
 COMMENT_MARKS = ("#", "%", "//", "!")
 _NUMERIC_START = re.compile(r"^\s*[-+]?(\d|\.\d|nan\b|inf)", re.IGNORECASE)
@@ -35,6 +37,7 @@ class Column:
     name: str
     unit: str | None = None
     unparsed_unit: str | None = None   # a trailing '(...)' that is no unit afmid knows
+    comment: str | None = None         # a comments row's cell (Origin's 'Comments')
 
     @property
     def label(self) -> str:
@@ -74,10 +77,14 @@ class Table:
     meta: list[MetaItem] = field(default_factory=list)
     blocks: list[Block] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    # which header structure named the columns (afmid.io.headers), e.g. 'LabVIEW .lvm
+    # (segment header)' or 'comment line (score 3/3 fields named)'
+    header_structure: str | None = None
 
     def describe(self) -> str:
-        return (f"delimited text ({self.encoding}, {self.delimiter}-separated, "
+        text = (f"delimited text ({self.encoding}, {self.delimiter}-separated, "
                 f"decimal '{self.decimal}', {len(self.blocks)} data block(s))")
+        return f"{text}; header: {self.header_structure}" if self.header_structure else text
 
 
 # ----------------------------------------------------------------- decoding
@@ -279,11 +286,12 @@ def _key_value(text: str) -> tuple[str, str] | None:
 
 
 def split_name_unit(label: str) -> tuple[str, str | None]:
-    """'Extend Force(nN)' -> ('Extend Force', 'nN'); 'Amplitude [AVG] (m)' -> (..., 'm')."""
+    """'Extend Force(nN)' -> ('Extend Force', 'nN'); 'Amplitude [AVG] (m)' -> (..., 'm');
+    'Z (?m)' -> ('Z', 'um') (a micro sign lost to '?')."""
     label = label.strip().strip("'\"")
     start = _trailing_group(label)
     if start:
-        unit = label[start + 1:-1].strip()
+        unit = headers.fix_micro(label[start + 1:-1])
         if try_parse_unit(unit) is not None:
             return label[:start].strip(), unit
     return label, None
@@ -332,6 +340,8 @@ class _Context:
     columns: list[str] | None = None
     units: list[str] | None = None
     text_lines: list[tuple[int, list[str], str]] = field(default_factory=list)
+    # the last comment line: (line, text, number of text lines before it)
+    comment: tuple[int, str, int] | None = None
 
 
 _SEGMENT_KEYS = {"segment", "segmentname", "segmenttype", "segmentstyle"}
@@ -346,6 +356,59 @@ _SLOW_WINDOW = 128       # a failing piece this short is read line by line
 # reads a line's leading blanks, so the search is linear in the text's length.
 _RUN_LINE = re.compile(r"[ \t]*[-+]?\.?\d")
 _RUN_BREAK = re.compile(r"\n(?![ \t]*[-+]?\.?\d)")
+# newlines that may be a run break: not followed by a digit or by '-' and a digit.  One
+# C-level scan finds them; each is confirmed with _RUN_BREAK.  Data whose lines start
+# with blanks, '+' or '.' make every newline a candidate: after _CANDIDATES_CHECKED
+# candidates the plain search takes over, so the cost stays linear.
+_RUN_BREAK_CANDIDATE = re.compile(r"\n(?:[^\d-]|-[^\d])")
+_CANDIDATES_CHECKED = 64
+_HEAD_CHARS = 65536
+
+
+class _Lines:
+    """The text's lines, split only as far as they are read.
+
+    A file is mostly one long run of data lines, which pandas reads from the text
+    itself; splitting the whole text into line strings costs about as much as that
+    parse.  The first ``_HEAD_CHARS`` are split at once; the rest only when a line
+    there is read (a run that pandas could not read whole, or lines after a run).
+    """
+
+    def __init__(self, text: str):
+        self._text = text
+        self._n = None
+        cut = text.rfind("\n", 0, _HEAD_CHARS) if len(text) > _HEAD_CHARS else -1
+        self._all = None if cut >= 0 else text.split("\n")
+        self._head = text[:cut].split("\n") if cut >= 0 else self._all
+
+    def _split(self) -> list[str]:
+        if self._all is None:
+            self._all = self._text.split("\n")
+            self._head = self._all
+        return self._all
+
+    def __len__(self) -> int:
+        if self._n is None:             # counted once, when first asked
+            self._n = self._text.count("\n") + 1
+        return self._n
+
+    def __getitem__(self, k):
+        if isinstance(k, int) and 0 <= k < len(self._head):
+            return self._head[k]
+        return self._split()[k]
+
+    def at(self, k: int, offset: int) -> str:
+        """Line ``k``, which starts at character ``offset``: sliced from the text when
+        it lies beyond the lines split so far (the lines after a long run)."""
+        if k < len(self._head):
+            return self._head[k]
+        end = self._text.find("\n", offset)
+        return self._text[offset:] if end < 0 else self._text[offset:end]
+
+    def __iter__(self):
+        yield from self._head
+        if self._head is not self._all:
+            yield from self._split()[len(self._head):]
 
 
 @dataclass(frozen=True)
@@ -361,25 +424,38 @@ def _fast_rows(run: str, delimiter: str, decimal: str) -> np.ndarray | None:
 
     sep = DELIMITERS[delimiter]
     try:
-        frame = pd.read_csv(io.StringIO(run), sep=r"\s+" if sep is None else sep,
-                            header=None, decimal=decimal, dtype=float, engine="c",
-                            skipinitialspace=True, na_filter=True)
+        with warnings.catch_warnings():     # a text cell: mixed types, read line by line
+            warnings.simplefilter("ignore", pd.errors.DtypeWarning)
+            frame = pd.read_csv(io.BytesIO(run.encode("utf-8")),
+                                sep=r"\s+" if sep is None else sep, header=None,
+                                decimal=decimal, engine="c")
     except (ValueError, OverflowError, pd.errors.ParserError):
         return None
-    data = frame.to_numpy()
+    # dtypes inferred (faster than dtype=float); a text cell makes its column 'object'
+    if not all(dtype.kind in "fi" for dtype in frame.dtypes):
+        return None
+    data = frame.to_numpy(dtype=float)
     if sep is not None and data.shape[1] > 1 and np.isnan(data[:, -1]).all():
         data = data[:, :-1]  # trailing delimiter at each line end
     return data if np.isfinite(data).all() else None
 
 
-def _run_extent(text: str, offset: int) -> tuple[int, int]:
-    """(number of lines, end offset) of the run of data lines starting at ``offset``."""
-    match = _RUN_BREAK.search(text, offset)
-    end = match.end() if match else len(text)
-    n_lines = text.count("\n", offset, end)
-    if end == len(text) and not text.endswith("\n"):
-        n_lines += 1        # the last line of a file without a final newline
-    return n_lines, end
+def _run_extent(text: str, offset: int, lines: _Lines, idx: int) -> tuple[int, int]:
+    """(number of lines, end offset) of the run of data lines starting at ``offset``
+    (line ``idx``)."""
+    match, pos = None, offset
+    for _ in range(_CANDIDATES_CHECKED):
+        candidate = _RUN_BREAK_CANDIDATE.search(text, pos)
+        if candidate is None or _RUN_BREAK.match(text, candidate.start()):
+            match = candidate
+            break
+        pos = candidate.start() + 1
+    else:
+        match = _RUN_BREAK.search(text, pos)
+    end = match.start() + 1 if match else len(text)      # just after the newline
+    if end == len(text):    # the run ends the file: its lines are the rest (counted once)
+        return len(lines) - idx - text.endswith("\n"), end
+    return text.count("\n", offset, end), end
 
 
 def _clean_row(line: str, fmt: _Format, width: int | None) -> list[float] | None:
@@ -492,14 +568,18 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
         a non-finite value, or a file without numeric rows.  The time is linear in
         the length of the text, wherever the bad row lies.
     """
-    if not text.strip():
+    if not text or text.isspace():      # no strip(): it would copy the whole text
         raise DataError("file is empty", source=source)
-    text = text.replace("\r\n", "\n").replace("\r", "\n")
-    lines = text.split("\n")
+    prepared = headers.prepare(text, source)
+    text = prepared.text
+    if "\r" in text:       # a search costs far less than two copies of the text
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+    lines = _Lines(text)
     delimiter, decimal = _choose_format(lines, source)
     split = _splitter(delimiter)
     fmt = _Format(delimiter, decimal, split)
-    table = Table(str(source), encoding, delimiter, decimal)
+    table = Table(str(source), encoding, delimiter, decimal,
+                  warnings=list(prepared.warnings), header_structure=prepared.structure)
     ctx = _Context()
     chunks: list[np.ndarray] = []
     start = ncols = 0
@@ -509,7 +589,7 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
         if chunks:
             table.blocks.append(_make_block(chunks, start, last_line, ctx, table, split))
             ctx.text_lines = []
-            ctx.columns = ctx.units = None
+            ctx.columns = ctx.units = ctx.comment = None
         chunks = []
 
     def ragged(n_fields, line):
@@ -519,7 +599,7 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
 
     idx = offset = run_stop = run_end = next_try = 0
     while idx < len(lines):
-        line = lines[idx]
+        line = lines.at(idx, offset)
         i = idx + 1
         line_offset, offset = offset, offset + len(line) + 1
         stripped = line.strip()
@@ -528,7 +608,7 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
             continue
         if idx >= next_try and _RUN_LINE.match(line):
             if idx >= run_stop:
-                n_lines, run_end = _run_extent(text, line_offset)
+                n_lines, run_end = _run_extent(text, line_offset, lines, idx)
                 run_stop = idx + n_lines
             next_try = idx + 1
             data, count = (_clean_prefix(lines, idx, run_stop, fmt, (text, line_offset, run_end))
@@ -546,6 +626,7 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
         if stripped.startswith(COMMENT_MARKS):
             close_block(i - 1)
             _comment(stripped.lstrip("#%/! \t"), i, ctx, table)
+            ctx.comment = (i, stripped.lstrip("#%/! \t"), len(ctx.text_lines))
             continue
         if re.fullmatch(r"\[[^\]]+\]", stripped):
             close_block(i - 1)
@@ -574,11 +655,34 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
         close_block(i - 1)
         ctx.text_lines.append((i, fields, line))
     close_block(len(lines))
-    for i, _, line in ctx.text_lines:
-        table.meta.extend(parse_meta_line(line, split, i))
     if not table.blocks:
         raise DataError("no numeric data rows found (a header without data?)", source=source)
+    _names_after(table, ctx)
+    for i, _, line in ctx.text_lines:
+        table.meta.extend(parse_meta_line(line, split, i))
     return table
+
+
+def _names_after(table: Table, ctx: _Context) -> None:
+    """A names row after the data ('headers that follow the data'), for a last block
+    that no header above named; used only when it names a quantity or a unit."""
+    block = table.blocks[-1]
+    if any(c.name for c in block.columns) or not ctx.text_lines:
+        return
+    line, fields, _ = ctx.text_lines[0]
+    ncols = len(block.columns)
+    if len(fields) != ncols or not _all_text(fields, table.decimal):
+        return
+    choice = headers.choose_header(ncols, None, None, None, headers.HeaderChoice(
+        "names row after the data", list(fields), used_lines=[line]))
+    if choice is None:
+        return
+    ctx.text_lines = ctx.text_lines[1:]
+    block.columns = _named_columns(choice.names, None)
+    table.header_structure = table.header_structure or choice.describe() + f", line {line}"
+    for b in table.blocks[:-1]:
+        if len(b.columns) == ncols and not any(c.name for c in b.columns):
+            b.columns = list(block.columns)
 
 
 def _next_line(lines, line: int) -> str | None:
@@ -715,46 +819,90 @@ def _merge_unit_tokens(fields: list[str]) -> list[str]:
 
 
 def _header_columns(ncols: int, ctx: _Context, table: Table) -> list[Column]:
-    header, units = _header_lines(ncols, ctx, table)
-    if header is None and ctx.columns and len(ctx.columns) == ncols:
-        header = ctx.columns
-    if units is None and ctx.units and len(ctx.units) == ncols:
-        units = ctx.units
-    if header is None:
+    choice = _choose_header(ncols, ctx, table)
+    if choice is None:
         previous = table.blocks[-1].columns if table.blocks else []
         if len(previous) == ncols and any(c.name for c in previous):
             return list(previous)  # one header for several segment blocks
         return [Column(j, "") for j in range(ncols)]
+    if table.header_structure is None or not table.blocks:
+        table.header_structure = table.header_structure or choice.describe()
+    return _named_columns(choice.names, choice.units, choice.comments)
+
+
+def _named_columns(names, units, comments=None) -> list[Column]:
     columns = []
-    for j, label in enumerate(header):
+    for j, label in enumerate(names):
         name, unit = split_name_unit(label)
         if units is not None:
-            unit = unbracket(units[j]) or unit
+            unit = unbracket(headers.fix_micro(units[j])) or unit
+        if unit is None:
+            name, unit = headers.split_trailing_unit(name)
         start = _trailing_group(name) if unit is None else None
-        columns.append(Column(j, name, unit, name[start + 1:-1].strip() if start else None))
+        comment = comments[j].strip() or None if comments is not None else None
+        columns.append(Column(j, name, unit, name[start + 1:-1].strip() if start else None,
+                              comment))
     return columns
 
 
-def _header_lines(ncols: int, ctx: _Context, table: Table):
-    """(header fields, units fields) from the text lines just before a block, which are
-    then no longer metadata.  An explicit '# columns:' line wins over a header row."""
+def _choose_header(ncols: int, ctx: _Context, table: Table):
+    """The header structure that best explains a block's columns (afmid.io.headers):
+    a '# columns:' line, the text rows above the data, or the last comment line."""
+    listed = None
     if ctx.columns and len(ctx.columns) == ncols:
-        return None, None
+        units = ctx.units if ctx.units and len(ctx.units) == ncols else None
+        listed = headers.HeaderChoice("'# columns:' line" + (" and '# units:' line"
+                                                             if units else ""),
+                                      list(ctx.columns), units)
+    rows = None
+    if listed is None:
+        rows = _rows_candidate(ncols, ctx, table)
+    comment = _comment_candidate(ncols, ctx, table) if listed is None else None
+    axes = headers.axes_candidate(_axis_items(ctx, table), ncols) if listed is None else None
+    choice = headers.choose_header(ncols, listed, rows, comment, None, axes)
+    if choice is None:
+        return None
+    if choice is rows:
+        ctx.text_lines = [t for t in ctx.text_lines if t[0] not in choice.used_lines]
+    if choice is comment:
+        table.meta = [m for m in table.meta if m.line not in choice.used_lines]
+    if choice.units is None and ctx.units and len(ctx.units) == ncols:
+        choice.units = ctx.units
+    return choice
+
+
+def _axis_items(ctx: _Context, table: Table):
+    """(normalised key, value, line) of the header items so far, for axis names: the
+    comment items already in the table and the text lines not yet parsed."""
+    items = list(table.meta[-40:])
+    for i, _, line in ctx.text_lines[-40:]:
+        items.extend(parse_meta_line(line, None, i))
+    return [(re.sub(r"[^a-z]", "", m.key.lower()), m.value, m.line) for m in items]
+
+
+def _rows_candidate(ncols: int, ctx: _Context, table: Table):
     if table.delimiter == "whitespace":
         ctx.text_lines = [(i, _merge_unit_tokens(f) if len(f) > ncols else f, line)
                           for i, f, line in ctx.text_lines]
-    text = [t for t in ctx.text_lines
-            if not (table.delimiter == "whitespace" and re.search(r"[;=]|:\s", t[2]))]
-    if not text or len(text[-1][1]) != ncols or not _all_text(text[-1][1], table.decimal):
-        return None, None
-    used = [text[-1]]
-    header, units = text[-1][1], None
-    if len(text) >= 2 and len(text[-2][1]) == ncols and _all_units(text[-1][1]) \
-            and _all_text(text[-2][1], table.decimal):
-        used = text[-2:]
-        header, units = text[-2][1], text[-1][1]
-    ctx.text_lines = [t for t in ctx.text_lines if t not in used]
-    return header, units
+    text = [(i, f) for i, f, line in ctx.text_lines
+            if not (table.delimiter == "whitespace" and re.search(r"[;=]|:\s", line))]
+    return headers.rows_candidate(text, ncols, lambda f: _all_text(f, table.decimal))
+
+
+def _comment_candidate(ncols: int, ctx: _Context, table: Table):
+    """The last comment line split like the data (numpy's savetxt header)."""
+    if ctx.comment is None or len(ctx.text_lines) != ctx.comment[2]:
+        return None                 # text rows lie between the comment and the data
+    line, text, _ = ctx.comment
+    if _key_value(text) is not None:
+        return None                 # '# key: value' is metadata, not names
+    fields = _splitter(table.delimiter)(text) if table.delimiter != "whitespace" else \
+        _merge_unit_tokens(text.split())
+    if len(fields) != ncols and table.delimiter != "whitespace":
+        fields = _merge_unit_tokens(text.split())
+    if len(fields) != ncols or not _all_text(fields, table.decimal):
+        return None
+    return headers.HeaderChoice("comment line", fields, used_lines=[line])
 
 
 def _all_text(fields, decimal) -> bool:

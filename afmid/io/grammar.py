@@ -1,0 +1,453 @@
+"""A grammar of column names: quantity, segment direction and unit, in any order.
+
+Labs name columns in every style: ``Calc_Ramp_Ex_nm`` (NanoScope Analysis ASCII),
+``Frequency_Hz`` (MATLAB ``writetable``), ``freq_kHz`` (numpy ``savetxt`` headers),
+``Deflection [bwd] (V)``, ``t / ms`` (ISO 80000), ``S21(DB)`` (network analysers),
+``vDeflection``.  Instead of one pattern per style, a name is split into tokens at
+any separator and each token (or a short run of tokens) is read as one of
+
+* a **quantity** word (``Defl``, ``Height Sensor``, ``Theta``, ``PSD``, ...),
+* a **direction** word (``Ex``/``extend``/``trace``/``fwd`` vs ``Rt``/``retract``/
+  ``retrace``/``bwd``),
+* a **unit** that :mod:`afmid.units` knows (``nm``, ``pN``, ``kHz``, ``m^2/Hz``,
+  ``V/sqrt(Hz)``; shouted ``HZ``/``DB``/``DEG``; ``?m`` for µm lost to encoding),
+* an **S-parameter** channel (``S21``) with its format word (``DB``, ``DEG``,
+  ``REAL``, ``IMAG``),
+
+and whatever is none of these is kept in :attr:`ParsedName.unknown`, so that a
+reader can show it.  The parse is kind-neutral: a word may have several readings
+(``Y`` is an imaginary part in a lock-in export and an output in a creep record);
+the readers' roles (:mod:`afmid.io.kinds`) say which readings they accept.
+
+Every step is a single pass over the name with string methods or regular
+expressions without nested quantifiers, so the cost is linear in its length.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+
+from ..units import try_parse_unit
+
+APPROACH_WORDS = frozenset({"extend", "ext", "ex", "approach", "app", "appr", "trace", "fwd",
+                            "forward", "loading", "extension_segment"})
+RETRACT_WORDS = frozenset({"retract", "ret", "rt", "retr", "retrace", "bwd", "backward",
+                           "back", "withdraw", "unloading"})
+
+# (lower-case token run) -> readings, most likely first.  Runs of two or three tokens
+# are tried before single tokens, so 'Height Sensor' is one z and 'sensor output' one
+# displacement.
+_PHRASES: dict[tuple[str, ...], tuple[str, ...]] = {}
+
+
+def _add(readings: tuple[str, ...], *words: str) -> None:
+    for word in words:
+        _PHRASES[tuple(word.split())] = readings
+
+
+_add(("z",), "z", "zsnsr", "zsensor", "z sensor", "z snsr", "zpiezo", "z piezo", "height",
+     "height sensor", "calc ramp", "ramp", "piezo", "z sense", "zsense", "z position",
+     "piezo position", "piezo extension", "piezo height", "z height", "z extension",
+     "extension", "distance", "separation", "sensor", "measured height", "z rel", "zrel",
+     "capacitive sensor height", "calc z", "head height", "z ramp", "lvdt", "z lvdt")
+_add(("deflection",), "deflection", "defl", "dfl", "vdeflection", "v deflection", "vdefl",
+     "vertical deflection", "cantilever deflection", "deflection error", "tip deflection",
+     "t b", "tb", "top bottom", "top minus bottom", "a b", "cantilever", "normal force",
+     "def", "vertical",
+     "vertical force")
+_add(("force",), "force", "load", "tip force", "vforce")
+# channels that look like a deflection but are not one: read, so never taken for it
+_add(("lateral",), "lateral", "lateral deflection", "horizontal deflection", "friction",
+     "l r", "lr", "left right", "torsion", "lateral force")
+_add(("sum",), "sum", "a b sum", "photodiode sum")
+_add(("time",), "time", "t", "segment time", "series time", "elapsed time",
+     "time stamp", "timestamp")
+_add(("frequency",), "frequency", "freq", "f", "frequencies", "omega", "w", "fr", "ω", "ν")
+_add(("magnitude",), "magnitude", "mag", "amp", "amplitude", "gain", "r", "abs",
+     "modulus", "h", "response", "ampl", "lin")
+_add(("phase",), "phase", "theta", "phi", "ph", "angle", "arg", "ang", "phase shift", "φ",
+     "ϕ", "θ")
+_add(("real",), "real", "re", "x", "real part")
+_add(("imag",), "imag", "im", "imaginary", "imaginary part")
+_add(("imag", "displacement"), "y")
+_add(("psd",), "psd", "asd", "spectral density", "power spectral density",
+     "amplitude spectral density", "noise", "spectrum", "density", "power", "thermal")
+_add(("command",), "command", "voltage", "input", "u", "drive", "excitation", "setpoint",
+     "demand", "control", "piezo voltage", "in", "stimulus", "reference", "ref", "vin")
+_add(("displacement",), "displacement", "position", "sensor output", "output", "out",
+     "measured", "vout")
+_add(("coherence",), "coherence", "coh", "gamma2", "gamma^2", "gamma squared")
+_add(("segment",), "segment", "segment name", "segment index", "segment number", "seg",
+     "direction", "label")
+_MAX_PHRASE = 3
+# words that qualify a quantity without changing it: read (no warning), kept in the
+# base name for the roles' patterns ('center frequency', 'frequency shift')
+QUALIFIERS = frozenset({"center", "centre", "carrier", "shift", "delta", "smoothed", "raw",
+                        "nominal", "calibrated", "corrected", "filtered", "average",
+                        "mean", "signal", "part", "of", "total", "corr"})
+MAX_TOKENS = 32     # tokens read per name; the rest are kept as not understood
+
+# S-parameter format words -> the quantity they give the channel (Touchstone and
+# network-analyser CSVs: 'S21(DB)', 'S21 REAL', 'S11(DEG)')
+_S_FORMAT = {"db": "magnitude", "mag": "magnitude", "lin": "magnitude", "ma": "magnitude",
+             "abs": "magnitude", "deg": "phase", "rad": "phase", "ang": "phase",
+             "phase": "phase", "real": "real", "re": "real", "imag": "imag", "im": "imag"}
+_S_CHANNEL = re.compile(r"[sS]\d\d")
+
+# separators: every character that is neither a letter, a digit nor part of a unit or
+# a name ('^' of m^2, '%' and '?' of encoding-lost micro, 'µ', '°', '²', '√')
+_TOKEN = re.compile(r"(?:[^\W_]|[\^%?°²³√])+")     # letters of any script: 'φ', 'µ'
+_CAMEL = re.compile(r"[A-Z]?[a-z]+|[A-Z]+(?![a-z])|[^A-Za-z]+")
+# characters that may join the tokens of one unit: 'm^2/Hz', 'V/sqrt(Hz)', 'nm/V'
+_UNIT_JOINT = frozenset("/()^*·")
+
+# shouted units: the base symbol in any case, the prefix as written (but see _fold)
+_BASES = {"hz": "Hz", "m": "m", "s": "s", "v": "V", "n": "N", "a": "A", "rad": "rad",
+          "deg": "deg", "k": "K", "sec": "s"}
+_WHOLE = {"db": "dB", "dbv": "dB", "deg": "deg", "rad": "rad", "hz": "Hz", "sec": "s",
+          "degc": "degC", "s": "s", "m": "m", "v": "V"}
+
+
+@dataclass(frozen=True)
+class ParsedName:
+    """What a column name says, token by token.
+
+    Attributes
+    ----------
+    text : str
+        The name as written.
+    tokens : tuple of str
+        Every token, in order.
+    quantities : tuple of str
+        The quantity readings, most likely first ('z', 'deflection', 'force', 'time',
+        'frequency', 'magnitude', 'phase', 'real', 'imag', 'psd', 'command',
+        'displacement', 'coherence', 'segment', and 'lateral' or 'sum' for channels
+        that no role takes); empty when no word is known.
+    direction : str or None
+        'approach' or 'retract' when the name holds a direction word.
+    unit : str or None
+        The unit text as afmid reads it (e.g. 'nm', 'kHz', 'dB', 'um' for '?m').
+    channel : str or None
+        An S-parameter such as 'S21'.
+    words : tuple of str
+        The lower-case tokens that are neither direction nor unit (what a role's
+        name patterns are matched against).
+    unknown : tuple of str
+        The tokens that were not understood, as written.
+    """
+
+    text: str
+    tokens: tuple[str, ...]
+    quantities: tuple[str, ...]
+    direction: str | None
+    unit: str | None
+    channel: str | None
+    words: tuple[str, ...]
+    unknown: tuple[str, ...]
+
+    @property
+    def quantity(self) -> str | None:
+        """The most likely quantity, or None."""
+        return self.quantities[0] if self.quantities else None
+
+    @property
+    def base(self) -> str:
+        """The name without its direction and unit: 'Calc_Ramp_Ex_nm' -> 'calc ramp'."""
+        return " ".join(self.words)
+
+
+def tokenize(text: str) -> list[tuple[str, int, int]]:
+    """Split a name into (token, start, end) at every separator and camelCase boundary.
+
+    Parameters
+    ----------
+    text : str
+        A column name, e.g. 'vDeflection_Ex (V)'.
+
+    Returns
+    -------
+    list of (str, int, int)
+        [('v', 0, 1), ('Deflection', 1, 11), ('Ex', 12, 14), ('V', 16, 17)].  A run
+        that is a unit or a known word as a whole ('kHz', 'pN', 'vDeflection') is
+        one token; the camelCase split only applies to runs that are not.
+    """
+    out = []
+    for match in _TOKEN.finditer(text):
+        run, start = match.group(), match.start()
+        low = run.lower()
+        if (run.isupper() or run.islower() or (low,) in _PHRASES or low in APPROACH_WORDS
+                or low in RETRACT_WORDS or _as_unit(run) is not None):
+            out.append((run, start, match.end()))
+            continue
+        for piece in _CAMEL.finditer(run):
+            out.append((piece.group(), start + piece.start(), start + piece.end()))
+    return out
+
+
+@lru_cache(maxsize=8192)   # every kind's detection parses the same names again
+def parse_name(text: str, unit: str | None = None) -> ParsedName:
+    """Read a column name as quantity, direction and unit.
+
+    Parameters
+    ----------
+    text : str
+        The name, e.g. 'Calc_Ramp_Ex_nm', 'Deflection [bwd]', 't / ms', 'S21(DB)'.
+    unit : str, optional
+        A unit already split off the name (the header's '(nm)' or units row); it
+        wins over a unit token inside the name.
+
+    Returns
+    -------
+    ParsedName
+        parse_name('Calc_Ramp_Ex_nm') has quantities ('z',), direction 'approach',
+        unit 'nm' and nothing unknown.
+    """
+    tokens = tokenize(text)
+    rest = tuple(t for t, _, _ in tokens[MAX_TOKENS:])   # kept unread: no lab name is so long
+    tokens = tokens[:MAX_TOKENS]
+    used: dict[int, str] = {}          # token index -> what it was read as
+    found_unit = _iso_unit(text, tokens, used) or _unit_spans(text, tokens, used)
+    channel, s_quantity = _s_parameter(tokens, used)
+    quantities = _quantities(tokens, used)
+    if s_quantity and s_quantity not in quantities:
+        quantities = (s_quantity, *quantities)
+    if unit is not None and found_unit is not None:
+        unit = _rejoined_unit(text, tokens, used, unit)
+    direction = _direction(tokens, used)
+    for i, (tok, _, _) in enumerate(tokens):
+        if i not in used and tok.lower() in QUALIFIERS:
+            used[i] = "qualifier"
+    unknown = tuple(tok for i, (tok, _, _) in enumerate(tokens) if i not in used) + rest
+    words = tuple(tok.lower() for i, (tok, _, _) in enumerate(tokens)
+                  if used.get(i) not in ("unit", "direction"))
+    return ParsedName(text, tuple(t for t, _, _ in tokens) + rest, quantities, direction,
+                      unit if unit is not None else found_unit, channel, words, unknown)
+
+
+def _rejoined_unit(text, tokens, used, unit) -> str:
+    """A unit cut in two by a header's name/unit splitter, joined again: 'PSD_V2_per'
+    with 'Hz' is V^2/Hz, 'w_rad' with 's' rad/s; any other given unit stands."""
+    if tokens[-1][0].lower() not in ("per", "rad") or used.get(len(tokens) - 1) not in (
+            None, "unit"):
+        return unit
+    whole = parse_name(f"{text}_{unit}").unit
+    if whole is None or whole == unit:
+        return unit
+    used[len(tokens) - 1] = "unit"
+    return whole
+
+
+def _iso_unit(text, tokens, used) -> str | None:
+    """'t / ms', 'U / V': ISO 80000 quantity / unit, the unit after a spaced slash."""
+    cut = text.rfind(" / ")
+    if cut < 0:
+        return None
+    unit = _as_unit(text[cut + 3:].strip())
+    if unit is None:
+        return None
+    for i, (_, start, _) in enumerate(tokens):
+        if start > cut:
+            used[i] = "unit"
+    return unit
+
+
+def _unit_spans(text, tokens, used) -> str | None:
+    """The last run of tokens that reads as a unit (see :func:`_unit_at`); the earlier
+    unit-like runs stay unknown (kept and shown)."""
+    best = None
+    i = 0
+    while i < len(tokens):
+        hit = _worded_unit(tokens, i) or _unit_at(text, tokens, i)
+        if hit is None:
+            i += 1
+            continue
+        if best is not None:
+            for k in best[0]:
+                used.pop(k, None)
+        best = (range(i, hit[0] + 1), hit[1])
+        for k in best[0]:
+            used[k] = "unit"
+        i = hit[0] + 1
+    return best[1] if best else None
+
+
+def _unit_at(text, tokens, i) -> tuple[int, str] | None:
+    """(last token, unit) of the longest run of one to three tokens from token i that
+    are joined only by unit characters ('m^2/Hz', 'V/sqrt(Hz)') and read as a unit.
+    A known word or a one-letter symbol leading a longer name is no unit alone."""
+    for j in range(min(i + 2, len(tokens) - 1), i - 1, -1):
+        if any(not set(text[tokens[k][2]:tokens[k + 1][1]]) <= _UNIT_JOINT
+               for k in range(i, j)):
+            continue
+        if j == i and _is_word(tokens[i][0], i, len(tokens)):
+            continue
+        end = tokens[j][2]
+        span = text[tokens[i][1]:end]
+        if span.count("(") > span.count(")") and text[end:end + 1] == ")":
+            span += ")"
+        unit = _as_unit(span)
+        if unit is not None:
+            return j, unit
+    return None
+
+
+def _worded_unit(tokens, i) -> tuple[int, str] | None:
+    """(last token, unit) of a unit written in words at token i, where a name cannot
+    hold '/' (MATLAB ``writetable``): 'V2_per_Hz' -> V^2/Hz, 'm_per_s', and 'rad_s'
+    (rad per s: no column is in rad times seconds)."""
+    first = tokens[i][0]
+    if (i + 2 < len(tokens) and tokens[i + 1][0].lower() == "per"
+            and _as_unit(first) is not None):
+        unit = _as_unit(f"{_respelled(first)}/{_respelled(tokens[i + 2][0])}")
+        if unit is not None:
+            return i + 2, unit
+    if i + 1 < len(tokens) and first.lower() == "rad" and tokens[i + 1][0].lower() == "s":
+        return i + 1, "rad/s"
+    return None
+
+
+def _is_word(token: str, position: int, count: int) -> bool:
+    """A token that is read as a word before it is read as a unit: a known quantity
+    or direction word, or a one-letter symbol leading a longer name ('A-B'; a name
+    that is only 'V' or 's' is a unit)."""
+    low = token.lower()
+    if low in ("db", "deg", "rad", "hz"):
+        return False
+    if (low,) in _PHRASES or low in APPROACH_WORDS or low in RETRACT_WORDS:
+        return True
+    return position == 0 and len(token) == 1 and count > 1
+
+
+# spellings of instrument and MATLAB exports afmid.units does not take as written:
+# 'Vrms/rtHz' (SR785), 'V2' for V^2 (MATLAB names cannot hold '^' or '/')
+_SPELLINGS = (("rtHz", "sqrt(Hz)"), ("√Hz", "sqrt(Hz)"), ("Vrms", "V"), ("Vpk", "V"))
+_SQUARED = re.compile(r"([A-Za-zµμ]+)([23])")
+
+
+def _respelled(text: str) -> str:
+    for old, new in _SPELLINGS:
+        text = text.replace(old, new)
+    match = _SQUARED.fullmatch(text)
+    return f"{match.group(1)}^{match.group(2)}" if match else text
+
+
+@lru_cache(maxsize=4096)    # names repeat their unit tokens ('nm', 'V') column after column
+def _as_unit(text: str) -> str | None:
+    """The unit text afmid reads for a token run, or None.
+
+    Case is kept where it changes the meaning ('MHz' is mega, 'mHz' milli); a unit
+    that only parses case-folded ('HZ', 'DB', 'DEG', 'KHZ', 'NM') is read folded.
+    '?' before a letter is a micro sign lost to encoding.
+    """
+    if not text or len(text) > 24:
+        return None
+    if text[0] == "?" and len(text) > 1 and text[1].isalpha():
+        text = "u" + text[1:]
+    if not any(c.isalpha() or c in "%°" for c in text):
+        return None
+    text = _respelled(text)
+    if try_parse_unit(text) is not None and text.lower() not in _NOT_UNITS:
+        return text
+    folded = _fold(text)
+    if folded is not None and try_parse_unit(folded) is not None:
+        return folded
+    return None
+
+
+# words that parse as units but are names in column headers ('min' of a range, 'A'
+# channels, a bare 'h' transfer function, counts)
+_NOT_UNITS = frozenset({"min", "h", "counts", "none", "au", "ratio", "1", "arb"})
+
+
+def _fold(text: str) -> str | None:
+    """A shouted or mixed-case unit in afmid's spelling: 'KHZ' -> 'kHz', 'DB' -> 'dB',
+    'NM' -> 'nm', 'MHZ' -> 'MHz' (mega: the only plausible reading for a frequency),
+    'MS' -> 'ms', 'MV' -> 'mV' (milli: megaseconds and megavolts are not measured)."""
+    low = text.lower()
+    if low in _WHOLE:
+        return _WHOLE[low]
+    if len(text) < 2 or not text.isalpha():
+        return None
+    if low[1:] in _BASES and low[0] in "fpnumkg":
+        prefix = text[0]
+        if prefix in "FPNUK":
+            prefix = prefix.lower()
+        elif prefix == "M":
+            prefix = "M" if low[1:] == "hz" else "m"
+        return prefix + _BASES[low[1:]]
+    return None
+
+
+def _s_parameter(tokens, used) -> tuple[str | None, str | None]:
+    """('S21', 'magnitude') for 'S21(DB)'; the format word is marked used."""
+    for i, (tok, _, _) in enumerate(tokens):
+        if not _S_CHANNEL.fullmatch(tok):
+            continue
+        used[i] = "channel"
+        quantity = None
+        for k in (i + 1, i - 1):
+            if 0 <= k < len(tokens) and tokens[k][0].lower() in _S_FORMAT:
+                quantity = _S_FORMAT[tokens[k][0].lower()]
+                if used.get(k) != "unit":
+                    used[k] = "sformat"
+                break
+        return tok.upper(), quantity
+    return None, None
+
+
+def _quantities(tokens, used) -> tuple[str, ...]:
+    """Readings of the known words, longest phrase first, in the order they occur."""
+    readings: list[str] = []
+    i = 0
+    while i < len(tokens):
+        if i in used:
+            i += 1
+            continue
+        for n in range(min(_MAX_PHRASE, len(tokens) - i), 0, -1):
+            span = range(i, i + n)
+            if any(k in used for k in span):
+                continue
+            key = tuple(tokens[k][0].lower() for k in span)
+            if key in _PHRASES:
+                for k in span:
+                    used[k] = "quantity"
+                readings.extend(r for r in _PHRASES[key] if r not in readings)
+                i += n
+                break
+        else:
+            i += 1
+    return tuple(readings)
+
+
+def _direction(tokens, used) -> str | None:
+    """'approach' or 'retract'; None when there is none or both (both stay unknown)."""
+    seen = {}
+    for i, (tok, _, _) in enumerate(tokens):
+        if i in used:
+            continue
+        low = tok.lower()
+        if low in APPROACH_WORDS:
+            seen[i] = "approach"
+        elif low in RETRACT_WORDS:
+            seen[i] = "retract"
+    if len(set(seen.values())) != 1:
+        return None
+    for i in seen:
+        used[i] = "direction"
+    return next(iter(seen.values()))
+
+
+def describe(parsed: ParsedName) -> str:
+    """One line for ``inspect`` and warnings: 'Calc_Ramp_Ex_nm: z, approach, nm'."""
+    parts = ["/".join(parsed.quantities) or "no known quantity"]
+    if parsed.direction:
+        parts.append(parsed.direction)
+    if parsed.channel:
+        parts.append(parsed.channel)
+    if parsed.unit:
+        parts.append(parsed.unit)
+    if parsed.unknown:
+        parts.append("not understood: " + " ".join(parsed.unknown))
+    return f"{parsed.text}: " + ", ".join(parts)

@@ -1,0 +1,1496 @@
+"""Write tests/data/layouts/: small files in the text layouts real instruments and
+analysis programs export, made from known SI arrays, with the truth beside them.
+
+    python scripts/make_layouts.py [OUTDIR]      (default tests/data/layouts)
+
+Each writer below makes one file the way one program writes it: the layout was learnt
+from the program's manual, a public reader's source or tests, or a real file of that
+program bundled in ../shared/data/real (cited in the writer's docstring). Where no
+public example was at hand the docstring says "reconstructed": the layout follows the
+vendor's documented fields but was not checked against a file of that program. Only
+the writers that say "as the real file" were compared with a file the program wrote;
+the others follow the cited manual or reader and may differ from a given software
+version in details (spacing, extra preamble lines) that a general reader must absorb.
+
+truth.json holds, per file: the kind, the family, the layout, what a reader given no
+override should return (every array in SI summarised as its length, values at a few
+indices and its sum, with the tolerance the written digits allow), the segments, the
+header constants in SI and, for files that truly lack something, the DataError a
+reader must raise instead.  Generation is deterministic: one seeded generator per
+file (from its name), numbers printed with a fixed number of digits.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import zlib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "tests" / "data" / "layouts"
+SAMPLES = 9                       # values kept per array in truth.json
+
+
+# --------------------------------------------------------------------- physics, in SI
+@dataclass
+class Curve:
+    """One force curve in SI: z is the extension (m, rising on approach), d the
+    deflection (m); segments in time order."""
+    z_a: np.ndarray
+    d_a: np.ndarray
+    z_r: np.ndarray
+    d_r: np.ndarray
+    t_a: np.ndarray
+    t_r: np.ndarray
+    k: float
+    invols: float
+
+
+def force_curve(rng, n_app=100, n_ret=100):
+    """A Hertz-like indentation with adhesion on retract, noise and a baseline offset."""
+    k = float(rng.uniform(0.02, 0.6))
+    invols = float(rng.uniform(20e-9, 90e-9))
+    z_max = float(rng.uniform(0.6e-6, 2.0e-6))
+    contact = 0.65 * z_max
+    z_a = np.linspace(0.0, z_max, n_app)
+    z_r = np.linspace(z_max, 0.0, n_ret)
+    depth = 0.35 * z_max
+
+    def push(z):
+        ind = np.clip(z - contact, 0.0, None)
+        return 60e-9 * (ind / depth) ** 1.5
+
+    well = 8e-9 * np.exp(-((z_r - contact + 30e-9) / 25e-9) ** 2)
+    offset = float(rng.uniform(-5e-9, 5e-9))
+    d_a = push(z_a) + offset + rng.normal(0, 0.3e-9, n_app)
+    d_r = push(z_r) - well + offset + rng.normal(0, 0.3e-9, n_ret)
+    rate = float(rng.uniform(0.5e-6, 5e-6))          # m/s
+    t_a = z_a / rate
+    t_r = t_a[-1] + (z_max - z_r) / rate + 1e-3
+    return Curve(z_a, d_a, z_r, d_r, t_a, t_r, k, invols)
+
+
+@dataclass
+class Frf:
+    freq: np.ndarray
+    h: np.ndarray
+
+
+def frf(rng, n=150, f_lo=100.0, f_hi=100e3, gain=None):
+    """A damped resonance with a delay: the response of a Z actuator (any gain unit)."""
+    freq = np.geomspace(f_lo, f_hi, n)
+    f0 = float(rng.uniform(0.2, 0.6)) * f_hi
+    q = float(rng.uniform(3, 30))
+    g = gain if gain is not None else float(rng.uniform(0.3, 5.0))
+    tau = float(rng.uniform(1e-6, 8e-6))
+    s = freq / f0
+    h = g / (1 - s ** 2 + 1j * s / q) * np.exp(-2j * np.pi * freq * tau)
+    h = h * (1 + rng.normal(0, 2e-3, n) + 1j * rng.normal(0, 2e-3, n))
+    return Frf(freq, h)
+
+
+@dataclass
+class Creep:
+    t: np.ndarray
+    u: np.ndarray
+    y: np.ndarray
+
+
+def creep(rng, n=200, duration=2.0):
+    """A voltage step at 10 % of the record and a log-time creep of the sensor (m)."""
+    t = np.linspace(0.0, duration, n)
+    ts = 0.1 * duration
+    amp = float(rng.choice([2.0, 5.0, 10.0]))
+    gain = float(rng.uniform(0.5e-6, 3e-6))          # m/V
+    gamma = float(rng.uniform(0.01, 0.04))
+    u = np.where(t >= ts, amp, 0.0)
+    after = np.clip(t - ts, 0.0, None)
+    y = gain * u * (1 + gamma * np.log10(1 + after / (1e-3 * duration)))
+    y = y + rng.normal(0, 2e-9, n) + float(rng.uniform(-50e-9, 50e-9))
+    return Creep(t, u, y)
+
+
+@dataclass
+class Thermal:
+    freq: np.ndarray
+    psd_m: np.ndarray           # m^2/Hz
+    k: float
+    invols: float
+    temperature: float
+
+
+def thermal(rng, n=200):
+    """A simple-harmonic-oscillator thermal peak on a white floor, chi^2 scatter."""
+    k = float(rng.uniform(0.05, 3.0))
+    f0 = float(rng.uniform(10e3, 80e3))
+    q = float(rng.uniform(20, 200))
+    temperature = float(rng.uniform(293.0, 300.0))
+    invols = float(rng.uniform(20e-9, 90e-9))
+    freq = np.linspace(0.4 * f0, 1.8 * f0, n)
+    s = freq / f0
+    kb = 1.380649e-23
+    peak = 2 * kb * temperature / (np.pi * k * f0 * q) / ((1 - s ** 2) ** 2 + (s / q) ** 2)
+    psd = (peak + 1e-27) * rng.gamma(50, 1 / 50, n)
+    return Thermal(freq, psd, k, invols, temperature)
+
+
+# --------------------------------------------------------------------- text helpers
+def g(x, digits=7):
+    return f"{float(x):.{digits}g}"
+
+
+def e(x, digits=6):
+    return f"{float(x):.{digits}e}"
+
+
+def eng(x, digits=6):
+    """Nanonis' engineering notation: '-210.000E-12', '30.2829E+3', '0E+0'."""
+    x = float(x)
+    if x == 0:
+        return "0E+0"
+    exp3 = int(np.floor(np.log10(abs(x)) / 3) * 3)
+    mant = x / 10.0 ** exp3
+    if abs(round(mant, digits)) >= 1000:        # rounding carried into the next group
+        exp3 += 3
+        mant /= 1000
+    whole = len(str(int(abs(mant))))
+    return f"{mant:.{max(digits - whole, 0)}f}E{exp3:+d}"
+
+
+def comma(text):
+    return text.replace(".", ",")
+
+
+def table(columns, fmt=g, sep="\t", decimal=".", blank=""):
+    """Rows of cells from columns (lists of numbers, shorter ones padded with ``blank``)."""
+    n = max(len(c) for c in columns)
+    lines = []
+    for i in range(n):
+        cells = []
+        for c in columns:
+            cell = fmt(c[i]) if i < len(c) else blank
+            cells.append(comma(cell) if decimal == "," else cell)
+        lines.append(sep.join(cells))
+    return lines
+
+
+# --------------------------------------------------------------------- truth records
+@dataclass
+class Made:
+    text: str
+    truth: dict
+    encoding: str = "utf-8"
+    newline: str = "\n"
+
+
+def force_truth(c: Curve, signal="m", *, k=True, invols=True, split="given", digits=7,
+                z_offset=0.0, segments=("approach", "retract"), tol=None, time=False):
+    """What read_force_curve must return: z as extension (``z_offset`` where the file
+    held a height), the signal as stored ('m', 'V' or 'N')."""
+    scale = {"m": 1.0, "V": 1 / c.invols, "N": c.k}[signal]
+    arrays = {}
+    if "approach" in segments:
+        arrays["approach.z"] = (c.z_a + z_offset, tol)
+        arrays["approach.signal"] = (c.d_a * scale, tol)
+        if time:
+            arrays["approach.time"] = (c.t_a, tol)
+    if "retract" in segments:
+        arrays["retract.z"] = (c.z_r + z_offset, tol)
+        arrays["retract.signal"] = (c.d_r * scale, tol)
+        if time:
+            arrays["retract.time"] = (c.t_r, tol)
+    return {"kind": "force", "signal_unit": signal, "split": split,
+            "segments": list(segments), "digits": digits, "arrays": arrays,
+            "constants": {"spring_constant": c.k if k else None,
+                          "invols": c.invols if invols else None}}
+
+
+def frf_truth(f: Frf, *, digits=7, pick=None):
+    """Real and imaginary parts share one tolerance, from the largest |H|: a file in
+    magnitude and phase moves both by a fraction of |H|. ``pick``: the parameter a
+    reader must choose, and say it chose, where the file holds several (S21)."""
+    tol = float(np.abs(f.h).max()) * 10.0 ** (1 - digits)
+    return {"kind": "frf", "digits": digits, "pick": pick,
+            "arrays": {"freq": (f.freq, None), "response.real": (f.h.real, tol),
+                       "response.imag": (f.h.imag, tol)}}
+
+
+def _retol(truth, tolerances):
+    """Give the arrays ending in each key (e.g. 'z', 'signal') an absolute tolerance:
+    files printed with a fixed number of decimals."""
+    for key, (values, _) in list(truth["arrays"].items()):
+        last = key.rsplit(".", 1)[-1]
+        if last in tolerances:
+            truth["arrays"][key] = (values, tolerances[last])
+
+
+def creep_truth(c: Creep, *, u_unit="V", digits=7, tol=None):
+    return {"kind": "creep", "digits": digits, "u_unit": u_unit,
+            "arrays": {"t": (c.t, tol), "u": (c.u, tol), "y": (c.y, tol)}}
+
+
+def thermal_truth(th: Thermal, *, unit="V^2/Hz", digits=7, k=True, invols=True,
+                  temperature=True, tol=None):
+    psd = th.psd_m / th.invols ** 2 if unit == "V^2/Hz" else th.psd_m
+    return {"kind": "thermal", "digits": digits, "unit": unit,
+            "arrays": {"freq": (th.freq, tol), "psd": (psd, tol)},
+            "constants": {"spring_constant": th.k if k else None,
+                          "invols": th.invols if invols else None,
+                          "temperature": th.temperature if temperature else None}}
+
+
+def error_truth(kind, *contains, why):
+    """A file that truly lacks what a reader needs: a DataError naming it is right;
+    ``contains``: what its message must name (the column, the override to pass)."""
+    return {"kind": kind, "expect": "error", "error_contains": list(contains), "why": why}
+
+
+LAYOUTS: dict[str, tuple] = {}
+
+
+def layout(name, family, note):
+    """Register ``fn(rng) -> Made`` as the writer of ``name`` (a file name)."""
+    def deco(fn):
+        LAYOUTS[name] = (family, note, fn)
+        return fn
+    return deco
+
+
+# ===================================================================== force curves
+NANOSCOPE_HEADER = r"""\*Force file list
+\Version: 0x09300201
+\Date: 10:21:37 AM Tue Mar 12 2024
+\Start context: FOL2
+\Data length: 40960
+\*Scanner list
+\@Sens. Zsens: V 21.65440 nm/V
+\*Ciao scan list
+\@Sens. DeflSens: V {sens:.4f} nm/V
+\*Ciao force list
+\@4:Ramp size Zsweep: V [Sens. Zsens] (0.006713867 V/LSB) 46.17281 V
+\Samps/line: {n} {n}
+\Spring Constant: {k:.5g}
+\*File list end"""
+
+
+def _nanoscope(c, names, cols, header, sep="\t"):
+    head = NANOSCOPE_HEADER.format(sens=c.invols * 1e9, n=len(c.z_a), k=c.k) if header else ""
+    lines = ([head] if head else []) + [sep.join(names)] + table(cols, sep=sep)
+    return "\n".join(lines) + "\n"
+
+
+@layout("bruker_nanoscope_ascii_defl_volts.txt", "Bruker NanoScope Analysis",
+        "ASCII force export with header: Calc_Ramp_Ex_nm/Calc_Ramp_Rt_nm, Defl_V_Ex/Defl_V_Rt")
+def nanoscope_volts(rng):
+    r"""NanoScope Analysis 'Export > Force Curve > ASCII' with 'include header': the
+    backslash header of the force file (\@Sens. DeflSens: V 25.3 nm/V, \Spring Constant:
+    0.12; the spellings of the NanoScope Command Reference Manual, appendix 'Data File
+    Format', and of the three real NanoScope files in ../shared/data/real), then one
+    column per channel and segment, named channel_unit_segment (issue 14 quotes
+    Calc_Ramp_Ex_nm, Defl_V_Ex). Rows run along the ramp as the curve is plotted, left to
+    right (the NanoScope manual's 'force curve data conversion' note), so the retract
+    columns run against time: the truth is in time order."""
+    c = force_curve(rng, 128, 128)
+    names = ["Calc_Ramp_Ex_nm", "Calc_Ramp_Rt_nm", "Defl_V_Ex", "Defl_V_Rt"]
+    cols = [c.z_a * 1e9, c.z_r[::-1] * 1e9, c.d_a / c.invols, c.d_r[::-1] / c.invols]
+    return Made(_nanoscope(c, names, cols, True), force_truth(c, "V"))
+
+
+@layout("bruker_nanoscope_ascii_nm_noheader.txt", "Bruker NanoScope Analysis",
+        "ASCII force export without header, deflection in nm, unit before segment")
+def nanoscope_nm(rng):
+    """NanoScope Analysis ASCII export with the header option off (the default of older
+    versions): names only, Defl_nm_Ex / Defl_nm_Rt (unit before segment, as in
+    'Height_Sensor_nm_Ex' quoted in issue 14). No spring constant or sensitivity."""
+    c = force_curve(rng, 120, 120)
+    names = ["Calc_Ramp_Ex_nm", "Defl_nm_Ex", "Calc_Ramp_Rt_nm", "Defl_nm_Rt"]
+    cols = [c.z_a * 1e9, c.d_a * 1e9, c.z_r[::-1] * 1e9, c.d_r[::-1] * 1e9]
+    return Made(_nanoscope(c, names, cols, False),
+                force_truth(c, "m", k=False, invols=False))
+
+
+@layout("bruker_nanoscope_ascii_height_pN.txt", "Bruker NanoScope Analysis",
+        "ASCII export: Height_Sensor_nm_Ex (falls on approach), Defl_pN_Ex, header")
+def nanoscope_height_force(rng):
+    """NanoScope Analysis ASCII export of a Height Sensor curve converted to force
+    (Defl_pN_*): the height sensor falls as the piezo extends, so the reader negates it
+    (truth z = -height). Header as in the first NanoScope writer."""
+    c = force_curve(rng, 100, 100)
+    h0 = 2.5e-6
+    names = ["Height_Sensor_nm_Ex", "Height_Sensor_nm_Rt", "Defl_pN_Ex", "Defl_pN_Rt"]
+    cols = [(h0 - c.z_a) * 1e9, (h0 - c.z_r[::-1]) * 1e9, c.d_a * c.k * 1e12,
+            c.d_r[::-1] * c.k * 1e12]
+    return Made(_nanoscope(c, names, cols, True), force_truth(c, "N", z_offset=-h0))
+
+
+def _jpk_block(seg, index, label, lines_cols, names, units, fancy, k, invols):
+    out = [f"# index: 0", f"# segmentIndex: {index}", f"# segment: {label}",
+           f"# springConstant: {g(k, 8)}", f"# sensitivity: {g(invols, 8)}",
+           f"# columns: {' '.join(names)}",
+           "# fancyNames: " + " ".join(f'"{f}"' for f in fancy),
+           f"# units: {' '.join(units)}"]
+    return out + table(lines_cols, fmt=lambda x: g(x, 10), sep=" ") + [""]
+
+
+@layout("jpk_dp_text_export_volts.txt", "JPK Data Processing",
+        "'# segment:' blocks, height (falls) + vDeflection (V) + times, # fancyNames")
+def jpk_volts(rng):
+    """JPK Data Processing 'Export > Text' of a force curve: per segment a '#' header
+    (index, segmentIndex, segment, springConstant, sensitivity in SI, columns, fancyNames,
+    units) and space-separated SI columns; the keys are those of JPK's own headers read
+    by afmformats (AFM-analysis/afmformats, MIT, fmt_jpk) and of the JPK .tnd file in
+    ../shared/data/real. 'height' is the piezo height, falling on approach."""
+    c = force_curve(rng, 150, 150)
+    h0 = 5e-6
+    blocks = ["# xPosition: 1.2E-5", "# yPosition: -3.4E-6", "#"]
+    for idx, (label, z, d, t) in enumerate((("extend", c.z_a, c.d_a, c.t_a),
+                                            ("retract", c.z_r, c.d_r, c.t_r))):
+        blocks += _jpk_block(None, idx, label, [h0 - z, d / c.invols, t, t - t[0]],
+                             ["height", "vDeflection", "seriesTime", "segmentTime"],
+                             ["m", "V", "s", "s"],
+                             ["Height", "Vertical Deflection", "Series Time",
+                              "Segment Time"], c.k, c.invols)
+    return Made("\n".join(blocks) + "\n",
+                force_truth(c, "V", z_offset=-h0, digits=10, time=True))
+
+
+@layout("jpk_dp_text_export_pause_force.txt", "JPK Data Processing",
+        "extend / pause / retract blocks, measuredHeight + vDeflection in N")
+def jpk_pause(rng):
+    """JPK Data Processing text export of a curve with a pause segment (the layout of
+    the stress-relaxation files in ../shared/data/real): the pause block is not part of
+    the force curve (a reader warns). vDeflection calibrated to force (N)."""
+    c = force_curve(rng, 120, 120)
+    h0 = 4e-6
+    pause_n = 30
+    blocks = []
+    segs = [("extend", c.z_a, c.d_a, c.t_a),
+            ("pause", np.full(pause_n, c.z_a[-1]), np.full(pause_n, c.d_a[-1]),
+             c.t_a[-1] + np.linspace(1e-3, 0.5, pause_n)),
+            ("retract", c.z_r, c.d_r, c.t_r + 0.5)]
+    for idx, (label, z, d, t) in enumerate(segs):
+        blocks += _jpk_block(None, idx, label, [h0 - z, d * c.k],
+                             ["measuredHeight", "vDeflection"], ["m", "N"],
+                             ["Height (measured)", "Vertical Deflection"], c.k, c.invols)
+    return Made("\n".join(blocks) + "\n", force_truth(c, "N", z_offset=-h0, digits=10))
+
+
+@layout("jpk_dp_text_export_metres.txt", "JPK Data Processing",
+        "'# segment:' blocks, vDeflection calibrated to m, capacitiveSensorHeight")
+def jpk_metres(rng):
+    """JPK Data Processing text export with the deflection calibrated to distance
+    ('# units: m m', the 'distance' calibration slot) and the capacitive sensor's
+    height channel (capacitiveSensorHeight, falling on approach)."""
+    c = force_curve(rng, 120, 120)
+    h0 = 3e-6
+    blocks = []
+    for idx, (label, z, d) in enumerate((("extend", c.z_a, c.d_a), ("retract", c.z_r, c.d_r))):
+        blocks += _jpk_block(None, idx, label, [h0 - z, d],
+                             ["capacitiveSensorHeight", "vDeflection"], ["m", "m"],
+                             ["Height (measured & smoothed)", "Vertical Deflection"],
+                             c.k, c.invols)
+    return Made("\n".join(blocks) + "\n", force_truth(c, "m", z_offset=-h0, digits=10))
+
+
+def _igor_delimited(names, cols):
+    return "\n".join(["\t".join(names)] + table(cols, fmt=lambda x: g(x, 8))) + "\n"
+
+
+@layout("asylum_igor_delimited_ext_ret.txt", "Asylum Research (Igor Pro)",
+        "Igor 'Save Waves' delimited text: *ZSnsr_Ext/*Defl_Ext/*_Ret, unequal lengths")
+def asylum_delimited(rng):
+    """Igor Pro 'Save Waves > Save Delimited Text' of the waves Asylum's force review
+    splits a curve into (<name>ZSnsr_Ext, <name>Defl_Ext, ..._Ret; the Ext/Ret/Towd/Away
+    suffixes of the Asylum Research software): names row, tab-separated, SI values,
+    blank cells where a wave is shorter. ZSnsr falls on approach."""
+    c = force_curve(rng, 110, 90)
+    h0 = 1e-6
+    names = ["Force0007ZSnsr_Ext", "Force0007Defl_Ext", "Force0007ZSnsr_Ret",
+             "Force0007Defl_Ret"]
+    cols = [h0 - c.z_a, c.d_a, h0 - c.z_r, c.d_r]
+    return Made(_igor_delimited(names, cols),
+                force_truth(c, "m", k=False, invols=False, z_offset=-h0, digits=8))
+
+
+def _itx_wave(names, cols, units, note=None, digits=9, xscale=None):
+    out = ["WAVES/D\t" + "\t".join(names), "BEGIN"]
+    out += ["\t" + line for line in table(cols, fmt=lambda x: g(x, digits))]
+    out.append("END")
+    cmds = []
+    for name, unit in zip(names, units):
+        if xscale:
+            start, step, unit_x = g(xscale[0], 12), g(xscale[1], 12), xscale[2]
+            cmds.append(f'SetScale/P x {start},{step},"{unit_x}", {name}')
+        cmds.append(f'SetScale d 0,0,"{unit}", {name}')
+    out.append("X " + "; ".join(cmds))
+    if note:
+        out.append(f'X Note {names[-1]}, "{note}"')
+    return out
+
+
+@layout("asylum_igor_text_ext_ret.itx", "Asylum Research (Igor Pro)",
+        "Igor Text: WAVES/BEGIN/END per segment, SetScale units and Note after the data")
+def asylum_itx(rng):
+    """Igor Text (.itx) as Igor Pro 'Save Waves > Igor Text' writes it (Igor Pro manual,
+    'Igor Text File Format'; the same layout igorwriter (MIT) writes): IGOR, then per
+    block WAVES/D names, BEGIN, rows, END, and 'X' command lines after the data setting
+    the data units (SetScale d) and the wave note, here Asylum's note keys
+    SpringConstant and InvOLS (as in the Asylum .ibw notes of ../shared/data/real)."""
+    c = force_curve(rng, 100, 100)
+    h0 = 1.5e-6
+    note = f"SpringConstant: {g(c.k, 8)}\\rInvOLS: {g(c.invols, 8)}\\rForceDist: 1e-06"
+    out = ["IGOR"]
+    out += _itx_wave(["ZSnsr_Ext", "Defl_Ext"], [h0 - c.z_a, c.d_a / c.invols], ["m", "V"],
+                     note)
+    out += _itx_wave(["ZSnsr_Ret", "Defl_Ret"], [h0 - c.z_r, c.d_r / c.invols], ["m", "V"],
+                     note)
+    return Made("\n".join(out) + "\n", force_truth(c, "V", z_offset=-h0, digits=9))
+
+
+@layout("park_xei_fd_export.txt", "Park Systems XEI",
+        "key<TAB>value (unit) header, Forward/Backward columns in um and nN")
+def park_xei(rng):
+    """Park Systems XEI 'Export > Spectroscopy data as text' (reconstructed from the
+    fields the XEI manual lists for F/d spectroscopy: a key-value header with units in
+    parentheses, then Z scan and force columns per direction, Forward = approach).
+    Backward rows run in time order."""
+    c = force_curve(rng, 100, 100)
+    head = ["Park Systems XEI Spectroscopy Data", "Spectroscopy Mode\tF/d",
+            "Point Index\t1", f"Spring Constant (N/m)\t{g(c.k, 5)}",
+            f"Deflection Sensitivity (nm/V)\t{g(c.invols * 1e9, 6)}",
+            "Z Scan Rate (Hz)\t0.5", ""]
+    names = ["Z Scan Forward (um)", "Force Forward (nN)", "Z Scan Backward (um)",
+             "Force Backward (nN)"]
+    cols = [c.z_a * 1e6, c.d_a * c.k * 1e9, c.z_r * 1e6, c.d_r * c.k * 1e9]
+    return Made("\n".join(head + ["\t".join(names)] + table(cols)) + "\n",
+                force_truth(c, "N", k=True, invols=True))
+
+
+@layout("ntmdt_nova_curve_noheader.txt", "NT-MDT Nova",
+        "tab, decimal comma, CRLF, three unnamed columns (the real Nova export)")
+def ntmdt(rng):
+    """NT-MDT Nova 'Export > ASCII' of a curve, as the real file of ../shared/data/real
+    (fmt-ntmdt-txt-fd_..._Curve_DFL_Height_51.txt from afmformats, MIT): no header at all,
+    tab-separated, decimal commas, CRLF. Nothing names the columns, so a reader must
+    stop with a DataError asking for columns=."""
+    c = force_curve(rng, 100, 100)
+    z = np.concatenate([c.z_a, c.z_r]) * 1e9
+    d = np.concatenate([c.d_a, c.d_r]) / c.invols
+    text = "\n".join(table([z - 8000, d, d], sep="\t", decimal=",")) + "\n"
+    return Made(text, error_truth("force", "columns=",
+                                  why="no header names the columns"), newline="\r\n")
+
+
+@layout("wsxm_fz_curve.cur", "Nanotec WSxM",
+        "WSxM ASCII curve: [General Info] with X/Y axis text and unit, one sweep down+up")
+def wsxm(rng):
+    """WSxM curve ASCII file (reconstructed from the header fields WSxM writes for
+    curves: 'WSxM file copyright UAM', '[General Info]' with 'X axis text', 'X axis
+    unit', 'Y axis text', 'Y axis unit', 'Number of points', '[Header end]'; issue 14
+    quotes 'X axis unit'). One XY sweep, approach then retract: the turning point of z
+    splits it."""
+    c = force_curve(rng, 90, 90)
+    z = np.concatenate([c.z_a, c.z_r]) * 1e9
+    d = np.concatenate([c.d_a, c.d_r]) * 1e9
+    head = ["WSxM file copyright UAM", "FZ curve", "Image header size: 512", "",
+            "[Control]", "", "    Signal Gain: 1", "", "[General Info]", "",
+            "    Acquisition channel: Normal force", f"    Number of points: {len(z)}",
+            "    X axis text: Z [nm]", "    X axis unit: nm",
+            "    Y axis text: Normal force [nm]", "    Y axis unit: nm", "",
+            "[Header end]"]
+    return Made("\n".join(head + table([z, d], sep=" ")) + "\n",
+                force_truth(c, "m", k=False, invols=False, split="turning"))
+
+
+@layout("afm_workshop_ff3_force.csv", "AFM Workshop",
+        "File Format 3: 'Key:<TAB>value' lines, Extend/Retract Z-Sense(nm), Force(nN)")
+def afmw_force(rng):
+    """AFM Workshop force-distance CSV, File Format 3, as the two real files in
+    ../shared/data/real (from afmformats, MIT): 'Force-Distance Curve', 'File Format:\\t3',
+    key:\\tvalue lines, a blank line, then Extend/Retract Z-Sense(nm) and Force(nN) side by
+    side with 4 decimals."""
+    c = force_curve(rng, 120, 120)
+    head = ["Force-Distance Curve", "File Format:\t3", "", "Date:\t14 February 2020",
+            "Time:\t13:41:25", "Mode:\tSingle", "Point:\t1", "X, um:\t0.500000",
+            "Y, um:\t0.500000", ""]
+    names = "Extend Z-Sense(nm),Extend Force(nN),Retract Z-Sense(nm),Retract Force(nN)"
+    cols = [c.z_a * 1e9 + 4000, c.d_a * c.k * 1e9, c.z_r * 1e9 + 4000, c.d_r * c.k * 1e9]
+    return Made("\n".join(head + [names] + table(cols, fmt=lambda x: f"{x:.4f}", sep=","))
+                + "\n", force_truth(c, "N", k=False, invols=False, z_offset=4000e-9,
+                                    tol=0.6e-13))
+
+
+@layout("afm_workshop_ff3_tb_unequal.csv", "AFM Workshop",
+        "File Format 3 with T-B (V) signal, retract shorter (empty cells)")
+def afmw_tb(rng):
+    """AFM Workshop CSV (File Format 3 header as above) recording the photodiode T-B
+    signal in volts; the retract is shorter, its cells left empty."""
+    c = force_curve(rng, 130, 100)
+    head = ["Force-Distance Curve", "File Format:\t3", "", "Date:\t22 October 2021",
+            "Time:\t14:16:20", "Mode:\tSingle", "Point:\t1", "X, um:\t1.000000",
+            "Y, um:\t2.000000", ""]
+    names = "Extend Z-Sense(nm),Extend T-B(V),Retract Z-Sense(nm),Retract T-B(V)"
+    cols = [c.z_a * 1e9, c.d_a / c.invols, c.z_r * 1e9, c.d_r / c.invols]
+    truth = force_truth(c, "V", k=False, invols=False)
+    _retol(truth, {"z": 0.6e-14, "signal": 0.6e-5})
+    return Made("\n".join(head + [names] + table(cols, fmt=lambda x: f"{x:.5f}", sep=","))
+                + "\n", truth)
+
+
+@layout("nanosurf_spectroscopy_export.txt", "Nanosurf",
+        "'#' key: value header, Z-Axis Sensor / Deflection Forward+Backward [unit]")
+def nanosurf(rng):
+    """Nanosurf (Easyscan 2 / C3000 / CoreAFM) spectroscopy 'Export > ASCII'
+    (reconstructed from the channel names Nanosurf software shows: 'Z-Axis Sensor',
+    'Deflection', with 'Forward'/'Backward' sweep directions, units in brackets), with
+    the cantilever's calibration in '#' comment lines."""
+    c = force_curve(rng, 110, 110)
+    head = ["# Nanosurf Spectroscopy Export", "# Cantilever: ContAl-G",
+            f"# Spring constant: {g(c.k, 5)} N/m",
+            f"# Deflection sensitivity: {g(c.invols * 1e9, 6)} nm/V",
+            "# Modulation time: 1 s"]
+    names = ["Z-Axis Sensor Forward [m]", "Deflection Forward [V]",
+             "Z-Axis Sensor Backward [m]", "Deflection Backward [V]"]
+    cols = [c.z_a, c.d_a / c.invols, c.z_r, c.d_r / c.invols]
+    return Made("\n".join(head + ["\t".join(names)] + table(cols, fmt=e)) + "\n",
+                force_truth(c, "V"))
+
+
+@layout("nanonis_z_spectroscopy_fwd_bwd.dat", "SPECS Nanonis",
+        "key<TAB>value<TAB> header, [DATA], Z rel (m) with Deflection and Deflection [bwd]")
+def nanonis_force(rng):
+    """Nanonis Z spectroscopy .dat, as the real z.dat of ../shared/data/real (from
+    angelo-peronio/nanonis-xarray, MIT): 'key<TAB>value<TAB>' lines, a blank line,
+    '[DATA]', a names row 'Name (unit)' with '[bwd]' for the backward sweep, values in
+    Nanonis' engineering notation. The backward column shares the forward rows' Z, so it
+    runs against time: the truth is in time order."""
+    c = force_curve(rng, 128, 128)
+    z_r_rows = c.z_r[::-1]
+    head = ["Experiment\tZ spectroscopy\t", "Date\t12.03.2024 10:21:37\t", "User\t\t",
+            f"X (m)\t{eng(1.9e-7)}\t", f"Z offset (m)\t{eng(0)}\t",
+            f"Z sweep distance (m)\t{eng(c.z_a[-1])}\t",
+            "Settling time (s)\t100E-6\t", "Integration time (s)\t500E-6\t",
+            "Z Spectroscopy>Channels\tDeflection (V)\t",
+            "Z Spectroscopy>backward sweep\tTRUE\t", "", "[DATA]"]
+    names = "Z rel (m)\tDeflection (V)\tDeflection [bwd] (V)"
+    cols = [c.z_a, c.d_a / c.invols, c.d_r[::-1] / c.invols]
+    assert np.allclose(z_r_rows, c.z_a)
+    return Made("\n".join(head + [names] + table(cols, fmt=eng)) + "\n",
+                force_truth(c, "V", k=False, invols=False, digits=6))
+
+
+@layout("lab_script_segment_column.csv", "lab Python script",
+        "plain CSV 'Z (nm),Deflection (V),Segment' with approach/retract labels")
+def label_column(rng):
+    """A lab script's CSV with a text segment column (issue 14: 'Z (nm),Deflection
+    (V),Segment' with rows labelled approach/retract)."""
+    c = force_curve(rng, 100, 100)
+    rows = ["Z (nm),Deflection (V),Segment"]
+    for z, d, s in ((c.z_a, c.d_a, "approach"), (c.z_r, c.d_r, "retract")):
+        rows += [f"{g(a * 1e9)},{g(b / c.invols)},{s}" for a, b in zip(z, d)]
+    return Made("\n".join(rows) + "\n", force_truth(c, "V", k=False, invols=False))
+
+
+@layout("r_write_csv_force.csv", "R",
+        "write.csv: quoted header, quoted row names, quoted segment labels")
+def r_force(rng):
+    """R's write.csv(df) (R documentation, utils::write.table): every string quoted,
+    a first unnamed column "" of quoted row names "1", "2", ..., numbers to 15
+    significant digits."""
+    c = force_curve(rng, 80, 80)
+    rows = ['"","z_nm","deflection_nm","segment"']
+    i = 1
+    for z, d, s in ((c.z_a, c.d_a, "extend"), (c.z_r, c.d_r, "retract")):
+        for a, b in zip(z, d):
+            rows.append(f'"{i}",{g(a * 1e9, 15)},{g(b * 1e9, 15)},"{s}"')
+            i += 1
+    return Made("\n".join(rows) + "\n",
+                force_truth(c, "m", k=False, invols=False, digits=15))
+
+
+@layout("matlab_writetable_force.csv", "MATLAB",
+        "writetable: Time_s,Zpiezo_um,Defl_nm (unit after '_'), one sweep")
+def matlab_force(rng):
+    """MATLAB writetable(T, 'curve.csv'): the variable names as header (valid
+    identifiers, so the unit goes after an underscore, as 'Frequency_Hz' in issue 14),
+    comma-separated, numbers with 15 significant digits (MATLAB's default %.15g)."""
+    c = force_curve(rng, 100, 100)
+    t = np.concatenate([c.t_a, c.t_r])
+    z = np.concatenate([c.z_a, c.z_r])
+    d = np.concatenate([c.d_a, c.d_r])
+    rows = ["Time_s,Zpiezo_um,Defl_nm"] + table([t, z * 1e6, d * 1e9],
+                                                fmt=lambda x: g(x, 15), sep=",")
+    return Made("\n".join(rows) + "\n",
+                force_truth(c, "m", k=False, invols=False, split="turning", digits=15))
+
+
+@layout("excel_de_force.csv", "Microsoft Excel (de-DE)",
+        "UTF-8 BOM, ';' and decimal comma, 'key;value;unit' lines, Extend/Retract columns")
+def excel_de_force(rng):
+    """Excel 'CSV UTF-8' saved under a German locale: byte-order mark, ';' separator,
+    decimal commas, constants typed as key;value;unit rows above the table."""
+    c = force_curve(rng, 100, 100)
+    head = [f"Spring constant;{comma(g(c.k, 5))};N/m",
+            f"Deflection sensitivity;{comma(g(c.invols * 1e9, 6))};nm/V", ";;"]
+    names = "Extend Z (µm);Extend Deflection (nm);Retract Z (µm);Retract Deflection (nm)"
+    cols = [c.z_a * 1e6, c.d_a * 1e9, c.z_r * 1e6, c.d_r * 1e9]
+    return Made("\ufeff" + "\n".join(head + [names] + table(cols, sep=";", decimal=","))
+                + "\n", force_truth(c, "m"), newline="\r\n")
+
+
+@layout("numpy_savetxt_force.txt", "numpy",
+        "savetxt header='z_approach_m defl_approach_V z_retract_m defl_retract_V'")
+def numpy_force(rng):
+    """numpy.savetxt(fname, X, header=...) (numpy docs): the header is written after
+    '# ', values as '%.18e' separated by single spaces."""
+    c = force_curve(rng, 100, 100)
+    head = "# z_approach_m defl_approach_V z_retract_m defl_retract_V"
+    cols = [c.z_a, c.d_a / c.invols, c.z_r, c.d_r / c.invols]
+    return Made("\n".join([head] + table(cols, fmt=lambda x: f"{x:.18e}", sep=" ")) + "\n",
+                force_truth(c, "V", k=False, invols=False, digits=17))
+
+
+@layout("pandas_to_csv_force.csv", "pandas",
+        "to_csv with the index: unnamed first column, 'z (m),deflection (m),segment'")
+def pandas_force(rng):
+    """pandas.DataFrame.to_csv(path) with the default index=True (pandas docs): a first
+    header cell left empty, the integer index, repr-precision floats."""
+    c = force_curve(rng, 90, 90)
+    rows = [",z (m),deflection (m),segment"]
+    i = 0
+    for z, d, s in ((c.z_a, c.d_a, "approach"), (c.z_r, c.d_r, "retract")):
+        for a, b in zip(z, d):
+            rows.append(f"{i},{float(a)!r},{float(b)!r},{s}")
+            i += 1
+    return Made("\n".join(rows) + "\n",
+                force_truth(c, "m", k=False, invols=False, digits=16))
+
+
+@layout("origin_ascii_force.dat", "OriginLab Origin",
+        "Export ASCII with Long Name / Units / Comments rows, tab-separated")
+def origin_force(rng):
+    """Origin 'Export > ASCII' with 'include Long Name, Units, Comments' (Origin
+    documentation, expASC): three header rows under no column letters, tab-separated."""
+    c = force_curve(rng, 100, 100)
+    rows = ["Z Extend\tDeflection Extend\tZ Retract\tDeflection Retract",
+            "nm\tnm\tnm\tnm", "curve 12\tcurve 12\tcurve 12\tcurve 12"]
+    cols = [c.z_a * 1e9, c.d_a * 1e9, c.z_r * 1e9, c.d_r * 1e9]
+    return Made("\n".join(rows + table(cols)) + "\n",
+                force_truth(c, "m", k=False, invols=False), newline="\r\n")
+
+
+# ===================================================================== FRFs
+def _s_other(f: Frf, phase=0.3):
+    return 0.4 * np.exp(-1j * (f.freq / f.freq[-1] * 3 + phase))
+
+
+def _ma(h):
+    return [np.abs(h), np.degrees(np.angle(h))]
+
+
+def _db(h):
+    return [20 * np.log10(np.abs(h)), np.degrees(np.angle(h))]
+
+
+@layout("touchstone_ma.s1p", "Touchstone", "v1 .s1p, '# Hz S MA R 50', '!' comments")
+def touchstone_s1p(rng):
+    """Touchstone 1.1 one-port (Touchstone File Format Specification, IBIS Open Forum;
+    the option line '# <freq unit> <parameter> <format> R <n>' as scikit-rf's Touchstone
+    reader and tests parse it): f |S11| angle(deg)."""
+    f = frf(rng, 120)
+    rows = ["! Measured with a lock-in as a one-port response", "! 2024-03-12",
+            "# Hz S MA R 50"] + table([f.freq] + _ma(f.h), fmt=lambda x: g(x, 9), sep=" ")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=8))
+
+
+@layout("touchstone_db_mhz.s2p", "Touchstone", "v1 .s2p, '# MHz S DB R 50': S21 of four")
+def touchstone_s2p_db(rng):
+    """Touchstone 1.1 two-port: per line f S11 S21 S12 S22, each as dB angle (the
+    specification's column order). A reader picks S21 and says so."""
+    f = frf(rng, 120)
+    s11, s12 = _s_other(f), _s_other(f, 1.1) * 0.01
+    cols = [f.freq / 1e6] + _db(s11) + _db(f.h) + _db(s12) + _db(s11 * 0.9)
+    rows = ["! 2-port, S21 is the actuator response", "# MHz S DB R 50"] + table(
+        cols, fmt=lambda x: g(x, 10), sep=" ")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=9, pick="S21"))
+
+
+@layout("touchstone_ri_khz.s2p", "Touchstone", "v1 .s2p, '# khz s ri r 50' lower case")
+def touchstone_s2p_ri(rng):
+    """Touchstone two-port in real/imaginary pairs, option line in lower case (the
+    specification makes it case-insensitive), tab-separated."""
+    f = frf(rng, 100)
+    s11 = _s_other(f)
+    cols = [f.freq / 1e3]
+    for s in (s11, f.h, s11 * 0.02, s11 * 0.8):
+        cols += [s.real, s.imag]
+    rows = ["# khz s ri r 50"] + table(cols, fmt=lambda x: g(x, 10), sep="\t")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=10, pick="S21"))
+
+
+@layout("touchstone2_order_12_21.s2p", "Touchstone",
+        "Touchstone 2.0 keywords, [Two-Port Data Order] 12_21: S21 is the third pair")
+def touchstone2(rng):
+    """Touchstone 2.0 (IBIS Touchstone File Format Specification 2.0): [Version] 2.0,
+    the option line, [Number of Ports], [Two-Port Data Order] (mandatory for 2-ports;
+    '12_21' puts S12 before S21, unlike version 1), [Number of Frequencies],
+    [Network Data] ... [End]."""
+    f = frf(rng, 100)
+    s11 = _s_other(f)
+    cols = [f.freq] + _ma(s11) + _ma(s11 * 0.03) + _ma(f.h) + _ma(s11 * 0.7)
+    rows = ["! Touchstone 2.0 export", "[Version] 2.0", "# Hz S MA R 50",
+            "[Number of Ports] 2", "[Two-Port Data Order] 12_21",
+            f"[Number of Frequencies] {len(f.freq)}", "[Network Data]"]
+    rows += table(cols, fmt=lambda x: g(x, 11), sep=" ") + ["[End]"]
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=10, pick="S21"))
+
+
+@layout("keysight_ena_trace.csv", "Keysight ENA/PNA",
+        "'!CSV A.01.01' preamble, BEGIN CH1_DATA, Freq(Hz),S21(DB),S21(DEG), END")
+def keysight_ena(rng):
+    """Keysight (Agilent) ENA/E5061B 'Save Data > Trace (CSV)': '!' preamble lines,
+    'BEGIN CH1_DATA', a names row Freq(Hz),S21(DB),S21(DEG), rows, 'END' (the layout of
+    the E5061B/E5071C user guides' CSV trace format)."""
+    f = frf(rng, 140)
+    rows = ["!CSV A.01.01", "!Keysight Technologies,E5061B,MY12345678,A.03.50",
+            "!Date: Tuesday, March 12, 2024 10:21:37", "!Source: Standard", "",
+            "BEGIN CH1_DATA", "Freq(Hz),S21(DB),S21(DEG)"]
+    rows += table([f.freq] + _db(f.h), fmt=lambda x: f"{x:+.12E}", sep=",")
+    rows += ["END"]
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=12),
+                newline="\r\n")
+
+
+@layout("keysight_ena_multi_sparam.csv", "Keysight ENA/PNA",
+        "Freq(Hz),S11(REAL),S11(IMAG),S21(REAL),S21(IMAG): S21 among S-parameters")
+def keysight_multi(rng):
+    """Keysight ENA CSV with several S-parameters as real/imag (issue 14 quotes
+    S21(REAL)/S21(IMAG) beside other S-parameters): S21 by default."""
+    f = frf(rng, 100)
+    s11 = _s_other(f)
+    rows = ["!CSV A.01.01", "!Keysight Technologies,E5071C,MY0000001,B.14.10",
+            "BEGIN CH1_DATA", "Freq(Hz),S11(REAL),S11(IMAG),S21(REAL),S21(IMAG)"]
+    rows += table([f.freq, s11.real, s11.imag, f.h.real, f.h.imag],
+                  fmt=lambda x: f"{x:+.12E}", sep=",") + ["END"]
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=12, pick="S21"))
+
+
+@layout("rs_znb_trace_reim.csv", "Rohde & Schwarz ZNB/ZNL",
+        "freq[Hz];re:Trc1_S21;im:Trc1_S21; (trailing ';')")
+def rs_reim(rng):
+    """R&S ZNB/ZNL 'Trace > Export > ASCII (*.csv)' with the formatted trace as real and
+    imaginary parts: ';'-separated, names 'freq[Hz]', 're:Trc1_S21', 'im:Trc1_S21', each
+    line ending in ';' (R&S ZNB user manual, trace data export)."""
+    f = frf(rng, 130)
+    rows = ["freq[Hz];re:Trc1_S21;im:Trc1_S21;"]
+    rows += [line + ";" for line in table([f.freq, f.h.real, f.h.imag],
+                                          fmt=lambda x: f"{x:.12E}", sep=";")]
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=12))
+
+
+@layout("rs_znb_trace_db_phase.csv", "Rohde & Schwarz ZNB/ZNL",
+        "freq[Hz];db:Trc1_S21;ang:Trc1_S21; with a second trace S11")
+def rs_db(rng):
+    """R&S ZNB trace export of two traces in dB magnitude and phase (deg): the reader
+    picks S21 over S11 by name."""
+    f = frf(rng, 130)
+    s11 = _s_other(f)
+    rows = ["freq[Hz];db:Trc1_S11;ang:Trc1_S11;db:Trc2_S21;ang:Trc2_S21;"]
+    rows += [line + ";" for line in table([f.freq] + _db(s11) + _db(f.h),
+                                          fmt=lambda x: f"{x:.12E}", sep=";")]
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=11, pick="S21"))
+
+
+@layout("zi_labone_sweeper_columns.csv", "Zurich Instruments LabOne",
+        "sweeper CSV, ';', one column per field: frequency, r, phase (rad), x, y, stddevs")
+def zi_columns(rng):
+    """LabOne sweeper 'Save CSV' with one column per field (';'-separated; fields of the
+    sweeper's demodulator result: grid, frequency, r, phase in rad, x, y and their
+    *stddev, bandwidth, tc). Redundant x/y and r/phase describe the same response; the
+    stddev columns are not the signal."""
+    f = frf(rng, 90)
+    names = ["chunk", "timestamp", "size", "grid", "bandwidth", "tc", "frequency",
+             "frequencystddev", "r", "rstddev", "phase", "phasestddev", "x", "xstddev", "y",
+             "ystddev", "count"]
+    n = len(f.freq)
+    cols = [np.zeros(n), np.arange(n) * 1000 + 1.7e12, np.full(n, n), f.freq, np.full(n, 10.0),
+            np.full(n, 0.0159), f.freq, np.zeros(n), np.abs(f.h), np.abs(f.h) * 1e-3,
+            np.angle(f.h), np.full(n, 1e-3), f.h.real, np.abs(f.h) * 1e-3, f.h.imag,
+            np.abs(f.h) * 1e-3, np.full(n, 1.0)]
+    rows = [";".join(names)] + table(cols, fmt=lambda x: g(x, 12), sep=";")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=11))
+
+
+@layout("zi_labone_sweeper_rows.csv", "Zurich Instruments LabOne",
+        "sweeper CSV, one row per field: chunk;timestamp;size;fieldname;v1;v2;...")
+def zi_rows(rng):
+    """LabOne sweeper CSV in its row form: a header line, then one line per field and
+    sweep 'chunk;timestamp;size;fieldname;v1;v2;...' (as public LabOne readers parse it,
+    e.g. the Python 'unpack' helpers that split each line into chunk, timestamp, size,
+    fieldname and data; issue 14: 'a sweeper export that writes one row per field')."""
+    f = frf(rng, 100)
+    n = len(f.freq)
+    fields = [("grid", f.freq), ("frequency", f.freq), ("x", f.h.real), ("y", f.h.imag),
+              ("r", np.abs(f.h)), ("phase", np.angle(f.h)), ("bandwidth", np.full(n, 10.0))]
+    rows = ["chunk;timestamp;size;fieldname;values"]
+    for name, vals in fields:
+        rows.append(f"0;1710238897123;{n};{name};" + ";".join(g(v, 12) for v in vals))
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=11))
+
+
+@layout("sr830_labview_log.txt", "Stanford Research SR830",
+        "logger of SR830 outputs: Frequency (Hz), X (V), Y (V), R (V), Theta (deg)")
+def sr830(rng):
+    """A lab logger of an SR830 frequency sweep (the SR830 manual's outputs X, Y, R,
+    theta read with OUTP?/SNAP?): tab-separated, both X/Y and R/Theta, constant
+    reference amplitude in a '#' comment."""
+    f = frf(rng, 100)
+    rows = ["# SR830 sweep, reference amplitude 1.000 V, time constant 30 ms",
+            "Frequency (Hz)\tX (V)\tY (V)\tR (V)\tTheta (deg)"]
+    rows += table([f.freq, f.h.real, f.h.imag, np.abs(f.h), np.degrees(np.angle(f.h))],
+                  fmt=lambda x: e(x, 6))
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=6))
+
+
+@layout("sr860_scan_rtheta.csv", "Stanford Research SR860",
+        "SR860 scan data CSV: Freq(Hz),R(V),Theta(deg), frequency descending")
+def sr860(rng):
+    """SR860 frequency scan saved to CSV (SR860 manual, 'Scan' and data capture to USB):
+    comma-separated names with units in parentheses; this scan ran from high to low
+    frequency."""
+    f = frf(rng, 110)
+    rows = ["Freq(Hz),R(V),Theta(deg)"]
+    rows += table([f.freq[::-1], np.abs(f.h)[::-1], np.degrees(np.angle(f.h))[::-1]],
+                  fmt=lambda x: e(x, 7), sep=",")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=7))
+
+
+@layout("sr785_srtrans_ascii.txt", "Stanford Research SR785",
+        "dynamic signal analyser ASCII: title lines, Frequency (Hz), dB Mag (dB), Phase (deg)")
+def sr785(rng):
+    """SR785 dynamic signal analyser display data saved as ASCII (SR785 manual, 'Disk
+    Upload/ASCII' and the SRTrans tool): a title block then tab-separated columns of the
+    two displays, magnitude in dB and unwrapped phase in degrees."""
+    f = frf(rng, 120, 100.0, 50e3)
+    ph = np.degrees(np.unwrap(np.angle(f.h)))
+    rows = ["SR785 Dynamic Signal Analyzer", "Display A: Frequency Response dB Mag",
+            "Display B: Frequency Response Unwrap Phase", "",
+            "Frequency (Hz)\tdB Mag (dB)\tUnwrap Phase (deg)"]
+    rows += table([f.freq, 20 * np.log10(np.abs(f.h)), ph], fmt=lambda x: e(x, 6))
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=6), encoding="latin-1",
+                newline="\r\n")
+
+
+@layout("keysight_infiniivision_fra.csv", "Keysight InfiniiVision (oscilloscope FRA)",
+        "Frequency (Hz),Amplitude (Vpp),Gain (dB),Phase (°): gain is the response")
+def keysight_fra(rng):
+    """InfiniiVision 3000T/4000X frequency response analysis 'Save > FRA data (CSV)':
+    columns Frequency (Hz), Amplitude (Vpp) (the generator's drive), Gain (dB) and Phase
+    (°) (InfiniiVision user guide, FRA chapter). The response is Gain/Phase, not the
+    drive amplitude."""
+    f = frf(rng, 100)
+    n = len(f.freq)
+    rows = ["#,Frequency (Hz),Amplitude (Vpp),Gain (dB),Phase (°)"]
+    cols = [np.arange(1, n + 1), f.freq, np.full(n, 0.5)] + _db(f.h)
+    rows += table(cols, fmt=lambda x: g(x, 9), sep=",")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=8))
+
+
+@layout("nanonis_pll_frequency_sweep.dat", "SPECS Nanonis",
+        "PLL frequency sweep: Frequency Shift + Center Frequency (Hz), Amplitude (m), Phase")
+def nanonis_frf(rng):
+    """Nanonis oscillation-control frequency sweep, as the real frq-sweep001.dat of
+    ../shared/data/real (from dineshpinto/qudi-hira-analysis, Apache-2.0): header,
+    '[DATA]', 'Frequency Shift (Hz)', 'Center Frequency (Hz)' (the frequency is their
+    sum), 'Amplitude (m)', 'Phase (deg)'."""
+    f0 = 30282.9
+    freq = f0 + np.linspace(-38.1, 38.1, 150)
+    q = 1161.0
+    s = freq / 30281.5
+    h = 2e-10 / (1 - s ** 2 + 1j * s / q)
+    h = h * (1 + rng.normal(0, 1e-3, len(freq)))
+    head = ["Experiment\tFrequency Sweep\t", "Date\t12.03.2024 10:21:37\t", "User\t\t",
+            "f_res (Hz)\t30281.5211\t", "Q\t1161\t", "Number of points\t150\t",
+            f"Oscillation Control>Center Frequency (Hz)\t{eng(f0)}\t",
+            "Oscillation Control>Input Calibration (m/V)\t100E-9\t", "", "[DATA]",
+            "Frequency Shift (Hz)\tCenter Frequency (Hz)\tAmplitude (m)\tPhase (deg)"]
+    shift = freq - f0
+    rows = [f"{eng(a)}\t{eng(f0)}\t{eng(b)}\t{eng(c)}" for a, b, c in
+            zip(shift, np.abs(h), np.degrees(np.angle(h)))]
+    truth = frf_truth(Frf(freq, h), digits=5)
+    _retol(truth, {"freq": 1e-3})              # the shift is printed to 6 digits
+    return Made("\n".join(head + rows) + "\n", truth)
+
+
+@layout("matlab_writetable_bode.csv", "MATLAB",
+        "writetable: Frequency_Hz,Magnitude_dB,Phase_deg")
+def matlab_frf(rng):
+    """MATLAB writetable of a Bode table (issue 14 quotes Frequency_Hz): underscores
+    join quantity and unit, 15 significant digits."""
+    f = frf(rng, 150)
+    rows = ["Frequency_Hz,Magnitude_dB,Phase_deg"] + table(
+        [f.freq] + _db(f.h), fmt=lambda x: g(x, 15), sep=",")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=14))
+
+
+@layout("matlab_writetable_rad_s.csv", "MATLAB",
+        "writetable of bode() output: w_rad_s,mag,phase_deg (linear magnitude, rad/s)")
+def matlab_rads(rng):
+    """MATLAB [mag, phase, w] = bode(sys) written with writetable: angular frequency in
+    rad/s, linear magnitude, phase in degrees (Control System Toolbox bode docs)."""
+    f = frf(rng, 120)
+    rows = ["w_rad_s,mag,phase_deg"] + table(
+        [2 * np.pi * f.freq] + _ma(f.h), fmt=lambda x: g(x, 15), sep=",")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=14))
+
+
+@layout("numpy_savetxt_frf.txt", "numpy",
+        "savetxt header 'freq_kHz mag_dB phase_rad' after '# '")
+def numpy_frf(rng):
+    """numpy.savetxt with header='freq_kHz mag_dB phase_rad' (issue 14 quotes it):
+    '# ' then the names, '%.18e' values."""
+    f = frf(rng, 150)
+    rows = ["# freq_kHz mag_dB phase_rad"] + table(
+        [f.freq / 1e3, 20 * np.log10(np.abs(f.h)), np.unwrap(np.angle(f.h))],
+        fmt=lambda x: f"{x:.18e}", sep=" ")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=15))
+
+
+@layout("pandas_to_csv_frf.csv", "pandas", "to_csv with index: ',freq_Hz,real,imag'")
+def pandas_frf(rng):
+    """pandas DataFrame.to_csv with the index (an empty first header cell)."""
+    f = frf(rng, 120)
+    rows = [",freq_Hz,real,imag"] + [f"{i},{float(a)!r},{float(b)!r},{float(c)!r}" for i, (a, b, c)
+                                     in enumerate(zip(f.freq, f.h.real, f.h.imag))]
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=16))
+
+
+@layout("r_write_csv_frf.csv", "R", "write.csv: \"\",\"f\",\"re\",\"im\" with quoted row names")
+def r_frf(rng):
+    """R write.csv of a data frame f, re, im: quoted names and row names."""
+    f = frf(rng, 120)
+    rows = ['"","f","re","im"'] + [f'"{i + 1}",{g(a, 15)},{g(b, 15)},{g(c, 15)}' for i, (a, b, c)
+                                   in enumerate(zip(f.freq, f.h.real, f.h.imag))]
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=15))
+
+
+@layout("excel_de_frf.csv", "Microsoft Excel (de-DE)",
+        "UTF-8 BOM, ';', decimal comma: Frequency (kHz);Magnitude (dB);Phase (°)")
+def excel_de_frf(rng):
+    """Excel 'CSV UTF-8 (Comma delimited)' under a German locale: BOM, ';', ','."""
+    f = frf(rng, 120)
+    rows = ["Frequency (kHz);Magnitude (dB);Phase (°)"] + table(
+        [f.freq / 1e3] + _db(f.h), sep=";", decimal=",")
+    return Made("\ufeff" + "\n".join(rows) + "\n", frf_truth(f, digits=6), newline="\r\n")
+
+
+@layout("excel_fr_cp1252_frf.csv", "Microsoft Excel (fr-FR)",
+        "'CSV (séparateur: point-virgule)' in cp1252, no BOM, re/im in V/V, kHz")
+def excel_fr_frf(rng):
+    """Excel 'CSV (séparateur : point-virgule)' under a French locale: the ANSI code
+    page (cp1252, so 'µ' and '°' are single bytes), ';', decimal commas, a title row."""
+    f = frf(rng, 100)
+    rows = ["Réponse de l'actionneur Z;;", "Frequency (kHz);Re (V/V);Im (V/V)"] + table(
+        [f.freq / 1e3, f.h.real, f.h.imag], sep=";", decimal=",")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=7), encoding="cp1252",
+                newline="\r\n")
+
+
+@layout("origin_ascii_frf.dat", "OriginLab Origin",
+        "Long Name / Units / Comments rows: Frequency Amplitude Phase / kHz dB °")
+def origin_frf(rng):
+    """Origin ASCII export with Long Name, Units and Comments rows (expASC), the phase
+    unit written '°' and the comment row partly blank."""
+    f = frf(rng, 120)
+    rows = ["Frequency\tAmplitude\tPhase", "kHz\tdB\t°", "\tsweep 3\t"] + table(
+        [f.freq / 1e3] + _db(f.h))
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=6))
+
+
+@layout("iso_headers_descending.csv", "lab export (ISO 80000 headers)",
+        "'f / kHz;|H| / dB;φ / °' (quantity / unit), descending frequency")
+def iso_frf(rng):
+    """Column headers in the ISO 80000-1 'quantity / unit' style (t / ms, U / V as
+    issue 14 quotes), ';'-separated, frequency swept downward."""
+    f = frf(rng, 110)
+    m, p = _db(f.h)
+    rows = ["f / kHz;|H| / dB;φ / °"] + table([f.freq[::-1] / 1e3, m[::-1], p[::-1]], sep=";")
+    return Made("\n".join(rows) + "\n", frf_truth(f, digits=6))
+
+
+@layout("igor_text_frf.itx", "WaveMetrics Igor Pro",
+        "Igor Text: WAVES/D freq mag phase, SetScale d units after END")
+def igor_frf(rng):
+    """Igor Text of three waves (see the Asylum .itx writer): the units are only in the
+    SetScale d commands after the data (Hz, dB, deg)."""
+    f = frf(rng, 120)
+    out = ["IGOR"] + _itx_wave(["freq", "mag", "phase"], [f.freq] + _db(f.h),
+                               ["Hz", "dB", "deg"])
+    return Made("\n".join(out) + "\n", frf_truth(f, digits=8))
+
+
+# ===================================================================== creep
+def _lvm_header(extra):
+    return ["LabVIEW Measurement\t", "Writer_Version\t2", "Reader_Version\t2",
+            "Separator\tTab", "Decimal_Separator\t" + extra.get("decimal", "."),
+            "Multi_Headings\tNo", "X_Columns\t" + extra.get("xcols", "One"),
+            "Time_Pref\tRelative", "Operator\tlab", "Date\t2024/03/12",
+            "Time\t10:21:37.1234", "***End_of_Header***\t", ""]
+
+
+@layout("labview_lvm_one_x.lvm", "NI LabVIEW",
+        "Write To Measurement File .lvm: two headers ending ***End_of_Header***, X_Value")
+def lvm_one(rng):
+    """LabVIEW Measurement File (.lvm, Writer_Version 2; NI's 'LabVIEW Measurement File
+    Format' document, and the test files of ladisk/lvm_read, MIT): a file header and a
+    segment header each closed by '***End_of_Header***', per-channel rows 'Channels',
+    'Samples', 'Y_Unit_Label', 'X_Dimension', 'X0', 'Delta_X', then 'X_Value' and the
+    channel names, a trailing 'Comment' column."""
+    c = creep(rng, 200, 2.0)
+    n = len(c.t)
+    dt = c.t[1] - c.t[0]
+    seg = ["Channels\t2\t\t", f"Samples\t{n}\t{n}\t", "Date\t2024/03/12\t2024/03/12\t",
+           "Time\t10:21:37.1234\t10:21:37.1234\t", "Y_Unit_Label\tVolts\tum\t",
+           "X_Dimension\tTime\tTime\t", "X0\t0.0000000000000000E+0\t0.0000000000000000E+0\t",
+           f"Delta_X\t{g(dt, 12)}\t{g(dt, 12)}\t", "***End_of_Header***\t\t\t",
+           "X_Value\tCommand\tSensor\tComment"]
+    rows = [line + "\t" for line in table([c.t, c.u, c.y * 1e6], fmt=lambda x: f"{x:.6f}")]
+    text = "\n".join(_lvm_header({}) + seg + rows) + "\n"
+    truth = creep_truth(c)
+    _retol(truth, {"t": 0.6e-6, "u": 0.6e-6, "y": 0.6e-12})
+    return Made(text, truth, newline="\r\n")
+
+
+@layout("labview_lvm_no_x_comma.lvm", "NI LabVIEW",
+        ".lvm with X_Columns No (time from X0/Delta_X) and Decimal_Separator ','")
+def lvm_nox(rng):
+    """.lvm written with 'X value columns: None' and a comma decimal separator (the
+    header says Decimal_Separator ,): time only as X0 + i*Delta_X."""
+    c = creep(rng, 180, 1.0)
+    n = len(c.t)
+    dt = c.t[1] - c.t[0]
+    seg = ["Channels\t2\t", f"Samples\t{n}\t{n}", "Y_Unit_Label\tV\tnm",
+           "X_Dimension\tTime\tTime", "X0\t0,0000000000000000E+0\t0,0000000000000000E+0",
+           f"Delta_X\t{comma(g(dt, 12))}\t{comma(g(dt, 12))}", "***End_of_Header***\t",
+           "Command voltage\tCapacitive sensor"]
+    rows = table([c.u, c.y * 1e9], fmt=lambda x: f"{x:.6f}", decimal=",")
+    text = "\n".join(_lvm_header({"decimal": ",", "xcols": "No"}) + seg + rows) + "\n"
+    truth = creep_truth(c)
+    _retol(truth, {"t": 1e-9, "u": 0.6e-6, "y": 0.6e-15})
+    return Made(text, truth, newline="\r\n")
+
+
+@layout("tektronix_mso_csv.csv", "Tektronix MSO/DPO",
+        "MSO5 CSV: Model/Firmware/... preamble, Label row, TIME,CH1,CH2, units V and m")
+def tek_mso(rng):
+    """Tektronix 4/5/6 Series MSO 'Save As > Waveform (.csv)': 'key,value[,value]'
+    preamble rows (Model, Firmware Version, Waveform Type, Horizontal Units, Sample
+    Interval, Record Length, Vertical Units per channel, ...), blank ',' rows, 'Label'
+    with the user's channel labels, then 'TIME,CH1,CH2' (Tektronix 4/5/6 Series MSO user
+    manual, 'Save As'). The sensor channel's probe was set up with the measured unit m
+    (external attenuation with custom units)."""
+    c = creep(rng, 250, 0.05)
+    head = ["Model,MSO54", "Firmware Version,1.28.5.1101", ",", "Waveform Type,ANALOG",
+            "Point Format,Y", "Horizontal Units,s", "Horizontal Scale,0.005",
+            "Horizontal Delay,0.0", f"Sample Interval,{g(c.t[1] - c.t[0], 9)}",
+            f"Record Length,{len(c.t)}", "Gating,0.0% to 100.0%", "Probe Attenuation,1,1",
+            "Vertical Units,V,m", "Vertical Offset,0.0,0.0", "Vertical Scale,2.0,5E-6",
+            "Vertical Position,0.0,0.0", ",", ",", ",", "Label,command,sensor",
+            "TIME,CH1,CH2"]
+    rows = table([c.t, c.u, c.y], fmt=lambda x: g(x, 9), sep=",")
+    return Made("\n".join(head + rows) + "\n", creep_truth(c, digits=9), newline="\r\n")
+
+
+@layout("rigol_ds1000z_csv.csv", "Rigol DS1000Z",
+        "X,CH1,CH2,Start,Increment / Sequence,Volt,Volt,t0,dt: the sensor is in volts")
+def rigol(rng):
+    """Rigol DS1000Z 'Save > CSV': names row 'X,CH1,CH2,Start,Increment,', units row
+    'Sequence,Volt,Volt,<t0>,<dt>', rows 'i,v1,v2,' (DS1000Z user guide, 'Store and
+    Recall'). The capacitive sensor is recorded in volts with no sensitivity anywhere:
+    a reader must ask for it (units= for the sensor column)."""
+    c = creep(rng, 200, 0.02)
+    dt = c.t[1] - c.t[0]
+    head = ["X,CH1,CH2,Start,Increment,", f"Sequence,Volt,Volt,{e(c.t[0])},{e(dt)}"]
+    rows = [f"{i},{e(a, 5)},{e(b * 1e5, 5)}," for i, (a, b) in enumerate(zip(c.u, c.y))]
+    return Made("\n".join(head + rows) + "\n",
+                error_truth("creep", "CH2", "units={'y'",
+                            why="the sensor is in V and no file line gives its m/V"))
+
+
+@layout("keysight_infiniivision_waveform.csv", "Keysight InfiniiVision (oscilloscope)",
+        "waveform CSV: 'x-axis,1,2' then 'second,Volt,Volt': the sensor is in volts")
+def keysight_scope(rng):
+    """InfiniiVision 'Save > CSV' of two channels: a names row 'x-axis,1,2', a units
+    row 'second,Volt,Volt', then time and values (InfiniiVision user guide, 'Save/Recall'
+    CSV format). As in the Rigol file the sensor's m/V is nowhere in the file: a reader
+    must ask for it."""
+    c = creep(rng, 200, 0.02)
+    rows = ["x-axis,1,2", "second,Volt,Volt"] + table([c.t - 0.002, c.u, c.y * 1e5],
+                                                      fmt=lambda x: e(x, 5), sep=",")
+    return Made("\n".join(rows) + "\n",
+                error_truth("creep", "units={'y'",
+                            why="the sensor is in V and no file line gives its m/V"),
+                newline="\r\n")
+
+
+@layout("pi_data_recorder.txt", "Physik Instrumente (PI) GCS data recorder",
+        "'# KEY = value' header, '# NAMEn = ...', '# END_HEADER', unitless columns")
+def pi_recorder(rng):
+    """PI GCS data recorder export (PIMikroMove 'Data Recorder > Save', GCS manual:
+    '# TYPE', '# SEPARATOR', '# DIM', '# SAMPLE_TIME', '# NDATA', '# NAME0 = ...',
+    '# END_HEADER', space-separated columns). Positions are in the controller's axis
+    unit, which the file does not state: a reader must ask for units=."""
+    c = creep(rng, 200, 1.0)
+    dt = c.t[1] - c.t[0]
+    head = ["# TYPE = 1", "# SEPARATOR = 32", "# DIM = 2", f"# SAMPLE_TIME = {dt:.6f}",
+            f"# NDATA = {len(c.t)}", "# NAME0 = Commanded Position of axis Z",
+            "# NAME1 = Current Position of axis Z", "# END_HEADER"]
+    rows = table([c.u * 2.0, c.y * 1e6], fmt=lambda x: f"{x:.6f}", sep=" ")
+    return Made("\n".join(head + rows) + "\n",
+                error_truth("creep", "Current Position", "units=",
+                            why="positions without a unit (the controller's axis unit)"))
+
+
+@layout("graphtec_gl_logger.csv", "Graphtec GL data logger",
+        "quoted header block, 'No.,Time,ms,CH1,CH2' and a units row (reconstructed)")
+def graphtec(rng):
+    """Graphtec midi LOGGER GL240/GL840 CSV (reconstructed from the fields of the GL
+    user manual's CSV conversion: a quoted info block with per-channel Range and
+    Annotation, then 'No.','Time','ms','CH1','CH2' and a units row). Time is the
+    elapsed time column in s plus ms; here the logger's 'elapsed' option writes seconds."""
+    c = creep(rng, 150, 3.0)
+    head = ['"Model","GL240"', '"Title","creep step"', '"Trigger Time","2024/03/12 10:21:37"',
+            '"CH","Signal name","Input","Range"', '"CH1","command","DC","20V"',
+            '"CH2","sensor","DC","5V"', "",
+            '"No.","Elapsed (s)","command","sensor"', '"","s","V","um"']
+    rows = [f"{i + 1},{t:.3f},{u:.4f},{y * 1e6:.5f}" for i, (t, u, y)
+            in enumerate(zip(c.t, c.u, c.y))]
+    truth = creep_truth(c)
+    _retol(truth, {"t": 0.6e-3, "u": 0.6e-4, "y": 0.6e-11})
+    return Made("\n".join(head + rows) + "\n", truth, newline="\r\n")
+
+
+@layout("matlab_writetable_creep.csv", "MATLAB",
+        "writetable: Time_ms,Command_V,Displacement_um")
+def matlab_creep(rng):
+    """MATLAB writetable with units after underscores, time in ms."""
+    c = creep(rng, 200, 2.0)
+    rows = ["Time_ms,Command_V,Displacement_um"] + table(
+        [c.t * 1e3, c.u, c.y * 1e6], fmt=lambda x: g(x, 15), sep=",")
+    return Made("\n".join(rows) + "\n", creep_truth(c, digits=15))
+
+
+@layout("numpy_savetxt_creep.txt", "numpy",
+        "savetxt header 't_us command_V sensor_nm', delimiter ','")
+def numpy_creep(rng):
+    """numpy.savetxt(..., delimiter=',', header='t_us,command_V,sensor_nm'): the header
+    after '# ', time in microseconds."""
+    c = creep(rng, 200, 0.01)
+    rows = ["# t_us,command_V,sensor_nm"] + table(
+        [c.t * 1e6, c.u, c.y * 1e9], fmt=lambda x: f"{x:.18e}", sep=",")
+    return Made("\n".join(rows) + "\n", creep_truth(c, digits=15))
+
+
+@layout("pandas_to_csv_creep.csv", "pandas",
+        "to_csv with index: ',time_s,command_V,displacement_m'")
+def pandas_creep(rng):
+    """pandas DataFrame.to_csv with the index."""
+    c = creep(rng, 200, 2.0)
+    rows = [",time_s,command_V,displacement_m"] + [
+        f"{i},{float(a)!r},{float(b)!r},{float(d)!r}" for i, (a, b, d)
+        in enumerate(zip(c.t, c.u, c.y))]
+    return Made("\n".join(rows) + "\n", creep_truth(c, digits=16))
+
+
+@layout("excel_de_creep.csv", "Microsoft Excel (de-DE)",
+        "BOM, ';', decimal comma: Time (ms);Command (V);Displacement (µm)")
+def excel_de_creep(rng):
+    """Excel CSV UTF-8 under a German locale (see excel_de_force)."""
+    c = creep(rng, 200, 2.0)
+    rows = ["Time (ms);Command (V);Displacement (µm)"] + table(
+        [c.t * 1e3, c.u, c.y * 1e6], sep=";", decimal=",")
+    return Made("\ufeff" + "\n".join(rows) + "\n", creep_truth(c), newline="\r\n")
+
+
+@layout("origin_ascii_creep_qm.dat", "OriginLab Origin",
+        "Long Name / Units / Comments, ANSI export writing '?m' for µm, blank unit cell")
+def origin_creep(rng):
+    """Origin ASCII export saved in an ANSI code page that lacks 'µ': Origin writes '?m'
+    (issue 14 quotes it); the command column's unit cell is blank, its long name says
+    'Command voltage (V)'."""
+    c = creep(rng, 200, 2.0)
+    rows = ["Time\tCommand voltage (V)\tDisplacement", "s\t\t?m", "step 5 V\t\t"] + table(
+        [c.t, c.u, c.y * 1e6])
+    return Made("\n".join(rows) + "\n", creep_truth(c), encoding="latin-1")
+
+
+@layout("iso_headers_creep.csv", "lab export (ISO 80000 headers)",
+        "'t / ms;U / V;Position / µm'")
+def iso_creep(rng):
+    """ISO 80000-1 'quantity / unit' headers (issue 14 quotes t / ms, U / V)."""
+    c = creep(rng, 200, 2.0)
+    rows = ["t / ms;U / V;Position / µm"] + table([c.t * 1e3, c.u, c.y * 1e6], sep=";")
+    return Made("\n".join(rows) + "\n", creep_truth(c))
+
+
+@layout("igor_text_creep_scaled.itx", "WaveMetrics Igor Pro",
+        "Igor Text waveforms: time only in 'SetScale/P x t0,dt,\"s\"'")
+def igor_creep(rng):
+    """Igor Text of two waveforms whose time axis exists only as the wave scaling
+    (SetScale/P x 0,dt,"s"), the usual way Igor stores a sampled record."""
+    c = creep(rng, 200, 1.0)
+    dt = c.t[1] - c.t[0]
+    out = ["IGOR"] + _itx_wave(["Command", "Sensor"], [c.u, c.y], ["V", "m"],
+                               xscale=(0.0, dt, "s"))
+    return Made("\n".join(out) + "\n", creep_truth(c, digits=9))
+
+
+@layout("r_write_csv_creep.csv", "R", "write.csv with make.names() names 't..s.','u..V.','y..nm.'")
+def r_creep(rng):
+    """R write.csv of a data frame read with read.csv, whose names make.names() turned
+    into 't..s.', 'u..V.', 'y..nm.' (each space and parenthesis of 't (s)' becomes a
+    dot; R documentation, base::make.names)."""
+    c = creep(rng, 200, 2.0)
+    rows = ['"","t..s.","u..V.","y..nm."'] + [
+        f'"{i + 1}",{g(a, 15)},{g(b, 15)},{g(d * 1e9, 15)}' for i, (a, b, d)
+        in enumerate(zip(c.t, c.u, c.y))]
+    return Made("\n".join(rows) + "\n", creep_truth(c, digits=15))
+
+
+@layout("jpk_dp_text_export_creep_pause.txt", "JPK Data Processing",
+        "text export of a pause (hold) segment: height (piezo) and measuredHeight in m")
+def jpk_creep(rng):
+    """JPK Data Processing text export of the hold segment of a creep-compliance /
+    stress-relaxation curve (the '# segment:' header of the JPK text writer above; the
+    real creep files of ../shared/data/real hold the same channels): the commanded
+    piezo height and the measured (capacitive sensor) height, both in m, and the
+    segment time. The command is a length: u in m."""
+    c = creep(rng, 200, 2.0)
+    u = c.u * 1.2e-6                                  # the nominal extension, m
+    head = ["# index: 0", "# segmentIndex: 1", "# segment: pause",
+            "# columns: height measuredHeight segmentTime",
+            '# fancyNames: "Height" "Height (measured)" "Segment Time"', "# units: m m s"]
+    rows = table([u, c.y, c.t], fmt=lambda x: g(x, 10), sep=" ")
+    return Made("\n".join(head + rows) + "\n", creep_truth(Creep(c.t, u, c.y), u_unit="m",
+                                                           digits=10))
+
+
+# ===================================================================== thermal
+@layout("jpk_thermal_noise.tnd", "JPK", ".tnd: '# key: value unit', Channels/Units, 4 columns")
+def jpk_tnd(rng):
+    """JPK thermal noise file, as the real .tnd of ../shared/data/real (from
+    jlopezalo/PyFMReader, MIT): '# key: value unit' header (sensitivity in nm/V, spring
+    constant in mN/m, settings.temperature in ℃), '# Channels:' and '# Units:' with
+    quoted names, four columns: the raw PSD, its average and the fit. The raw
+    'Vertical Deflection' column is the spectrum (a reader picks it and warns)."""
+    th = thermal(rng)
+    psd_v = th.psd_m / th.invols ** 2
+    head = ["# thermal noise data", f"# sensitivity: {th.invols * 1e9:.4f} nm/V",
+            f"# spring constant: {th.k * 1e3:.4f} mN/m", "# fit parameter:",
+            "# parameter.f: 24.25 kHz", "# parameter.Q: 2.050", "# settings:",
+            "# settings.method: Contact-free",
+            f"# settings.temperature: {th.temperature - 273.15:.2f} ℃",
+            "# settings.environment: Air",
+            "# Channels: 'Frequency' 'Vertical Deflection' 'average' 'fit-data' ",
+            "# Units: 'Hz' 'V²/Hz' 'V²/Hz' 'V²/Hz'", ""]
+    rows = table([th.freq, psd_v, psd_v * 1.01, psd_v * 0.98], fmt=lambda x: repr(float(x)),
+                 sep=" ")
+    truth = thermal_truth(th, digits=15)
+    truth["constants_rtol"] = 1e-4                  # the header rounds k, InvOLS, T
+    return Made("\n".join(head + rows) + "\n", truth)
+
+
+@layout("asylum_thermal_asd.itx", "Asylum Research (Igor Pro)",
+        "Igor Text: ASD in m/√Hz, frequency only as SetScale/P x, note with constants")
+def asylum_thermal(rng):
+    """Asylum thermal tune saved as Igor Text: the amplitude spectral density wave in
+    m/√Hz with its frequency axis as wave scaling (SetScale/P x f0,df,"Hz"), the note
+    carrying SpringConstant, InvOLS and the temperature in °C (reconstructed: Asylum's
+    thermal note keys were not checked on a real file). The reader squares the ASD."""
+    th = thermal(rng)
+    df = th.freq[1] - th.freq[0]
+    asd = np.sqrt(th.psd_m)
+    note = (f"SpringConstant: {g(th.k, 8)}\\rInvOLS: {g(th.invols, 8)}"
+            f"\\rThermalTemperature: {th.temperature - 273.15:.3f}")
+    out = ["IGOR"] + _itx_wave(["ThermalASD"], [asd], ["m/√Hz"], note=note,
+                               xscale=(th.freq[0], df, "Hz"))
+    truth = thermal_truth(th, unit="m^2/Hz", digits=9)
+    truth["constants_rtol"] = 1e-5
+    return Made("\n".join(out) + "\n", truth)
+
+
+@layout("sr785_psd_rthz.txt", "Stanford Research SR785",
+        "SR785 PSD ASCII: Frequency (Hz), PSD (Vrms/rtHz): an ASD with 'rtHz'")
+def sr785_psd(rng):
+    """SR785 spectrum display in PSD units saved as ASCII: the analyser's 'PSD' display
+    is an amplitude density in Vrms/√Hz, written 'Vrms/rtHz' in its ASCII files (SR785
+    manual, display units). No InvOLS: the spectrum stays in V²/Hz."""
+    th = thermal(rng)
+    asd_v = np.sqrt(th.psd_m) / th.invols
+    rows = ["SR785 Dynamic Signal Analyzer", "Display A: FFT 1 PSD", "",
+            "Frequency (Hz)\tPSD (Vrms/rtHz)"] + table([th.freq, asd_v], fmt=lambda x: e(x, 6))
+    return Made("\n".join(rows) + "\n",
+                thermal_truth(th, digits=6, k=False, invols=False, temperature=False),
+                newline="\r\n")
+
+
+@layout("numpy_savetxt_thermal_fm.txt", "numpy",
+        "savetxt header 'freq (Hz),ASD (fm/sqrt(Hz))', delimiter ','")
+def numpy_thermal(rng):
+    """numpy.savetxt with delimiter=',' and a header naming the units, the deflection
+    ASD in fm/√Hz (calibrated), spring constant in a first comment line."""
+    th = thermal(rng)
+    rows = [f"# spring constant: {g(th.k, 8)} N/m", f"# temperature: {g(th.temperature, 8)} K",
+            "# freq (Hz),ASD (fm/sqrt(Hz))"] + table(
+        [th.freq, np.sqrt(th.psd_m) * 1e15], fmt=lambda x: f"{x:.18e}", sep=",")
+    return Made("\n".join(rows) + "\n", thermal_truth(th, unit="m^2/Hz", digits=15,
+                                                       invols=False))
+
+
+@layout("pandas_to_csv_thermal.csv", "pandas",
+        "to_csv with index: ',f (kHz),PSD (V^2/Hz)'")
+def pandas_thermal(rng):
+    """pandas DataFrame.to_csv with the index; no header constants (pandas writes none)."""
+    th = thermal(rng)
+    psd_v = th.psd_m / th.invols ** 2
+    rows = [",f (kHz),PSD (V^2/Hz)"] + [f"{i},{float(a / 1e3)!r},{float(b)!r}"
+                                         for i, (a, b) in enumerate(zip(th.freq, psd_v))]
+    return Made("\n".join(rows) + "\n",
+                thermal_truth(th, digits=15, k=False, invols=False, temperature=False))
+
+
+@layout("matlab_writetable_thermal.csv", "MATLAB",
+        "writetable: Frequency_Hz,PSD_V2_per_Hz")
+def matlab_thermal(rng):
+    """MATLAB writetable with the unit spelt into the variable name after underscores."""
+    th = thermal(rng)
+    rows = ["Frequency_Hz,PSD_V2_per_Hz"] + table(
+        [th.freq, th.psd_m / th.invols ** 2], fmt=lambda x: g(x, 15), sep=",")
+    return Made("\n".join(rows) + "\n",
+                thermal_truth(th, digits=15, k=False, invols=False, temperature=False))
+
+
+@layout("excel_fr_cp1252_thermal.csv", "Microsoft Excel (fr-FR)",
+        "cp1252, ';', ',', key;value;unit rows (InvOLS, température) then PSD (V²/Hz)")
+def excel_fr_thermal(rng):
+    """Excel CSV (';') in cp1252 under a French locale, constants typed above the table;
+    the temperature in °C."""
+    th = thermal(rng)
+    head = [f"InvOLS;{comma(g(th.invols * 1e9, 6))};nm/V",
+            f"Spring constant;{comma(g(th.k, 6))};N/m",
+            f"Temperature;{comma(f'{th.temperature - 273.15:.2f}')};°C", ";;"]
+    rows = ["Frequency (kHz);PSD (V²/Hz)"] + table(
+        [th.freq / 1e3, th.psd_m / th.invols ** 2], sep=";", decimal=",")
+    truth = thermal_truth(th, digits=7)
+    truth["constants_rtol"] = 1e-4
+    return Made("\n".join(head + rows) + "\n", truth, encoding="cp1252", newline="\r\n")
+
+
+@layout("origin_ascii_thermal.dat", "OriginLab Origin",
+        "Long Name / Units / Comments: Frequency, Deflection PSD / kHz, m²/Hz")
+def origin_thermal(rng):
+    """Origin ASCII export with three header rows, PSD already in m²/Hz."""
+    th = thermal(rng)
+    rows = ["Frequency\tDeflection PSD", "kHz\tm²/Hz", "thermal tune\t"] + table(
+        [th.freq / 1e3, th.psd_m])
+    return Made("\n".join(rows) + "\n", thermal_truth(th, unit="m^2/Hz", k=False,
+                                                       invols=False, temperature=False))
+
+
+@layout("bruker_thermal_tune_export.txt", "Bruker NanoScope",
+        "thermal tune ASCII export: backslash header, Frequency (Hz), PSD (V²/Hz)")
+def bruker_thermal(rng):
+    r"""NanoScope thermal tune data exported as ASCII (reconstructed: the backslash
+    header keys of NanoScope files, \@Sens. DeflSens: V x nm/V, \Spring Constant, plus
+    the thermal tune's temperature in °C, then tab-separated frequency and PSD)."""
+    th = thermal(rng)
+    head = ["\\*Thermal Tune list", f"\\@Sens. DeflSens: V {th.invols * 1e9:.4f} nm/V",
+            f"\\Spring Constant: {th.k:.5g}", f"\\Temperature: {th.temperature - 273.15:.2f} C",
+            "\\*File list end", "Frequency (Hz)\tPSD (V²/Hz)"]
+    rows = table([th.freq, th.psd_m / th.invols ** 2], fmt=lambda x: e(x, 7))
+    truth = thermal_truth(th, digits=7)
+    truth["constants_rtol"] = 1e-4
+    return Made("\n".join(head + rows) + "\n", truth)
+
+
+@layout("zi_labone_spectrum.csv", "Zurich Instruments LabOne",
+        "DAQ spectrum CSV, rows per field: frequency and the demodulator PSD in V^2/Hz")
+def zi_spectrum(rng):
+    """LabOne DAQ module spectrum (FFT of a demodulator's x+iy, 'PSD' on) saved as CSV
+    in the row form 'chunk;timestamp;size;fieldname;values...' (see the sweeper row
+    writer); the fields are the frequency grid and the power spectral density."""
+    th = thermal(rng)
+    n = len(th.freq)
+    rows = ["chunk;timestamp;size;fieldname;values",
+            f"0;1710238897123;{n};frequency;" + ";".join(g(v, 12) for v in th.freq),
+            f"0;1710238897123;{n};psd;" + ";".join(g(v, 12) for v in th.psd_m / th.invols ** 2)]
+    return Made("\n".join(rows) + "\n",
+                thermal_truth(th, digits=12, k=False, invols=False, temperature=False))
+
+
+@layout("nanosurf_thermal_tune_export.txt", "Nanosurf",
+        "thermal tune text: '#' header with sensitivity, ASD in V/√Hz (squared, InvOLS kept)")
+def nanosurf_thermal(rng):
+    """Nanosurf thermal tuning result exported as text (reconstructed: the .nid thermal
+    file of ../shared/data/real stores an amplitude density; this export keeps the
+    photodiode signal in V/√Hz with the deflection sensitivity and temperature in '#'
+    lines). The reader squares the ASD to V²/Hz and keeps the InvOLS."""
+    th = thermal(rng)
+    head = ["# Nanosurf Thermal Tuning", f"# Deflection sensitivity: {g(th.invols * 1e9, 7)} nm/V",
+            f"# Temperature: {th.temperature - 273.15:.2f} °C", "# Averages: 100",
+            "Frequency [Hz]\tDeflection ASD [V/√Hz]"]
+    rows = table([th.freq, np.sqrt(th.psd_m) / th.invols], fmt=e)
+    return Made("\n".join(head + rows) + "\n", thermal_truth(th, digits=6, k=False))
+
+
+# ===================================================================== writing
+def _summary(values, tol, digits):
+    """An array's truth: length, values at SAMPLES indices, sum, and the tolerance."""
+    values = np.asarray(values, dtype=float)
+    n = len(values)
+    at = sorted(set(np.linspace(0, n - 1, SAMPLES).round().astype(int).tolist()))
+    scale = float(np.abs(values).max())
+    if tol is None:
+        tol = scale * 10.0 ** (1 - digits)
+    tol = max(tol, 8 * np.finfo(float).eps * scale)   # a parse may differ by an ulp or so
+    return {"n": n, "at": at, "values": [float(values[i]) for i in at],
+            "sum": float(values.sum()), "tol": float(tol)}
+
+
+def truth_record(name, family, note, made: Made):
+    t = dict(made.truth)
+    record = {"family": family, "layout": note, "encoding": made.encoding,
+              "expect": t.pop("expect", "read")}
+    arrays = t.pop("arrays", None)
+    digits = t.pop("digits", 7)
+    record.update(t)
+    if arrays is not None:
+        record["arrays"] = {k: _summary(v, tol, digits) for k, (v, tol) in arrays.items()}
+    return record
+
+
+def make(out: Path = OUT) -> dict:
+    """Write every layout into ``out`` and return the truth (also written)."""
+    out.mkdir(parents=True, exist_ok=True)
+    truth = {}
+    for name, (family, note, fn) in sorted(LAYOUTS.items()):
+        rng = np.random.default_rng(zlib.crc32(name.encode()))
+        made = fn(rng)
+        text = made.text.replace("\n", made.newline) if made.newline != "\n" else made.text
+        (out / name).write_bytes(text.encode(made.encoding))
+        truth[name] = truth_record(name, family, note, made)
+    (out / "truth.json").write_text(json.dumps(truth, indent=1, ensure_ascii=False) + "\n",
+                                    encoding="utf-8")
+    return truth
+
+
+if __name__ == "__main__":
+    target = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
+    made = make(target)
+    families = {v["family"] for v in made.values()}
+    size = sum(p.stat().st_size for p in target.iterdir())
+    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")

@@ -1,0 +1,201 @@
+"""The corpus of real export layouts (tests/data/layouts/, made by scripts/make_layouts.py):
+every file reads WITHOUT overrides to its truth.json, or, where the file truly lacks
+something, raises a DataError naming it.
+
+Files afmid cannot read yet are listed in NOT_YET_READ and marked xfail(strict=True):
+a file that starts reading fails its test until it is taken off the list.
+"""
+
+import json
+import sys
+
+import numpy as np
+import pytest
+
+import afmid
+from afmid import DataError
+
+from conftest import ROOT
+from numeric_text import json_differences, text_differences
+
+LAYOUTS = ROOT / "tests" / "data" / "layouts"
+TRUTH = json.loads((LAYOUTS / "truth.json").read_text(encoding="utf-8"))
+
+# The reader helpers' work list: each name here fails today (see the report of
+# `pytest tests/test_layouts_corpus.py -rx` for the reason of each).
+NOT_YET_READ: set[str] = {
+    "afm_workshop_ff3_tb_unequal.csv",  # DataError: line 112: ragged row: 2 fields where the ro...
+    "asylum_igor_delimited_ext_ret.txt",  # DataError: line 92: ragged row: 2 fields where the r...
+    "asylum_igor_text_ext_ret.itx",  # AssertionError: spring_constant
+    "asylum_thermal_asd.itx",  # AssertionError: spring_constant
+    "lab_script_segment_column.csv",  # DataError: no numeric data rows found (a header without ...
+    "labview_lvm_no_x_comma.lvm",  # DataError: cannot tell which column is the t of this creep ...
+    "origin_ascii_creep_qm.dat",  # DataError: cannot tell which column is the u of this creep f...
+    "origin_ascii_frf.dat",  # DataError: no frequency column found
+    "origin_ascii_thermal.dat",  # DataError: cannot tell which column is the psd of this therma...
+    "pandas_to_csv_force.csv",  # DataError: no numeric data rows found (a header without data?)
+    "pi_data_recorder.txt",  # AssertionError: 'Current Position' not in ": cannot tell which co...
+    "r_write_csv_creep.csv",  # DataError: no numeric data rows found (a header without data?)
+    "r_write_csv_force.csv",  # DataError: no numeric data rows found (a header without data?)
+    "r_write_csv_frf.csv",  # DataError: no numeric data rows found (a header without data?)
+    "rigol_ds1000z_csv.csv",  # AssertionError: 'CH2' not in ": cannot tell which column is the ...
+    "tektronix_mso_csv.csv",  # DataError: cannot tell which column is the u of this creep file;...
+    "zi_labone_spectrum.csv",  # DataError: no numeric data rows found (a header without data?)
+    "zi_labone_sweeper_rows.csv",  # DataError: no numeric data rows found (a header without data?)
+}
+
+READ = {"force": afmid.read_force_curve, "frf": afmid.read_frf,
+        "creep": afmid.read_creep, "thermal": afmid.read_thermal}
+CONSTANTS_RTOL = 1e-4        # header constants are printed to 5-6 digits
+
+
+def _cases():
+    for name in sorted(TRUTH):
+        marks = ([pytest.mark.xfail(strict=True, reason="not read yet: in NOT_YET_READ")]
+                 if name in NOT_YET_READ else [])
+        yield pytest.param(name, marks=marks, id=name)
+
+
+def _signal(segment, unit):
+    assert segment.signal_unit == unit, (
+        f"{segment.name}: signal stored as {segment.signal_unit}, the file has {unit}")
+    return getattr(segment, {"m": "deflection", "V": "deflection_volts", "N": "force"}[unit])
+
+
+def _force_arrays(curve, truth):
+    """The curve's arrays under the truth's keys; a curve split at its turning point
+    is compared joined (the split itself is checked apart)."""
+    got = {}
+    for name in ("approach", "retract"):
+        seg = getattr(curve, name)
+        if name not in truth["segments"]:
+            assert seg is None, f"the file has no {name} segment"
+            continue
+        assert seg is not None, f"the {name} segment is missing"
+        got[f"{name}.z"] = seg.z
+        got[f"{name}.signal"] = _signal(seg, truth["signal_unit"])
+        if f"{name}.time" in truth["arrays"]:
+            assert seg.time is not None, f"the {name} time column was not read"
+            got[f"{name}.time"] = seg.time
+    if truth["split"] == "turning":
+        z_a = got["approach.z"]
+        assert z_a[-1] == pytest.approx(max(z_a.max(), got["retract.z"].max()))
+        got = {f"joined.{part}": np.concatenate([got[f"approach.{part}"],
+                                                got[f"retract.{part}"]])
+               for part in ("z", "signal")}
+    return got
+
+
+def _joined_truth(arrays):
+    out = {}
+    for part in ("z", "signal"):
+        a, r = arrays[f"approach.{part}"], arrays[f"retract.{part}"]
+        out[f"joined.{part}"] = {"n": a["n"] + r["n"], "sum": a["sum"] + r["sum"],
+                                 "tol": max(a["tol"], r["tol"]),
+                                 "at": a["at"] + [a["n"] + i for i in r["at"]],
+                                 "values": a["values"] + r["values"]}
+    return out
+
+
+def _arrays(kind, obj, truth):
+    if kind == "force":
+        return _force_arrays(obj, truth)
+    if kind == "frf":
+        return {"freq": obj.freq, "response.real": obj.response.real,
+                "response.imag": obj.response.imag}
+    if kind == "creep":
+        assert obj.u_unit == truth["u_unit"]
+        return {"t": obj.t, "u": obj.u, "y": obj.y}
+    assert obj.unit == truth["unit"], f"PSD read as {obj.unit}, the file has {truth['unit']}"
+    return {"freq": obj.freq, "psd": obj.psd}
+
+
+def _constants(kind, obj, truth):
+    if kind == "force":
+        return {"spring_constant": obj.spring_constant, "invols": obj.invols}
+    return {key: obj.meta.get(key) for key in truth.get("constants", {})}
+
+
+def check_array(key, got, want):
+    """Length exact; the sampled values and the sum within what the printed digits allow."""
+    got = np.asarray(got, dtype=float)
+    assert len(got) == want["n"], f"{key}: {len(got)} points, the file has {want['n']}"
+    np.testing.assert_allclose(got[want["at"]], want["values"], rtol=0, atol=want["tol"],
+                               err_msg=key)
+    assert abs(got.sum() - want["sum"]) <= want["tol"] * want["n"], f"{key}: sum"
+
+
+@pytest.mark.parametrize("name", list(_cases()))
+def test_layout_reads_to_its_truth(name):
+    truth = TRUTH[name]
+    kind, path = truth["kind"], LAYOUTS / name
+    if truth["expect"] == "error":
+        with pytest.raises(DataError) as caught:
+            READ[kind](path)
+        message = str(caught.value)
+        assert name in message
+        for part in truth["error_contains"]:
+            assert part in message, f"{part!r} not in {message!r}"
+        return
+    obj = READ[kind](path)
+    arrays = truth["arrays"]
+    if kind == "force" and truth["split"] == "turning":
+        arrays = _joined_truth(arrays)
+    got = _arrays(kind, obj, truth)
+    assert sorted(got) == sorted(arrays)
+    for key, want in arrays.items():
+        check_array(key, got[key], want)
+    if truth.get("pick"):
+        said = json.dumps(obj.meta.get("columns"), default=str) + " ".join(
+            obj.meta.get("warnings", []))
+        assert truth["pick"] in said, f"the reader does not say it picked {truth['pick']}"
+    rtol = truth.get("constants_rtol", CONSTANTS_RTOL)
+    for key, value in _constants(kind, obj, truth).items():
+        expected = truth["constants"][key]
+        if expected is None:
+            assert value is None, f"{key} {value} read from a file that has none"
+        else:
+            assert value == pytest.approx(expected, rel=rtol), key
+
+
+def test_not_yet_read_names_real_files():
+    assert NOT_YET_READ <= set(TRUTH)
+
+
+def test_corpus_is_broad_and_small():
+    files = [p for p in LAYOUTS.iterdir() if p.name != "truth.json"]
+    assert sorted(p.name for p in files) == sorted(TRUTH)
+    assert len(files) >= 60
+    assert len({t["family"] for t in TRUTH.values()}) >= 20
+    assert {t["kind"] for t in TRUTH.values()} == set(READ)
+    assert max(p.stat().st_size for p in files) < 20_000
+    assert sum(p.stat().st_size for p in LAYOUTS.iterdir()) < 1_500_000
+
+
+def test_corpus_is_made_by_the_script(tmp_path):
+    """Regenerated files agree with the committed ones as text and numbers (a number may
+    move by its last printed digit), truth.json to 1e-9."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    try:
+        import make_layouts
+        make_layouts.make(tmp_path)
+    finally:
+        sys.path.remove(str(ROOT / "scripts"))
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        p.name for p in LAYOUTS.iterdir())
+    made = json.loads((tmp_path / "truth.json").read_text(encoding="utf-8"))
+    assert json_differences(made, TRUTH) == []
+    for name, truth in TRUTH.items():
+        new, kept = (tmp_path / name).read_bytes(), (LAYOUTS / name).read_bytes()
+        if new != kept:
+            encoding = truth["encoding"]
+            assert text_differences(new.decode(encoding), kept.decode(encoding)) == [], name
+
+
+def test_truth_checks_can_fail():
+    """The comparison catches a scale, an order and a length error."""
+    want = {"n": 5, "at": [0, 2, 4], "values": [0.0, 2.0, 4.0], "sum": 10.0, "tol": 1e-6}
+    check_array("ok", np.arange(5.0), want)
+    for bad in (np.arange(5.0) * 1e-3, np.arange(5.0)[::-1], np.arange(6.0)):
+        with pytest.raises(AssertionError):
+            check_array("bad", bad, want)
