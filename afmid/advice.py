@@ -26,7 +26,9 @@ import pandas as pd
 
 from .errors import DataError, FitError
 from .export import jsonable
+from .numbers import format_number, format_quantity
 from .plotting import get_axes
+from .text_table import text_table
 
 __all__ = ["advise", "Advice", "loop_margins"]
 
@@ -402,29 +404,38 @@ class Advice:
                          "warnings": self.warnings})
 
     def report(self) -> str:
+        """The advice as text: gains, margins, bandwidth and line rate, then one aligned
+        line per model, in afmid's number format (afmid.numbers)."""
         lines = ["[[Z-loop advice]]",
-                 f"    PI gains: kp = {self.kp:.4g} V/V, ki = {self.ki:.4g} V/(V s) "
-                 f"(integral corner {self.ki / max(self.kp, 1e-300) / TWO_PI:.4g} Hz)"
-                 if self.kp else f"    I gain: ki = {self.ki:.4g} V/(V s), kp = 0",
-                 f"    margins asked: {20 * np.log10(self.required_gain_margin):.3g} dB, "
-                 f"{self.required_phase_margin:.3g} deg on every model",
-                 f"    closed-loop bandwidth (worst model): {self.bandwidth_hz:.4g} Hz"]
+                 f"    PI gains: kp = {format_quantity(self.kp, None, 'V/V')}, ki = "
+                 f"{format_quantity(self.ki, None, 'V/(V s)')} (integral corner "
+                 f"{format_quantity(self.ki / max(self.kp, 1e-300) / TWO_PI, None, 'Hz')})"
+                 if self.kp else
+                 f"    I gain: ki = {format_quantity(self.ki, None, 'V/(V s)')}, kp = 0",
+                 "    margins asked: "
+                 f"{format_number(20 * np.log10(self.required_gain_margin), None, 3)} dB, "
+                 f"{format_number(self.required_phase_margin, None, 3)} deg on every model",
+                 "    closed-loop bandwidth (worst model): "
+                 f"{format_quantity(self.bandwidth_hz, None, 'Hz')}"]
         if self.max_line_rate is not None:
             lines.append(f"    highest line rate at {self.pixels} pixels: "
-                         f"{self.max_line_rate:.3g} lines/s")
+                         f"{format_number(self.max_line_rate, None, 3)} lines/s")
         if self.max_pixels is not None:
-            lines.append(f"    most pixels at {self.line_rate:g} lines/s: {self.max_pixels}")
+            lines.append(f"    most pixels at {format_number(self.line_rate, None, 3)} "
+                         f"lines/s: {self.max_pixels}")
         if self.limiting_mode:
-            lines.append(f"    limiting mode: {self.limiting_mode['freq_hz']:.4g} Hz (zeta "
-                         f"{self.limiting_mode['zeta']:.3g}), margin set at "
-                         f"{self.limiting_mode['margin_frequency_hz']:.4g} Hz")
+            m = self.limiting_mode
+            lines.append(f"    limiting mode: {format_quantity(m['freq_hz'], None, 'Hz')} (zeta "
+                         f"{format_number(m['zeta'], None, 3)}), margin set at "
+                         f"{format_quantity(m['margin_frequency_hz'], None, 'Hz')}")
         if self.least_observable_setpoint:
             s = self.least_observable_setpoint
             lines.append(f"    bending mode least observable at set-point {s['label']} "
-                         f"({s['track']}: zero {s['separation_bandwidths']:.2g} half-bandwidths "
+                         f"({s['track']}: zero "
+                         f"{format_number(s['separation_bandwidths'], None, 2)} half-bandwidths "
                          "from its pole)")
         lines.append(f"    confirmed by simulation: {'yes' if self.confirmed else 'NO'}")
-        lines += ["[[Per model]]", "    " + self.table.to_string(index=False).replace("\n", "\n    ")]
+        lines += ["[[Per model]]"] + text_table(_per_model_columns(self.table))
         lines.append("[[Warnings]]")
         lines += [f"    - {w}" for w in self.warnings] or ["    none"]
         return "\n".join(lines)
@@ -444,3 +455,32 @@ class Advice:
         ax_closed.set_ylabel("|T| = |L/(1+L)|")
         ax_closed.set_xlabel("frequency (Hz)")
         return [ax_open, ax_closed]
+
+
+# per-model column -> (header, unit shown, factor from the column's SI value): the
+# unit a control engineer quotes each in (margins in dB/deg, fractions in %)
+_PER_MODEL_COLUMNS = {
+    "gain_margin_db": ("gain margin", "dB", None),
+    "phase_margin_deg": ("phase margin", "deg", None),
+    "gain_crossover_hz": ("gain crossover", "Hz", None),
+    "phase_crossover_hz": ("phase crossover", "Hz", None),
+    "bandwidth_hz": ("bandwidth", "Hz", None), "contact_lost_ms": ("contact lost", "s", 1e-3),
+    "overshoot": ("overshoot (%)", "", 100.0),
+    "tracking_error_rms_m": ("tracking error rms", "m", None),
+    "tracking_error_relative": ("tracking error (%)", "", 100.0),
+    "line_rate_hz": ("line rate (lines/s)", "", None), "line_length_m": ("line length", "m", None),
+}
+
+
+def _per_model_columns(table):
+    """:func:`afmid.text_table.text_table` columns of the per-model frame: known columns
+    named and converted, any other shown as it is."""
+    columns = []
+    for key in table.columns:
+        label, unit, factor = _PER_MODEL_COLUMNS.get(key, (key.replace("_", " "), "", None))
+        values = list(table[key])
+        if factor is not None:
+            values = [v * factor if isinstance(v, (int, float, np.number))
+                      and not isinstance(v, (bool, np.bool_)) else v for v in values]
+        columns.append((label, values, unit))
+    return columns

@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass, field
 
 from .errors import DataError
+from .numbers import format_number
 
 
 @dataclass(frozen=True)
@@ -86,7 +87,7 @@ class Selection:
         if self.reason:
             lines.append(f"        {self.reason}")
         for c in self.candidates:
-            score = "not evaluated" if c.score is None else f"{c.score:.6g}"
+            score = "not evaluated" if c.score is None else _score_text(c.score)
             mark = "*" if c.name == self.chosen else ("x" if not c.admissible else " ")
             note = f"  ({c.note})" if c.note else ""
             lines.append(f"      {mark} {c.name}: {score}{note}")
@@ -119,3 +120,12 @@ def selection_lines(selections) -> list[str]:
     for s in selections:
         lines += s.report_lines()
     return lines
+
+
+def _score_text(score) -> str:
+    """A criterion as afmid's number format writes it (never a raw e+06), six significant
+    digits without trailing zeros: '-112', '2146.92', '1.86449×10⁶'."""
+    mantissa, times, power = format_number(score, None, 6).partition("×")
+    if "." in mantissa:
+        mantissa = mantissa.rstrip("0").rstrip(".")
+    return mantissa + times + power

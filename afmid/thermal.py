@@ -45,8 +45,10 @@ from .errors import DataError, FitError
 from .fitting import FitResult, ParameterSpec, build_parameters
 from .models.noise import (BOLTZMANN, RECTANGULAR_MODE1_FACTOR, V_SHAPED_MODE1_FACTOR,
                            sho_psd)
+from .numbers import format_quantity
 from .plotting import finish, frequency_scale, get_axes, quantity, si_scale
 from .selection import Candidate, Selection
+from .text_table import format_range, number, percent
 
 __all__ = ["calibrate_thermal", "ThermalCalibration", "LEVER_FACTORS", "welch_spectrum",
            "LOW_Q_WARNING", "BAND_LINEWIDTHS", "BAND_STEPS", "MIN_BINS"]
@@ -568,7 +570,7 @@ def _grow_band(spectrum, f0, Q, theta, c):
                 continue
             j = trial[side] + 1
             if j >= len(BAND_STEPS):
-                stops[side] = f"the last step (+-{BAND_STEPS[-1]:g} line widths)"
+                stops[side] = f"the last step (±{BAND_STEPS[-1]:g} line widths)"
                 continue
             old = _band_edges(freq, f0, Q, BAND_STEPS[i_lo], BAND_STEPS[i_hi])
             new = _band_edges(freq, f0, Q, BAND_STEPS[j], BAND_STEPS[j])
@@ -584,8 +586,8 @@ def _grow_band(spectrum, f0, Q, theta, c):
                 continue
             _, p, mean = _strip_test(fit, freq[strip], psd[strip], c,
                                      _bin_variance(fit, spectrum.n_averages), rho)
-            where = (f"{side} strip {freq[strip][0]:.5g}-{freq[strip][-1]:.5g} Hz: p = {p:.2g}"
-                     f", mean S/M {mean:.3g}")
+            where = (f"{side} strip {format_range(freq[strip][0], freq[strip][-1], 'Hz', 5)}: "
+                     f"p = {number(p, 2)}, mean S/M {number(mean, 3)}")
             score = -math.log10(max(p, 1e-300))
             if p < BAND_TEST_P:
                 stops[side] = f"the strip it would add disagrees ({where})"
@@ -1220,12 +1222,13 @@ def _misfit_warning(misfit):
     share = misfit["worst_share"]
     side = "above" if worst["mean_ratio"] > 1 else "below"
     return (f"the spectrum disagrees with the SHO + floor most at "
-            f"{worst['band_hz'][0]:.6g}-{worst['band_hz'][1]:.6g} Hz (excess chi-square "
-            f"{worst['excess']:.4g}" + (f", {100 * share:.0f} % of the total" if share else "")
-            + f"; data {side} the model there on average, mean S/M {worst['mean_ratio']:.3g}); "
-            f"largest run of same-sign residuals {misfit['run_hz'][0]:.6g}-"
-            f"{misfit['run_hz'][1]:.6g} Hz ({misfit['run_bins']} bins, mean S/M "
-            f"{misfit['run_mean_ratio']:.3g}): a shoulder, a second peak or a background "
+            f"{format_range(*worst['band_hz'], 'Hz')} (excess chi-square "
+            f"{number(worst['excess'])}" + (f", {100 * share:.0f} % of the total" if share else "")
+            + f"; data {side} the model there on average, mean S/M "
+            f"{number(worst['mean_ratio'], 3)}); "
+            f"largest run of same-sign residuals {format_range(*misfit['run_hz'], 'Hz')} "
+            f"({misfit['run_bins']} bins, mean S/M {number(misfit['run_mean_ratio'], 3)}): "
+            "a shoulder, a second peak or a background "
             "the model lacks")
 
 
@@ -1471,54 +1474,70 @@ class ThermalCalibration(FitResult):
 
     def _header_items(self):
         items = super()._header_items()
-        lo, hi = self.band
-        items.append(("band", f"{lo:.6g}-{hi:.6g} Hz ({self.data_range.get('band_origin')}, "
-                              f"{self.n_points} bins)"))
+        items.append(("band", f"{format_range(*self.band, 'Hz')} "
+                              f"({self.data_range.get('band_origin')}, {self.n_points} bins)"))
         items.append(("input", self.input_unit))
-        items.append(("averages", f"{self.n_averages:.4g} ({self.n_averages_origin})"))
-        items.append(("temperature", f"{self.temperature:.5g} K ({self.temperature_origin})"))
+        items.append(("averages", f"{_count(self.n_averages)} ({self.n_averages_origin})"))
+        items.append(("temperature", f"{format_quantity(self.temperature, None, 'K', 5)} "
+                                     f"({self.temperature_origin})"))
         items.append(("invols", "not needed (spectrum in m^2/Hz)" if self.invols is None
-                      else f"{self.invols * 1e9:.5g} nm/V ({self.invols_origin})"))
-        items.append(("optical-lever factor", f"{self.factor:.4g} ({self.lever})"))
+                      else f"{format_quantity(self.invols, None, 'm/V', 5)} "
+                           f"({self.invols_origin})"))
+        items.append(("optical-lever factor", f"{number(self.factor)} ({self.lever})"))
         items.append(("stderr", self.stderr_basis))
         return items
 
     def _extra_report_lines(self):
         k, sk = self.spring_constant, self.spring_constant_stderr
+        f0, q = self.params["f0"], self.params["Q"]
+        floor = (f"    floor = {number(self.floor)} m²/Hz (amplitude "
+                 f"{_amplitude(self.floor, 'm')}/√Hz")
+        if self.floor_volts:
+            floor += (f"; {number(self.floor_volts)} V²/Hz, "
+                      f"{_amplitude(self.floor_volts, 'V')}/√Hz")
         lines = ["[[Calibration]]",
-                 f"    k_c = {k:.5g} N/m" + (f" +/- {sk:.3g} ({100 * sk / k:.2g} %)"
-                                             if sk else " (stderr not estimated)"),
-                 f"    f0 = {self.f0:.6g} Hz, Q = {self.Q:.4g}",
-                 f"    floor = {self.floor:.4g} m^2/Hz" + (
-                     f" ({self.floor_volts:.4g} V^2/Hz)" if self.floor_volts else ""),
-                 f"    <z*_1^2> = {self.mode_variance:.4g} m^2 "
-                 f"(k = {self.factor:.4g} k_B T / <z*_1^2>)"]
+                 f"    k_c = {format_quantity(k, sk, 'N/m')}"
+                 + (f" ({percent(sk / k, digits=2)})" if sk else " (stderr not estimated)"),
+                 f"    f0 = {format_quantity(f0.value, f0.stderr, 'Hz')}, "
+                 f"Q = {format_quantity(q.value, q.stderr)}",
+                 floor + ")",
+                 f"    <z*_1^2> = {number(self.mode_variance)} m² (rms "
+                 f"{_amplitude(self.mode_variance, 'm')}; k = {number(self.factor)} k_B T / "
+                 "<z*_1^2>)"]
         if self.precision_floor:
             lines.append(f"    expected precision sqrt(Q/(pi f0 T_record)) = "
-                         f"{100 * self.precision_floor:.2g} %")
+                         f"{percent(self.precision_floor, digits=2)}")
         if self.invols:
             lines.append("    an InvOLS error e gives a k error of about -2e (k ~ 1/InvOLS^2)")
         if self.estimation:
             e = self.estimation
             lines.append(f"[[Spectrum estimate]] {e['method']}, {e['window']} window, "
                          f"{e['nperseg']} samples/segment, overlap {e['noverlap']}, "
-                         f"{e['n_segments']} segments, resolution {e['resolution_hz']:.4g} Hz, "
-                         f"ENBW {e['enbw_hz']:.4g} Hz, {e['n_averages']:.4g} equivalent "
-                         "averages")
+                         f"{e['n_segments']} segments, resolution "
+                         f"{format_quantity(e['resolution_hz'], None, 'Hz')}, ENBW "
+                         f"{format_quantity(e['enbw_hz'], None, 'Hz')}, "
+                         f"{_count(e['n_averages'])} equivalent averages")
         lines += self._band_lines()
-        if self.vendor:
-            lines.append("[[Instrument's own fit in the header]]")
-            for name, mine, unit in (("spring_constant", k, "N/m"), ("f0", self.f0, "Hz"),
-                                     ("Q", self.Q, "")):
-                if name in self.vendor:
-                    theirs = self.vendor[name]
-                    lines.append(f"    {name}: {theirs:.5g} {unit} (afmid/file = "
-                                 f"{mine / theirs:.4g})")
-            if "correction_factor" in self.vendor:
-                lines.append(f"    correction factor stated: {self.vendor['correction_factor']:.4g}"
-                             f" (afmid's factor {self.factor:.4g}; for a vendor that multiplies "
-                             "k by it, like JPK, the ratio of the factors alone is "
-                             f"{self.factor / self.vendor['correction_factor']:.4g})")
+        lines += self._vendor_lines()
+        return lines
+
+    def _vendor_lines(self):
+        """[[Instrument's own fit in the header]]: the file's k, f0, Q against afmid's."""
+        if not self.vendor:
+            return []
+        lines = ["[[Instrument's own fit in the header]]"]
+        for name, mine, unit in (("spring_constant", self.spring_constant, "N/m"),
+                                 ("f0", self.f0, "Hz"), ("Q", self.Q, "")):
+            if name in self.vendor:
+                theirs = self.vendor[name]
+                lines.append(f"    {name}: {format_quantity(theirs, None, unit, 5)} (afmid/file = "
+                             f"{number(mine / theirs)})")
+        if "correction_factor" in self.vendor:
+            stated = self.vendor["correction_factor"]
+            lines.append(f"    correction factor stated: {number(stated)}"
+                         f" (afmid's factor {number(self.factor)}; for a vendor that multiplies "
+                         "k by it, like JPK, the ratio of the factors alone is "
+                         f"{number(self.factor / stated)})")
         return lines
 
     def _band_lines(self):
@@ -1527,24 +1546,25 @@ class ThermalCalibration(FitResult):
         if self.band_sensitivity:
             lines.append("[[Band sensitivity]] (k, Q refitted one step narrower / wider)")
             for label, s in self.band_sensitivity.items():
-                lo, hi = s["band_hz"]
+                band = format_range(*s["band_hz"], "Hz")
                 if s.get("failed"):
-                    lines.append(f"    {label} {lo:.6g}-{hi:.6g} Hz: the fit failed")
+                    lines.append(f"    {label} {band}: the fit failed")
                     continue
                 noise = s.get("noise_sigma")
-                lines.append(f"    {label} {lo:.6g}-{hi:.6g} Hz: k {s['k_change']:+.2%}, "
-                             f"Q {s['Q_change']:+.2%}"
-                             + (f" (noise explains +-{noise:.2%})" if noise else "")
+                change = {name: percent(s[f"{name}_change"], digits=2, signed=True)
+                          for name in ("k", "Q")}
+                lines.append(f"    {label} {band}: k {change['k']}, Q {change['Q']}"
+                             + (f" (noise explains ±{percent(noise, digits=2)})" if noise else "")
                              + (" BEYOND the stated uncertainty" if s.get("beyond") else ""))
         if self.misfit and self.misfit.get("sub_bands"):
             m = self.misfit
             worst = max(m["sub_bands"], key=lambda r: r["excess"])
             lines.append("[[Misfit]] (excess chi-square n sum(S/M-1)^2 - bins, by sub-band)")
-            lines.append(f"    worst {worst['band_hz'][0]:.6g}-{worst['band_hz'][1]:.6g} Hz: "
-                         f"excess {worst['excess']:.4g} of {m['total_excess']:.4g}, mean S/M "
-                         f"{worst['mean_ratio']:.4g}; largest same-sign run "
-                         f"{m['run_hz'][0]:.6g}-{m['run_hz'][1]:.6g} Hz ({m['run_bins']} bins, "
-                         f"mean S/M {m['run_mean_ratio']:.4g})")
+            lines.append(f"    worst {format_range(*worst['band_hz'], 'Hz')}: excess "
+                         f"{number(worst['excess'])} of {number(m['total_excess'])}, mean S/M "
+                         f"{number(worst['mean_ratio'])}; largest same-sign run "
+                         f"{format_range(*m['run_hz'], 'Hz')} ({m['run_bins']} bins, "
+                         f"mean S/M {number(m['run_mean_ratio'])})")
         return lines
 
     # ------------------------------------------------------------------ export
@@ -1611,3 +1631,13 @@ class ThermalCalibration(FitResult):
                  f"f0 = {quantity(f0.value, f0.stderr, 'Hz')}",
                  f"Q = {quantity(q.value, q.stderr)}"]
         return "SHO + floor fit\n" + ", ".join(parts)
+
+
+def _count(x) -> str:
+    """An averaging count: whole numbers as integers (32), others to 4 digits."""
+    return str(int(x)) if float(x).is_integer() else number(x)
+
+
+def _amplitude(power, unit):
+    """sqrt of a power density (unit^2/Hz) as a prefixed amplitude: '44.53 fm'."""
+    return format_quantity(math.sqrt(power), None, unit) if power and power > 0 else "n/a"

@@ -362,12 +362,6 @@ def test_label_column_splits_segments(approach, retract):
     assert any("pause" in w for w in curve.meta["warnings"])
 
 
-_NEEDS_TABLE = pytest.mark.xfail(
-    reason="afmid/io/table.py does not yet read text cells or empty trailing cells; "
-           "see the label-column and NaN-padding interface in kinds.py", strict=False)
-
-
-@_NEEDS_TABLE
 def test_label_column_file(tmp_path):
     z, d = _curve()
     lines = ["Z (nm),Deflection (V),Segment"]
@@ -379,7 +373,6 @@ def test_label_column_file(tmp_path):
     assert len(curve.approach) == len(z) and len(curve.retract) == len(z)
 
 
-@_NEEDS_TABLE
 def test_side_by_side_file_of_different_lengths(tmp_path):
     z, d = _curve()
     rows = [(a, b, c, e) if i < 60 else (a, b, None, None)

@@ -22,6 +22,7 @@ from scipy.stats import chi2
 from afmid.data import CreepTrace, real_number
 from afmid.errors import DataError, FitError
 from afmid.fitting import ParameterSpec, build_parameters, least_squares_fit
+from afmid.numbers import format_number, format_quantity
 
 from . import select
 from .model import CreepModel
@@ -386,8 +387,9 @@ def _baseline_candidates(prepared, sign, laws, order, skip, traces, fits, limit)
         sd_joint = np.inf
         if joint.payload is not None and joint.payload.params["drift"].stderr is not None:
             sd_joint = float(joint.payload.params["drift"].stderr)
-        comparison = (f"the baselines pin the slope to +/- {sd_base * 1e9:.2g} nm/s, the "
-                      f"joint fit to +/- {sd_joint * 1e9:.2g} nm/s")
+        comparison = ("the baselines pin the slope to ± "
+                      f"{format_quantity(sd_base, None, 'm/s', 2)}, the joint fit to ± "
+                      f"{format_quantity(sd_joint, None, 'm/s', 2)}")
         name = _LAW_NAMES[law].format(order=order) + ", " + _DRIFT_NAMES["baseline"]
         if np.isfinite(sd_base) and sd_base < sd_joint:
             out.append(_candidate(prepared, info, sign, law, order, skip, traces,
@@ -403,7 +405,8 @@ def _auto_drift_reason(chosen, fits, selection):
     scores = {c.name: c.score for c in selection.candidates}
     rivals = sorted((scores[f.name], f.name) for f in fits if f.law == chosen.law
                     and f.drift_mode != chosen.drift_mode and scores.get(f.name) is not None)
-    versus = (f"; {rivals[0][1]} scored {rivals[0][0] - scores[chosen.name]:.3g} higher"
+    versus = (f"; {rivals[0][1]} scored "
+              f"{format_number(rivals[0][0] - scores[chosen.name], None, 3)} higher"
               if rivals else "")
     if chosen.drift_mode == "none":
         return ("no drift, chosen with the law by the criterion on the whole record (see "

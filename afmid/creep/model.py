@@ -11,7 +11,9 @@ from scipy.optimize import brentq, least_squares, lsq_linear
 from afmid.errors import DataError, FitError
 from afmid.fitting import FitResult
 from afmid.models.creep import FirstOrderCascade, creep_zeros
+from afmid.numbers import format_label, format_quantity
 from afmid.plotting import finish, get_axes
+from afmid.text_table import number, percent
 
 from .validate import RESIDUAL_AFTER_S, foh_cascade, residual_creep
 
@@ -277,30 +279,32 @@ class CreepModel(FitResult):
         except (FitError, ValueError) as exc:
             return [f"[[Plant]] not available: {exc}"]
         lines = ["[[Plant G(s) = K prod(s + z_i) / prod(s + p_i)]]",
-                 f"    fast gain K: {K:.6g}",
-                 f"    creep fraction: {100 * self.creep_fraction:.3f} %",
-                 "    time constants (s): " + ", ".join(f"{x:.4g}" for x in
-                                                      self.time_constants),
-                 "    poles p_i (rad/s): " + ", ".join(f"{x:.6g}" for x in poles),
-                 "    zeros z_i (rad/s): " + ", ".join(f"{x:.6g}" for x in zeros),
+                 f"    fast gain K: {format_quantity(K, None, 'm/V', 6)}",
+                 f"    creep fraction: {percent(self.creep_fraction, digits=5)}",
+                 "    time constants: " + ", ".join(format_quantity(x, None, "s") for x in
+                                                    self.time_constants),
+                 "    poles p_i (rad/s): " + ", ".join(number(x, 6) for x in poles),
+                 "    zeros z_i (rad/s): " + ", ".join(number(x, 6) for x in zeros),
                  "[[Compensator C(s) = prod(s + p_i) / prod(s + z_i)]]",
                  "    stable and minimum phase: " + ("yes" if self._filter_ok() else "NO")]
         if self.scaling:
             lines.append("[[Amplitude scaling]] " + self.scaling["verdict"])
             for row in self.scaling["rows"]:
-                lines.append(f"    step {row['amplitude']:.4g}: fast gain "
-                             f"{row['fast_gain']:.5g} +/- {row['fast_gain_stderr']:.2g}, creep "
-                             f"{100 * row['creep_fraction']:.3f} +/- "
-                             f"{100 * row['creep_fraction_stderr']:.2g} %")
+                lines.append(f"    step {format_label(row['amplitude'], 'V')}: fast gain "
+                             f"{format_quantity(row['fast_gain'], row['fast_gain_stderr'], 'm/V')}"
+                             ", creep "
+                             f"{percent(row['creep_fraction'], row['creep_fraction_stderr'])}")
         if self.validation:
-            lines.append(f"[[Residual creep]] (max deviation after {RESIDUAL_AFTER_S:g} s, "
+            lines.append("[[Residual creep]] (max deviation after "
+                         f"{format_label(RESIDUAL_AFTER_S, 's')}, "
                          "% of the final value)")
             for row in self.validation:
-                extra = (f", log law itself {100 * row['model_residual_creep']:.3f} %"
+                extra = (f", log law itself {percent(row['model_residual_creep'], digits=4)}"
                          if "model_residual_creep" in row else "")
-                lines.append(f"    {row['source']}: {100 * row['uncompensated_creep']:.3f} % "
-                             f"-> {100 * row['residual_creep']:.3f} % over "
-                             f"{row['record_s']:.4g} s{extra}")
+                lines.append(f"    {row['source']}: "
+                             f"{percent(row['uncompensated_creep'], digits=4)} "
+                             f"-> {percent(row['residual_creep'], digits=4)} over "
+                             f"{format_quantity(row['record_s'], None, 's')}{extra}")
         return lines
 
     def _filter_ok(self):

@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from afmid.numbers import format_number
 from afmid.selection import Candidate, Selection
 
 CRITERION = ("BIC on the log-time bins, pre-step baseline included: chi-square with each "
@@ -99,10 +100,12 @@ def choose(candidates, what, *, single_reason=""):
         reason = single_reason or "the only candidate"
     else:
         others = sorted((scores[i], candidates[i].name) for i in admissible if i != best)
-        reason = (f"lowest criterion, {others[0][0] - scores[best]:.3g} below {others[0][1]}"
+        reason = (f"lowest criterion, {format_number(others[0][0] - scores[best], None, 3)} "
+                  f"below {others[0][1]}"
                   if others else "the only admissible candidate")
         if c > 1.0:
-            reason += (f"; the best fit's reduced chi-square is {c:.3g} (> 1), so chi-square "
+            reason += (f"; the best fit's reduced chi-square is {format_number(c, None, 3)} "
+                       "(> 1), so chi-square "
                        "differences were divided by it")
     if overall != best:
         fallback = (f"the best-scoring {candidates[overall].name} was not admissible "

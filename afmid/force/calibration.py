@@ -17,7 +17,9 @@ import numpy as np
 from ..errors import DataError, FitError
 from ..export import jsonable
 from ..fitting import FitResult, autocorrelation_inflation
+from ..numbers import format_label, format_quantity
 from ..selection import Candidate, Selection
+from ..text_table import format_range, number, percent
 from .preprocess import prepare, reference_from_sweep
 
 __all__ = ["InvolsResult", "ContactStiffness", "SegmentStiffness", "fit_invols",
@@ -91,19 +93,20 @@ class InvolsResult:
         return None if self.header_invols is None else self.value / self.header_invols - 1.0
 
     def report(self) -> str:
-        lines = [f"InvOLS {self.value * 1e9:.4f} ± {self.stderr * 1e9:.4f} nm/V "
-                 f"({self.stderr / self.value * 100:.3f} %) from the {self.segment} contact slope",
-                 f"  slope {self.slope:.6g} ± {self.slope_stderr:.2g} V/m on {self.n_points} "
-                 f"points, signal {self.fit_range[0]:.4g} to {self.fit_range[1]:.4g} V above "
-                 "baseline",
-                 f"  residual std {self.residual_std:.3g} V, effective sample fraction "
-                 f"{self.effective_fraction:.2f}, baseline tilt {self.baseline_tilt:.3g} V/m "
-                 "removed",
-                 f"  range sensitivity (lower vs upper half) ±{self.range_sensitivity * 1e9:.4f} "
-                 "nm/V (systematic, not in the stderr)"]
+        lines = [f"InvOLS {format_quantity(self.value, self.stderr, 'm/V')} "
+                 f"({percent(self.stderr / self.value, digits=2)}) from the {self.segment} "
+                 "contact slope",
+                 f"  slope {_per_nm(self.slope, self.slope_stderr)} on {self.n_points} "
+                 f"points, signal {format_range(*self.fit_range, 'V')} above baseline",
+                 f"  residual std {format_quantity(self.residual_std, None, 'V', 3)}, effective "
+                 f"sample fraction {number(self.effective_fraction, 3)}, baseline tilt "
+                 f"{_per_nm(self.baseline_tilt)} removed",
+                 "  range sensitivity (lower vs upper half) "
+                 f"±{format_quantity(self.range_sensitivity, None, 'm/V')} "
+                 "(systematic, not in the stderr)"]
         if self.header_invols is not None:
-            lines.append(f"  file header {self.header_invols * 1e9:.4f} nm/V: the fit differs by "
-                         f"{self.relative_change * 100:+.2f} %")
+            lines.append(f"  file header {format_quantity(self.header_invols, None, 'm/V')}: the "
+                         f"fit differs by {percent(self.relative_change, signed=True)}")
         lines += [f"  warning: {w}" for w in self.warnings]
         if self.source:
             lines.insert(0, str(self.source))
@@ -266,13 +269,13 @@ class SegmentStiffness:
     source: str | None = None
 
     def report(self) -> str:
-        lines = [f"{self.segment}: k_s = {self.value:.4g} ± {self.stderr:.2g} N/m, "
-                 f"k_s/k_c = {self.ratio:.4g} ± {self.ratio_stderr:.2g} at "
-                 f"{self.setpoint * 1e9:.4g} nN",
-                 f"  slope s = {self.slope:.6f} ± {self.slope_stderr:.2g} on {self.n_points} "
-                 f"points, force {self.window[0] * 1e9:.4g} to {self.window[1] * 1e9:.4g} nN",
+        lines = [f"{self.segment}: k_s = {format_quantity(self.value, self.stderr, 'N/m')}, "
+                 f"k_s/k_c = {format_quantity(self.ratio, self.ratio_stderr)} at "
+                 f"{format_label(self.setpoint, 'N')}",
+                 f"  slope s = {format_quantity(self.slope, self.slope_stderr)} on "
+                 f"{self.n_points} points, force {format_range(*self.window, 'N')}",
                  f"  InvOLS from the {self.invols_source}; a relative InvOLS error e moves k_s "
-                 f"by about {self.invols_sensitivity:.3g} e"]
+                 f"by about {number(self.invols_sensitivity, 3)} e"]
         lines += [f"  warning: {w}" for w in self.warnings]
         return "\n".join(lines)
 
@@ -375,8 +378,8 @@ class ContactStiffness(FitResult):
 
     # ------------------------------------------------------------------ text and export
     def _header_items(self):
-        items = [("set-point", f"{self.setpoint:.4g} N"),
-                 ("spring constant", f"{self.spring_constant:.4g} N/m"),
+        items = [("set-point", format_label(self.setpoint, "N")),
+                 ("spring constant", format_quantity(self.spring_constant, None, "N/m")),
                  ("segments", ", ".join(self.segments) or "none"),
                  ("InvOLS from", self.invols_source)]
         return items + super()._header_items()
@@ -689,3 +692,8 @@ def _polynomial_slope(u, d, target, degree):
     powers = np.arange(degree + 1)
     gradient = powers * u0 ** np.clip(powers - 1, 0, None)
     return float(gradient @ coef), float(np.sqrt(gradient @ cov @ gradient))
+
+
+def _per_nm(slope, stderr=None):
+    """A slope in V/m as people quote it, per nanometre: '16.3917 ± 0.0025 mV/nm'."""
+    return format_quantity(slope * 1e-9, None if stderr is None else stderr * 1e-9, "V") + "/nm"

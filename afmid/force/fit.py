@@ -64,8 +64,10 @@ from ..models.contact import (MODELS, ContactLaw, cone_force, contact_stiffness,
                               jkr_branch, maugis_dimensionless,
                               maugis_dimensionless_derivatives, maugis_scales,
                               pull_off_force, pyramid_force)
+from ..numbers import format_quantity
 from ..plotting import finish, get_axes, si_scale
 from ..selection import Candidate, Selection
+from ..text_table import format_range, number, percent, quantity_or_not_estimated
 from .preprocess import prepare_with_companion
 
 __all__ = ["fit_contact", "ContactFit", "ForceEvent", "find_pull_off", "find_pull_in",
@@ -1216,14 +1218,14 @@ class ContactFit(FitResult):
     def _header_items(self):
         items = [("model", self.model), ("tip radius", _si(self.tip_radius, "m"))]
         if self.half_angle is not None:
-            items.append(("half angle", f"{np.degrees(self.half_angle):.4g} deg"))
+            items.append(("half angle", f"{number(np.degrees(self.half_angle))} deg"))
         if self.poisson is not None:
-            items.append(("Poisson ratio", f"{self.poisson:.4g}"))
+            items.append(("Poisson ratio", number(self.poisson)))
         items += [("spring constant", _si(self.spring_constant, "N/m")),
                   ("segment", self.segment),
                   *([("E_star", f"a {self.modulus_bound} bound only (not determined)")]
                     if self.modulus_bound else []),
-                  ("fit range", f"z = {self.fit_range[0]:.6g} .. {self.fit_range[1]:.6g} m")]
+                  ("fit range", f"z = {format_range(*self.fit_range, 'm', 5, ' .. ')}")]
         return items + super()._header_items()
 
     def _extra_report_lines(self):
@@ -1231,17 +1233,19 @@ class ContactFit(FitResult):
                  f"    adhesion force (most attractive, retract): {_si(self.adhesion_force, 'N')}"]
         for label, event in (("pull-off", self.pull_off), ("pull-in", self.pull_in)):
             text = "none" if event is None else (
-                f"{event.force:.4g} N at z = {event.z:.6g} m ({event.segment})")
+                f"{_si(event.force, 'N')} at z = {format_quantity(event.z, None, 'm', 5)} "
+                f"({event.segment})")
             lines.append(f"    {label}: {text}")
         if self.model in ADHESIVE:
             lines.append(f"    model pull-off force (load control): "
                          f"{_si(self.model_pull_off_force, 'N')}")
         if self.lam_interval:
             for level, (low, high) in self.lam_interval.items():
-                lines.append(f"    lam {level} profile interval: [{low:.3g}, {high:.3g}]")
+                lines.append(f"    lam {level} profile interval: [{number(low, 3)}, "
+                             f"{number(high, 3)}]")
         if self.range_sensitivity:
             lines.append("[[Fit-range sensitivity]] (relative change, shallower half only)")
-            lines += [f"    {name}: {change:+.3g}" for name, change in
+            lines += [f"    {name}: {percent(change, signed=True)}" for name, change in
                       self.range_sensitivity.items()]
         return lines
 
@@ -1403,7 +1407,8 @@ def _zoom_to(axis, data, window, zs, fs):
     axis.set_ylim((low - pad) * fs, (high + pad) * fs)
 
 def _si(value, unit):
-    return "none" if value is None else f"{value:.4g} {unit}"
+    """A report's value without stderr: afmid's number format, "none" when absent."""
+    return "none" if value is None else quantity_or_not_estimated(value, None, unit)
 
 
 # --------------------------------------------------------------------------- the fit

@@ -9,7 +9,9 @@ import pandas as pd
 
 from afmid.errors import FitError
 from afmid.fitting import FitResult
+from afmid.numbers import format_quantity
 from afmid.plotting import coherence_measured, finish, frequency_scale, get_axes
+from afmid.text_table import text_table
 
 from . import rational
 from .rational import TWO_PI, Structure
@@ -235,23 +237,56 @@ class ModalModel(FitResult):
         return items
 
     def _extra_report_lines(self):
-        lines = ["[[Modes]]", _indent(self.modes.to_string(index=False))]
+        lines = ["[[Modes]]"] + self._modes_lines()
         if self.structure.zero_pairs:
-            lines += ["[[Zeros]]", _indent(self.zeros.to_string(index=False))]
+            lines += ["[[Zeros]]"] + self._zeros_lines()
         if len(self.real_roots):
-            lines += ["[[Real roots]]", _indent(self.real_roots.to_string(index=False))]
+            roots = self.real_roots
+            lines += ["[[Real roots]]"] + text_table([
+                ("kind", roots["kind"], ""), ("index", roots["index"], ""),
+                ("corner f", roots["freq_hz"], "Hz", roots["freq_hz_stderr"])])
         if self.structure.background:
-            b, sb = self._value("background_re"), self._value("background_im")
-            lines += ["[[Background]]", f"    complex constant {b[0]:.6g} {sb[0]:+.6g}j "
-                      f"(stderr {b[1]:.3g}, {sb[1]:.3g})"]
+            (re_, s_re), (im, s_im) = self._value("background_re"), self._value("background_im")
+            lines += ["[[Background]]", "    complex constant: real "
+                      f"{format_quantity(re_, s_re, 'V/V')}, imaginary "
+                      f"{format_quantity(im, s_im, 'V/V')}"]
         orders = self.search_log.get("orders")
         if orders:
-            lines += ["[[Order selection]] " + self.search_log.get("criterion", ""),
-                      _indent(pd.DataFrame(orders).to_string(index=False))]
+            lines += ["[[Order selection]] " + self.search_log.get("criterion", "")]
+            lines += self._orders_lines(orders)
         pruned = [p["dropped"] for p in self.search_log.get("pruned", ()) if p["accepted"]]
         if pruned:
             lines.append("    dropped by the criterion: " + ", ".join(pruned))
         return lines
+
+    def _modes_lines(self):
+        m = self.modes
+        return text_table([("mode", m["mode"], ""), ("f", m["freq_hz"], "Hz", m["freq_hz_stderr"]),
+                           ("zeta", m["zeta"], "", m["zeta_stderr"]), ("Q", m["q_factor"], ""),
+                           ("in band", m["in_band"], "")])
+
+    def _zeros_lines(self):
+        z = self.zeros
+        # a zero without a pole pair has no nearest mode: an empty cell, not "None"
+        nearest = ["" if n is None or n != n else int(n) for n in z["nearest_mode"]]
+        return text_table([("zero", z["zero"], ""), ("f", z["freq_hz"], "Hz", z["freq_hz_stderr"]),
+                           ("zeta", z["zeta"], "", z["zeta_stderr"]),
+                           ("nearest mode", nearest, ""),
+                           ("side", [s or "" for s in z["side"]], ""),
+                           # each in its own prefix: a zero 0.05 Hz from its pole and
+                           # one 9 kHz away share no column unit
+                           ("separation", [format_quantity(x, None, "Hz") if x == x else ""
+                                           for x in z["separation_hz"]], ""),
+                           ("in band", z["in_band"], "")])
+
+    @staticmethod
+    def _orders_lines(orders):
+        """The vector-fit scan, one line per order; columns as the search log has them."""
+        keys = list(dict.fromkeys(k for row in orders for k in row))
+        labels = {"pole_pairs": "pole pairs", "chi_square": "chi-square",
+                  "vf_iterations": "VF iterations"}
+        return text_table([(labels.get(k, k.replace("_", " ")),
+                            [row.get(k) for row in orders], "") for k in keys])
 
     # ------------------------------------------------------------------ figures
 
@@ -330,7 +365,3 @@ class ModalModel(FitResult):
         ax.set_ylabel("imaginary part (Hz)")
         ax.legend(loc="best", fontsize="small")
         return ax
-
-
-def _indent(text):
-    return "\n".join("    " + line for line in text.splitlines())

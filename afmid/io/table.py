@@ -22,7 +22,10 @@ from ..units import try_parse_unit
 from . import headers
 
 COMMENT_MARKS = ("#", "%", "//", "!")
-_NUMERIC_START = re.compile(r"^\s*[-+]?(\d|\.\d|nan\b|inf)", re.IGNORECASE)
+# a data line starts with a number, maybe quoted ('"1",0.5' from R's write.csv)
+_NUMERIC_START = re.compile(r"^\s*\"?[-+]?(\d|\.\d|nan\b|inf)", re.IGNORECASE)
+# cells that stand for a missing value (pandas, R, spreadsheets); read as NaN
+NA_CELLS = ("", "NA", "NaN", "nan", "NAN", "N/A", "n/a", "#N/A")
 # a key holds some character that is no space, digit, sign or point ('1.5 = 3' is no key)
 _KEY_WORD = re.compile(r"[^\s0-9.+-]")
 
@@ -54,7 +57,11 @@ class MetaItem:
 
 @dataclass
 class Block:
-    """A run of numeric rows with the same number of columns."""
+    """A run of numeric rows with the same number of columns.
+
+    A column whose cells are text in every row (segment names such as 'approach') is
+    NaN in ``data`` and its cells, without quotes, are ``labels[column index]``.  A
+    column may end early in NaN (side-by-side segments of different lengths)."""
 
     columns: list[Column]
     data: np.ndarray
@@ -62,6 +69,7 @@ class Block:
     last_line: int
     segment: str | None = None
     section: str | None = None
+    labels: dict[int, list[str]] = field(default_factory=dict)
 
     @property
     def n_rows(self) -> int:
@@ -203,6 +211,53 @@ def _numeric_fields(fields, decimal):
     return [to_float(f, decimal) for f in fields]
 
 
+_NA_SET = frozenset(NA_CELLS)
+
+
+def cell_value(text: str, decimal: str = ".") -> float | str:
+    """One data cell: its number, NaN for a missing value (:data:`NA_CELLS`), else its
+    text without surrounding quotes."""
+    t = text.strip()
+    if len(t) > 1 and t[0] == t[-1] and t[0] in "\"'":
+        t = t[1:-1].strip()
+    if t in _NA_SET:
+        return math.nan
+    value = to_float(t, decimal)
+    return t if value is None else value
+
+
+def _data_cells(fields, decimal) -> list | None:
+    """The cells of a data row (see :func:`cell_value`), or None when the row is no
+    data: its first filled cell is text (a header, 'key<TAB>value') or it has no number."""
+    cells = [cell_value(f, decimal) for f in fields]
+    first = next((c for c in cells if isinstance(c, str) or not math.isnan(c)), None)
+    return cells if isinstance(first, float) else None
+
+
+def _text_columns(cells) -> tuple[int, ...]:
+    return tuple(j for j, c in enumerate(cells) if isinstance(c, str))
+
+
+def _row_piece(cells, width: int) -> tuple[np.ndarray, dict]:
+    """(1 x width array, labels) of one row's cells; a short row is padded with NaN."""
+    row = [math.nan if isinstance(c, str) else c for c in cells]
+    row += [math.nan] * (width - len(row))
+    return np.array([row], dtype=float), {j: [cells[j]] for j in _text_columns(cells)}
+
+
+def _stack(pieces) -> tuple[np.ndarray, dict]:
+    """Join (data, labels) pieces; a column's cells in a piece without text are None."""
+    datas = [d for d, _ in pieces]
+    data = datas[0] if len(datas) == 1 else np.vstack(datas)
+    labels: dict[int, list] = {}
+    for j in sorted({j for _, lab in pieces for j in lab}):
+        cells: list = []
+        for d, lab in pieces:
+            cells.extend(lab.get(j) or [None] * d.shape[0])
+        labels[j] = cells
+    return data, labels
+
+
 def _choose_format(lines: list[str], source) -> tuple[str, str]:
     numeric = []
     for ln in lines:
@@ -223,12 +278,15 @@ def _choose_format(lines: list[str], source) -> tuple[str, str]:
         for decimal in (".", ","):
             if decimal == "," and delimiter == "comma":
                 continue
-            ok = 0
+            ok = numbers = 0
             for fields in rows:  # all() stops at the first text cell of a long line
-                if len(fields) == modal and all(to_float(f, decimal) is not None
-                                                for f in fields):
-                    ok += 1
-            score = (ok / len(rows), modal > 1, modal)
+                if len(fields) != modal:
+                    continue
+                cells = [cell_value(f, decimal) for f in fields[:64]]
+                kinds = [not isinstance(c, str) for c in cells]
+                ok += all(kinds)
+                numbers += sum(kinds) / len(kinds)  # text (label) columns score less
+            score = (ok / len(rows), numbers / len(rows), modal > 1, modal)
             if best_score is None or score > best_score:
                 best, best_score = (delimiter, decimal), score
     return best
@@ -354,8 +412,8 @@ _SLOW_WINDOW = 128       # a failing piece this short is read line by line
 # the row numbers would no longer be line numbers).  The end of a run is found by one
 # search over the text for a newline not followed by a data line; the lookahead only
 # reads a line's leading blanks, so the search is linear in the text's length.
-_RUN_LINE = re.compile(r"[ \t]*[-+]?\.?\d")
-_RUN_BREAK = re.compile(r"\n(?![ \t]*[-+]?\.?\d)")
+_RUN_LINE = re.compile(r"[ \t]*\"?[-+]?\.?\d")
+_RUN_BREAK = re.compile(r"\n(?![ \t]*\"?[-+]?\.?\d)")
 # newlines that may be a run break: not followed by a digit or by '-' and a digit.  One
 # C-level scan finds them; each is confirmed with _RUN_BREAK.  Data whose lines start
 # with blanks, '+' or '.' make every newline a candidate: after _CANDIDATES_CHECKED
@@ -418,8 +476,9 @@ class _Format:
     split: Callable[[str], list[str]]
 
 
-def _fast_rows(run: str, delimiter: str, decimal: str) -> np.ndarray | None:
-    """Parse a run of data lines in C (pandas); None when any row needs a closer look."""
+def _fast_rows(run: str, delimiter: str, decimal: str) -> tuple[np.ndarray, dict] | None:
+    """Parse a run of data lines in C (pandas): (data, labels of the text columns), or
+    None when any row needs a closer look (a column of numbers and text)."""
     import pandas as pd
 
     sep = DELIMITERS[delimiter]
@@ -428,16 +487,34 @@ def _fast_rows(run: str, delimiter: str, decimal: str) -> np.ndarray | None:
             warnings.simplefilter("ignore", pd.errors.DtypeWarning)
             frame = pd.read_csv(io.BytesIO(run.encode("utf-8")),
                                 sep=r"\s+" if sep is None else sep, header=None,
-                                decimal=decimal, engine="c")
+                                decimal=decimal, engine="c", keep_default_na=False,
+                                na_values=list(NA_CELLS))
     except (ValueError, OverflowError, pd.errors.ParserError):
         return None
     # dtypes inferred (faster than dtype=float); a text cell makes its column 'object'
-    if not all(dtype.kind in "fi" for dtype in frame.dtypes):
-        return None
-    data = frame.to_numpy(dtype=float)
-    if sep is not None and data.shape[1] > 1 and np.isnan(data[:, -1]).all():
+    labels = {}
+    for j, dtype in enumerate(frame.dtypes):
+        if dtype.kind not in "fi":
+            cells = _label_cells(frame.iloc[:, j], decimal)
+            if cells is None:
+                return None
+            labels[j] = cells
+    data = np.full(frame.shape, np.nan)
+    numeric = [j for j in range(frame.shape[1]) if j not in labels]
+    if numeric:
+        data[:, numeric] = frame.iloc[:, numeric].to_numpy(dtype=float)
+    if (sep is not None and data.shape[1] > 1 and data.shape[1] - 1 not in labels
+            and np.isnan(data[:, -1]).all()):
         data = data[:, :-1]  # trailing delimiter at each line end
-    return data if np.isfinite(data).all() else None
+    return data, labels
+
+
+def _label_cells(series, decimal: str) -> list | None:
+    """The cells of a pandas text column (missing ones None); None when one is a number."""
+    cells = [None if isinstance(v, float) else str(v) for v in series.tolist()]
+    if any(c is not None and not isinstance(cell_value(c, decimal), str) for c in cells):
+        return None
+    return cells
 
 
 def _run_extent(text: str, offset: int, lines: _Lines, idx: int) -> tuple[int, int]:
@@ -484,25 +561,28 @@ def _clean_rows(lines, lo: int, hi: int, fmt: _Format, width: int) -> list[list[
 
 
 def _fast_piece(lines, lo: int, hi: int, fmt: _Format, width: int,
-                piece_text: str | None = None) -> np.ndarray | None:
+                piece_text: str | None = None) -> tuple[np.ndarray, dict] | None:
     """``lines[lo:hi]`` (whose text is ``piece_text``, if given) parsed by pandas, when
-    every line is a clean row of ``width``; else None."""
+    every line is a row of ``width`` (see :func:`_fast_rows`); else None."""
     sep = DELIMITERS[fmt.delimiter]
-    first = lines[lo]
-    if (len(first.split()) if sep is None else first.count(sep) + 1) > width + 1:
+    def n_fields(line):
+        return len(line.split()) if sep is None else line.count(sep) + 1
+
+    if n_fields(lines[lo]) > width + 1 or hi - lo > 1 and n_fields(lines[lo]) > n_fields(
+            lines[lo + 1]):
         return None  # pandas takes the width from the first line: empty fields would be NaN
     if piece_text is None:
         piece_text = "\n".join(lines[lo:hi])
-    data = _fast_rows(piece_text, fmt.delimiter, fmt.decimal)
-    return data if data is not None and data.shape[1] == width else None
+    piece = _fast_rows(piece_text, fmt.delimiter, fmt.decimal)
+    return piece if piece is not None and piece[0].shape[1] == width else None
 
 
 def _clean_prefix(lines, start: int, stop: int, fmt: _Format,
-                  span: tuple[str, int, int]) -> tuple[np.ndarray | None, int]:
+                  span: tuple[str, int, int]) -> tuple[tuple | None, int]:
     """The longest stretch of ``lines[start:stop]`` that is clean rows of one width;
     ``span`` is (text, first offset, end offset) of those lines in the whole text.
 
-    Returns (rows, count).  The whole stretch goes to pandas' C parser first (most
+    Returns ((rows, labels), count).  The whole stretch goes to pandas' C parser first (most
     runs are clean); if it fails, pieces of doubling size do, and a piece that fails
     is halved until the first bad line lies in a short window, which is read line by
     line.  Every line is parsed a bounded number of times, so the time is linear in
@@ -510,15 +590,15 @@ def _clean_prefix(lines, start: int, stop: int, fmt: _Format,
     fallback does, is quadratic).  The caller raises at the bad line that follows a
     clean stretch, so the whole-run attempt happens once per run.
     """
-    first = _clean_row(lines[start], fmt, None)
+    first = _data_cells(fmt.split(lines[start]), fmt.decimal)
     if first is None:
         return None, 0
     width = len(first)
     text, begin, end = span     # sliced only now: a line that is no data costs no copy
-    data = _fast_piece(lines, start, stop, fmt, width, text[begin:end])
-    if data is not None:
-        return data, stop - start
-    pieces = [np.array([first], dtype=float)]
+    piece = _fast_piece(lines, start, stop, fmt, width, text[begin:end])
+    if piece is not None:
+        return piece, stop - start
+    pieces = [_row_piece(first, width)]
     lo, size = start + 1, _FIRST_PIECE
     while lo < stop:
         hi = min(lo + size, stop)
@@ -537,12 +617,12 @@ def _clean_prefix(lines, start: int, stop: int, fmt: _Format,
                 lo = mid
         rows = _clean_rows(lines, lo, hi, fmt, width)
         if rows:
-            pieces.append(np.array(rows, dtype=float))
+            pieces.append((np.array(rows, dtype=float), {}))
         lo += len(rows)
         if lo < hi:
             break                           # lines[lo] is the first bad line
         size = _FIRST_PIECE                 # pandas and a line-by-line read disagreed
-    return np.vstack(pieces), lo - start
+    return _stack(pieces), lo - start
 
 
 def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
@@ -581,19 +661,19 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
     table = Table(str(source), encoding, delimiter, decimal,
                   warnings=list(prepared.warnings), header_structure=prepared.structure)
     ctx = _Context()
-    chunks: list[np.ndarray] = []
+    chunks: list[tuple[np.ndarray, dict, int]] = []    # (rows, labels, first line)
     start = ncols = 0
 
     def close_block(last_line):
         nonlocal chunks
         if chunks:
-            table.blocks.append(_make_block(chunks, start, last_line, ctx, table, split))
+            table.blocks.append(_make_block(chunks, start, last_line, ctx, table, fmt, lines))
             ctx.text_lines = []
             ctx.columns = ctx.units = ctx.comment = None
         chunks = []
 
     def ragged(n_fields, line):
-        first_row_only = len(chunks) == 1 and chunks[0].shape[0] == 1
+        first_row_only = _lone_row(chunks)
         _raise_ragged(n_fields, line, ncols, start if first_row_only else None, lines, fmt,
                       table)
 
@@ -613,10 +693,10 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
             next_try = idx + 1
             data, count = (_clean_prefix(lines, idx, run_stop, fmt, (text, line_offset, run_end))
                            if run_stop - idx >= _FAST_MIN_ROWS else (None, 0))
-            if count and (not chunks or data.shape[1] == ncols):
+            if count and (not chunks or data[0].shape[1] == ncols):
                 if not chunks:
-                    start, ncols = i, data.shape[1]
-                chunks.append(data)
+                    start, ncols = i, data[0].shape[1]
+                chunks.append((*data, i))
                 offset = (run_end if idx + count == run_stop else
                           line_offset + sum(map(len, lines[idx:idx + count])) + count)
                 idx += count
@@ -634,24 +714,26 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
             ctx.segment = _segment_word(ctx.section) or ctx.segment
             continue
         fields = split(line)
-        values = _numeric_fields(fields, decimal) if _NUMERIC_START.match(line) else None
-        if values is not None and all(v is not None for v in values):
-            if chunks and len(values) != ncols:
-                ragged(len(values), i)
-            if not chunks:
-                start, ncols = i, len(values)
-            chunks.append(np.array([values], dtype=float))
-            if not all(map(math.isfinite, values)):
-                _raise_non_finite(values, i, ctx, table)
-            continue
-        if chunks and values is not None:
-            if len(values) != ncols:
-                ragged(len(values), i)
-            _raise_bad_row(fields, values, ncols, table, ctx, i)
+        cells = _data_cells(fields, decimal)
+        if cells is not None:
+            if chunks and (len(cells) > ncols or len(cells) < ncols and _lone_row(chunks)):
+                ragged(len(cells), i)   # a short row pads a block, not its first row
+            # text cells (labels, a bad cell) join an open block, which checks them when
+            # it closes; before a block, a row with text starts one only when the next
+            # row has text in the same columns (not 'Point<TAB>1' above the data)
+            if chunks or not _text_columns(cells) or _same_pattern_next(cells, lines, i, fmt):
+                if not chunks:
+                    start, ncols = i, len(cells)
+                chunks.append((*_row_piece(cells, ncols), i))
+                continue
+            values = [None if isinstance(c, str) else c for c in cells]
+            odd = _more_text_than_next(cells, lines, i, fmt)
+            if odd or _is_bad_first_row(values, lines, i, fmt):
+                values = [0.0 if j in (odd or ()) else v for j, v in enumerate(values)]
+                _raise_bad_row(fields, values if odd else _numeric_fields(fields, decimal),
+                               len(values), table, ctx, i)
         if chunks and _is_bad_cell_row(fields, ncols, lines, i, split, decimal):
             _raise_bad_row(fields, [to_float(f, decimal) for f in fields], ncols, table, ctx, i)
-        if not chunks and values is not None and _is_bad_first_row(values, lines, i, fmt):
-            _raise_bad_row(fields, values, len(values), table, ctx, i)
         close_block(i - 1)
         ctx.text_lines.append((i, fields, line))
     close_block(len(lines))
@@ -703,13 +785,6 @@ def _raise_ragged(n_fields, line, ncols, lone_first_line, lines, fmt, table):
                             f"{n_fields}", source=table.source, line=lone_first_line)
     raise DataError(f"ragged row: {n_fields} fields where the rows above have {ncols}",
                     source=table.source, line=line)
-
-
-def _raise_non_finite(values, line, ctx, table):
-    columns = _header_columns(len(values), ctx, table)
-    c = next(j for j, v in enumerate(values) if not math.isfinite(v))
-    raise DataError(f"non-finite value {values[c]} in the data", source=table.source,
-                    line=line, column=columns[c].label if columns[c].name else c)
 
 
 def _raise_bad_row(fields, values, ncols, table, ctx, line):
@@ -793,18 +868,125 @@ def _column_name(table, ctx, index, ncols):
     return names[index] if names and index < len(names) else index
 
 
-def _make_block(chunks, start, last, ctx: _Context, table: Table, split) -> Block:
-    data = chunks[0] if len(chunks) == 1 else np.vstack(chunks)
+def _more_text_than_next(cells, lines, i, fmt) -> set[int]:
+    """When the next line is a data row of the same width with text in fewer of the
+    same columns, this row is the block's first with a bad cell, not a header: the
+    columns whose text the next row shares (labels, not bad cells); else an empty set."""
+    nxt = _next_line(lines, i)
+    other = _data_cells(fmt.split(nxt), fmt.decimal) if nxt is not None else None
+    if other is None or len(other) != len(cells):
+        return set()
+    shared, mine = set(_text_columns(other)), set(_text_columns(cells))
+    return shared if shared < mine else set()
+
+
+def _lone_row(chunks) -> bool:
+    return len(chunks) == 1 and chunks[0][0].shape[0] == 1
+
+
+def _same_pattern_next(cells, lines, i, fmt) -> bool:
+    """Whether the next non-blank line is a data row of the same width with text in
+    the same columns."""
+    nxt = _next_line(lines, i)
+    if nxt is None:
+        return False
+    other = _data_cells(fmt.split(nxt), fmt.decimal)
+    return (other is not None and len(other) == len(cells)
+            and _text_columns(other) == _text_columns(cells))
+
+
+# A column may end in NaN (a shorter side-by-side segment) when the empty tail is at
+# least this many rows: a single last row cut short is what a file cut off mid-write
+# looks like, and stays a ragged row or an empty cell.
+_MIN_TAIL = 2
+
+
+def _make_block(chunks, start, last, ctx: _Context, table: Table, fmt: _Format,
+                lines) -> Block:
+    data, cells = _stack([(d, lab) for d, lab, _ in chunks])
     columns = _header_columns(data.shape[1], ctx, table)
     for i, _, line in ctx.text_lines:  # text before the block, other than its header
-        table.meta.extend(parse_meta_line(line, split, i))
-    bad = ~np.isfinite(data)
-    if bad.any():
-        r, c = np.argwhere(bad)[0]
-        raise DataError(f"non-finite value {data[r, c]} in the data",
-                        source=table.source, line=start + int(r),
-                        column=columns[c].label if columns[c].name else int(c))
-    return Block(columns, data, start, last, ctx.segment, ctx.section)
+        table.meta.extend(parse_meta_line(line, fmt.split, i))
+    labels, bad = _label_columns(cells, data)
+    numeric = [j for j in range(data.shape[1]) if j not in cells]
+    cell = min([b for b in (bad, _first_bad_number(data, numeric)) if b is not None],
+               default=None)
+    if cell is not None:
+        _raise_bad_cell(cell, chunks, data, columns, table, lines)
+    return Block(columns, data, start, last, ctx.segment, ctx.section, labels)
+
+
+def _label_columns(cells: dict, data) -> tuple[dict, tuple | None]:
+    """Text columns (text in every filled row) -> labels; the first (row, column) of a
+    text cell among numbers (or a number among text), or None."""
+    labels, bad = {}, None
+    for j, texts in cells.items():
+        is_text = np.array([t is not None for t in texts])
+        is_number = ~is_text & np.isfinite(data[:, j])
+        if not is_number.any():
+            labels[j] = [t or "" for t in texts]
+            continue
+        odd = is_text if is_text.sum() <= is_number.sum() else is_number
+        row = int(np.flatnonzero(odd)[0])
+        bad = min(bad, (row, j)) if bad else (row, j)
+    return labels, bad
+
+
+def _first_bad_number(data, numeric) -> tuple[int, int] | None:
+    """(row, column) of the first infinite value or missing (NaN) value that is not part
+    of a column's empty tail (:data:`_MIN_TAIL` rows or more), or None."""
+    part = data[:, numeric]
+    missing = np.isnan(part)
+    bad = np.isinf(part)
+    if missing.any():
+        filled = ~missing
+        n = part.shape[0]
+        # rows up to each column's last value; past it the NaN are the column's tail
+        last = n - 1 - np.argmax(filled[::-1], axis=0)
+        last = np.where(filled.any(axis=0), last, -1)
+        tail = n - 1 - last
+        end = np.where((tail >= _MIN_TAIL) & (last >= 0), last, n - 1)
+        bad |= missing & (np.arange(n)[:, None] <= end[None, :])
+    if not bad.any():
+        return None
+    r, c = np.argwhere(bad)[0]
+    return int(r), numeric[int(c)]
+
+
+def _raise_bad_cell(cell, chunks, data, columns, table, lines) -> None:
+    """The DataError for a bad cell: a row cut short, an empty or non-finite cell, or
+    text where the column holds numbers; the line is split again to say which."""
+    row, col = cell
+    line = _row_line(chunks, row)
+    fields = _splitter(table.delimiter)(lines[line - 1])
+    name = columns[col].label if columns[col].name else col
+    ncols = data.shape[1]
+    if len(fields) < ncols:
+        raise DataError(f"ragged row: {len(fields)} fields where the rows above have "
+                        f"{ncols}", source=table.source, line=line)
+    value = cell_value(fields[col], table.decimal)
+    if not isinstance(value, str) and to_float(fields[col], table.decimal) is None \
+            and fields[col].strip():
+        raise DataError(f"missing value {shorten(fields[col])} before the end of its "
+                        "column (only a column's last rows may be empty)",
+                        source=table.source, line=line, column=name)
+    if isinstance(value, str) or fields[col].strip() == "":
+        raise DataError(f"non-numeric cell {shorten(fields[col])} in a data row",
+                        source=table.source, line=line, column=name)
+    if math.isfinite(value):
+        raise DataError(f"number {shorten(fields[col])} in a column of text cells",
+                        source=table.source, line=line, column=name)
+    raise DataError(f"non-finite value {value} in the data", source=table.source,
+                    line=line, column=name)
+
+
+def _row_line(chunks, row: int) -> int:
+    """The 1-based line of a block's row (a chunk's rows are consecutive lines)."""
+    for data, _, first in chunks:
+        if row < data.shape[0]:
+            return first + row
+        row -= data.shape[0]
+    raise IndexError(row)
 
 
 def _merge_unit_tokens(fields: list[str]) -> list[str]:
