@@ -22,3 +22,17 @@ def write(tmp_path):
             path.write_bytes(text.encode(encoding))
         return path
     return _write
+
+
+@pytest.fixture(scope="session")
+def pdms_chain():
+    """The cheap calibration chain on the bundled PDMS pair (thermal, reference, one
+    sample, the 5 nm FRFs, the LTI creep traces), run once for every test that reads it."""
+    from afmid.calibrate import calibrate
+    sim = ROOT / "datasets" / "sim"
+    return calibrate(thermal=sim / "B_pdms_thermal.tnd",
+                     reference=sim / "B_pdms_reference_curve.csv",
+                     samples=[sim / "B_pdms_sample_curve.csv"],
+                     frfs=sorted(sim.glob("B_pdms_frf_*_5nm.csv")),
+                     creep=sorted(sim.glob("creep_lti_*.tsv")), tip_radius=100e-9,
+                     model="jkr")

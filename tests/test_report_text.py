@@ -16,14 +16,8 @@ RAW_EXPONENT = re.compile(r"\d[eE][+-]?\d")
 
 
 @pytest.fixture(scope="module")
-def run():
-    from afmid.calibrate import calibrate
-    return calibrate(thermal=SIM / "B_pdms_thermal.tnd",
-                     reference=SIM / "B_pdms_reference_curve.csv",
-                     samples=[SIM / "B_pdms_sample_curve.csv"],
-                     frfs=sorted(SIM.glob("B_pdms_frf_*_5nm.csv")),
-                     creep=sorted(SIM.glob("creep_lti_*.tsv")), tip_radius=100e-9,
-                     model="jkr")
+def run(pdms_chain):
+    return pdms_chain
 
 
 @pytest.fixture(scope="module")
