@@ -48,11 +48,13 @@ BACKGROUNDS = ("white", "1/f", "mode 2", "1/f + mode 2")
 AVERAGES = (1, 4, 32, 256)
 
 
-def robust_spectrum(Q, placement, background, n, rng, f0=30e3, k=0.1):
-    """A file's spectrum from df to f0/placement: mode 1 (and mode 2 at 6.27 f0, Q2 =
-    2 Q, with its optical-lever weight), a white floor at 2 % of mode 1's DC level,
-    and 1/f noise equal to 30 % of that DC level at f0/4."""
-    top = f0 / PLACEMENTS[placement]
+def simulated_spectrum(Q, *, top_ratio=1 / 0.35, n=32, background="white", rng=None,
+                       f0=30e3, k=0.1):
+    """A file's spectrum from df up to ``top_ratio * f0``: mode 1 (and with "mode 2" in
+    ``background`` mode 2 at 6.27 f0, Q2 = 2 Q, with its optical-lever weight), a white
+    floor at 2 % of mode 1's DC level, and with "1/f" 1/f noise equal to 30 % of that
+    DC level at f0/4; ``n`` averages.  tests/test_thermal_band.py draws its spectra here."""
+    top = f0 * top_ratio
     df = min(f0 / (10 * Q), top / 2000)
     freq = np.arange(1, int(top / df) + 1) * df
     dc = noise.sho_psd(0.0, f0, Q, k / FACTOR, T)
@@ -61,6 +63,13 @@ def robust_spectrum(Q, placement, background, n, rng, f0=30e3, k=0.1):
     if "1/f" in background:
         model = model + 0.3 * dc * (f0 / 4) / freq
     return freq, noise.chi_square_spectrum(model, n, rng)
+
+
+def robust_spectrum(Q, placement, background, n, rng, f0=30e3, k=0.1):
+    """:func:`simulated_spectrum` with the peak at ``PLACEMENTS[placement]`` of the file's
+    top frequency."""
+    return simulated_spectrum(Q, top_ratio=1 / PLACEMENTS[placement], n=n,
+                              background=background, rng=rng, f0=f0, k=k)
 
 
 def load_reference(path):

@@ -2,6 +2,8 @@
 independent of where the peak sits in the file), its band sensitivity, where a
 misfitting spectrum disagrees, and mode 1 chosen over mode 2."""
 
+import sys
+
 import numpy as np
 import pytest
 
@@ -9,27 +11,15 @@ import afmid
 from afmid.models import noise
 from afmid.thermal import BAND_STEPS, calibrate_thermal
 
-from conftest import SHARED_REAL
+from conftest import ROOT, SHARED_REAL
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from bench_thermal import simulated_spectrum as spectrum  # noqa: E402
 
 T = 298.15
 FACTOR = noise.RECTANGULAR_MODE1_FACTOR
 JPK = (SHARED_REAL / "thermal_noise"
        / "PFQNM-H2O-thermal-noise-data_vDeflection_2022.01.12-11.37.51.tnd")
-
-
-def spectrum(Q, *, top_ratio=1 / 0.35, n=32, background="white", rng=None, f0=30e3,
-             k=0.1):
-    """mode 1 (+ mode 2 at 6.27 f0, Q2 = 2Q; + 1/f at 30 % of the DC level at f0/4) and
-    a white floor at 2 % of the DC level, from df up to top_ratio * f0."""
-    top = f0 * top_ratio
-    df = min(f0 / (10 * Q), top / 2000)
-    freq = np.arange(1, int(top / df) + 1) * df
-    dc = noise.sho_psd(0.0, f0, Q, k / FACTOR, T)
-    modes = [f0, 6.27 * f0] if "mode 2" in background else [f0]
-    model = noise.thermal_psd(freq, modes, [Q, 2 * Q][:len(modes)], k, T, white=0.02 * dc)
-    if "1/f" in background:
-        model = model + 0.3 * dc * (f0 / 4) / freq
-    return freq, noise.chi_square_spectrum(model, n, rng)
 
 
 def fit(freq, psd, n, **kw):
