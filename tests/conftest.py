@@ -36,3 +36,18 @@ def pdms_chain():
                      frfs=sorted(sim.glob("B_pdms_frf_*_5nm.csv")),
                      creep=sorted(sim.glob("creep_lti_*.tsv")), tip_radius=100e-9,
                      model="jkr")
+
+
+def headless_dom(html_path):
+    """The DOM of ``html_path`` after Debian's headless Chromium has run its scripts (the
+    test skips, with the reason, on a machine without Chromium)."""
+    import shutil
+    import subprocess
+
+    browser = shutil.which("chromium") or shutil.which("chromium-browser")
+    if browser is None:
+        pytest.skip("no chromium on this machine (.ci/run installs Debian's chromium)")
+    return subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu",
+                           "--virtual-time-budget=10000", "--dump-dom",
+                           html_path.as_uri()],
+                          capture_output=True, text=True, timeout=120).stdout

@@ -3,14 +3,14 @@
 import base64
 import json
 import re
-import shutil
-import subprocess
 from pathlib import Path
 
 import pytest
 
 from afmid.calibrate import calibrate
 from afmid.cli import main
+
+from conftest import headless_dom
 
 SIM = Path(__file__).resolve().parents[1] / "datasets" / "sim"
 TRUTH = json.loads((SIM / "truth.json").read_text())
@@ -61,13 +61,7 @@ def test_report_is_self_contained(demo):
 
 
 def test_report_renders_in_a_headless_browser(demo):
-    browser = shutil.which("chromium") or shutil.which("chromium-browser")
-    if browser is None:
-        pytest.skip("no chromium on this machine (.ci/run installs Debian's chromium)")
-    dom = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu",
-                          "--virtual-time-budget=10000", "--dump-dom",
-                          (demo / "report.html").as_uri()],
-                         capture_output=True, text=True, timeout=120).stdout
+    dom = headless_dom(demo / "report.html")
     rendered = re.search(r'data-figures-rendered="(\d+)/(\d+)"', dom)
     assert rendered, "the page did not finish loading"
     shown, total = map(int, rendered.groups())

@@ -4,8 +4,6 @@ progress; each checked from the text, the HTML or the page itself."""
 import io
 import json
 import re
-import shutil
-import subprocess
 import urllib.parse
 from html.parser import HTMLParser
 from pathlib import Path
@@ -13,6 +11,8 @@ from pathlib import Path
 import pytest
 
 from afmid.numbers import column_unit, display_unit, format_label, format_parts, format_quantity
+
+from conftest import headless_dom
 
 SIM = Path(__file__).resolve().parents[1] / "datasets" / "sim"
 
@@ -280,13 +280,7 @@ def test_every_table_is_html_with_units_and_no_raw_numbers(written):
 
 
 def test_report_card_renders_in_a_headless_browser(written):
-    browser = shutil.which("chromium") or shutil.which("chromium-browser")
-    if browser is None:
-        pytest.skip("no chromium on this machine (.ci/run installs Debian's chromium)")
-    dom = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu",
-                          "--virtual-time-budget=10000", "--dump-dom",
-                          (written / "report.html").as_uri()],
-                         capture_output=True, text=True, timeout=120).stdout
+    dom = headless_dom(written / "report.html")
     shown, total = map(int, re.search(r'data-figures-rendered="(\d+)/(\d+)"', dom).groups())
     assert total >= 9 and shown == total
     tree = _parse(dom)
