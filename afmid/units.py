@@ -28,6 +28,7 @@ _SYMBOLS: dict[str, tuple[float, tuple, float]] = {
     "A": (1.0, (0, 0, 0, 0, 1, 0, 0), 0.0),
     "K": (1.0, (0, 0, 0, 0, 0, 1, 0), 0.0),
     "degC": (1.0, (0, 0, 0, 0, 0, 1, 0), 273.15),
+    "degF": (5.0 / 9.0, (0, 0, 0, 0, 0, 1, 0), 273.15 - 32.0 * 5.0 / 9.0),
     "C": (1.0, (0, 0, 0, 0, 0, 1, 0), 273.15),
     "rad": (1.0, (0, 0, 0, 0, 0, 0, 1), 0.0),
     "deg": (math.pi / 180.0, (0, 0, 0, 0, 0, 0, 1), 0.0),
@@ -188,18 +189,45 @@ def si_symbol(dims: tuple) -> str:
     return text + ("/" + " ".join(den) if den else "")
 
 
+_SUPERSCRIPT = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+")
+# a temperature scale after a degree word or sign: 'deg C', 'degrees F', '°K', 'ºC'
+_DEGREES = re.compile(r"(?:°|º|\bdeg(?:ree)?s?\.?)\s*(C|F|K)(?:elsius|ahrenheit|elvin)?"
+                      r"(?![A-Za-z])", re.IGNORECASE)
+_SCALES = {"c": "degC", "f": "degF", "k": "K"}
+# an exponent: after '^' (maybe in parentheses), as superscripts, or a minus glued to
+# its symbol ('m s-1', 'Hz-1/2'); a fraction n/d is one exponent, not a division
+_CARET_POWER = re.compile(r"\^\s*(?:\(\s*)?([-+]?[0-9.]+(?:\s*/\s*[0-9]+)?)(?:\s*\))?")
+_GLUED_POWER = re.compile(r"(?<=[A-Za-z])(-[0-9]+(?:\.[0-9]+)?(?:/[0-9]+)?)(?![0-9.])")
+_SUPER_POWER = re.compile("[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+(?:/[⁰¹²³⁴⁵⁶⁷⁸⁹]+)?")
+
+
+def _power_text(text: str) -> str:
+    """'^' and an exponent as one number: '-1/2' -> '^-0.5' (UnitError for '/0')."""
+    num, _, den = text.replace(" ", "").partition("/")
+    if not den:
+        return "^" + num
+    try:
+        return f"^{float(num) / float(den):g}"
+    except (ValueError, ZeroDivisionError):
+        raise UnitError(f"cannot read the power {text!r}") from None
+
+
 def _normalise(text: str) -> str:
     t = text.strip()
-    for old, new in (("µ", "u"), ("μ", "u"), ("²", "^2"), ("³", "^3"), ("⁻", "-"),
-                     ("℃", "degC"), ("°C", "degC"), ("ºC", "degC"), ("°", "deg"),
-                     ("√", "sqrt"), ("·", " "), ("**", "^"), ("*", " ")):
+    for old, new in (("µ", "u"), ("μ", "u"), ("℃", "degC"), ("℉", "degF")):
+        t = t.replace(old, new)
+    t = _DEGREES.sub(lambda m: _SCALES[m.group(1).lower()], t)
+    t = _SUPER_POWER.sub(lambda m: _power_text(m.group(0).translate(_SUPERSCRIPT)), t)
+    for old, new in (("°", "deg"), ("√", "sqrt"), ("·", " "), ("⋅", " "), ("**", "^"),
+                     ("*", " ")):
         t = t.replace(old, new)
     t = re.sub(r"sqrt\s*\(\s*([A-Za-z]+)\s*\)", r"\1^0.5", t)
     t = re.sub(r"sqrt\s*([A-Za-z]+)", r"\1^0.5", t)
-    # '(\s*)?' not '\(?\s*': two \s* around an optional '(' share a run of spaces in
-    # quadratically many ways when no number follows
-    t = re.sub(r"\^\s*(?:\(\s*)?(-?[0-9.]+)\s*\)?", r"^\1", t)
-    return t
+    # '(?:\(\s*)?' not '\(?\s*': two \s* around an optional '(' share a run of spaces in
+    # quadratically many ways when no number follows; the closing '\s*\)' only as a
+    # pair, so 'V^2 Hz^-1' keeps the space between its factors
+    t = _CARET_POWER.sub(lambda m: _power_text(m.group(1)), t)
+    return _GLUED_POWER.sub(lambda m: _power_text(m.group(1)), t)
 
 
 def _symbol(token: str) -> tuple[float, tuple, float]:
@@ -213,7 +241,8 @@ def _symbol(token: str) -> tuple[float, tuple, float]:
     lower = {"hz": "Hz", "khz": "kHz", "mhz_": "MHz", "volt": "V", "volts": "V",
              "nanometer": "nm", "micron": "um", "microns": "um", "degree": "deg",
              "degrees": "deg", "radian": "rad", "radians": "rad", "second": "s",
-             "seconds": "s", "kelvin": "K", "celsius": "degC"}
+             "seconds": "s", "kelvin": "K", "celsius": "degC",
+             "fahrenheit": "degF"}
     if token.lower() in lower:
         return _symbol(lower[token.lower()])
     raise UnitError(f"unknown unit symbol {token!r}")

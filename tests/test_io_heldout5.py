@@ -163,13 +163,15 @@ def test_blocks_without_s_parameters_still_refused(tmp_path):
         afmid.read_frf(write_file(tmp_path, "two.csv", "\n".join(text)))
 
 
-def test_integer_groups_beside_small_integers_refused(tmp_path):
-    """'12,345' beside '999' in a tab file: grouped integers or three decimals; the
-    file does not say, so it is refused rather than read as 12.345."""
+def test_integer_groups_beside_small_integers_read_as_groups(tmp_path):
+    """'24,190' beside '999' in a tab file: a decimal writer never ends a cell in 0
+    beside a bare integer, so the column's commas are thousands marks (with a warning).
+    The grouping that reads both ways is refused: see test_io_bytes.py."""
     f = np.linspace(100.0, 50000.0, 30)
     rows = ["Frequency (Hz)\tPSD (m^2/Hz)"] + [f"{a:,.0f}\t1e-20" for a in f]
-    with pytest.raises(DataError, match="thousands separator"):
-        afmid.read_thermal(write_file(tmp_path, "t.txt", "\n".join(rows) + "\n"))
+    th = afmid.read_thermal(write_file(tmp_path, "t.txt", "\n".join(rows) + "\n"))
+    assert np.allclose(th.freq, np.round(f))
+    assert any("thousands separator" in w for w in th.meta["warnings"])
 
 
 def test_decimal_commas_of_three_digits_still_read(tmp_path):

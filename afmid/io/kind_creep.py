@@ -141,6 +141,7 @@ def sweep_from_table(table: Table, *, columns=None, units=None):
          if "t" in mapping else None)
     u = column_values(mapping["u"], data, default_unit=unit_warning(mapping["u"], "V", warnings))
     y = column_values(mapping["y"], data, default_unit=unit_warning(mapping["y"], "V", warnings))
+    column_notes(block.columns, [mapping], warnings, table=table, block=block)
     meta = base_meta(table, "sweep", mapping, warnings)
     meta["units"] = {"u": mapping["u"].unit.si_symbol, "y": mapping["y"].unit.si_symbol}
     meta["data_lines"] = (block.first_line, block.last_line)

@@ -60,8 +60,7 @@ def force_curve_from_table(table: Table, *, columns=None, units=None) -> ForceCu
         table = current_as_deflection(table, warnings)
     pieces = _force_pieces(table, columns, units, warnings)
     mapping = pieces[0][1]
-    if len(table.blocks) == 1:
-        column_notes(table.blocks[0].columns, [mp for _, mp, _ in pieces], warnings)
+    _block_notes(table, pieces, warnings)
     meta = base_meta(table, "force", mapping, warnings)
     if any(mp is not mapping for _, mp, _ in pieces):
         meta["columns"] = {f"{seg}.{r}": m.describe() for seg, mp, _ in pieces
@@ -72,6 +71,23 @@ def force_curve_from_table(table: Table, *, columns=None, units=None) -> ForceCu
     for name, mp, data in pieces:
         segments[name] = _segment(name, mp, data, table.source)
     return assemble_force_curve(segments.get(APPROACH), segments.get(RETRACT), meta)
+
+
+def _block_notes(table, pieces, warnings) -> None:
+    """Unused columns noted and constant columns taken into the header, block by block
+    (one block for a whole curve, or one per labelled segment); a note two blocks
+    share is said once."""
+    if len(table.blocks) == 1:
+        groups = [(table.blocks[0], [mp for _, mp, _ in pieces])]
+    elif len(pieces) == len(table.blocks) and all(
+            data is block.data for (_, _, data), block in zip(pieces, table.blocks)):
+        groups = [(block, [mp]) for block, (_, mp, _) in zip(table.blocks, pieces)]
+    else:
+        return
+    for block, mappings in groups:
+        notes: list[str] = []
+        column_notes(block.columns, mappings, notes, table=table, block=block)
+        warnings.extend(n for n in notes if n not in warnings)
 
 
 def _force_pieces(table, columns, units, warnings):

@@ -22,6 +22,7 @@ from ..errors import DataError
 from . import kinds, limits, nanoscope
 from .metadata import recognise
 from .nanosurf import is_nid, read_nid_spectra
+from .sniffing import read_decoded, text_head
 from .table import decode_bytes, parse_table
 
 KINDS = ("force", "frf", "creep", "thermal")
@@ -55,9 +56,10 @@ class Recipe:
 
 # ----------------------------------------------------------------- delimited text
 def _load_text(path, kind, *, columns=None, units=None, text=None, **_):
+    notes = ()
     if text is None:
-        raw = Path(path).read_bytes()
-        text, encoding = decode_bytes(raw, path)
+        decoded = read_decoded(path)
+        text, encoding, notes = decoded.text, decoded.encoding, decoded.notes
     else:
         encoding = "utf-8"
     head = text[:4096]                  # no lstrip() of the whole text: a copy of it
@@ -65,7 +67,7 @@ def _load_text(path, kind, *, columns=None, units=None, text=None, **_):
     if text[first:first + 1] in ("{", "[") and _is_json(text):
         raise DataError("a JSON document (results or metadata), not a measurement export",
                         source=path)
-    table = parse_table(text, path, encoding)
+    table = parse_table(text, path, encoding, notes=notes)
     if kind is None and columns is None and all(
             not c.name for b in table.blocks for c in b.columns):
         n = table.blocks[0].data.shape[1]
@@ -94,7 +96,7 @@ def _is_json(text: str) -> bool:
 
 def _detect_text(path, head):
     try:
-        decode_bytes(head, path)
+        decode_bytes(text_head(path, head), path)
     except DataError:
         return False
     return True

@@ -38,7 +38,8 @@ from .fastscan import (FAST_MIN_ROWS, LABEL_LINE, RUN_LINE, LazyLines, RowFormat
                        clean_prefix, clean_row, run_extent)
 from .metalines import (key_value, list_items, parse_meta_line,  # noqa: F401
                         split_name_unit, trailing_group, unbracket)
-from .sniffing import choose_format, decode_bytes, read_text  # noqa: F401
+from .sniffing import (choose_format, decode_bytes, read_decoded, read_text,  # noqa: F401
+                       thousands_columns, without_groups)
 from .tablemodel import Block, Column, MetaItem, Table  # noqa: F401
 
 
@@ -63,7 +64,7 @@ class _Context:
 _SEGMENT_KEYS = {"segment", "segmentname", "segmenttype", "segmentstyle"}
 
 
-def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
+def parse_table(text: str, source, encoding: str = "utf-8", notes=()) -> Table:
     """Split decoded text into metadata and numeric blocks (see module docstring).
 
     Parameters
@@ -74,6 +75,9 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
         The file, named in every error.
     encoding : str
         The encoding the text was decoded with (recorded in the table).
+    notes : sequence of str
+        What decoding said (:class:`afmid.io.sniffing.Decoded`), the table's first
+        warnings.
 
     Returns
     -------
@@ -96,16 +100,24 @@ def parse_table(text: str, source, encoding: str = "utf-8") -> Table:
     """
     if not text or text.isspace():      # no strip(): it would copy the whole text
         raise DataError("file is empty", source=source)
+    # the file's own line ends, before a whole-file rewrite; a search costs far less
+    # than two copies of the text
+    line_ends = _line_ends(text) if "\r" in text else "LF"
     prepared = headers.prepare(text, source)
     text = prepared.text
-    if "\r" in text:       # a search costs far less than two copies of the text
+    if line_ends != "LF" and "\r" in text:
         text = text.replace("\r\n", "\n").replace("\r", "\n")
     lines = LazyLines(text)
     delimiter, decimal = choose_format(lines, source)
+    grouped = thousands_columns(lines, delimiter)
+    if grouped:
+        text = without_groups(text, delimiter, grouped)
+        lines = LazyLines(text)
     split = make_splitter(delimiter)
     fmt = RowFormat(delimiter, decimal, split)
     table = Table(str(source), encoding, delimiter, decimal,
-                  warnings=list(prepared.warnings), header_structure=prepared.structure)
+                  warnings=list(notes) + list(prepared.warnings) + _group_notes(grouped),
+                  header_structure=prepared.structure, line_ends=line_ends)
     ctx = _Context()
     chunks: list[tuple[np.ndarray, dict, int]] = []    # (rows, labels, first line)
     start = ncols = 0
@@ -706,5 +718,19 @@ def sniff(path) -> Table:
     >>> [c.label for c in sniff(path).blocks[0].columns]
     ['Z (nm)', 'F (nN)']
     """
-    text, encoding = read_text(path)
-    return parse_table(text, path, encoding)
+    decoded = read_decoded(path)
+    return parse_table(decoded.text, path, decoded.encoding, notes=decoded.notes)
+
+
+def _group_notes(grouped: dict[int, tuple[str, str]]) -> list[str]:
+    return [f"column {j + 1}: {mark!r} read as a thousands separator ({cell!r} is "
+            f"{cell.replace(mark, '')}: integers under 1000 beside it are no one decimal "
+            "format)" for j, (mark, cell) in grouped.items()]
+
+
+def _line_ends(text: str) -> str:
+    """'CRLF', 'CR' (old Excel for Mac) or 'mixed' for a text holding a CR."""
+    crlf, cr = text.count("\r\n"), text.count("\r")
+    if crlf == cr:
+        return "CRLF" if text.count("\n") == crlf else "mixed"
+    return "CR" if crlf == 0 and "\n" not in text else "mixed"

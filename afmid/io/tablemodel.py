@@ -158,6 +158,8 @@ class Table:
         What the parse repaired or guessed, for the reader's warnings.
     header_structure : str or None
         Which header structure named the columns (see :mod:`afmid.io.headers`).
+    line_ends : str
+        The file's line endings: 'LF', 'CRLF', 'CR' or 'mixed'.
 
     Examples
     --------
@@ -177,6 +179,7 @@ class Table:
     # which header structure named the columns (afmid.io.headers), e.g. 'LabVIEW .lvm
     # (segment header)' or 'comment line (score 3/3 fields named)'
     header_structure: str | None = None
+    line_ends: str = "LF"
 
     def describe(self) -> str:
         """A one-line description of the format, for reports and messages.
@@ -192,6 +195,7 @@ class Table:
         >>> parse_table("1\\t2\\n3\\t4\\n", "demo.txt").describe()[:44]
         'delimited text (utf-8, tab-separated, decima'
         """
-        text = (f"delimited text ({self.encoding}, {self.delimiter}-separated, "
+        ends = "" if self.line_ends == "LF" else f"{self.line_ends} line ends, "
+        text = (f"delimited text ({self.encoding}, {ends}{self.delimiter}-separated, "
                 f"decimal '{self.decimal}', {len(self.blocks)} data block(s))")
         return f"{text}; header: {self.header_structure}" if self.header_structure else text
