@@ -301,6 +301,34 @@ def parse_unit(text: str | None) -> Unit:
     0.001
     """
     raw = "" if text is None else str(text)
+    try:
+        return _parse(raw)
+    except UnitError:
+        density = _caretless_density(raw)
+        if density is None:
+            raise
+        return density
+
+
+# a digit glued to a symbol with no caret ('V2/Hz', 'nm2/Hz'): a power only when that
+# reading is a spectral density; 'V2' or 'A1' alone is a channel's name, never a power
+_CARETLESS_POWER = re.compile(r"(?<=[A-Za-z])([2-9])(?![0-9.])")
+_DENSITIES = frozenset(QUANTITIES[q] for q in ("psd_voltage", "psd_length",
+                                               "asd_voltage", "asd_length"))
+
+
+def _caretless_density(raw: str) -> Unit | None:
+    respelled = _CARETLESS_POWER.sub(r"^\1", raw)
+    if respelled == raw:
+        return None
+    try:
+        unit = _parse(respelled)
+    except UnitError:
+        return None
+    return Unit(raw, unit.scale, unit.dims) if unit.dims in _DENSITIES else None
+
+
+def _parse(raw: str) -> Unit:
     t = _normalise(raw)
     if t.lower() in _DIMENSIONLESS_WORDS:
         return Unit(raw, 1.0, QUANTITIES["dimensionless"])

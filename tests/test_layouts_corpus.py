@@ -202,6 +202,67 @@ def check_inspect_explains(path, truth):
     return report
 
 
+def round_tests(number: int, currently_failing: dict, *, new_families: bool = False):
+    """The tests every held-out round file runs, for round ``number``
+    (tests/data/layouts_round<N>/, made by scripts/make_layouts_round<N>.py):
+    (directory, truth, {test name: test}); the round's module puts the tests in its
+    namespace, so their ids are ``test_round<N>_...`` as before.  A name in
+    ``currently_failing`` is a strict xfail (it fails once it reads, until taken off);
+    ``new_families`` adds the test that no family of the round is in an earlier one."""
+    directory = ROOT / "tests" / "data" / f"layouts_round{number}"
+    truth = json.loads((directory / "truth.json").read_text(encoding="utf-8"))
+
+    def cases():
+        for name in sorted(truth):
+            reason = currently_failing.get(name)
+            marks = [pytest.mark.xfail(strict=True, reason=reason)] if reason else []
+            yield pytest.param(name, marks=marks, id=name)
+
+    @pytest.mark.parametrize("name", list(cases()))
+    def reads_to_its_truth(name):
+        check_file(directory / name, truth[name])
+
+    def currently_failing_names_real_files():
+        assert set(currently_failing) <= set(truth)
+
+    def is_a_held_out_round():
+        """At least 16 files, each of a family of its own, all four kinds, small."""
+        check_round_shape(directory, truth, number)
+
+    def is_made_by_the_script(tmp_path):
+        """Regenerated files agree with the committed ones as text and numbers (a number
+        may move by its last printed digit), truth.json to 1e-9."""
+        check_round_made_by_script(directory, truth, f"make_layouts_round{number}",
+                                   f"make_round{number}", tmp_path)
+
+    @pytest.mark.parametrize("name", sorted(n for n in truth if n not in currently_failing))
+    def inspect_explains(name):
+        """`afmid inspect` agrees with the reader on every file that reads (or is
+        refused) as it must: the kind and a header structure, or the refusal naming
+        the file."""
+        check_inspect_explains(directory / name, truth[name])
+
+    def families_are_new():
+        """No family of this round is in an earlier folder's truth: held out means new."""
+        earlier = set()
+        for path in (ROOT / "tests" / "data").glob("layouts*/truth*.json"):
+            if path.parent != directory:
+                earlier |= {t.get("family") for t in
+                            json.loads(path.read_text(encoding="utf-8")).values()}
+        assert not {t["family"] for t in truth.values()} & earlier
+
+    tests = {f"test_round{number}_layout_reads_to_its_truth": reads_to_its_truth,
+             "test_currently_failing_names_real_files": currently_failing_names_real_files,
+             f"test_round{number}_is_a_held_out_round": is_a_held_out_round,
+             f"test_round{number}_is_made_by_the_script": is_made_by_the_script,
+             f"test_inspect_explains_round{number}_file": inspect_explains}
+    if new_families:
+        tests[f"test_round{number}_families_are_new"] = families_are_new
+    for name, test in tests.items():
+        test.__name__ = test.__qualname__ = name
+    return directory, truth, tests
+
+
 def test_not_yet_read_names_real_files():
     assert NOT_YET_READ <= set(TRUTH)
 

@@ -50,6 +50,11 @@ class Role:
     bare_units : tuple of str, optional
         Unit quantities that identify the role for a column whose name is only a unit
         (NanoScope Analysis' 'nm' beside 'pN': the only length is the z).
+    beside : tuple of (str, str), optional
+        (own, companion) unit quantities: when no name fits, the one column in the
+        own quantity that no name makes another channel is the role's if a column in
+        the companion quantity is there (an indenter's 'Depth (nm)' beside its
+        'Load (µN)': with the force measured, the one length is the z).
 
     Examples
     --------
@@ -67,6 +72,7 @@ class Role:
     words: tuple[str, ...] = ()        # grammar quantities that identify it
     weak: tuple[str, ...] = ()         # patterns tried only when nothing else fits
     bare_units: tuple[str, ...] = ()   # unit quantities of a name that is only a unit
+    beside: tuple[str, str] | None = None   # (own, companion) unit quantities
 
 
 @dataclass
@@ -441,7 +447,8 @@ def _detect(role: Role, columns, taken, units, warnings, data=None,
     names them all; where no rule prefers one they are put in ``tied`` (the first is
     kept for now, so the other roles are found as before) and :func:`map_columns`
     raises unless one signal's columns settle it."""
-    found = _candidates(role, columns, taken, units)
+    found = _candidates(role, columns, taken, units) or _beside(role, columns, taken,
+                                                                 units, warnings)
     if not found:
         return None
     if len(found) > 1:
@@ -514,6 +521,29 @@ def _candidates(role: Role, columns, taken, units) -> list[Column]:
                 unit.quantity in role.bare_units and _bare_unit(parsed))):
             tiers[3].append(col)
     return next((tier for tier in tiers if tier), [])
+
+
+# channels no z is, whatever their unit: a deflection (or a lateral or sum signal)
+# in nm is no piezo position
+_OTHER_CHANNELS = frozenset({"deflection", "lateral", "sum", "force", "time", "frequency"})
+
+
+def _beside(role: Role, columns, taken, units, warnings) -> list[Column]:
+    """[the column] of :attr:`Role.beside`'s rule (stated in the warning), else []."""
+    if role.beside is None:
+        return []
+    own, companion = role.beside
+    quantity = {c.index: getattr(_safe_unit(c, units.get(c.name)), "quantity", None)
+                for c in columns}
+    lone = [c for c in columns if c.index not in taken and quantity[c.index] == own
+            and not set(parse(c).quantities) & _OTHER_CHANNELS]
+    partner = [c for c in columns if quantity[c.index] == companion]
+    if len(lone) != 1 or not partner:
+        return []
+    warnings.append(f"column {lone[0].label!r} taken as the {role.name} by its unit: no "
+                    f"name says {role.name}, and it is the one {own} column beside the "
+                    f"{companion} column {partner[0].label!r}")
+    return lone
 
 
 def _bare_unit(parsed) -> bool:

@@ -86,6 +86,11 @@ _add(("displacement",), "displacement", "position", "sensor output", "output", "
 _add(("coherence",), "coherence", "coh", "gamma2", "gamma^2", "gamma squared")
 _add(("segment",), "segment", "segment name", "segment index", "segment number", "seg",
      "direction", "label")
+# an error bar's column (Veusz writes '+-', others 'stderr'): read, so it is listed as
+# what it is, and no role takes it
+_add(("uncertainty",), "uncertainty", "stderr", "stdev", "std dev", "error bar",
+     "errorbar")
+_ERROR_MARKS = frozenset({"+-", "±", "+/-", "-+"})
 # German quantity words (a lab workbook's own names: 'Weg', 'Kraft', 'Zeit')
 _add(("z",), "weg", "verfahrweg", "höhe")
 _add(("deflection",), "auslenkung", "verbiegung")
@@ -137,8 +142,8 @@ class ParsedName:
     quantities : tuple of str
         The quantity readings, most likely first ('z', 'deflection', 'force', 'time',
         'frequency', 'magnitude', 'phase', 'real', 'imag', 'psd', 'command',
-        'displacement', 'coherence', 'segment', and 'lateral' or 'sum' for channels
-        that no role takes); empty when no word is known.
+        'displacement', 'coherence', 'segment', and 'lateral', 'sum' or
+        'uncertainty' for channels that no role takes); empty when no word is known.
     direction : str or None
         'approach' or 'retract' when the name holds a direction word.
     unit : str or None
@@ -250,6 +255,8 @@ def parse_name(text: str, unit: str | None = None) -> ParsedName:
     found_unit = _iso_unit(text, tokens, used) or _unit_spans(text, tokens, used)
     channel, s_quantity = _s_parameter(tokens, used)
     quantities = _quantities(tokens, used)
+    if not tokens and text.strip() in _ERROR_MARKS:
+        quantities = ("uncertainty",)
     if s_quantity and s_quantity not in quantities:
         quantities = (s_quantity, *quantities)
     if unit is not None and found_unit is not None:

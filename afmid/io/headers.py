@@ -42,9 +42,10 @@ from .described import described_columns, pair_cells, side_preamble, star_commen
 from .dialects import (RECORD_NAMES, rewrite_afmformats_tab, rewrite_itx, rewrite_lvm,
                        rewrite_touchstone, rewrite_transposed, touchstone_option)
 from .mdif import is_mdif, rewrite_mdif
+from .metalines import split_name_unit
 from . import ntmdt
-from .repairs import (duration_cells, glued_row, grouped_numbers, json_header, quoted_breaks,
-                      spacer_columns)
+from .repairs import (duration_cells, empty_lead, glued_row, grouped_numbers, json_header,
+                      quoted_breaks, spacer_columns)
 from .rewrite import NotThisLayout, Prepared, first_data_row, head_lines
 from .numberforms import complex_cells, mathematica_exponents, quoted_decimal_commas
 from .tracerows import trace_rows
@@ -115,8 +116,10 @@ def rows_candidate(rows: list[tuple[int, list[str]]], ncols: int,
                    is_text) -> HeaderChoice | None:
     """Names / units / comments from the text rows just above the data.
 
-    The nearest row of ``ncols`` all-text fields is the names, unless it or one of the
-    two rows above it is a units row (every non-blank cell a unit, '?m' for um): then,
+    Of the rows of ``ncols`` all-text fields, the one naming most quantities and units
+    is the names (the nearest on a tie; rows under it are placeholders such as
+    Prism's ``X,Y``, taken as header), unless it or one of the two rows above it is a
+    units row (every non-blank cell a unit, '?m' for um): then,
     of the rows around the units row, the one naming most quantities is the names (the
     upper on a tie, as Origin writes Long Name, Units, Comments) and a row below the
     units is comments.  Rows not used stay metadata.  A row may be shorter than the
@@ -159,7 +162,13 @@ def rows_candidate(rows: list[tuple[int, list[str]]], ncols: int,
     if u is None or len(stack) == 1:
         if not stack[-1][2]:
             return None
-        return HeaderChoice("header row", list(stack[-1][1]), used_lines=[stack[-1][0]])
+        # the row that explains most (a quantity and a unit per field) names the
+        # columns, the nearest on a tie: Prism's placeholder 'X,Y' under its titles
+        full = [k for k in range(len(stack)) if stack[k][2]]
+        k = max(full, key=lambda k: (_explained(stack[k][1]), k))
+        return HeaderChoice("header row" + (" (above placeholder names)"
+                                            if k != len(stack) - 1 else ""),
+                            list(stack[k][1]), used_lines=[r[0] for r in stack[k:]])
     around = [k for k in (u - 1, u + 1) if 0 <= k < len(stack) and stack[k][2]]
     if not around:
         return None
@@ -171,6 +180,12 @@ def rows_candidate(rows: list[tuple[int, list[str]]], ncols: int,
                         [fix_micro(c) for c in stack[u][1]],
                         list(stack[comments][1]) if comments is not None else None,
                         [stack[k][0] for k in used])
+
+
+def _explained(fields) -> int:
+    """What a names row says: a point per field naming a quantity or a unit, another
+    per field with a unit split off its name ('Frequency (Hz)')."""
+    return sum(name_score(f) + (split_name_unit(f)[1] is not None) for f in fields)
 
 
 def choose_header(ncols: int, listed: HeaderChoice | None,
@@ -214,6 +229,8 @@ def choose_header(ncols: int, listed: HeaderChoice | None,
     >>> best is rows, best.score
     (True, (True, 2, -1))
     """
+    if rows is not None and axes is not None and set(rows.used_lines) <= set(axes.used_lines):
+        rows = None         # a key row the axis keys read ('y-Unit;dBm;') names nothing
     scored = []
     for pref, cand in enumerate((listed, rows, comment, axes, after)):
         if cand is None or len(cand.names) != ncols:
@@ -278,11 +295,14 @@ def axes_candidate(items, ncols: int) -> HeaderChoice | None:
         if match and value.strip():
             kind = "unit" if match.group(2).startswith("unit") else "name"
             found.setdefault((match.group(1), kind), (value.strip(), line))
-    if not any(k[1] == "name" for k in found):
+    if not any(k[1] == "name" for k in found) and not all((a, "unit") in found
+                                                          for a in "xy"):
         return None
+    # units alone (R&S's 'x-Unit;Hz;' / 'y-Unit;dBm;') give unnamed columns their units
+    default = {a: a.upper() if any(k[1] == "name" for k in found) else "" for a in "xy"}
     names, units = [], []
     for axis in "xy":
-        name, line = found.get((axis, "name"), (axis.upper(), 0))
+        name, line = found.get((axis, "name"), (default[axis], 0))
         unit, uline = found.get((axis, "unit"), ("", 0))
         names.append(name)
         units.append(unit)
@@ -365,7 +385,7 @@ def prepare(text: str, source) -> Prepared:
             text, lines = joined.text, _header_and_rows(head_lines(joined.text))
         for transform in (mathematica_exponents, quoted_decimal_commas, complex_cells,
                           json_header,
-                          grouped_numbers, duration_cells, glued_row):
+                          grouped_numbers, duration_cells, glued_row, empty_lead):
             done = transform(text, lines)
             if done is not None:
                 if joined is not None:

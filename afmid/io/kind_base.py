@@ -13,7 +13,7 @@ import numpy as np
 from ..data import MIN_POINTS
 from ..errors import DataError
 from .column_constants import constants_in_columns
-from .columns import Role, column_values, parse, unused_columns
+from .columns import Role, column_values, list_columns, parse, unused_columns
 from .grammar import parse_name
 from .headers import RECORD_NAMES
 from ..units import try_parse_unit
@@ -38,7 +38,7 @@ FORCE_ROLES = [
                r"zsnsr", r"piezo", r"piezo (position|extension|height)", r"z (position|piezo|"
                r"extension|rel|height|sensor)", r"extension", r"ramp", r"distance",
                r"measured height", r"capacitive sensor height", r"zpiezo"), ("length",),
-         words=("z",), bare_units=("length",)),
+         words=("z",), bare_units=("length",), beside=("length", "force")),
     Role("deflection", (r"v?deflection", r"defl", r"dfl", r"cantilever", r"cantilever deflection",
                         r"vertical deflection", r"deflection error", r"tip deflection",
                         r"vdefl", r"t b", r"tb", r"top bottom", r"top minus bottom",
@@ -451,7 +451,7 @@ def unit_warning(mapped, default: str, warnings: list) -> str:
 
 
 # ----------------------------------------------------------------- frequencies
-def frequency_values(mapping, data, source, warnings) -> np.ndarray:
+def frequency_values(mapping, data, source, warnings, columns=()) -> np.ndarray:
     """The frequency in Hz, from a frequency column or a centre frequency plus shift."""
     if "freq" in mapping:
         m = mapping["freq"]
@@ -460,8 +460,10 @@ def frequency_values(mapping, data, source, warnings) -> np.ndarray:
     if "center_frequency" in mapping and "frequency_shift" in mapping:
         return (column_values(mapping["center_frequency"], data, default_unit="Hz")
                 + column_values(mapping["frequency_shift"], data, default_unit="Hz"))
+    found = f"; found {len(columns)} columns: {list_columns(columns)}" if columns else ""
     raise DataError("no frequency column found (looked for freq/frequency/f or a unit of "
-                    "Hz, kHz, rad/s); pass columns={'freq': NAME_OR_INDEX} and, where the "
+                    f"Hz, kHz, rad/s){found}; pass columns={{'freq': NAME_OR_INDEX}} and, "
+                    "where the "
                     "header states no unit, units={'freq': 'UNIT'} (e.g. 'GHz': a number "
                     "without its unit is not a frequency)", source=source)
 

@@ -9,7 +9,7 @@ import numpy as np
 
 from ..data import APPROACH, MIN_POINTS, RETRACT, ForceCurve, Segment
 from ..errors import DataError
-from .columns import column_values, map_columns, parse
+from .columns import column_values, list_columns, map_columns, parse
 from .grammar import parse_name
 from .current_signal import current_as_deflection
 from .kind_base import FORCE_ROLES, base_meta, column_notes, numeric_columns, single_block
@@ -67,6 +67,7 @@ def force_curve_from_table(table: Table, *, columns=None, units=None) -> ForceCu
                            for r, m in mp.items()}
     if not any(role in mp for _, mp, _ in pieces for role in ("deflection", "force")):
         _refuse_signal_unit(table)
+        _refuse_no_signal(table)
     segments = {}
     for name, mp, data in pieces:
         segments[name] = _segment(name, mp, data, table.source)
@@ -358,6 +359,15 @@ def _refuse_signal_unit(table: Table) -> None:
                     "file states no conversion (a sensitivity per that unit); convert "
                     "the column to nm or V first, or pass columns={'deflection': ...} "
                     "for another column", source=table.source)
+
+
+def _refuse_no_signal(table: Table) -> None:
+    """No column is a deflection or a force: the columns found, as the file names them."""
+    columns = table.blocks[0].columns
+    raise DataError(f"no deflection or force column found (looked for deflection/defl/"
+                    f"vDeflection in m or V, force/load in N); found {len(columns)} "
+                    f"columns: {list_columns(columns)}; pass columns={{'z': ..., "
+                    "'deflection': ...}", source=table.source)
 
 
 def _segment(name, mapping, data, source) -> dict:

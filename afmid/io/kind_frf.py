@@ -69,7 +69,7 @@ def frf_from_table(table: Table, *, columns=None, units=None) -> FrequencyRespon
                           warnings=warnings, data=block.data)
     _same_parameter(mapping, table.source)
     data = block.data
-    freq = frequency_values(mapping, data, table.source, warnings)
+    freq = frequency_values(mapping, data, table.source, warnings, candidates)
     if "real" in mapping and "imag" in mapping:
         response = (column_values(mapping["real"], data, default_unit="1")
                     + 1j * column_values(mapping["imag"], data, default_unit="1"))
@@ -78,9 +78,10 @@ def frf_from_table(table: Table, *, columns=None, units=None) -> FrequencyRespon
         magnitude = column_values(mapping["magnitude"], data, default_unit="1")
         response = magnitude * np.exp(1j * _phase(mapping["phase"], data, warnings))
     else:
-            raise DataError("a frequency response needs real and imaginary columns, or "
-                        f"magnitude and phase; found {list_columns(block.columns)}. Pass columns={{'freq': ..., "
-                        "'magnitude': ..., 'phase': ...}}", source=table.source)
+        raise DataError("a frequency response needs real and imaginary columns, or "
+                        f"magnitude and phase; found {list_columns(block.columns)}. Pass "
+                        "columns={'freq': ..., 'magnitude': ..., 'phase': ...}",
+                        source=table.source)
     coherence = (column_values(mapping["coherence"], data, default_unit="1")
                  if "coherence" in mapping else None)
     freq, response, coherence = sort_ascending(freq, response, coherence, warnings)

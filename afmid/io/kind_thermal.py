@@ -60,17 +60,29 @@ def thermal_from_table(table: Table, *, columns=None, units=None) -> ThermalSpec
     cols, data = numeric_columns(block), block.data
     if units is None:
         cols, data = _decibel_psd(cols, data, warnings)
-    mapping = map_columns(cols, THERMAL_ROLES, source=table.source,
-                          overrides=columns, units=units, kind="thermal-spectrum",
-                          warnings=warnings, data=data)
-    freq = frequency_values(mapping, data, table.source, warnings)
+    try:
+        mapping = map_columns(cols, THERMAL_ROLES, source=table.source,
+                              overrides=columns, units=units, kind="thermal-spectrum",
+                              warnings=warnings, data=data)
+    except DataError:
+        if not (columns or units):
+            _refuse_level(cols, table)
+        raise
+    freq = frequency_values(mapping, data, table.source, warnings, cols)
     psd_col = mapping["psd"]
     if psd_col.unit is None:
         raise DataError(f"the spectrum column {psd_col.column.label!r} has no unit; pass "
                         "units={'psd': 'V^2/Hz'} (or m^2/Hz, V/sqrt(Hz), m/sqrt(Hz))",
                         source=table.source)
-    values = column_values(psd_col, data)
     quantity = psd_col.unit.quantity
+    if quantity not in _DENSITY_KINDS:
+        # a level ('V', 'dBm') or another quantity is no density: a unit assumed
+        # here would label numbers of another kind as a PSD
+        raise DataError(f"the spectrum column {psd_col.column.label!r} is in "
+                        f"{psd_col.unit.text!r}, which is no spectral density; pass "
+                        "units={'psd': 'V^2/Hz'} (or m^2/Hz, V/sqrt(Hz), m/sqrt(Hz)) if "
+                        "it is one", source=table.source)
+    values = column_values(psd_col, data)
     if quantity.startswith("asd"):
         values = values ** 2
         warnings.append(f"amplitude density {psd_col.unit.text!r} squared to a PSD")
@@ -81,6 +93,29 @@ def thermal_from_table(table: Table, *, columns=None, units=None) -> ThermalSpec
     return ThermalSpectrum(freq, values, unit=unit, meta=meta)
 
 
+# a level in decibels against a reference power or voltage, with no '/Hz': what a
+# spectrum analyser shows in each resolution bandwidth
+_LEVEL = re.compile(r"(?i)db(m|w|v|mv|uv|µv|μv)")
+
+
+def _refuse_level(cols, table) -> None:
+    """A DataError naming a column in a level unit ('dBm'): a power in each resolution
+    bandwidth is no density, and which conversion makes it one is the user's to say."""
+    level = next((c for c in cols if c.unit and _LEVEL.fullmatch(c.unit.strip())), None)
+    if level is None:
+        return
+    rbw = next((f"; the header's RBW: {i.value} {i.unit or ''}".rstrip()
+                for i in table.meta if i.key.strip().lower() in ("rbw", "res bw")), "")
+    raise DataError(f"column {level.label!r} is in {level.unit.strip()!r}: a level, the "
+                    "power in each resolution bandwidth, not a spectral density, and afmid "
+                    "does not convert it (the input impedance and the analyser's noise "
+                    f"bandwidth are not in the file{rbw}); write the PSD in V^2/Hz (the "
+                    "power divided by the noise bandwidth, at the impedance) and read "
+                    "that, or pass units={'psd': ...} for a column that is a density",
+                    source=table.source)
+
+
+_DENSITY_KINDS = frozenset({"psd_voltage", "psd_length", "asd_voltage", "asd_length"})
 # a PSD in decibels per hertz ('PSD_dB_per_Hz', 'PSD (dB/Hz)'): 10 log10 of V^2/Hz, the
 # reference MATLAB's pwelch and SciPy's welch give a signal recorded in volts
 _DB_PER_HZ = re.compile(r"(?i)(?:^|[\W_])db[\W_]*(?:per[\W_]*)?(?:/[\W_]*)?hz\W*$")

@@ -353,6 +353,7 @@ def _warn_unknown_constant(item: MetaItem, key: str, key_unit, text: str,
     constant by its key or by its unit (a stiffness or a sensitivity): never silent."""
     value, unit_text = split_value_unit(item.value)
     if value is None:
+        _warn_constant_in_value(item, warnings)
         return
     units = [u for u in (item.unit, unit_text, key_unit) if u]
     # a V/m is a lever's gain only by its key: a controller's 'Amplitude P gain' is not
@@ -363,6 +364,17 @@ def _warn_unknown_constant(item: MetaItem, key: str, key_unit, text: str,
         warnings.append(f"line {item.line}: {item.key} = {text.strip()!r} looks like a "
                         f"calibration constant but is not one afmid knows; kept in "
                         f"meta['header']{how}")
+
+
+def _warn_constant_in_value(item: MetaItem, warnings: list) -> None:
+    """A value that is no number but names a calibration constant with a number in it
+    ('ARROW-CONTR Spring constant 0.0481 N/m'): a constant's key was present and not
+    taken, which is said."""
+    letters = re.sub(r"[^a-z]", "", item.value.lower())
+    if any(c.isdigit() for c in item.value) and _CONSTANT_LIKE.search(letters):
+        warnings.append(f"line {item.line}: {item.key} = {item.value.strip()!r} names a "
+                        "calibration constant inside its value, not read; kept in "
+                        "meta['header'], pass spring_constant=/invols= to use it")
 
 
 def vendor_value(text: str) -> tuple[float | None, str]:

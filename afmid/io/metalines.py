@@ -47,12 +47,7 @@ def parse_meta_line(text: str, split, line: int) -> list[MetaItem]:
     """
     pair = key_value(text)
     if pair:
-        key, value = pair
-        unit = None
-        if "\t" in value or ";" in value:
-            parts = [p.strip() for p in re.split(r"[\t;]", value) if p.strip()]
-            value, unit = (parts[0], parts[1]) if len(parts) == 2 else (value, None)
-        return [MetaItem(key, value, unit, line)]
+        return [_pair_item(key, value, line) for key, value in _line_items(*pair)]
     if "\t" in text or ";" in text:
         fields = [f.strip() for f in re.split(r"[\t;]", text)]
     elif split is not None:
@@ -70,6 +65,51 @@ def parse_meta_line(text: str, split, line: int) -> list[MetaItem]:
         value = fields[1] if len(fields) <= 3 else " ".join(fields[1:])
         return [MetaItem(fields[0], value, unit, line)]
     return [MetaItem(text.strip(), "", None, line)] if text.strip() else []
+
+
+def _pair_item(key: str, value: str, line: int) -> MetaItem:
+    unit = None
+    if "\t" in value or ";" in value:
+        parts = [p.strip() for p in re.split(r"[\t;]", value) if p.strip()]
+        value, unit = (parts[0], parts[1]) if len(parts) == 2 else (value, None)
+    return MetaItem(key, value, unit, line)
+
+
+# where a value may end and the next item begin: ', ' (a space after the comma, so the
+# decimal comma of '1,2 N/m' is never one) or ';' (no '\s*' before it: a long run of
+# spaces must cost linear time)
+_ITEM_SEPARATOR = re.compile(r"(,\s+|;)")
+
+
+def _line_items(key: str, value: str) -> list[tuple[str, str]]:
+    """Several 'key: value' items on one line ('Cantilever: ARROW-CONTR, Spring
+    constant: 0.0481 N/m'): the value is cut at a ', ' or ';' only where the text after
+    it is itself an item (:func:`_starts_item`); any other part stays in the value
+    before it, so 'NSC15, Al back side', '1,2 N/m' and a date keep their commas."""
+    if ":" not in value and "=" not in value:
+        return [(key, value)]
+    pieces = _ITEM_SEPARATOR.split(value)
+    items = [(key, [pieces[0]])]          # the value's parts, joined once at the end
+    for sep, piece in zip(pieces[1::2], pieces[2::2]):
+        pair = _starts_item(piece)
+        if pair:
+            items.append((pair[0], [pair[1]]))
+        else:
+            items[-1][1].extend((sep, piece))
+    return [(k, "".join(parts).strip()) for k, parts in items]
+
+
+def _starts_item(text: str) -> tuple[str, str] | None:
+    """(key, value) when the text is an item of its own: a key that starts with a
+    letter and a value after it; a ':' between digits is a clock time ('13:45'), not
+    a separator."""
+    pair = key_value(text)
+    if pair is None or not pair[1] or not pair[0][0].isalpha():
+        return None
+    cut = min(p for p in (text.find(":"), text.find("=")) if p >= 0)
+    if text[cut - 1:cut].isdigit() and text[cut + 1:cut + 2].isdigit():
+        return None
+    return pair
 
 
 def key_value(text: str) -> tuple[str, str] | None:

@@ -69,7 +69,7 @@ def _load_text(path, kind, *, columns=None, units=None, text=None, **_):
                         source=path)
     table = parse_table(text, path, encoding, notes=notes)
     if kind is None and columns is None and all(
-            not c.name for b in table.blocks for c in b.columns):
+            not c.name and not c.unit for b in table.blocks for c in b.columns):
         n = table.blocks[0].data.shape[1]
         raise DataError(f"{n} numeric columns but no header naming them; name the kind and "
                         "the columns, e.g. read_creep(path, columns={'t': 0, 'u': 1, 'y': 2}, "

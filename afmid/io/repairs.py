@@ -313,6 +313,72 @@ def spacer_columns(text: str, lines: list[str]) -> Prepared | None:
     return Prepared("\n".join(out), None)
 
 
+_LEAD_SEPARATORS = (",", ";", "\t")
+
+
+def empty_lead(text: str, lines: list[str]) -> Prepared | None:
+    r"""Drop a first column that is empty on every data row, with a warning.
+
+    The rule: every non-blank line from the first data row on starts with the
+    delimiter (an empty first cell, the rest numbers), and the names row above has
+    an empty first cell too, or (comma and semicolon files, which read no row of an
+    empty first cell) the rows above are key rows (``Channel name;Z;Defl``); the
+    delimiter is removed from the front of those lines.  A tab-separated file whose
+    names row names that column keeps it (it reads as an empty column, said so).
+
+    Parameters
+    ----------
+    text : str
+        The decoded file.
+    lines : list of str
+        Its first lines, split by :func:`afmid.io.rewrite.head_lines`.
+
+    Returns
+    -------
+    Prepared or None
+        The rewritten file, None when there is no such column.
+
+    Examples
+    --------
+    >>> from afmid.io.rewrite import head_lines
+    >>> text = ";z;d\n;1;2\n;3;4\n"
+    >>> empty_lead(text, head_lines(text)).text.splitlines()
+    ['z;d', '1;2', '3;4']
+    """
+    start = _lead_start(lines)
+    if start is None:
+        return None
+    first, sep = start
+    above = [j for j in range(first - 1, max(first - 4, -1), -1) if lines[j].strip()]
+    named = [j for j in above if lines[j].startswith(sep)]
+    if sep == "\t" and above and not named:
+        return None
+    all_lines = split_lines(text)
+    if not all(ln.startswith(sep) for ln in all_lines[first:] if ln.strip()):
+        return None
+    for j in [*named, *range(first, len(all_lines))]:
+        if all_lines[j].startswith(sep):
+            all_lines[j] = all_lines[j][len(sep):]
+    return Prepared("\n".join(all_lines), None, [
+        f"column 0 empty on every data row (from line {first + 1}): dropped"])
+
+
+def _lead_start(lines) -> tuple[int, str] | None:
+    """(line, delimiter) of the first of two rows of the same width that start with a
+    delimiter and hold only numbers after it; None when no row does."""
+    for i in range(len(lines) - 1):
+        sep = lines[i][:1]
+        if sep not in _LEAD_SEPARATORS:
+            continue
+        cells = lines[i].rstrip()[1:].split(sep)
+        nxt = lines[i + 1].rstrip()
+        if (cells and all(number_cell(c, sep) for c in cells) and nxt.startswith(sep)
+                and len(nxt[1:].split(sep)) == len(cells)
+                and all(number_cell(c, sep) for c in nxt[1:].split(sep))):
+            return i, sep
+    return None
+
+
 # a names line with the first data row glued on (the line break after the last name
 # lost, as in afmformats 0.13's .tab: '# force<TAB>...<TAB>time-6.77e-10<TAB>5.5e-05...')
 _GLUED = re.compile(r"(.*?[^\d\s.+-])([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)")

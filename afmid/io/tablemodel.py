@@ -56,7 +56,9 @@ class Column:
     @property
     def label(self) -> str:
         """The name with its unit in brackets, as a header cell would show it."""
-        return f"{self.name} ({self.unit})" if self.unit else self.name
+        if self.unit:
+            return f"{self.name or '#' + str(self.index)} ({self.unit})"
+        return self.name
 
 
 @dataclass

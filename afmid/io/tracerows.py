@@ -7,13 +7,22 @@ HIOKI's Memory HiCorder text save (``"VERT_UNITS","s","V","~um"`` /
 describe the columns in rows of a key and one cell per data column.  The rule: a key
 row as wide as the data plus its key cell, whose key means names (or units), names
 (or gives the units of) the columns; a key row whose cells are all one value is that
-header item, once.  The rewrite keeps every line where it was.
+header item, once.  Two variants of the same rule: when the data rows' first cell is
+empty on every row (HBM catman leaves it under its 'Channel name' / 'Unit' /
+'Number of values' cells) that column is dropped, with a warning; and 'Key=' rows of
+one cell per column after the first (ADInstruments LabChart's 'ChannelTitle=',
+'UnitName=', where '*' is the unit of the channel's 'Range=') name the columns after
+the first when that one steps by the header's 'Interval=': it is the time.  The
+rewrite keeps every line where it was.
 """
 
 from __future__ import annotations
 
+import math
 import re
 
+from ..units import try_parse_unit
+from .cells import split_value_unit
 from .rewrite import Prepared, columns_line, first_data_row, number_cell, split_cells, \
     split_lines
 from .vocabulary import fix_micro, is_unit
@@ -22,8 +31,9 @@ __all__ = ["trace_rows"]
 
 _NAME_KEYS = {"tracename", "tracenames", "signal", "signals", "signalname", "signalnames",
               "channelname", "channelnames", "channel", "channels", "name", "names",
-              "label", "labels"}
-_UNIT_KEYS = {"vunit", "vunits", "vertunits", "vertunit", "verticalunits", "unit", "units",
+              "label", "labels", "channeltitle", "channeltitles"}
+_INTERVAL_KEYS = {"interval", "sampleinterval", "samplinginterval", "deltat", "dt"}
+_UNIT_KEYS = {"unitname", "unitnames", "vunit", "vunits", "vertunits", "vertunit", "verticalunits", "unit", "units",
               "yunit", "yunits", "channelunit", "channelunits", "traceunit", "traceunits"}
 
 
@@ -55,26 +65,86 @@ def trace_rows(text: str, lines: list[str]) -> Prepared | None:
         return None
     d, ncols, sep = first
     rows = [(i, *split_cells(ln)) for i, ln in enumerate(lines[:d])]
-    keyed = [(i, _key(f), f[1:]) for i, f, s in rows
-             if s is not None and len(f) == ncols + 1 and not number_cell(f[0], s)]
-    names = next(((i, v) for i, k, v in keyed if k in _NAME_KEYS
-                  and not any(number_cell(c, sep) for c in v)), None)
+    time_first = False
+    keyed, names = _named_rows(rows, ncols, sep)
     if names is None:
-        return None
-    units = next((v for _, k, v in keyed if k in _UNIT_KEYS), [""] * ncols)
-    units = [_unit(u) for u in units]
+        # 'Key=' rows of one cell per column after the first: that one is the time
+        # when it steps by the header's sample interval (LabChart's 'Interval=')
+        keyed, names = _named_rows(rows, ncols - 1, sep)
+        time_first = (names is not None and rows[names[0]][1][0].endswith("=")
+                      and _steps_by_interval(rows, lines, d))
+        if not time_first:
+            return None
+    units = next((v for _, k, v in keyed if k in _UNIT_KEYS), [""] * len(names[1]))
+    units = _star_units(units, keyed)
     all_lines = split_lines(text)
-    all_lines[names[0]] = columns_line(names[1], units)
+    warnings = _drop_empty_lead(all_lines, d, sep, names[1]) if not time_first else []
+    all_lines[names[0]] = columns_line(["Time"] * time_first + names[1],
+                                       ["s"] * time_first + units)
     for i, key, values in keyed:
         if i != names[0]:
             # one value for every trace is one header item; different values stay
             # listed (kept in meta['header'] as the file wrote them)
             same = len(set(values)) == 1
-            all_lines[i] = f"# {split_cells(lines[i])[0][0]}: " + (
+            all_lines[i] = f"# {split_cells(lines[i])[0][0].rstrip('=:')}: " + (
                 values[0] if same else ", ".join(values))
+    said = "; the first column the time, by the sample interval" if time_first else ""
     return Prepared("\n".join(all_lines),
                     f"key rows with one value per column ({len(keyed)} rows; names "
-                    f"from line {names[0] + 1})")
+                    f"from line {names[0] + 1}{said})", warnings)
+
+
+def _named_rows(rows, width, sep):
+    """(key rows of ``width`` values, (line, names) of the row whose key means names)."""
+    keyed = [(i, _key(f), f[1:]) for i, f, s in rows
+             if s is not None and len(f) == width + 1 and not number_cell(f[0], s)]
+    names = next(((i, v) for i, k, v in keyed if k in _NAME_KEYS
+                  and not any(number_cell(c, sep) for c in v)), None)
+    return keyed, names
+
+
+def _steps_by_interval(rows, lines, d) -> bool:
+    """Whether the first data column's first step is the header's sample interval."""
+    interval = next((split_value_unit(" ".join(f[1:]))
+                     for _, f, _ in rows if f and _key(f) in _INTERVAL_KEYS), None)
+    if interval is None or interval[0] is None:
+        return False
+    unit = try_parse_unit(interval[1] or "s")
+    if unit is None or unit.quantity != "time":
+        return False
+    try:
+        step = float(split_cells(lines[d + 1])[0][0]) - float(split_cells(lines[d])[0][0])
+    except (ValueError, IndexError):
+        return False
+    return math.isclose(step, float(unit.to_si(interval[0])), rel_tol=1e-6)
+
+
+def _star_units(units, keyed) -> list[str]:
+    """The units row's cells as units; LabChart's '*' (no conversion) is the unit of
+    that column's input range ('Range=\t10.000 V')."""
+    ranges = next((v for _, k, v in keyed if k == "range"), None)
+    out = []
+    for j, cell in enumerate(units):
+        if cell.strip() == "*" and ranges is not None and j < len(ranges):
+            cell = split_value_unit(ranges[j])[1]
+        out.append(_unit(cell))
+    return out
+
+
+def _drop_empty_lead(all_lines, d, sep, names) -> list[str]:
+    """The data rows' first cell removed when it is empty on every row (a catman
+    export leaves it under its row-header cells 'Channel name', 'Unit'), with a
+    warning; nothing when any row has something there."""
+    if sep is None or not all_lines[d].startswith(sep):
+        return []
+    body = [ln for ln in all_lines[d:] if ln.strip()]
+    if not all(ln.startswith(sep) for ln in body):
+        return []
+    for j in range(d, len(all_lines)):
+        if all_lines[j].startswith(sep):
+            all_lines[j] = all_lines[j][len(sep):]
+    return [f"column 0 empty on every data row (under the row-header cells): dropped; "
+            f"the columns are {', '.join(repr(n) for n in names)}"]
 
 
 def _key(fields) -> str:
