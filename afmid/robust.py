@@ -307,14 +307,10 @@ def robust_line(x, y, *, iterations=30, start=None, tail=None, statistics=True) 
     X = (None if tail is None else
          np.column_stack([np.ones(n), u, np.asarray(tail, dtype=float)]))
     theta = np.array([a, b] + ([] if tail is None else [0.0]))
-
-    def residual(theta):
-        return y - theta[0] - theta[1] * u if X is None else y - X @ theta
-
     sigma = 0.0
     tolerance = 0.01 / np.sqrt(n)               # of sigma: 1 % of the stderr scale
+    r = y - theta[0] - theta[1] * u if X is None else y - X @ theta
     for iteration in range(iterations):
-        r = residual(theta)
         if iteration < 2:       # the scale settles with the line (an even subsample suffices)
             sigma = subsample_scale(r) or float(np.std(r)) or 1e-300
         new = (_huber_line_step(u, y, r, theta, HUBER_K * sigma, newton=iteration < 5)
@@ -324,15 +320,17 @@ def robust_line(x, y, *, iterations=30, start=None, tail=None, statistics=True) 
             break
         converged = float(np.sum(np.abs(new - theta))) < tolerance * sigma
         theta = new
+        r = y - theta[0] - theta[1] * u if X is None else y - X @ theta     # at the new line
         if converged and iteration >= 1:
             break
-    r = residual(theta)
     sigma = robust_std(r) or sigma
-    line = RobustLine(float(theta[0]), float(theta[1]), sigma, np.nan, np.nan, r, None, 1.0,
-                      None, x_mid, x_half, 0.0 if tail is None else float(theta[2]))
+    line = line_in_x(RobustLine(float(theta[0]), float(theta[1]), sigma, np.nan, np.nan, r,
+                                None, 1.0, None, x_mid, x_half,
+                                0.0 if tail is None else float(theta[2])))
     if not statistics:
-        return line_in_x(line)
-    return _with_statistics(line, np.column_stack([np.ones(n), u]) if X is None else X)
+        return line
+    weights = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
+    return replace(finish_line(line, x, tail), weights=weights)
 
 
 def _huber_line_step(u, y, r, theta, clip, newton):
@@ -434,25 +432,6 @@ def _huber_scale(r, sigma, p) -> float:
     return float(psi @ psi) / max(len(r) - p, 1) / inside ** 2
 
 
-def _line_block_of_inverse(X) -> np.ndarray:
-    """The (a, b) block of (X^T X)^-1, infinite where X^T X is singular."""
-    try:
-        return np.linalg.inv(X.T @ X)[:2, :2]
-    except np.linalg.LinAlgError:
-        return np.full((2, 2), np.inf)
-
-
-def _with_statistics(line: RobustLine, X) -> RobustLine:
-    """A line in unit-abscissa coefficients (as :func:`robust_line` iterates it) with
-    Huber's asymptotic covariance, final weights and autocorrelation widening, in x."""
-    r, sigma = line.residual, line.sigma
-    weights = np.minimum(1.0, HUBER_K * sigma / np.maximum(np.abs(r), 1e-300))
-    factor = autocorrelation_inflation(r)[0]
-    scale2 = _huber_scale(r, sigma, X.shape[1])
-    cov = _line_block_of_inverse(X) * scale2 * factor ** 2
-    return line_in_x(replace(line, weights=weights, inflation=float(factor), cov=cov))
-
-
 def finish_line(line: RobustLine, x, tail=None) -> RobustLine:
     """The statistics of a line fitted with ``statistics=False``, as ``statistics=True`` gives.
 
@@ -460,7 +439,8 @@ def finish_line(line: RobustLine, x, tail=None) -> RobustLine:
     X'X = [[n, sum u], [sum u, sum u^2]] in closed form).  Intercept and slope stay as
     they are (not taken to u and back), so a baseline built from the line is the same
     number before and after; the final weights are left out (only the van der Waals
-    tail test of the force baseline reads them, on a line fitted with its statistics).
+    tail test of the force baseline reads them, on a line fitted with its statistics:
+    ``robust_line(statistics=True)`` is this line with them).
 
     Parameters
     ----------
@@ -495,7 +475,10 @@ def finish_line(line: RobustLine, x, tail=None) -> RobustLine:
                np.full((2, 2), np.inf))
     else:
         X = np.column_stack([np.ones(len(u)), u, np.asarray(tail, dtype=float)])
-        cov = _line_block_of_inverse(X) * scale
+        try:                # the (a, b) block of (X^T X)^-1, infinite where it is singular
+            cov = np.linalg.inv(X.T @ X)[:2, :2] * scale
+        except np.linalg.LinAlgError:
+            cov = np.full((2, 2), np.inf) * scale
     intercept_stderr, slope_stderr = _stderr_in_x(line, cov)
     return replace(line, inflation=float(factor), cov=cov, intercept_stderr=intercept_stderr,
                    slope_stderr=slope_stderr)

@@ -595,3 +595,18 @@ def test_eval_gives_the_fitted_model_at_new_points(model):
                            hertz_force(delta, fit.values["E_star"], R), rtol=1e-12)
     with pytest.raises(DataError, match="of must be"):
         fit.eval(z, of="force")
+
+
+def test_smooth_columns_of_the_varied_parameters_are_the_jacobian_columns():
+    """Problem.smooth_columns(values, varied) gives only the asked columns (z0 last), the
+    same numbers as the Jacobian's, which the damped Gauss-Newton steps fuse."""
+    from afmid.force.problem import example_problem
+
+    problem, _ = example_problem()
+    values = np.array([1.2e6, 2e-9])
+    J = problem.jacobian(values)
+    for varied in ([0, 1], [0], [1]):
+        columns = problem.smooth_columns(values, varied)
+        assert len(columns) == len(varied)
+        for column, j in zip(columns, varied):
+            np.testing.assert_allclose(column, J[:, j], rtol=1e-12, atol=0.0)

@@ -518,3 +518,17 @@ def test_retract_offset_warned_for_drift_not_for_a_tether():
     assert not _offset_warnings(_with_retract(curve, tether))
     both = _offset_warnings(_with_retract(curve, lambda z, d: drift(z, tether(z, d))))
     assert both == [pytest.approx(-10 * NOISE, abs=NOISE)]
+
+
+def test_baseline_selection_lists_the_region_shares_set_now(monkeypatch):
+    """The baseline region's criterion names the shares the rule used, as set through
+    afmid.force.preprocess (which forwards them to afmid.force.baseline) at call time."""
+    from afmid.force.example import example_tilted_curve
+    from afmid.force.prepared import prepare
+
+    default = prepare(example_tilted_curve()).baseline.selection
+    assert "ranges 100%, 80%, 64%, 50%, 40%, 32%, 25% of" in default.criterion
+    monkeypatch.setattr("afmid.force.preprocess.REGION_SHARES", (1.0, 0.5))
+    selection = prepare(example_tilted_curve()).baseline.selection
+    assert "ranges 100%, 50% of the free approach" in selection.criterion
+    assert [c.name.split(" ")[0] for c in selection.candidates][:1] == ["100%"]

@@ -233,8 +233,8 @@ def baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, so
     if not 0.0 < fraction <= 1.0:
         raise DataError(f"fraction must lie in (0, 1], got {fraction}", source=source)
     if contact_index is not None:
-        return _baseline_before(z, d, int(contact_index), fraction, source,
-                                select_region=select), None
+        fit = BaselineFit(z, d, int(contact_index), fraction, source)
+        return fit.final(select_region=select), None
     # a rough line (no statistics: it only finds the contact), then the final range,
     # refitted only if the contact moved the range by more than 2 % of its points
     fit = BaselineFit(z, d, rough_contact_index(z, d), 0.5, source, rough=True)
@@ -253,8 +253,9 @@ def baseline_and_contact(z, deflection, *, contact_index=None, fraction=None, so
     baseline = fit.final(select_region=select)
     if not refine:
         return baseline, None
-    return baseline, final_contact(z, d, baseline, None if moved else (corrected, contact),
-                                   source)
+    if not moved:       # located on this very line (final keeps the default range's numbers)
+        return baseline, refined_contact(z, corrected, contact)
+    return baseline, final_contact(z, d, baseline, None, source)
 
 
 def final_contact(z, d, baseline, last, source) -> ContactEstimate:
@@ -347,22 +348,6 @@ def rough_contact_index(z, d) -> int:
     excursion = median(d[max(deepest - max(len(d) // 100, 3), 0): deepest + 1]) - start_level
     near = np.flatnonzero(np.abs(d[: deepest + 1] - start_level) < 0.2 * abs(excursion))
     return int(near[-1]) if near.size else deepest
-
-
-def _baseline_before(z, d, contact_index, fraction, source, *, start=None,
-                     surface=None, select_region=True) -> Baseline:
-    """Robust line on the first ``fraction`` of the z span before ``contact_index``.
-
-    ``surface`` = (Z0, landing index): the contact of an approach with a snap-in.  The
-    deflection just before the jump says how strong the van der Waals attraction is, and
-    when its 1/s^2 tail would tilt the line by more than a quarter of its stderr
-    (:func:`_tail_column`; two of them on a typical DMT curve, +0.2-0.5 % on E*) the
-    line is fitted together with a tail c/(Z0 - z)^2: too long-ranged to leave out.  The
-    tail is a real force and stays in the corrected deflection.  ``start``: a Baseline
-    close to the answer (warm start of the fit).
-    """
-    return BaselineFit(z, d, contact_index, fraction, source, start=start,
-                       surface=surface).final(select_region=select_region)
 
 
 def rough_stride(n_fit) -> int:
@@ -596,9 +581,26 @@ class BaselineFit:
         if not select_region or self.tail is not None:
             return self._baseline(line)
         rule = _MAP_TILT.get()
-        if rule is not None:
-            return self._map_region(line, rule) or self._free_region(line)
-        return self._free_region(line)
+        mapped = None if rule is None else self._map_region(line, rule)
+        if mapped is not None:
+            return mapped
+        z, tried = self.z, []
+        reason = (f"every range bends beyond {TREND_SIGMAS:g} stderr: the deflection "
+                  "trends over the whole free approach, so the tilt may still hold part "
+                  "of a pre-contact force (a longer approach would separate them)")
+        for n_fit, current, share in self._candidates(line):
+            t = bend_statistic(z[:n_fit], current)
+            tried.append((n_fit, current, share, abs(t), abs(t) < TREND_SIGMAS,
+                          f"t = {t:+.2f}"))
+            if abs(t) < TREND_SIGMAS:
+                reason = ("the default range is straight within the noise" if share == 1.0
+                          else f"the longer ranges bend toward the contact (|t| >= "
+                          f"{TREND_SIGMAS:g}): a pre-contact force; the baseline stops "
+                          f"{(z[self.n_fit - 1] - z[n_fit - 1]) * 1e9:.4g} nm earlier")
+                break
+        return self._chosen_range(line, tried, "line residual does not bend at its contact "
+                                  f"end (|t| < {TREND_SIGMAS:g}: quadratic on the near half, "
+                                  "stderr widened for correlation)", reason)
 
     def _candidates(self, line):
         """(n_fit, line, share) of the ranges REGION_SHARES of this fit's range, each line
@@ -620,65 +622,34 @@ class BaselineFit:
         """The Baseline of the longest range of REGION_SHARES whose tilt agrees with the
         map's (see :func:`map_tilt`), or None when none does."""
         median, spread, spreads = rule
-        z = self.z
-        tried, chosen = [], None
+        tried = []
         for n_fit, current, share in self._candidates(line):
-            score = abs(current.slope - median) / np.sqrt(
-                spread ** 2 + current.slope_stderr ** 2 + 1e-300)
-            tried.append((n_fit, current, share, float(score)))
-            if score <= spreads:
-                chosen = tried[-1]
-                break
-        if chosen is None:
-            return None
-        n_fit, current, share, _ = chosen
-        names = [_region_name(s, z[0], z[n - 1]) for n, _, s, _ in tried]
-        selection = Selection(
-            "baseline region", names[-1],
-            f"largest of the ranges {', '.join(f'{s:.0%}' for s in REGION_SHARES)} of the "
-            f"free approach whose tilt agrees with its map's (median {median:.3g}, spread "
-            f"{spread:.2g}) within {spreads:g} spreads (map tilt correction)",
-            "the longer ranges' tilt disagrees with the map's: a force before the contact"
-            if share < 1.0 else "the default range's tilt agrees with the map's",
-            tuple(Candidate(name, t, t <= spreads, f"{t:.2f} spreads")
-                  for name, (_, _, _, t) in zip(names, tried)))
-        untrimmed = self._baseline(line) if share < 1.0 else None
-        self.n_fit, self.line = n_fit, current
-        return replace(self._baseline(current), selection=selection, trimmed=share < 1.0,
-                       untrimmed=untrimmed)
+            t = float(abs(current.slope - median) / np.sqrt(
+                spread ** 2 + current.slope_stderr ** 2 + 1e-300))
+            tried.append((n_fit, current, share, t, t <= spreads, f"{t:.2f} spreads"))
+            if t <= spreads:
+                return self._chosen_range(
+                    line, tried, f"tilt agrees with its map's (median {median:.3g}, spread "
+                    f"{spread:.2g}) within {spreads:g} spreads (map tilt correction)",
+                    "the longer ranges' tilt disagrees with the map's: a force before the "
+                    "contact" if share < 1.0 else "the default range's tilt agrees with the "
+                    "map's")
+        return None
 
-    def _free_region(self, line) -> Baseline:
-        """The Baseline of the first range of REGION_SHARES whose line does not bend."""
+    def _chosen_range(self, line, tried, criterion, reason) -> Baseline:
+        """The Baseline of the last range ``tried`` with the Selection over them; this fit
+        moves to that range.  ``tried``: (n_fit, line, share, score, admissible, note)
+        per range, in REGION_SHARES order; ``criterion``: what the range passed."""
         z = self.z
-        candidates, chosen = [], None
-        for n_fit, current, share in self._candidates(line):
-            bend = bend_statistic(z[:n_fit], current)
-            fit = (n_fit, current, share, bend)
-            candidates.append(fit)
-            if abs(bend) < TREND_SIGMAS:
-                chosen = fit
-                break
-        reason = ""
-        if chosen is None:
-            chosen = candidates[-1]
-            reason = (f"every range bends beyond {TREND_SIGMAS:g} stderr: the deflection "
-                      "trends over the whole free approach, so the tilt may still hold part "
-                      "of a pre-contact force (a longer approach would separate them)")
-        n_fit, current, share, bend = chosen
-        if not reason:
-            reason = ("the default range is straight within the noise" if share == 1.0 else
-                      f"the longer ranges bend toward the contact (|t| >= {TREND_SIGMAS:g}): "
-                      "a pre-contact force; the baseline stops "
-                      f"{(z[self.n_fit - 1] - z[n_fit - 1]) * 1e9:.4g} nm earlier")
-        names = [_region_name(s, z[0], z[n - 1]) for n, _, s, _ in candidates]
-        selection = Selection(
-            "baseline region", names[candidates.index(chosen)],
-            f"largest of the ranges {', '.join(f'{s:.0%}' for s in REGION_SHARES)} of the "
-            f"free approach whose line residual does not bend at its contact end "
-            f"(|t| < {TREND_SIGMAS:g}: quadratic on the near half, stderr widened for "
-            "correlation)", reason,
-            tuple(Candidate(name, abs(t), abs(t) < TREND_SIGMAS, f"t = {t:+.2f}")
-                  for name, (_, _, _, t) in zip(names, candidates)))
+        candidates = []
+        for n_fit, _, share, score, admissible, note in tried:
+            name = f"{share:.0%} of the default range ({(z[n_fit - 1] - z[0]) * 1e9:.4g} nm)"
+            candidates.append(Candidate(name, score, admissible, note))
+        n_fit, current, share = tried[-1][:3]
+        shares = ", ".join(f"{s:.0%}" for s in REGION_SHARES)    # as set now (preprocess)
+        selection = Selection("baseline region", candidates[-1].name,
+                              f"largest of the ranges {shares} of the free approach "
+                              f"whose {criterion}", reason, tuple(candidates))
         untrimmed = self._baseline(line) if share < 1.0 else None
         self.n_fit, self.line = n_fit, current
         return replace(self._baseline(current), selection=selection, trimmed=share < 1.0,
@@ -739,10 +710,6 @@ def map_tilt(median, spread, spreads=5.0):
         yield
     finally:
         _MAP_TILT.reset(token)
-
-
-def _region_name(share, z_start, z_end) -> str:
-    return f"{share:.0%} of the default range ({(z_end - z_start) * 1e9:.4g} nm)"
 
 
 def _tail_column(x, line: RobustLine, surface_z, jump):

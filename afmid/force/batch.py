@@ -25,7 +25,9 @@ The parts, one concept per module::
 
 from __future__ import annotations
 
+import itertools
 import math
+import operator
 import os
 from collections import deque
 
@@ -124,25 +126,6 @@ class _Work:
 
     def parts(self) -> list:
         return [_Work(self.scan, [unit], self.losses) for unit in self.units]
-
-
-def _grouped(pairs) -> list:
-    """[(path, [indices])] of (path, index) pairs, consecutive pairs of a path together."""
-    groups = []
-    for path, index in pairs:
-        if groups and groups[-1][0] == path:
-            groups[-1][1].append(index)
-        else:
-            groups.append((path, [index]))
-    return groups
-
-
-def _packed_meta(unit) -> dict:
-    """The meta of a packed in-memory curve (see :func:`pack`), without rebuilding it."""
-    packed = unit[2] if len(unit) == 3 else None
-    if isinstance(packed, tuple) and len(packed) == 3 and packed[0] == "afmid-data-object":
-        return packed[2].get("_meta") or {}
-    return {}
 
 
 def _lost_text(work, exc) -> str:
@@ -288,7 +271,9 @@ class _Batch:
             if len(work.units) == 1:
                 return curve_task, (*work.units[0], self.opts)
             return curves_task, (list(work.units), self.opts)
-        groups = _grouped(work.units)
+        # [(path, [indices])]: consecutive (path, index) units of a path together
+        groups = [(path, [index for _, index in run])
+                  for path, run in itertools.groupby(work.units, key=operator.itemgetter(0))]
         if len(groups) == 1:
             return path_task, (*groups[0], self.calibration, self.opts)
         return paths_task, (groups, self.calibration, self.opts)
@@ -335,8 +320,11 @@ class _Batch:
             self.total += 1
             self.record([error_row(unit, None, reason, kind="worker")])
         else:
-            self.record([error_row(unit[0], unit[1], reason, kind="worker",
-                                   grid=_packed_meta(unit))])
+            # the meta of a packed in-memory curve (see pack), without rebuilding it
+            packed = unit[2] if len(unit) == 3 else None
+            meta = (packed[2].get("_meta") or {} if isinstance(packed, tuple)
+                    and len(packed) == 3 and packed[0] == "afmid-data-object" else {})
+            self.record([error_row(unit[0], unit[1], reason, kind="worker", grid=meta)])
 
     def _scanned(self, paths, found, rows):
         """Record what a scan found: an error row per unreadable file, the files to fit

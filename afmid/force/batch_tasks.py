@@ -363,18 +363,6 @@ def _calibrated(curve, calibration):
     return curve.with_calibration(spring_constant=calibration[0], invols=calibration[1])
 
 
-def _count_and_first(path, calibration):
-    """(number of curves in a file, its first curve or None), reading a JPK or NanoScope
-    map's first curve only."""
-    from ..io import vendor
-
-    part = vendor.force_curves_part(path, [0])
-    if part is None:
-        curves = _load(path, calibration)
-        return len(curves), curves[0] if curves else None
-    return part[0], _calibrated(part[1][0], calibration)
-
-
 def scan_task(path, calibration):
     """How many curves a file holds, read in a worker (a map: its first curve only).
 
@@ -399,10 +387,17 @@ def scan_task(path, calibration):
 
 
 def _scan_one(path, calibration):
-    """(number of curves, first curve, None) of a file, or (None, None, the file's error
-    row saying why it cannot be read)."""
+    """(number of curves, first curve or None, None) of a file, reading a JPK or NanoScope
+    map's first curve only, or (None, None, the file's error row saying why it cannot be
+    read)."""
+    from ..io import vendor
+
     try:
-        return (*_count_and_first(path, calibration), None)
+        part = vendor.force_curves_part(path, [0])
+        if part is None:
+            curves = _load(path, calibration)
+            return len(curves), curves[0] if curves else None, None
+        return part[0], _calibrated(part[1][0], calibration), None
     except Exception as exc:   # noqa: BLE001
         return None, None, error_row(path, None, exc, kind=error_kind(exc, "data"))
 
@@ -578,11 +573,6 @@ def curves_task(items, opts):
 # curve travels to a process or a cluster as (class, {slot: value}) and is rebuilt
 # there slot by slot, an exact copy with no re-validation.
 
-def _slots(cls):
-    for klass in cls.__mro__:
-        yield from getattr(klass, "__slots__", ())
-
-
 def pack(obj):
     """An afmid data object as (marker, class, {slot: value}), which pickles.
 
@@ -611,10 +601,11 @@ def pack(obj):
     if not isinstance(obj, DataObject):
         return obj
     state = {}
-    for slot in _slots(type(obj)):
-        if hasattr(obj, slot):
-            value = getattr(obj, slot)
-            state[slot] = dict(value) if slot == "_meta" else pack(value)
+    for klass in type(obj).__mro__:
+        for slot in getattr(klass, "__slots__", ()):
+            if hasattr(obj, slot):
+                value = getattr(obj, slot)
+                state[slot] = dict(value) if slot == "_meta" else pack(value)
     return ("afmid-data-object", type(obj), state)
 
 

@@ -70,14 +70,18 @@ def range_sensitivity(problem, outcome, model, source, warnings):
     if np.count_nonzero(delta[keep] > 0) < max(MIN_CONTACT_POINTS, 3 * len(values)):
         return {}
     refit = _first_order_refit(problem, outcome, keep)
-    if refit is None or _beyond(outcome, refit, 0.5):
+    # the real refit when the first-order estimate comes within half the warning, beyond
+    # 10 % (where the linearisation is no longer to be trusted, e.g. along
+    # Maugis-Dugdale's curved lambda valley), or without a variance
+    if refit is None or any(beyond or abs(change) > 0.1 or refit.covariance is None
+                            for _, change, beyond in _changes(outcome, refit, 0.5)):
         refit = _refit_shallower(problem.subset(keep), outcome, refit, model, source)
         if refit is None:
             warnings.append("the fit to the shallower half of the indentation failed: the "
                             "fit-range sensitivity is unknown")
             return {}
     changes = {}
-    for k, spec, change, beyond in _changes(outcome, refit):
+    for spec, change, beyond in _changes(outcome, refit):
         changes[spec.name] = change
         if beyond:
             warnings.append(f"{spec.name} changes by {100 * change:+.1f} % when only the "
@@ -88,29 +92,23 @@ def range_sensitivity(problem, outcome, model, source, warnings):
 
 
 def _changes(outcome, refit, share=1.0):
-    """(k, spec, relative change, beyond) for each reported parameter; ``beyond``: the
+    """(spec, relative change, beyond) for each reported parameter; ``beyond``: the
     change exceeds ``share`` times the warning thresholds (3 sigma of the difference and
-    2 %)."""
-    values = outcome.values
+    2 %).  Both fits vary the same parameters (the refit starts from the full fit's
+    specs), so their covariances share rows."""
+    values, row = outcome.values, -1
     for k, spec in enumerate(outcome.specs):
+        row += spec.vary                    # the parameter's row in the covariances
         if not spec.vary or spec.name == "contact_point":
             continue
         change = float(refit.values[k] / values[k] - 1.0)
-        full, part = _variance(outcome, k), _variance(refit, k)
         beyond = False
-        if full is not None and part is not None:
-            sigma = np.sqrt(max(part - full, full))
+        if outcome.covariance is not None and refit.covariance is not None:
+            full = float(outcome.covariance[row, row])
+            sigma = np.sqrt(max(float(refit.covariance[row, row]) - full, full))
             beyond = bool(abs(refit.values[k] - values[k]) > share * 3.0 * sigma
                           and abs(change) > share * 0.02)
-        yield k, spec, change, beyond
-
-
-def _beyond(outcome, refit, share):
-    """Whether a first-order estimate needs the real refit: a change within ``share`` of
-    the warning, beyond 10 % (where the linearisation is no longer to be trusted, e.g.
-    along Maugis-Dugdale's curved lambda valley), or without a variance."""
-    return any(beyond or abs(change) > 0.1 or _variance(refit, k) is None
-               for k, _, change, beyond in _changes(outcome, refit, share))
+        yield spec, change, beyond
 
 
 def _first_order_refit(problem, outcome, keep):
@@ -179,8 +177,8 @@ def gauss_newton(problem, outcome, steps=6, start=None):
     """Refit ``problem`` from ``outcome`` by plain Gauss-Newton steps, or None.
 
     From ``outcome`` (or the SI values ``start``), with no solver overhead (the start is
-    close); None if the steps do not settle; the result carries what
-    :func:`_variance` needs.
+    close); None if the steps do not settle; the result carries the covariance
+    :func:`range_sensitivity` compares.
 
     The steps are the core's (:func:`afmid.fitting.solver.damped_gauss_newton`) with
     ``GAUSS_NEWTON_RULES``: undamped, every step taken, least squares on the normalised
@@ -272,13 +270,6 @@ def _admissible(specs, values):
     """Whether every value is finite, within its spec's bounds and, for a log spec, positive."""
     return all(np.isfinite(v) and spec.min <= v <= spec.max and (v > 0 or not spec.log)
                for spec, v in zip(specs, values))
-
-
-def _variance(outcome, k):
-    varied = [i for i, s in enumerate(outcome.specs) if s.vary]
-    if outcome.covariance is None or k not in varied:
-        return None
-    return float(outcome.covariance[varied.index(k), varied.index(k)])
 
 
 class RigidContact(FitError):

@@ -92,36 +92,17 @@ class PowerLaw:
         law = cone_force if self.model == "hertz_cone" else pyramid_force
         return law(delta, 1.0, self.half_angle)
 
-    def load_offset(self, p):
-        """Load at the point of contact (N): 0 here, the pull-off for DMT.
-
-        Parameters
-        ----------
-        p : numpy.ndarray
-            The law parameters (E*, and w for DMT).
-
-        Returns
-        -------
-        float
-
-        Examples
-        --------
-        >>> law = make_law("hertz", 30e-9, None)
-        >>> law.load_offset(np.array([1e6]))
-        0.0
-        """
-        return 0.0
-
     def evaluate(self, p, delta):
         """F, dF/d delta and dF/d p at ``delta``.
 
         g = c delta^n (the same law as :meth:`unit_force`, with c taken from it) and its
-        slope n c delta^(n - 1), both from one power delta^(n - 1) (zero for delta <= 0).
+        slope n c delta^(n - 1), both from one power delta^(n - 1) (zero for delta <= 0);
+        dF/d E* is g.
 
         Parameters
         ----------
         p : numpy.ndarray
-            The law parameters (E* in Pa; w for DMT).
+            The law parameters (E* in Pa).
         delta : numpy.ndarray
             Indentation (m).
 
@@ -138,7 +119,7 @@ class PowerLaw:
         (True, (1, 1))
         """
         g, slope = power_law_terms(delta, self.coefficient, self.exponent)
-        return p[0] * g + self.load_offset(p), p[0] * slope, self.columns(g)
+        return p[0] * g, p[0] * slope, g[:, None]
 
     def linear_start(self, z, d, k, noise):
         """(E*, z0) in closed form, or None when too few points are clearly in contact.
@@ -187,26 +168,6 @@ class PowerLaw:
             return None
         return slope ** n / self.coefficient, float(x_mean - y_mean / slope)
 
-    def columns(self, g):
-        """dF/d p as (points x parameters) from g = F/E*: g itself for E*.
-
-        Parameters
-        ----------
-        g : numpy.ndarray
-            F / E* at the points.
-
-        Returns
-        -------
-        numpy.ndarray
-
-        Examples
-        --------
-        >>> law = make_law("hertz", 30e-9, None)
-        >>> law.columns(np.array([1.0, 2.0])).shape
-        (2, 1)
-        """
-        return g[:, None]
-
     def equilibrium(self, p, u, k):
         """The lever's equilibrium: delta + (E* c delta^n + F0)/k = u at every point.
 
@@ -237,27 +198,24 @@ class PowerLaw:
         >>> float(delta[0]), bool(0 < delta[1] < 2e-8), fold
         (-1e-09, True, -inf)
         """
-        delta = self._solve_power_law(p, u, k, self._last)
-        # a trial the optimiser rejects as non-finite must not poison the next start
-        self._last = delta if math.isfinite(float(delta[-1] + delta[0])) else None
-        if self.model != "dmt":
-            return delta, np.zeros(len(u), bool), -np.inf
-        fold = self.load_offset(p) / k
-        return delta, u < fold, fold
-
-    def _solve_power_law(self, p, u, k, guess=None):
-        """delta + alpha delta^n = u - F0/k where in contact
-        (:func:`~afmid.models.quasistatic.power_law_equilibrium`), from ``guess`` (the
-        solution at nearby parameters, as an optimiser asks for) when there is one;
-        out of contact delta = u (0 for DMT, whose branch ends at delta = 0)."""
-        v = u - self.load_offset(p) / k
+        dmt = self.model == "dmt"
+        fold = self.load_offset(p) / k if dmt else 0.0
+        # delta + alpha delta^n = u - F0/k where in contact
+        # (afmid.models.quasistatic.power_law_equilibrium), from the last solution (at
+        # nearby parameters, as an optimiser asks for) when there is one
+        v = u - fold
         alpha = p[0] * self.coefficient / k
         inside = v > 0
+        guess = self._last
         start = (np.maximum(guess[inside], 0.0) if guess is not None and len(guess) == len(u)
                  else None)
-        out = u.copy() if self.model != "dmt" else np.zeros_like(u)
-        out[inside] = power_law_equilibrium(v[inside], alpha, self.exponent, start=start)
-        return out
+        delta = np.zeros_like(u) if dmt else u.copy()
+        delta[inside] = power_law_equilibrium(v[inside], alpha, self.exponent, start=start)
+        # a trial the optimiser rejects as non-finite must not poison the next start
+        self._last = delta if math.isfinite(float(delta[-1] + delta[0])) else None
+        if not dmt:
+            return delta, np.zeros(len(u), bool), -np.inf
+        return delta, u < fold, fold
 
     def start(self, delta, force, pull_off):
         """Start parameters from indentations and forces: E* by least squares on g.
@@ -359,24 +317,33 @@ class DMTLaw(PowerLaw):
         force_gradient = np.array([0.0, self.pull_off_per_w])
         return force_gradient, force_gradient / k
 
-    def columns(self, g):
-        """dF/d p as (points x parameters): g for E*, the pull-off per w for w.
+    def evaluate(self, p, delta):
+        """F, dF/d delta and dF/d p at ``delta``: Hertz's plus the load -2 pi w R.
 
         Parameters
         ----------
-        g : numpy.ndarray
-            F / E* at the points.
+        p : numpy.ndarray
+            (E* in Pa, w in J/m^2).
+        delta : numpy.ndarray
+            Indentation (m).
 
         Returns
         -------
-        numpy.ndarray
+        (numpy.ndarray, numpy.ndarray, numpy.ndarray)
+            F (N), dF/d delta (N/m), and dF/d p as (points x 2): g = F_Hertz/E* for
+            E*, the pull-off per w for w.
 
         Examples
         --------
-        >>> DMTLaw(20e-9).columns(np.array([1.0, 2.0])).shape
-        (2, 2)
+        >>> F, slope, columns = DMTLaw(20e-9).evaluate(np.array([1e6, 0.02]),
+        ...                                            np.array([0.0, 1e-8]))
+        >>> bool(np.isclose(F[0], -2 * np.pi * 0.02 * 20e-9)), columns.shape
+        (True, (2, 2))
         """
-        return np.column_stack([g, np.full_like(g, self.pull_off_per_w)])
+        hertz, slope, columns = super().evaluate(p, delta)
+        g = columns[:, 0]
+        return (hertz + self.load_offset(p), slope,
+                np.column_stack([g, np.full_like(g, self.pull_off_per_w)]))
 
     def start(self, delta, force, pull_off):
         """Start parameters: E* as for Hertz on the force above the pull-off, w from it.

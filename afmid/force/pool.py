@@ -75,26 +75,19 @@ def _ask_parent_death_signal():
 
 
 def _watch_parent(parent_pid, ppid):
-    while not _parent_gone(parent_pid, ppid):
-        time.sleep(_PARENT_POLL)
-    os._exit(1)
-
-
-def _parent_gone(parent_pid, ppid) -> bool:
-    """Whether the process that started the pool is gone.  A dead parent's children are
+    """Exit once the process that started the pool is gone.  A dead parent's children are
     handed to another process, so the parent pid changes; a worker forked by a fork
     server (its parent) checks the pool's process itself too."""
-    if os.getppid() != ppid:
-        return True
-    if parent_pid == ppid:
-        return False
-    try:
-        os.kill(parent_pid, 0)
-    except ProcessLookupError:
-        return True
-    except OSError:             # exists, another user's: not ours to judge
-        return False
-    return False
+    while os.getppid() == ppid:
+        if parent_pid != ppid:
+            try:
+                os.kill(parent_pid, 0)
+            except ProcessLookupError:
+                break
+            except OSError:     # exists, another user's: not ours to judge
+                pass
+        time.sleep(_PARENT_POLL)
+    os._exit(1)
 
 
 def own_pool(workers, like=None):

@@ -463,10 +463,6 @@ def segment_of(curve, segment):
     return seg
 
 
-def _reference_segment(curve):
-    return curve.approach if curve.approach is not None else curve.retract
-
-
 def reference_sweep(curve, flip_sign) -> CheckedSweep:
     """The checked reference sweep of ``curve``: its approach, else its retract.
 
@@ -492,7 +488,7 @@ def reference_sweep(curve, flip_sign) -> CheckedSweep:
     >>> reference_sweep(curve, False).name
     'approach'
     """
-    ref_seg = _reference_segment(curve)
+    ref_seg = curve.approach if curve.approach is not None else curve.retract
     return checked_sweep(ref_seg.z, ref_seg.deflection, ref_seg.name, flip_sign,
                          curve.source)
 
@@ -528,7 +524,7 @@ def apply_reference(curve, seg, ref: Reference) -> PreparedSegment:
     'retract'
     """
     source = curve.source
-    ref_seg = _reference_segment(curve)
+    ref_seg = curve.approach if curve.approach is not None else curve.retract
     if seg is not ref_seg:
         check_sweep(seg.z, seg.name, source=source)
     z = np.asarray(seg.z, dtype=float)

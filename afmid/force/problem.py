@@ -54,6 +54,12 @@ class Problem:
         k_c (N/m).
     noise : float
         Deflection noise sigma_d (m).
+
+    Attributes
+    ----------
+    n_points : int
+        The number of data points (the penalty rows not counted).
+
     Examples
     --------
     >>> problem, specs = example_problem()
@@ -65,14 +71,10 @@ class Problem:
         self.law, self.z, self.d = law, z, deflection
         self.k = spring_constant
         self.noise = noise                          # deflection noise sigma_d (m)
+        self.n_points = len(z)
         self.explicit = False
         self.weight = np.full(len(z), 1.0 / (noise * spring_constant))
         self._memo = (None, None)
-
-    @property
-    def n_points(self) -> int:
-        """The number of data points (the penalty rows not counted)."""
-        return len(self.z)
 
     def evaluate(self, values):
         """(F, dF/d delta, dF/d p, beyond, u_fold) at every point, memoised.
@@ -170,7 +172,7 @@ class Problem:
             J[np.concatenate([beyond, beyond])] = self._fold_rows(values, beyond)
         return J
 
-    def smooth_columns(self, values):
+    def smooth_columns(self, values, varied=None):
         """The Jacobian of :meth:`residual` as one 1-D array per parameter.
 
         The columns of :meth:`jacobian`, for the smooth equilibrium residual (not
@@ -182,11 +184,13 @@ class Problem:
         ----------
         values : numpy.ndarray
             The law parameters, then z0 (SI).
+        varied : sequence of int, optional
+            The columns wanted, increasing (default: all).
 
         Returns
         -------
         list of numpy.ndarray
-            One column per value, z0 last.
+            One column per (wanted) value, z0 last.
 
         Examples
         --------
@@ -200,10 +204,14 @@ class Problem:
         weight = np.maximum(stiffness + self.k, 1e-9 * self.k)
         weight *= self.noise
         np.reciprocal(weight, out=weight)
-        out = [columns[:, j] * weight for j in range(columns.shape[1])]
-        for column in out:
-            np.negative(column, out=column)
-        out.append(stiffness * weight)
+        n_law = columns.shape[1]
+        out = []
+        for j in range(n_law + 1) if varied is None else varied:
+            if j == n_law:                      # z0
+                out.append(stiffness * weight)
+            else:
+                column = columns[:, j] * weight
+                out.append(np.negative(column, out=column))
         return out
 
     def _fold_rows(self, values, beyond):
@@ -577,9 +585,8 @@ class _Point:
         if problem.explicit or problem.law.adhesive:
             J = problem.jacobian(self.values)[:, scaling.varied] * scaling.derivative(self.x)
             return NormalEquations.from_jacobian(J, self.r, self.chi2, self.dof)
-        columns = problem.smooth_columns(self.values)
-        chosen = [columns[i] for i in scaling.varied.tolist()]
-        return NormalEquations.from_columns(chosen, scaling.derivative(self.x).tolist(),
+        columns = problem.smooth_columns(self.values, scaling.varied.tolist())
+        return NormalEquations.from_columns(columns, scaling.derivative(self.x).tolist(),
                                             self.r, self.chi2, self.dof)
 
 

@@ -347,7 +347,9 @@ class ContactFit(FitResult):
             top.set_xlabel(label)
         if window is not None:
             _zoom_to(top, data, window, zs, fs)
-            if _whole_much_wider(data, window):
+            # an inset shows the whole curve when the zoom hides most of it
+            if ("z" in data and len(data["z"])
+                    and _data_span(data, None) > 1.6 * (window[1] - window[0])):
                 self._draw_overview(top, window, fs)
         finish(top, bottom, legend_loc="lower right")
         return [top, bottom] if bottom is not None else top
@@ -415,12 +417,6 @@ def _force_span(data, window):
         inside = (data["z"] >= window[0]) & (data["z"] <= window[1])
         force = force[inside] if inside.any() else force
     return float(np.max(np.abs(force)))
-
-
-def _whole_much_wider(data, window):
-    """Whether the zoom hides most of the curve (then an inset shows all of it)."""
-    return "z" in data and len(data["z"]) and _data_span(data, None) > 1.6 * (window[1]
-                                                                           - window[0])
 
 
 def _zoom_to(axis, data, window, zs, fs):

@@ -10,6 +10,7 @@ orders the rows into the DataFrame fit_many returns.
 from __future__ import annotations
 
 import csv
+import io
 import math
 import os
 import time
@@ -23,6 +24,7 @@ _FSYNC_INTERVAL = 1.0     # s between fsyncs of the results file (every chunk is
 _PARTIAL_LIMIT = 1 << 20  # bytes: a partial last record longer than this is not one
 # the columns read back as text, whatever they look like (names such as 0001 or NA)
 TEXT_COLUMNS = ("file", "warnings", "error", "error_kind", "tilt_correction")
+_BOOLS = {"True": True, "False": False}    # a column of these cells is read back as bools
 
 
 class ResultsSink:
@@ -110,7 +112,9 @@ class ResultsSink:
             self._rewrite()
             return
         try:
-            _write_all(self.fd, _csv_text(self.header, rows).encode("utf-8"))
+            view = memoryview(_csv_text(self.header, rows).encode("utf-8"))
+            while view:                     # os.write may take only part of it
+                view = view[os.write(self.fd, view):]
             if time.monotonic() - self.last_sync > _FSYNC_INTERVAL:
                 os.fsync(self.fd)
                 self.last_sync = time.monotonic()
@@ -184,27 +188,17 @@ class ResultsSink:
         self._close_fd()
 
 
-def _write_all(fd, data: bytes):
-    view = memoryview(data)
-    while view:
-        view = view[os.write(fd, view):]
-
-
 def _csv_text(header, rows, *, with_header=False) -> str:
-    import io
+    from ..export import neutral_cell     # file names and errors must not run as formulas
 
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, header, restval="", lineterminator="\r\n")
     if with_header:
         writer.writeheader()
-    writer.writerows(_cells(r) for r in rows)
+    for row in rows:
+        writer.writerow({k: "" if v is None or (isinstance(v, float) and math.isnan(v))
+                         else neutral_cell(v) for k, v in row.items()})
     return buffer.getvalue()
-
-
-def _cells(row):
-    from ..export import neutral_cell     # file names and errors must not run as formulas
-    return {k: ("" if v is None or (isinstance(v, float) and math.isnan(v)) else neutral_cell(v))
-            for k, v in row.items()}
 
 
 def read_previous(path):
@@ -251,7 +245,7 @@ def read_previous(path):
         raise DataError("a quoted field is never closed from here on: not a results file "
                         "fit_many wrote (or edited since); pass another results_path",
                         source=path, line=complete.count("\n") + 1)
-    reader = csv.reader(_lines(complete))
+    reader = csv.reader(io.StringIO(complete, newline=""))
     try:
         records = list(reader)
     except csv.Error as exc:
@@ -268,12 +262,6 @@ def read_previous(path):
     return header, _typed_rows(header, body), len(complete) != len(text)
 
 
-def _lines(text):
-    import io
-
-    return io.StringIO(text, newline="")
-
-
 def _complete_records(text) -> str:
     """``text`` up to the end of its last complete record: one ended by a newline outside
     quotes (a record cut mid-write may end inside a quoted field that holds a newline)."""
@@ -288,30 +276,28 @@ def _complete_records(text) -> str:
 
 
 def _typed_rows(header, body) -> list:
-    """Rows of dicts: the text columns as written, every other column a number (or
-    bool) where all its cells are one, None for an empty cell."""
+    """Rows of dicts: the text columns as written, every other column as bools, else
+    ints, else floats where every non-empty cell is one (None for an empty cell), else
+    as text."""
     from ..export import restore_cell
 
     columns = []
     for i, name in enumerate(header):
         values = [restore_cell(record[i]) for record in body]
-        columns.append(values if name in TEXT_COLUMNS else _typed_column(values))
-    return [dict(zip(header, values)) for values in zip(*columns)]
-
-
-def _typed_column(values) -> list:
-    present = set(values) - {""}
-    for convert in (_to_bool, int, float):
-        try:
-            converted = {value: convert(value) for value in present}
-        except (ValueError, KeyError):
+        if name in TEXT_COLUMNS:
+            columns.append(values)
             continue
-        return [converted.get(value) for value in values]
-    return [value if value != "" else None for value in values]
-
-
-def _to_bool(text):
-    return {"True": True, "False": False}[text]
+        present = set(values) - {""}
+        for convert in (_BOOLS.__getitem__, int, float):
+            try:
+                converted = {value: convert(value) for value in present}
+            except (ValueError, KeyError):
+                continue
+            columns.append([converted.get(value) for value in values])
+            break
+        else:
+            columns.append([value if value != "" else None for value in values])
+    return [dict(zip(header, values)) for values in zip(*columns)]
 
 
 def results_table(rows, order):

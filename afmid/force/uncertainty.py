@@ -78,17 +78,14 @@ def baseline_covariance(problem, outcome, baseline, shares_baseline):
     # J^+ M = (A^T A)^-1 A^T M / norms: the normal equations of a well-posed fit (p x 2
     # products, no SVD of the n x p Jacobian); pinv only when they are ill-conditioned
     inverse, well_posed = _well_posed_inverse(A.T @ A)
-
-    def project(rows):
-        if well_posed:
-            return inverse @ (A[rows].T @ design[rows]) / norms[:, None]
-        return np.linalg.pinv(A)[:, rows] @ design[rows] / norms[:, None]
-
     try:
-        Q = project(slice(None))
+        pseudo = None if well_posed else np.linalg.pinv(A)
+        Q = (inverse @ (A.T @ design) if well_posed else pseudo @ design) / norms[:, None]
         extra = Q @ C @ Q.T
         if shares_baseline:
-            Y = project((problem.z >= baseline.z_start) & (problem.z <= baseline.z_end))
+            rows = (problem.z >= baseline.z_start) & (problem.z <= baseline.z_end)
+            Y = (inverse @ (A[rows].T @ design[rows]) if well_posed
+                 else pseudo[:, rows] @ design[rows]) / norms[:, None]
             extra -= Y @ C @ Q.T + Q @ C @ Y.T
     except np.linalg.LinAlgError:
         return None
@@ -178,15 +175,10 @@ def contact_parameters(outcome, profile_stderr, baseline_part, derived=()):
                                           derived), warnings)
 
 
-def _lazy_parameters(specs, values, covariance, stderr, derived):
-    """What ``LazyParameters(...)`` made, before it became DeferredParameters.from_specs."""
-    return DeferredParameters.from_specs(specs, values, covariance, stderr, derived)
-
-
 def __getattr__(name):
     if name == "LazyParameters":        # public here during issue 17, briefly
         _warnings.warn("afmid.force.uncertainty.LazyParameters is deprecated: use "
                        "afmid.fitting.parameters.DeferredParameters.from_specs",
                        DeprecationWarning, stacklevel=2)
-        return _lazy_parameters
+        return DeferredParameters.from_specs    # what LazyParameters(...) made
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -181,8 +181,14 @@ def _robust_lines(items, iterations=30):
         return []
     count, U, Y, x_mid, x_half, theta = _padded_lines(items)
     sigma = _huber_lines(count, U, Y, theta, iterations)
-    return [_line_of_row(U[j, :count[j]], Y[j, :count[j]], theta[j], sigma[j], x_mid[j],
-                         x_half[j]) for j in range(len(items))]
+    lines = []
+    for j in range(len(items)):         # each row's line in x, as robust_line returns it
+        u, y, (a, b) = U[j, :count[j]], Y[j, :count[j]], theta[j]
+        r = y - a - b * u
+        lines.append(line_in_x(RobustLine(float(a), float(b), robust_std(r) or float(sigma[j]),
+                                          np.nan, np.nan, r, None, 1.0, None, float(x_mid[j]),
+                                          float(x_half[j]), 0.0)))
+    return lines
 
 
 def _padded_lines(items):
@@ -275,9 +281,3 @@ def _reweighted_lines(u, y, wv, clip, size):
     return sol
 
 
-def _line_of_row(u, y, theta, sigma, x_mid, x_half):
-    """The preprocess line (in x) of one row's points and fitted (a, b)."""
-    r = y - theta[0] - theta[1] * u
-    line = RobustLine(float(theta[0]), float(theta[1]), robust_std(r) or float(sigma),
-                   np.nan, np.nan, r, None, 1.0, None, float(x_mid), float(x_half), 0.0)
-    return line_in_x(line)

@@ -193,37 +193,29 @@ def build_problem(seen, law, index, model, contact_z):
     >>> len(problem.z) == len(used), abs(z0) < 5e-9     # detected near the true z = 0
     (True, True)
     """
-    prepared = seen["prepared"]
-    z0 = _contact_start(prepared, model, seen["pull_off"], contact_z)
+    prepared, source = seen["prepared"], seen["prepared"].source
+    if contact_z is not None:
+        z0 = float(contact_z)
+    elif model in ADHESIVE and prepared.name == "retract":
+        # the undeformed surfaces touch close to where the tip leaves (delta ~ 0)
+        z0 = float(seen["pull_off"].z - prepared.deflection[seen["pull_off"].index])
+    else:
+        z0 = float(prepared.contact_z)
     problem = Problem(law, np.asarray(prepared.z)[index],
                        np.asarray(prepared.deflection)[index],
                        float(prepared.spring_constant), deflection_noise(prepared))
-    check_contact_curved(problem, z0, model, prepared.source)
-    _check_contact_points(problem, z0, model, prepared.name, prepared.source)
+    check_contact_curved(problem, z0, model, source)
+    # an adhesive window is the contact branch itself; the others hold baseline too
+    inside = (len(problem.z) if model in ADHESIVE
+              else int(np.count_nonzero(problem.z - z0 - problem.d > 0)))
+    if inside < MIN_CONTACT_POINTS:
+        raise FitError(f"only {inside} points in contact in the fit window of the "
+                       f"{prepared.name} segment; {model} needs at least "
+                       f"{MIN_CONTACT_POINTS}", source=source)
     if isinstance(law, UnitBranchLaw) and prepared.name == "retract":
         problem, index = _trim_before_jump(problem, index, law, z0, seen["pull_off"],
-                                           prepared.source, model)
+                                           source, model)
     return problem, index, z0
-
-
-def _contact_start(prepared, model, pull_off, contact_z):
-    """A first contact point: given, detected on approach, or (retract) from the pull-off."""
-    if contact_z is not None:
-        return float(contact_z)
-    if model in ADHESIVE and prepared.name == "retract":
-        # the undeformed surfaces touch close to where the tip leaves (delta ~ 0)
-        return float(pull_off.z - prepared.deflection[pull_off.index])
-    return float(prepared.contact_z)
-
-
-def _check_contact_points(problem, z0, model, segment, source):
-    if model in ADHESIVE:
-        inside = len(problem.z)       # the window is the contact branch itself
-    else:
-        inside = int(np.count_nonzero(problem.z - z0 - problem.d > 0))
-    if inside < MIN_CONTACT_POINTS:
-        raise FitError(f"only {inside} points in contact in the fit window of the {segment} "
-                       f"segment; {model} needs at least {MIN_CONTACT_POINTS}", source=source)
 
 
 def _trim_before_jump(problem, index, law, z0, pull_off, source, model):

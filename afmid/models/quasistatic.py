@@ -392,17 +392,10 @@ def power_law_terms(delta, coefficient, exponent):
     (True, True)
     """
     positive = np.maximum(delta, 0.0)
-    power = _power_below(positive, exponent)
+    # delta^(n - 1): a square root for the sphere, the indentation itself for n = 2
+    power = (np.sqrt(positive) if exponent == 1.5 else positive if exponent == 2.0
+             else np.power(positive, exponent - 1.0))
     return coefficient * positive * power, (exponent * coefficient) * power
-
-
-def _power_below(x, exponent):
-    """x^(n - 1) of x >= 0."""
-    if exponent == 1.5:
-        return np.sqrt(x)
-    if exponent == 2.0:
-        return x
-    return np.power(x, exponent - 1.0)
 
 
 _EQUILIBRIUM_TOLERANCE = 1e-13      # relative to the largest target of a row
@@ -451,22 +444,12 @@ def power_law_equilibrium(target, alpha, exponent, *, per_row=None, start=None):
     >>> np.allclose(delta + 1e4 * delta ** 1.5, [1e-9, 4e-9], rtol=1e-12, atol=0)
     True
     """
-    if per_row is None:
-        return _one_row(target, float(alpha), exponent, start)
-    return _rows(target, np.asarray(per_row), np.asarray(alpha, float), exponent, start)
-
-
-def _upper_start(target, alpha, n):
-    """The smaller of two upper bounds of the root: h(v) = alpha v^n >= 0, and
-    h((v/alpha)^(1/n)) >= 0."""
-    ratio = target / alpha
-    return np.minimum(target, np.cbrt(ratio * ratio) if n == 1.5 else np.sqrt(ratio))
-
-
-def _one_row(target, alpha, n, delta):
-    """One row in place: few temporaries per step on a few hundred points, and no
-    per-row bookkeeping (the per-curve fit solves one row some ten times a fit)."""
-    delta = _upper_start(target, alpha, n) if delta is None else delta
+    if per_row is not None:
+        return _rows(target, np.asarray(per_row), np.asarray(alpha, float), exponent, start)
+    # one row, in place: few temporaries per step on a few hundred points, and no per-row
+    # bookkeeping (the per-curve fit solves one row some ten times a fit)
+    alpha, n = float(alpha), exponent
+    delta = _upper_start(target, alpha, n) if start is None else start
     tolerance = _EQUILIBRIUM_TOLERANCE * max(float(np.max(target, initial=0.0)), 1e-300)
     curvature = alpha * (0.75 if n == 1.5 else 2.0)        # h'' times delta^(2 - n)
     n_alpha = n * alpha
@@ -494,6 +477,13 @@ def _one_row(target, alpha, n, delta):
             if 2.0 * predicted <= tolerance:
                 break
     return delta
+
+
+def _upper_start(target, alpha, n):
+    """The smaller of two upper bounds of the root: h(v) = alpha v^n >= 0, and
+    h((v/alpha)^(1/n)) >= 0."""
+    ratio = target / alpha
+    return np.minimum(target, np.cbrt(ratio * ratio) if n == 1.5 else np.sqrt(ratio))
 
 
 def _rows(target, per_row, alpha, n, delta):
