@@ -132,7 +132,8 @@ def build_model(problem, outcome, specs, law, order, skip, traces, *, validate=T
         data_range={"time_since_step_s": [problem.first, problem.record],
                     "traces": len(problem.prepared)})
     if validate:
-        model.validation = [model.predict_residual(tr) for tr in traces]
+        model.validation = [model.predict_residual(tr, prepared=p)
+                            for tr, p in zip(traces, problem.prepared)]
     return model
 
 

@@ -133,7 +133,8 @@ def fit_creep(trace_or_traces, *, order=3, law="auto", drift="auto", skip=DEFAUL
         return build_model(problem, outcome, specs, law, order, skip, traces)
     laws = AUTO_LAWS if law == "auto" else (law,)
     model = _select_model(prepared, sign, laws, drift, order, skip, traces)
-    model.validation = [model.predict_residual(tr) for tr in traces]
+    model.validation = [model.predict_residual(tr, prepared=p)
+                        for tr, p in zip(traces, prepared)]
     return model
 
 

@@ -211,6 +211,8 @@ class Problem:
 
     Every trace contributes its baseline bins (before the step) and its log-time bins
     (after it), less a drift held fixed; residuals are in units of each trace's step.
+    The laws reuse pieces of its arrays computed at construction: build a new Problem
+    rather than change ``t``, ``y``, ``post``, ``amplitude`` or ``scale`` of one.
 
     Parameters
     ----------
@@ -270,6 +272,16 @@ class Problem:
         self.first = float(min(p.tau[0] for p in prepared))
         self.dt = float(min(p.dt for p in prepared))     # the finest sample interval
         self.one_hot = (self.k[:, None] == np.arange(self.m)[None, :]).astype(float)
+        # Pieces every residual, Jacobian and projection of a candidate reuse (hundreds
+        # of evaluations per fit): computed once here, by the same expressions as
+        # before, so every value is the same to the last bit.
+        self._t_post = np.where(self.post, self.t, 0.0)          # LTI laws: 0 before
+        self._t_log = np.where(self.post, self.t, 1.0)           # log laws: log 1 = 0
+        self._a_post = np.where(self.post, self.amplitude, 0.0)
+        self._a_scaled = (self.amplitude / self.scale)[:, None]
+        self._unit = np.where(self.post, self.amplitude / self.scale, 0.0)
+        self._common = self._common_columns()
+        self._target = self.y / self.scale
 
     def common_columns(self):
         """Baseline offsets, and the shared drift when it is free, as design columns.
@@ -291,6 +303,9 @@ class Problem:
         >>> problem.common_columns().shape[1]
         2
         """
+        return self._common.copy()
+
+    def _common_columns(self):
         cols = [self.one_hot / self.scale[:, None]]
         if self.free_drift:
             cols.append((self.t / self.scale)[:, None])
@@ -321,8 +336,7 @@ class Problem:
         >>> problem.shapes(np.array([1.0, 10.0])).shape == (len(problem.t), 2)
         True
         """
-        t = np.where(self.post, self.t, 0.0)
-        return (self.amplitude / self.scale)[:, None] * -np.expm1(-t[:, None] / taus[None, :])
+        return self._a_scaled * -np.expm1(-self._t_post[:, None] / taus[None, :])
 
     def unit_column(self):
         """The step's amplitude after the step (0 before), in O(1) units: K's column.
@@ -374,8 +388,8 @@ def _fit_lti(problem, order):
 
 def _linear_solve(problem, taus):
     """Gains for fixed time constants: [K, K s c_1.., b_k.., (d)], with s c_i >= 0."""
-    A = np.column_stack([problem.unit_column(), problem.shapes(taus), problem.common_columns()])
-    target = problem.y / problem.scale
+    A = np.column_stack([problem._unit, problem.shapes(taus), problem._common])
+    target = problem._target
     n = len(taus)
     low = np.full(A.shape[1], -np.inf)
     high = np.full(A.shape[1], np.inf)
@@ -386,9 +400,14 @@ def _linear_solve(problem, taus):
         high[1:n + 1] = 0.0
     norms = np.linalg.norm(A, axis=0)
     norms[norms == 0] = 1.0
-    solution = lsq_linear(A / norms, target, bounds=(low * norms, high * norms),
-                          method="bvls")
-    coefs = solution.x / norms
+    scaled, low, high = A / norms, low * norms, high * norms
+    # lsq_linear's own first step: the unbounded solution, which it returns as is when
+    # it lies within the bounds (most evaluations of the projection); calling it only
+    # otherwise gives the same x and skips its overhead (a third of a varpro start).
+    x = np.linalg.lstsq(scaled, target, rcond=-1)[0]
+    if not np.all((x >= low) & (x <= high)):
+        x = lsq_linear(scaled, target, bounds=(low, high), method="bvls").x
+    coefs = x / norms
     return coefs, A @ coefs - target
 
 
@@ -454,7 +473,7 @@ def _unpack(problem, v, n_shape):
 def _lti_residual(problem, v, order):
     shape, baseline, drift = _unpack(problem, v, 1 + 2 * order)
     K, c, tau = shape[0], shape[1:order + 1], shape[order + 1:]
-    t = np.where(problem.post, problem.t, 0.0)
+    t = problem._t_post
     creep = -np.expm1(-t[:, None] / tau[None, :]) @ c
     model = baseline + drift * problem.t + np.where(
         problem.post, problem.amplitude * K * (1.0 + problem.sign * creep), 0.0)
@@ -464,10 +483,10 @@ def _lti_residual(problem, v, order):
 def _lti_jacobian(problem, v, order):
     shape, baseline, drift = _unpack(problem, v, 1 + 2 * order)
     K, c, tau = shape[0], shape[1:order + 1], shape[order + 1:]
-    t = np.where(problem.post, problem.t, 0.0)
+    t = problem._t_post
     decay = np.exp(-t[:, None] / tau[None, :])
     settled = 1.0 - decay
-    a = np.where(problem.post, problem.amplitude, 0.0)[:, None]
+    a = problem._a_post[:, None]
     s = problem.sign
     columns = [a[:, 0] * (1.0 + s * settled @ c)]
     columns += list((a * K * s * settled).T)
@@ -480,10 +499,10 @@ def _lti_jacobian(problem, v, order):
 
 def _fit_log(problem):
     """x0 [1 + gamma log10(t)] per unit step: linear in x0 and x0 gamma, then refined."""
-    t = np.where(problem.post, problem.t, 1.0)
-    unit = problem.unit_column()
-    A = np.column_stack([unit, unit * np.log10(t / LOG_T0), problem.common_columns()])
-    coefs = np.linalg.lstsq(A, problem.y / problem.scale, rcond=None)[0]
+    t = problem._t_log
+    unit = problem._unit
+    A = np.column_stack([unit, unit * np.log10(t / LOG_T0), problem._common])
+    coefs = np.linalg.lstsq(A, problem._target, rcond=None)[0]
     x0, gamma = coefs[0] * 1.0, coefs[1] / coefs[0]
     specs = [ParameterSpec("x0", x0 if x0 > 0 else problem.gain0,
                            "m/V" if problem.sign > 0 else "", min=0.0),
@@ -497,7 +516,7 @@ def _fit_log(problem):
 
 def _log_times(problem, shape, onset):
     """(shape without t0, times where the law is evaluated, mask of the flat part)."""
-    t = np.where(problem.post, problem.t, 1.0)
+    t = problem._t_log
     if not onset:
         return shape, t, np.zeros(len(t), bool)
     flat = problem.post & (t < shape[2])
@@ -515,7 +534,7 @@ def _log_residual(problem, v, onset=False):
 def _log_jacobian(problem, v, onset=False):
     shape, _, _ = _unpack(problem, v, 3 if onset else 2)
     (x0, gamma), t, flat = _log_times(problem, shape, onset)
-    a = np.where(problem.post, problem.amplitude, 0.0)
+    a = problem._a_post
     logt = np.log10(t / LOG_T0)
     columns = [a * (1.0 + gamma * logt), a * x0 * logt]
     if onset:
@@ -529,13 +548,13 @@ def _log_jacobian(problem, v, onset=False):
 def _fit_log_onset(problem):
     """The log law flat before t0: t0 from a log grid (linear in x0, x0 gamma), refined."""
     low, high = problem.first / 2.0, max(problem.first, problem.record / 10.0)
-    unit = problem.unit_column()
+    unit = problem._unit
     best = None
     for t0 in np.geomspace(problem.first, max(problem.first, min(high, 1.0)), 9):
         t = np.where(problem.post, np.maximum(problem.t, t0), 1.0)
-        A = np.column_stack([unit, unit * np.log10(t / LOG_T0), problem.common_columns()])
-        coefs = np.linalg.lstsq(A, problem.y / problem.scale, rcond=None)[0]
-        cost = float(np.sum((A @ coefs - problem.y / problem.scale) ** 2))
+        A = np.column_stack([unit, unit * np.log10(t / LOG_T0), problem._common])
+        coefs = np.linalg.lstsq(A, problem._target, rcond=None)[0]
+        cost = float(np.sum((A @ coefs - problem._target) ** 2))
         if best is None or cost < best[0]:
             best = (cost, t0, coefs)
     _, t0, coefs = best

@@ -419,7 +419,7 @@ class CreepModel(FitResult):
 
     # ------------------------------------------------------------------ validation
 
-    def predict_residual(self, trace) -> dict:
+    def predict_residual(self, trace, *, prepared=None) -> dict:
         """Residual creep of ``trace`` with the compensator in front of the scanner.
 
         Open loop: by linearity G C u = C (G u), so the compensated step is the
@@ -433,6 +433,11 @@ class CreepModel(FitResult):
         ----------
         trace : CreepTrace
             A step record (one of the fitted ones, or a new one of the same kind).
+        prepared : Prepared, optional
+            ``trace`` already prepared (:func:`afmid.creep.prepare_trace` with this
+            model's ``skip``): the step is then not found again.  :func:`fit_creep`
+            passes the traces it fitted, whose step search is a large share of the
+            validation's cost on long records.
 
         Returns
         -------
@@ -459,7 +464,7 @@ class CreepModel(FitResult):
         >>> bool(row["residual_creep"] < 0.01 < row["uncompensated_creep"])
         True
         """
-        p = prepare_trace(trace, skip=self.skip)
+        p = prepare_trace(trace, skip=self.skip) if prepared is None else prepared
         if p.step.closed_loop != self.closed_loop:
             raise DataError("this trace is " + ("a closed-loop hold" if p.step.closed_loop
                             else "an open-loop step") + ", unlike the fitted ones",

@@ -70,12 +70,32 @@ def allan_ratios(segments, sigma):
             lag = _lag(n, len(s))
             if m <= lag:
                 continue
-            means = np.asarray(s[:m * n], float).reshape(m, n).mean(axis=1)
+            means = _block_means(np.asarray(s[:m * n], float), n, m)
             total += float(np.sum((means[lag:] - means[:-lag]) ** 2))
             count += m - lag
         ratios.append(total / max(count, 1) / 2.0 * n / sigma ** 2 if count else 1.0)
         blocks.append(count)
     return lengths.astype(float), np.array(ratios), np.array(blocks, float)
+
+
+# Up to this block length the means are summed column by column (see _block_means).
+SHORT_BLOCKS = 4
+
+
+def _block_means(x, n, m):
+    """``x.reshape(m, n).mean(axis=1)``, bit for bit.
+
+    numpy sums rows this short one column after the other, ((x0 + x1) + x2) + x3,
+    through a slow loop over the short axis (n = 2 took 6.7 ms on 400,000 samples,
+    the strided adds 1 ms); the same additions in the same order give the same means
+    (tests/test_creep_shared_work.py holds them to numpy's).
+    """
+    if n > SHORT_BLOCKS:
+        return x.reshape(m, n).mean(axis=1)
+    total = x[0:m * n:n]
+    for i in range(1, n):
+        total = total + x[i:m * n:n]
+    return total / n
 
 
 def _lag(n, length):

@@ -295,7 +295,10 @@ def robust_noise(x):
     1.0
     """
     d = np.diff(np.asarray(x, float))
-    return float(1.4826 * np.median(np.abs(d - np.median(d))) / np.sqrt(2.0))
+    # both arrays are this function's own, so the medians may reorder them in place
+    # (an order statistic does not depend on the order: same values, two copies fewer)
+    centre = np.median(d, overwrite_input=True)
+    return float(1.4826 * np.median(np.abs(d - centre), overwrite_input=True) / np.sqrt(2.0))
 
 
 def _check_hold(t, t_step, end, stop, skip, source):
