@@ -3,6 +3,8 @@ refuses to invent certainty, nuisance perturbations and residual autocorrelation
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 __all__ = ["RANK_TOLERANCE", "covariance_from_jacobian", "stderr_from_covariance",
@@ -236,6 +238,9 @@ def sandwich_covariance(jacobian, variance, *, correlation=None,
     scatter may be wrong (the thermal Whittle fit: J = d ln M/d theta, V = Var(S/M)).
     Neighbouring residuals may be correlated (``correlation``, e.g. the overlap of
     Welch segments): V then has the off-diagonal sqrt(V_k V_l) rho_|k-l|.
+    (J^T J)^-1 is the inverse of the column-normalised Gram matrix when a bound on its
+    condition is at most :data:`DIRECT_INVERSE_CONDITION`, else it comes from the SVD
+    of J, which then decides the rank.
 
     Parameters
     ----------
@@ -271,24 +276,69 @@ def sandwich_covariance(jacobian, variance, *, correlation=None,
     True
     """
     J = np.asarray(jacobian, float)
-    norms = np.linalg.norm(J, axis=0)
-    if np.any(norms == 0) or not np.all(np.isfinite(J)):
+    rho = () if correlation is None else np.asarray(correlation, float).ravel()
+    gram = J.T @ J
+    # a non-finite element makes its column's norm non-finite (inf or NaN)
+    norms = np.sqrt(gram.diagonal())
+    if not 0.0 < norms.min() <= norms.max() < math.inf:
         return None
+    bread = _direct_inverse(gram, norms, rank_tolerance)
+    if bread is None:
+        return _svd_sandwich(J, variance, rho, rank_tolerance)
+    cov = bread @ _meat(J, variance, rho, gram) @ bread
+    return 0.5 * (cov + cov.T)
+
+
+# Largest bound on the condition number of the column-normalised J^T J for which the
+# sandwich takes its inverse directly rather than through the SVD of J: below it the two
+# agree to about DIRECT_INVERSE_CONDITION x 1e-16 relative (the thermal fits' Gram
+# matrices have conditions of 15-140; some creep fits' reach 8e5 and take the SVD), and a
+# rank deficiency (a condition above 1/RANK_TOLERANCE^2 = 1e20) is always far beyond it.
+DIRECT_INVERSE_CONDITION = 1e4
+
+
+def _direct_inverse(gram, norms, rank_tolerance):
+    """(J^T J)^-1 by inverting the column-normalised Gram matrix H, or None.
+
+    One small LAPACK call instead of the SVD of the tall J.  The condition of H is
+    bounded without an eigen-solver: |H|_2 <= |H|_F <= m for a unit diagonal and
+    |H_ij| <= 1, so cond(H) <= m |H^-1|_F.  None (the SVD decides) when H cannot be
+    inverted or that bound exceeds DIRECT_INVERSE_CONDITION or 1/rank_tolerance^2.
+    """
+    scale = np.outer(norms, norms)
+    try:
+        inverse = np.linalg.inv(gram / scale)
+    except np.linalg.LinAlgError:
+        return None
+    flat = inverse.ravel()
+    bound = len(norms) * math.sqrt(float(flat @ flat))
+    if bound <= DIRECT_INVERSE_CONDITION and bound * rank_tolerance ** 2 < 1.0:
+        return inverse / scale
+    return None       # also for a NaN bound
+
+
+def _svd_sandwich(J, variance, rho, rank_tolerance):
+    """The sandwich through the SVD of the column-normalised J (ill-conditioned J^T J:
+    the rank test of :data:`RANK_TOLERANCE`, and the inverse as accurate as J allows)."""
+    norms = np.linalg.norm(J, axis=0)
     A = J / norms
     s, vt = _singular_values(A)
     if s[-1] <= rank_tolerance * s[0]:
         return None
     bread = (vt.T / s ** 2) @ vt
-    variance = np.asarray(variance, float)
-    rho = np.zeros(0) if correlation is None else np.asarray(correlation, float).ravel()
-    if variance.ndim == 0:       # one variance: it factors out of the meat
-        meat = variance * _banded_gram(A, rho)
-    elif rho.size:
-        meat = _banded_gram(A * np.sqrt(variance)[:, None], rho)
-    else:
-        meat = (A * variance[:, None]).T @ A
-    cov = bread @ meat @ bread / np.outer(norms, norms)
+    cov = bread @ _meat(A, variance, rho) @ bread / np.outer(norms, norms)
     return 0.5 * (cov + cov.T)
+
+
+def _meat(X, variance, rho, gram=None):
+    """X^T V X for residual variances V (one number, or one per row) and the
+    correlation rho of neighbouring rows (``gram``: X^T X when the caller has it)."""
+    if np.ndim(variance) == 0:       # one variance: it factors out
+        return float(variance) * _banded_gram(X, rho, gram)
+    variance = np.asarray(variance, float)
+    if len(rho):
+        return _banded_gram(X * np.sqrt(variance)[:, None], rho)
+    return (X * variance[:, None]).T @ X
 
 
 # rows from which the SVD of a tall matrix goes through its QR: the same singular values
@@ -304,9 +354,10 @@ def _singular_values(A):
     return s, vt
 
 
-def _banded_gram(A, rho):
-    """sum_{k,l} rho_|k-l| a_k a_l^T over the rows a of A, rho_0 = 1 and rho_1, ... given."""
-    total = A.T @ A
+def _banded_gram(A, rho, gram=None):
+    """sum_{k,l} rho_|k-l| a_k a_l^T over the rows a of A, rho_0 = 1 and rho_1, ... given
+    (``gram``: A^T A when the caller has it)."""
+    total = A.T @ A if gram is None else gram
     for lag, r in enumerate(rho, start=1):
         if lag >= len(A) or r == 0:
             continue

@@ -125,14 +125,14 @@ def _k_stable(narrow, wide, spectrum):
     """(p, z): is the change of ln k from the narrower to the wider band noise?  For
     nested bands Var(difference) = var_narrow - var_wide (at least a tenth of
     var_narrow, so nearly equal bands are not over-tested)."""
-    from scipy.stats import norm
+    from scipy.special import ndtr
 
     v_n, v_w = log_k_variance(narrow, spectrum), log_k_variance(wide, spectrum)
     if not v_n <= K_TEST_MAX_VARIANCE:  # the narrower band barely determines k: its
         return 1.0, 0.0                 # Gaussian stderr is no yardstick yet
     sigma = math.sqrt(max(v_n - v_w, 0.1 * v_n))
     z = float((wide.theta[2] - narrow.theta[2]) / sigma)
-    return float(2.0 * norm.sf(abs(z))), z
+    return float(2.0 * ndtr(-abs(z))), z        # scipy.stats.norm.sf(|z|), two-sided
 
 
 def _strip_test(fit, f, S, beta_t, variance, rho):
@@ -144,8 +144,6 @@ def _strip_test(fit, f, S, beta_t, variance, rho):
     the mean gradient Gbar of ln M), and X = rbar^T Sigma^-1 rbar is chi^2(groups)
     when the model holds there.  Returns (X, p, mean ratio).
     """
-    from scipy.stats import chi2
-
     M, G = model_and_gradient(fit.theta, f, beta_t)
     if not np.all(M > 0):       # a negative floor the narrower band did not pin down:
         return 0.0, 1.0, math.nan   # it predicts nothing there, so nothing disagrees
@@ -162,7 +160,15 @@ def _strip_test(fit, f, S, beta_t, variance, rho):
         statistic = float(rbar @ np.linalg.solve(sigma, rbar))
     except np.linalg.LinAlgError:
         return math.inf, 0.0, float(ratio.mean())
-    return statistic, float(chi2.sf(statistic, len(groups))), float(ratio.mean())
+    return statistic, _chi2_sf(statistic, len(groups)), float(ratio.mean())
+
+
+def _chi2_sf(x, dof):
+    """scipy.stats.chi2.sf(x, dof) without scipy.stats' argument handling per call (most
+    of its cost at one value): the same function, scipy.special.chdtrc, and 1 below 0."""
+    from scipy.special import chdtrc
+
+    return 1.0 if x < 0 else float(chdtrc(dof, x))
 
 
 def _band_name(freq, f0, Q, i_lo, i_hi):

@@ -304,18 +304,31 @@ def misfit_by_band(f, u, n, sub_bands=8):
         rows.append({"band_hz": [float(f[g[0]]), float(f[g[-1]])], "bins": int(len(g)),
                      "chi_square": chi, "excess": chi - len(g),
                      "mean_ratio": float(1.0 + u[g].mean())})
-    sign = np.sign(u)
-    cuts = np.flatnonzero(np.diff(sign) != 0) + 1
-    best, best_score = None, -1.0
-    for run in np.split(np.arange(len(u)), cuts):
-        score = float(n * u[run].sum() ** 2 / len(run))
-        if score > best_score:
-            best, best_score = run, score
+    best, best_score = _most_significant_run(u, n)
     worst = max(rows, key=lambda r: r["excess"])
     return {"sub_bands": rows, "total_excess": total_excess, "worst_band_hz": worst["band_hz"],
             "worst_share": (worst["excess"] / total_excess if total_excess > 0 else None),
             "run_hz": [float(f[best[0]]), float(f[best[-1]])], "run_bins": int(len(best)),
             "run_mean_ratio": float(1.0 + u[best].mean()), "run_chi_square": best_score}
+
+
+def _most_significant_run(u, n):
+    """(indices, n (sum u)^2 / L) of the first run of same-sign u with the largest score.
+
+    The runs' sums come from one reduceat (a spectrum has about a run per two bins);
+    the few runs within rounding of the best are rescored one by one, as their own
+    slices, so that the choice and the score are those of a loop over the runs.
+    """
+    starts = np.concatenate(([0], np.flatnonzero(np.diff(np.sign(u)) != 0) + 1))
+    ends = np.append(starts[1:], len(u))
+    approx = n * np.add.reduceat(u, starts) ** 2 / (ends - starts)
+    best, best_score = None, -1.0
+    for i in np.flatnonzero(approx >= approx.max() * (1.0 - 1e-9)).tolist():
+        a, b = int(starts[i]), int(ends[i])
+        score = float(n * u[a:b].sum() ** 2 / (b - a))
+        if score > best_score:
+            best, best_score = np.arange(a, b), score
+    return best, best_score
 
 
 def misfit_warning(misfit):

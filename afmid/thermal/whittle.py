@@ -14,6 +14,7 @@ Internal parameters theta = (ln f0, ln Q, ln k, floor in SI).
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from typing import NamedTuple
 
@@ -237,10 +238,11 @@ def one_over_f(theta, f):
 
 def _whittle(theta, f, S, beta_t):
     M, G = model_and_gradient(theta, f, beta_t)
-    if not np.all(M > 0) or not np.all(np.isfinite(M)):
-        return np.inf, M, G
+    # every M positive and finite, in two reductions (a NaN fails the first)
+    if not (M.min() > 0.0 and M.max() < math.inf):
+        return math.inf, M, G
     r = S / M
-    return float(np.sum(r + np.log(M))), M, G
+    return float((r + np.log(M)).sum()), M, G
 
 
 def whittle_fit(f, S, beta_t, start, *, source, max_iter=200):
@@ -327,7 +329,7 @@ class _WhittlePoint:
     def moved(self, step):
         with np.errstate(all="ignore"):
             trial = _WhittlePoint(self.x + step, *self.data)
-        return trial if np.isfinite(trial.chi2) else None
+        return trial if math.isfinite(trial.chi2) else None
 
     def system(self):
         _, S, _, scale = self.data
