@@ -229,17 +229,18 @@ def test_analytic_gradient_matches_finite_differences():
 
 
 def test_factors_scale_by_the_reciprocal_to_the_bit():
-    """rational._pair_factors writes s / w as s * (1 / w) for speed; its docstring
-    claims the same values to the bit (numpy scales a complex by 1 / w when it divides
-    it by a real w), which the results' identity across versions relies on."""
+    """rational's factors write s / w as s * (1 / w) for speed; its comment claims the
+    same values to the bit (numpy scales a complex by 1 / w when it divides it by a
+    real w), which the results' identity across versions relies on."""
     from afmid.frf import rational
     rng = np.random.default_rng(5)
     s = 1j * rational.TWO_PI * np.sort(10 ** rng.uniform(0, 6, 3000))
     pairs = np.column_stack([10 ** rng.uniform(0, 6, 7), 10 ** rng.uniform(-4, 0, 7)])
-    q, x = rational._pair_factors(s, pairs)
     divided = s[None, :] / (rational.TWO_PI * pairs[:, :1])
-    assert np.array_equal(x.real, divided.real) and np.array_equal(x.imag, divided.imag)
-    assert np.array_equal(q, 1.0 + 2.0 * pairs[:, 1:2] * divided + divided * divided)
+    q = 1.0 + 2.0 * pairs[:, 1:2] * divided + divided * divided
+    structure, theta = Structure.join(1.0, 0.0, pairs)
+    h = rational.response(structure, theta, s.imag / rational.TWO_PI)
+    assert np.array_equal(h, np.ones(len(s), complex) / np.prod(q, axis=0))
     # and the background's powers 0 and 1 without a complex power
     structure, theta = Structure.join(1.0, 0.0, [(3e3, 0.01)], background=[0.3 - 0.1j, 2e-6j])
     freq = s.imag / rational.TWO_PI

@@ -146,33 +146,28 @@ def _dipole_key(candidate, i, j):
 
 
 def _cancelling_dipole(candidate, rejected=()):
+    """The first (pole pair, zero pair) not in ``rejected`` whose Wald statistic of
+    'pole pair = zero pair' (frequency and damping) is below the limit, or None.  The
+    statistic uses the full covariance: pole and zero estimates are strongly
+    correlated, so their separate stderr say little about their difference."""
     outcome = candidate.outcome
     if outcome.covariance is None:
         return None
     _, _, pp, _, zp, _ = candidate.structure.split(candidate.theta)
-    for i, j in dipole_pairs(element_freqs(pp), element_freqs(zp)):
-        if _dipole_key(candidate, i, j) in rejected:
-            continue
-        if _coincidence_statistic(outcome, f"mode{i + 1}", f"zero{j + 1}") < DIPOLE_WALD_LIMIT:
-            return i, j
-    return None
-
-
-def _coincidence_statistic(outcome, pole, zero):
-    """Wald statistic of 'pole pair = zero pair' (frequency and damping), with the
-    full covariance: pole and zero estimates are strongly correlated, so their
-    separate stderr say little about their difference."""
     names = [s.name for s in outcome.specs if s.vary]
-    try:
-        rows = [names.index(pole + "_freq"), names.index(pole + "_zeta"),
-                names.index(zero + "_freq"), names.index(zero + "_zeta")]
-    except ValueError:
-        return np.inf
-    values = np.asarray(outcome.values)[[s.vary for s in outcome.specs]][rows]
+    values = np.asarray(outcome.values)[[s.vary for s in outcome.specs]]
     contrast = np.array([[1.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, -1.0]])
-    difference = contrast @ values
-    covariance = contrast @ outcome.covariance[np.ix_(rows, rows)] @ contrast.T
-    try:
-        return float(difference @ np.linalg.solve(covariance, difference))
-    except np.linalg.LinAlgError:
-        return np.inf
+    for i, j in dipole_pairs(element_freqs(pp), element_freqs(zp)):
+        wanted = [f"mode{i + 1}_freq", f"mode{i + 1}_zeta", f"zero{j + 1}_freq",
+                  f"zero{j + 1}_zeta"]
+        if _dipole_key(candidate, i, j) in rejected or not set(wanted) <= set(names):
+            continue
+        rows = [names.index(name) for name in wanted]
+        difference = contrast @ values[rows]
+        covariance = contrast @ outcome.covariance[np.ix_(rows, rows)] @ contrast.T
+        try:
+            if difference @ np.linalg.solve(covariance, difference) < DIPOLE_WALD_LIMIT:
+                return i, j
+        except np.linalg.LinAlgError:
+            continue
+    return None

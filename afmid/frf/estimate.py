@@ -106,10 +106,20 @@ def estimate_frf(t, u, y, *, method="h1", nperseg=None, band=None, frequencies=N
     ...                  atol=0.02))
     True
     """
-    method = _check_method(method, source)
+    if str(method).lower() not in METHODS:
+        raise DataError(f"unknown method {method!r}; one of {METHODS}", source=source)
+    method = str(method).lower()
     t, u, y = _check_record(t, u, y, source)
     fs = sample_rate_of(t, source=source)
-    band = _check_band(band, source)
+    if band is not None:
+        try:
+            lo, hi = (float(b) for b in band)
+        except (TypeError, ValueError):
+            raise DataError(f"band must be (lo, hi) in Hz, got {band!r}", source=source) from None
+        if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo < hi):
+            raise DataError(f"band must satisfy 0 <= lo < hi (Hz, finite), got ({lo:g}, "
+                            f"{hi:g})", source=source)
+        band = (lo, hi)
     if method == "stepped":
         if nperseg is not None:
             raise DataError("nperseg= is a Welch option; method='stepped' demodulates each "
@@ -338,13 +348,6 @@ class SweepRecord:
 
 
 # ----------------------------------------------------------------- validation
-def _check_method(method, source) -> str:
-    key = str(method).lower()
-    if key not in METHODS:
-        raise DataError(f"unknown method {method!r}; one of {METHODS}", source=source)
-    return key
-
-
 def _as_signal(values, name, source) -> np.ndarray:
     try:
         arr = np.array(values, dtype=float)
@@ -375,19 +378,6 @@ def _check_record(t, u, y, source):
         raise DataError(f"the output y is constant ({y[0]:g}): nothing responded (is the "
                         "right column read?)", source=source)
     return t, u, y
-
-
-def _check_band(band, source):
-    if band is None:
-        return None
-    try:
-        lo, hi = (float(b) for b in band)
-    except (TypeError, ValueError):
-        raise DataError(f"band must be (lo, hi) in Hz, got {band!r}", source=source) from None
-    if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo < hi):
-        raise DataError(f"band must satisfy 0 <= lo < hi (Hz, finite), got ({lo:g}, {hi:g})",
-                        source=source)
-    return lo, hi
 
 
 def _in_band(freq, band) -> np.ndarray:
@@ -500,20 +490,15 @@ def effective_averages(window, nperseg: int, noverlap: int, n_segments: int) -> 
     return n_segments / inflation
 
 
-def _spectra(u, y, fs, nperseg, noverlap, window):
-    options = dict(fs=fs, window=window, nperseg=nperseg, noverlap=noverlap,
-                   detrend="constant")
-    freq, s_uu = signal.welch(u, **options)
-    _, s_yy = signal.welch(y, **options)
-    _, s_uy = signal.csd(u, y, **options)     # mean of conj(U) Y: S_uy, no conjugation
-    return freq, s_uu, s_yy, s_uy
-
-
 def _welch_frf(u, y, fs, method, nperseg, window, overlap, band, min_input, source):
     nperseg = _segment_length(nperseg, len(u), overlap, window, source)
     noverlap = _noverlap(overlap, nperseg)
+    options = dict(fs=fs, window=window, nperseg=nperseg, noverlap=noverlap,
+                   detrend="constant")
     try:
-        freq, s_uu, s_yy, s_uy = _spectra(u, y, fs, nperseg, noverlap, window)
+        freq, s_uu = signal.welch(u, **options)
+        _, s_yy = signal.welch(y, **options)
+        _, s_uy = signal.csd(u, y, **options)     # mean of conj(U) Y: S_uy, no conjugation
     except ValueError as exc:
         raise DataError(f"cannot compute the spectra ({exc})", source=source) from None
     n_segments = (len(u) - noverlap) // (nperseg - noverlap)
@@ -625,7 +610,11 @@ def _stepped_sine(t, u, y, fs, frequencies, settle, band, source):
         if abs(pu) == 0 or not np.isfinite(abs(pu)):
             raise DataError(f"no input at {f:g} Hz in dwell {i + 1}", source=source)
         response[i] = py / pu
-        coherence[i] = _explained_power(pu, var_u, py, var_y)
+        # coherence of one dwell: 1 / (1 + N_u/S_u + N_y/S_y), the noise-to-signal power
+        # ratios of the fits; with n = samples / 2 it makes frf_noise_std's
+        # (1 - g) / (n g) |H|^2 the least-squares variance of Y/U (white residuals)
+        ratio = var_u / (abs(pu) ** 2 / 2) + var_y / max(abs(py) ** 2 / 2, 1e-300)
+        coherence[i] = 1.0 / (1.0 + ratio)
     order = np.argsort(freqs)
     keep = order[_in_band(freqs[order], band)]
     if len(keep) < MIN_POINTS:
@@ -638,14 +627,6 @@ def _stepped_sine(t, u, y, fs, frequencies, settle, band, source):
             "band": band, "response_unit": "y/u",
             "unused_samples": len(t) - dwell * len(freqs), "warnings": []}
     return FrequencyResponse(freqs[keep], response[keep], coherence[keep], meta=meta)
-
-
-def _explained_power(pu, var_u, py, var_y) -> float:
-    """Coherence of one dwell: 1 / (1 + N_u/S_u + N_y/S_y), the noise-to-signal
-    power ratios of the fits.  With n = samples / 2 it makes frf_noise_std's
-    (1 - g) / (n g) |H|^2 the least-squares variance of Y/U (white residuals)."""
-    ratio = var_u / (abs(pu) ** 2 / 2) + var_y / max(abs(py) ** 2 / 2, 1e-300)
-    return 1.0 / (1.0 + ratio)
 
 
 def __getattr__(name):

@@ -102,24 +102,22 @@ def fit_frf(frf, *, n_modes=None, delay=None, band=None, weights=None, noise_std
     """
     if not isinstance(frf, FrequencyResponse):
         raise DataError(f"fit_frf needs a FrequencyResponse, got {type(frf).__name__}")
-    source = frf.source
     band = _checked_band(band, frf)
-    n_modes, max_modes = _checked_orders(n_modes, max_modes, source)
-    _check_choices(criterion, n_averages, source)
-    background = _checked_background(background, source)
+    n_modes, max_modes, background = _checked_options(n_modes, max_modes, criterion,
+                                                      n_averages, background, frf.source)
     # the fit runs on H / scale, O(1) whatever the unit (1e-18 or 1e200), and only the
     # DC gain carries the unit back: thresholds and noise models then never meet
     # underflow or overflow
     scale = response_scale(frf)
-    scaled = _scaled_response(frf, scale)
-    prepare_args = dict(band=band, weights=_scaled_weights(weights, scale, source),
-                        noise_std=_scaled_noise(noise_std, scale, source),
+    scaled, scaled_weights, scaled_noise = _scaled_inputs(frf, weights, noise_std, scale)
+    prepare_args = dict(band=band, weights=scaled_weights, noise_std=scaled_noise,
                         n_averages=n_averages)
     data = prepare(scaled, **prepare_args)
     fit_delay, tau = _delay_setting(delay, data)
     settings = _Settings(fit_delay, tau, n_modes, _max_pairs(data, n_modes, max_modes),
                          criterion, background)
-    if _noise_model_open(frf, weights, noise_std):
+    # nothing states the noise model (no coherence, weights or noise level): chosen
+    if frf.coherence is None and weights is None and noise_std is None:
         fitted = noise_choice.choose(
             lambda: _fit_under(data, settings),
             lambda: _fit_under(prepare(scaled, **{**prepare_args, "weights": "uniform"}),
@@ -165,21 +163,6 @@ def _fit_under(data, settings):
     fitted = fallback.Fitted(data, final, log, [], [], fits=log.pop("_fits"))
     fitted.selections += records.search_selections(fitted, criterion)
     return fitted
-
-
-def _checked_background(background, source):
-    choices = {"auto": "auto", "none": "none", "constant": "constant", "linear": "linear",
-               None: "none", False: "none", True: "constant"}
-    try:
-        return choices[background]
-    except (KeyError, TypeError):
-        raise DataError(f"background must be 'auto', 'none', 'constant' or 'linear', got "
-                        f"{background!r}", source=source) from None
-
-
-def _noise_model_open(frf, weights, noise_std):
-    """Whether nothing states the noise model: no coherence, weights or noise level."""
-    return frf.coherence is None and weights is None and noise_std is None
 
 
 def _unless_delay_hidden(data, best, selection, search_args):
@@ -242,25 +225,20 @@ def response_scale(frf) -> float:
     return float(np.median(nonzero))
 
 
-def _scaled_response(frf, scale):
-    return FrequencyResponse(frf.freq, frf.response / scale, frf.coherence,
-                             meta=dict(frf.meta))
-
-
-def _scaled_weights(weights, scale, source):
-    """Per-point weights are 1/sigma: in the units of H / scale they grow by ``scale``."""
-    if weights is None or isinstance(weights, str):
-        return weights
-    return _real_array(weights, "weights", source) * scale
-
-
-def _scaled_noise(noise_std, scale, source):
-    if noise_std is None:
-        return None
-    values = _real_array(noise_std, "noise_std", source)
-    if np.any(values <= 0) or not np.all(np.isfinite(values)):
-        raise DataError("noise_std must be finite and > 0", source=source)
-    return values / scale
+def _scaled_inputs(frf, weights, noise_std, scale):
+    """The response, array weights and noise_std in the units of H / scale (weights are
+    1/sigma: they grow by ``scale``); noise models (strings) and None pass."""
+    source = frf.source
+    scaled = FrequencyResponse(frf.freq, frf.response / scale, frf.coherence,
+                               meta=dict(frf.meta))
+    if weights is not None and not isinstance(weights, str):
+        weights = _real_array(weights, "weights", source) * scale
+    if noise_std is not None:
+        noise_std = _real_array(noise_std, "noise_std", source)
+        if np.any(noise_std <= 0) or not np.all(np.isfinite(noise_std)):
+            raise DataError("noise_std must be finite and > 0", source=source)
+        noise_std = noise_std / scale
+    return scaled, weights, noise_std
 
 
 def _real_array(values, name, source):
@@ -291,10 +269,23 @@ def _checked_band(band, frf):
     return low, high
 
 
-def _checked_orders(n_modes, max_modes, source):
-    """n_modes (None or an integer >= 1) and max_modes (an integer >= 1)."""
-    return (None if n_modes is None else _whole_number(n_modes, "n_modes", source),
-            _whole_number(max_modes, "max_modes", source))
+def _checked_options(n_modes, max_modes, criterion, n_averages, background, source):
+    """n_modes (None or a whole number >= 1), max_modes (a whole number >= 1) and the
+    background rule spelled canonically; the criterion and n_averages checked."""
+    n_modes = None if n_modes is None else _whole_number(n_modes, "n_modes", source)
+    max_modes = _whole_number(max_modes, "max_modes", source)
+    if criterion not in ("bic", "aic"):
+        raise DataError(f"criterion must be 'bic' or 'aic', got {criterion!r}", source=source)
+    if n_averages is not None:
+        _whole_number(n_averages, "n_averages", source)
+    choices = {"auto": "auto", "none": "none", "constant": "constant", "linear": "linear",
+               None: "none", False: "none", True: "constant"}
+    try:
+        background = choices[background]
+    except (KeyError, TypeError):
+        raise DataError(f"background must be 'auto', 'none', 'constant' or 'linear', got "
+                        f"{background!r}", source=source) from None
+    return n_modes, max_modes, background
 
 
 def _whole_number(value, name, source):
@@ -304,19 +295,9 @@ def _whole_number(value, name, source):
     return int(number)
 
 
-def _check_choices(criterion, n_averages, source):
-    if criterion not in ("bic", "aic"):
-        raise DataError(f"criterion must be 'bic' or 'aic', got {criterion!r}", source=source)
-    if n_averages is not None:
-        _whole_number(n_averages, "n_averages", source)
-
-
 def _max_pairs(data, n_modes, max_modes):
     affordable = len(data.freq) * 2 // (MIN_POINTS_PER_PARAMETER * 4) - 1
-    if n_modes is not None:
-        n_modes = int(n_modes)
-        if n_modes < 1:
-            raise DataError(f"n_modes must be >= 1, got {n_modes}", source=data.source)
+    if n_modes is not None:     # already checked: a whole number >= 1
         if n_modes > affordable:
             raise DataError(f"{len(data.freq)} points are too few for {n_modes} modes "
                             f"(at most {max(affordable, 0)})", source=data.source)
@@ -409,8 +390,12 @@ def _result(frf, fitted, criterion, scale):
     if not data.noise_known:
         warnings.append("noise level not known (no coherence with a number of averages, "
                         "no noise_std): the stderr follow the scatter of the residual")
+    coherence = None
+    if frf.coherence is not None:       # the band's points of the file's coherence
+        lookup = dict(zip(np.asarray(frf.freq, float), np.asarray(frf.coherence, float)))
+        coherence = np.array([lookup[f] for f in data.freq])
     return ModalModel(outcome.params, structure=candidate.structure, freq=data.freq,
-                      data=data.h, sigma=data.sigma, coherence=_coherence_in_band(frf, data),
+                      data=data.h, sigma=data.sigma, coherence=coherence,
                       selection=fitted.selections, search_log=log,
                       noise_basis=data.noise_basis,
                       units=outcome.units, converged=converged, residual=outcome.residual,
@@ -434,10 +419,3 @@ def _unscale(params, scale):
         p.init_value = None if p.init_value is None else p.init_value * scale
         if p.stderr is not None:
             p.stderr = p.stderr * scale
-
-
-def _coherence_in_band(frf, data):
-    if frf.coherence is None:
-        return None
-    lookup = dict(zip(np.asarray(frf.freq, float), np.asarray(frf.coherence, float)))
-    return np.array([lookup[f] for f in data.freq])

@@ -107,13 +107,19 @@ def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV,
     best = score(candidate, data, kind)
     log = []
     for _ in range(max_rounds):
-        f = _worst_frequency(data, candidate)
+        error = np.abs((rational.response(candidate.structure, candidate.theta, data.freq)
+                        - data.h) / data.sigma)       # the pair goes where it is largest
+        f = float(data.freq[int(np.argmax(np.convolve(error ** 2, np.ones(9) / 9.0,
+                                                       mode="same")))])
         accepted = None
         for label, extra_zero in (("pole pair", False), ("pole and zero pairs", True)):
             structure, theta = _with_pair(candidate, f, extra_zero)
             trial, trial_score = best_trial(data, structure, [theta], candidate.fit_delay,
                                             trial_nfev, kind, best)
-            kept = _near_band(trial.theta[2 * trial.structure.pole_pairs], data)
+            # it counts only if it stays near the band (one that runs away to 0 or
+            # infinity just removes itself)
+            grown = trial.theta[2 * trial.structure.pole_pairs]
+            kept = data.freq[0] / 2.0 <= grown <= 2.0 * data.freq[-1]
             log.append({"added": f"{label} at {f:.6g} Hz", "criterion": trial_score,
                         "accepted": kept and trial_score < best})
             if kept and trial_score < best:
@@ -128,19 +134,6 @@ def grow(data, candidate, *, kind="bic", max_rounds=3, trial_nfev=TRIAL_NFEV,
         candidate = settled(data, accepted)
         best = score(candidate, data, kind)
     return candidate, log
-
-
-def _near_band(freq, data):
-    """A grown pole pair counts only if it stays near the band (one that runs away
-    to 0 or infinity just removes itself)."""
-    return data.freq[0] / 2.0 <= freq <= 2.0 * data.freq[-1]
-
-
-def _worst_frequency(data, candidate):
-    error = np.abs((rational.response(candidate.structure, candidate.theta, data.freq)
-                    - data.h) / data.sigma)
-    smooth = np.convolve(error ** 2, np.ones(9) / 9.0, mode="same")
-    return float(data.freq[int(np.argmax(smooth))])
 
 
 def _with_pair(candidate, freq, with_zero, zeta=0.01):

@@ -230,7 +230,9 @@ def scan_orders(data, delay, max_pairs, *, kind="bic", patience=2):
     for n in range(1, max_pairs + 1):
         fit = vector_fit(s, h, weight, poles, max_iterations=6, tolerance=1e-5)
         chi = weighted_chi_square(data, fit(s) * np.exp(-1j * TWO_PI * data.freq * delay))
-        n_free = _vf_parameter_count(fit) + (0 if delay is None else 1)
+        # real numbers of the pole-residue model: 2 per real pole, 4 per pair, the constant
+        n_free = (2 * len(fit.poles) + 2 * int(np.count_nonzero(fit.poles.imag != 0)) + 1
+                  + (0 if delay is None else 1))
         score = criterion(chi, n_free, len(s), noise_known=data.noise_known, kind=kind)
         table.append({"pole_pairs": n, "chi_square": chi, "criterion": score,
                       "vf_iterations": fit.iterations})
@@ -239,23 +241,12 @@ def scan_orders(data, delay, max_pairs, *, kind="bic", patience=2):
             best = n - 1
         elif n - 1 - best >= patience:
             break
-        poles = _add_pair(fit, s, h, weight)
+        # the next order starts from these poles plus a lightly damped pair where the
+        # residual is largest
+        error = np.abs((fit(s) - h) * weight)
+        beta = abs(s[int(np.argmax(np.convolve(error, np.ones(5) / 5.0, mode="same")))])
+        poles = np.concatenate([fit.poles, [-beta / 100.0 + 1j * beta]])
     return fits, table, best
-
-
-def _vf_parameter_count(fit):
-    """Real numbers in a pole-residue model: 2 per real pole, 4 per pair, the constant."""
-    return int(sum(2 if p.imag == 0 else 4 for p in fit.poles)) + 1
-
-
-def _add_pair(fit, s, h, weight):
-    """The fit's poles plus a lightly damped pair where the residual is largest."""
-    error = np.abs((fit(s) - h) * weight)
-    kernel = np.ones(5) / 5.0
-    k = int(np.argmax(np.convolve(error, kernel, mode="same")))
-    beta = abs(s[k])
-    new = np.array([-beta / 100.0 + 1j * beta])
-    return np.concatenate([fit.poles, new])
 
 
 # --------------------------------------------------------------------------- modal form
@@ -296,8 +287,12 @@ def modal_start(data, fit, delay, *, pole_pairs=None):
     zeros = fit.zeros() * w0
     zeros = zeros[np.abs(zeros) <= ZERO_KEEP_FACTOR * TWO_PI * data.freq[-1]]
     pairs, real_poles = _factors(poles, stable=True)
-    if pole_pairs is not None:
-        pairs, real_poles = _join_real_poles(pairs, real_poles, pole_pairs)
+    if pole_pairs is not None:      # real poles joined into (overdamped) pairs to make it
+        # up: (1 + s/a)(1 + s/b) is a pair with w = sqrt(ab), zeta = (a + b)/(2 sqrt(ab))
+        real_poles = sorted(real_poles)
+        while len(pairs) < pole_pairs and len(real_poles) >= 2:
+            a, b = real_poles.pop(0), real_poles.pop(0)
+            pairs.append((np.sqrt(a * b), (a + b) / (2.0 * np.sqrt(a * b))))
     pole_pairs = pairs
     zero_pairs, real_zeros = _proper(*_factors(zeros, stable=False),
                                      2 * len(pole_pairs) + len(real_poles))
@@ -314,7 +309,7 @@ def _factors(values, *, stable):
     for v in values[real].real:
         if v != 0:
             reals.append(-v / TWO_PI)
-    for v in _upper(values[~real]):
+    for v in values[~real & (values.imag > 0)]:         # one member per pair
         w = abs(v)
         zeta = -v.real / w
         pairs.append((w / TWO_PI, max(zeta, 1e-7) if stable else zeta))
@@ -333,19 +328,6 @@ def _proper(pairs, reals, n_poles):
             break
         (kept_pairs if kind == "pair" else kept_reals).append(value)
     return kept_pairs, kept_reals
-
-
-def _join_real_poles(pairs, reals, wanted):
-    """(1 + s/a)(1 + s/b) is a pair with w = sqrt(ab), zeta = (a + b)/(2 sqrt(ab)) >= 1."""
-    pairs, reals = list(pairs), sorted(reals)
-    while len(pairs) < wanted and len(reals) >= 2:
-        a, b = reals.pop(0), reals.pop(0)
-        pairs.append((np.sqrt(a * b), (a + b) / (2.0 * np.sqrt(a * b))))
-    return pairs, reals
-
-
-def _upper(values):
-    return values[values.imag > 0]
 
 
 def best_gain(data, structure, theta):

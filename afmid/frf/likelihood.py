@@ -211,13 +211,6 @@ def chi_square_for(score_value, n_free, n_points, *, noise_known, kind="bic"):
 
 # --------------------------------------------------------------------------- ML
 
-def _above_band_dampings(structure, theta, data):
-    """Indices in theta of the damping ratios of pole pairs above the band."""
-    pole_pairs = structure.split(theta)[2]
-    return np.array([3 + 2 * i for i, (f, _) in enumerate(pole_pairs) if f > data.freq[-1]],
-                    int)
-
-
 def _damping_prior(values, indices):
     """Rows (ln zeta - ln ZETA_PRIOR) / ZETA_PRIOR_WIDTH and their Jacobian.
 
@@ -328,7 +321,8 @@ def refine(data, structure, theta, *, fit_delay=True, max_nfev=200, abandon=None
     (30000.0, 3)
     """
     root_two_over_sigma = np.sqrt(2.0) / data.sigma
-    damped = _above_band_dampings(structure, theta, data)
+    # indices in theta of the damping ratios of the pole pairs above the band
+    damped = 3 + 2 * np.flatnonzero(structure.split(theta)[2][:, 0] > data.freq[-1])
 
     def evaluate(values):       # complex: real and imaginary parts are the residuals
         h, gradient = rational.log_response_gradient(structure, values, data.freq)

@@ -51,52 +51,13 @@ def removals(candidate, data, *, keep_pole_pairs=False, allow_background=True):
     ['every element outside the band, for a background', 'mode1_freq']
     """
     structure, theta = candidate.structure, candidate.theta
-    params = candidate.outcome.params
     gain, delay, pp, rp, zp, rz = structure.split(theta)
-
-    def weakness(name):
-        """Elements far outside the band first (ran away: worth nothing), then the
-        others outside it, then those inside; each group by relative stderr (an
-        undetermined one counts as 1e6)."""
-        p = params[name]
-        if _far_from_band(abs(p.value), data):
-            return np.inf
-        relative = 1e6 if p.stderr is None or p.value == 0 else abs(p.stderr / p.value)
-        inside = data.freq[0] <= abs(p.value) <= data.freq[-1]
-        return relative if inside else OUTSIDE_RANK + relative
-
-    elements = ([("pole_pairs", i, f"mode{i + 1}_freq") for i in range(len(pp))]
-                + [("real_poles", i, f"real_pole{i + 1}_freq") for i in range(len(rp))]
-                + [("zero_pairs", i, f"zero{i + 1}_freq") for i in range(len(zp))]
-                + [("real_zeros", i, f"real_zero{i + 1}_freq") for i in range(len(rz))])
     pieces = {"pole_pairs": pp, "real_poles": rp, "zero_pairs": zp, "real_zeros": rz}
-    options = []
-    for kind, i, name in elements:
-        if not (keep_pole_pairs and kind == "pole_pairs"):
-            options.append((weakness(name), [(kind, i)], name))
-    for pole_kind, zero_kind in (("pole_pairs", "zero_pairs"), ("real_poles", "real_zeros")):
-        if keep_pole_pairs and pole_kind == "pole_pairs":
-            continue
-        for i, j in dipole_pairs(element_freqs(pieces[pole_kind]),
-                                 element_freqs(pieces[zero_kind])):
-            label = f"{names_of(pole_kind, i)}+{names_of(zero_kind, j)}"
-            options.append((max(weakness(names_of(pole_kind, i)),
-                                weakness(names_of(zero_kind, j))),
-                            [(pole_kind, i), (zero_kind, j)], label))
-    above = [(kind, i) for kind, i, name in elements if kind in ("zero_pairs", "real_zeros")
-             and abs(params[name].value) > data.freq[-1]]
-    if len(above) > 1:      # zeros above the band trade with the delay together
-        options.append((np.inf, above, "every zero above the band"))
     background = structure.background_terms(theta)
-    if background:                  # the background is a candidate like any element
-        options.append((OUTSIDE_RANK, [("background", 0)], "background"))
-    if len(background) > 1:         # and so is its slope, alone
-        options.append((OUTSIDE_RANK, [("background slope", 0)], "background slope"))
-    options.sort(key=lambda item: -item[0])
     # factors outside the band (and zeros in it) often mimic crosstalk
     out = [(label, new_structure, [new_theta], True) for label, new_structure, new_theta
            in (in_band_variants(data, candidate) if allow_background else ())]
-    for rank, drop, label in options:
+    for rank, drop, label in _ranked_drops(candidate, data, pieces, keep_pole_pairs):
         kept = {k: np.delete(v, [i for kk, i in drop if kk == k], axis=0)
                 for k, v in pieces.items()}
         kept, label = _keep_proper(kept, label)
@@ -115,6 +76,47 @@ def removals(candidate, data, *, keep_pole_pairs=False, allow_background=True):
             starts.append(shifted)
         out.append((label, new_structure, starts, rank >= OUTSIDE_RANK))
     return out
+
+
+def _ranked_drops(candidate, data, pieces, keep_pole_pairs):
+    """(rank, [(kind, index), ...], label) of every element, dipole, the zeros above
+    the band together and the background terms, the highest rank (weakest) first."""
+    params = candidate.outcome.params
+
+    def weakness(name):
+        """Elements far outside the band first (ran away: worth nothing), then the
+        others outside it, then those inside; each group by relative stderr (an
+        undetermined one counts as 1e6)."""
+        p = params[name]
+        if not data.freq[0] / 100.0 <= abs(p.value) <= 100.0 * data.freq[-1]:
+            return np.inf
+        relative = 1e6 if p.stderr is None or p.value == 0 else abs(p.stderr / p.value)
+        inside = data.freq[0] <= abs(p.value) <= data.freq[-1]
+        return relative if inside else OUTSIDE_RANK + relative
+
+    elements = [(kind, i, names_of(kind, i)) for kind, piece in pieces.items()
+                for i in range(len(piece))]
+    options = [(weakness(name), [(kind, i)], name) for kind, i, name in elements
+               if not (keep_pole_pairs and kind == "pole_pairs")]
+    for pole_kind, zero_kind in (("pole_pairs", "zero_pairs"), ("real_poles", "real_zeros")):
+        if keep_pole_pairs and pole_kind == "pole_pairs":
+            continue
+        for i, j in dipole_pairs(element_freqs(pieces[pole_kind]),
+                                 element_freqs(pieces[zero_kind])):
+            pole, zero = names_of(pole_kind, i), names_of(zero_kind, j)
+            options.append((max(weakness(pole), weakness(zero)),
+                            [(pole_kind, i), (zero_kind, j)], f"{pole}+{zero}"))
+    above = [(kind, i) for kind, i, name in elements if kind in ("zero_pairs", "real_zeros")
+             and abs(params[name].value) > data.freq[-1]]
+    if len(above) > 1:      # zeros above the band trade with the delay together
+        options.append((np.inf, above, "every zero above the band"))
+    background = candidate.structure.background
+    if background:                  # the background is a candidate like any element
+        options.append((OUTSIDE_RANK, [("background", 0)], "background"))
+    if background > 1:              # and so is its slope, alone
+        options.append((OUTSIDE_RANK, [("background slope", 0)], "background slope"))
+    options.sort(key=lambda item: -item[0])
+    return options
 
 
 def prune(data, candidate, *, kind="bic", keep_pole_pairs=False, keep_background=False,
@@ -209,7 +211,8 @@ def names_of(kind, i):
 def _keep_proper(kept, label):
     """Drop the highest zero factors while there are more zeros than poles: a
     physical response is proper."""
-    while _n_zeros(kept) > _n_poles(kept):
+    while (2 * len(kept["zero_pairs"]) + len(kept["real_zeros"])
+           > 2 * len(kept["pole_pairs"]) + len(kept["real_poles"])):
         pair_top = np.max(kept["zero_pairs"][:, 0]) if len(kept["zero_pairs"]) else -np.inf
         real_top = np.max(np.abs(kept["real_zeros"])) if len(kept["real_zeros"]) else -np.inf
         if real_top >= pair_top:
@@ -222,14 +225,6 @@ def _keep_proper(kept, label):
     return kept, label
 
 
-def _n_poles(pieces):
-    return 2 * len(pieces["pole_pairs"]) + len(pieces["real_poles"])
-
-
-def _n_zeros(pieces):
-    return 2 * len(pieces["zero_pairs"]) + len(pieces["real_zeros"])
-
-
 def _delay_equivalent(kind, value, data):
     """The low-frequency group delay of a factor above the band, which the delay takes
     over when the factor is dropped (2 zeta / w for a pole pair, 1 / (2 pi f) for a
@@ -239,7 +234,3 @@ def _delay_equivalent(kind, value, data):
         return 0.0
     delay = 2.0 * zeta / (TWO_PI * freq)
     return delay if kind in ("pole_pairs", "real_poles") else -delay
-
-
-def _far_from_band(freq, data, factor=100.0):
-    return not data.freq[0] / factor <= freq <= factor * data.freq[-1]

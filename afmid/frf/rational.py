@@ -233,7 +233,15 @@ class Structure:
         zero_pairs = np.asarray(zero_pairs, float).reshape(-1, 2)
         real_poles = np.asarray(real_poles, float).ravel()
         real_zeros = np.asarray(real_zeros, float).ravel()
-        terms = _background_tuple(background)
+        if background is None:
+            terms = ()
+        elif np.ndim(background) == 0:
+            terms = (complex(background),)
+        else:
+            terms = tuple(complex(b) for b in background)
+            if len(terms) > MAX_BACKGROUND_TERMS:
+                raise ValueError(f"a background has at most {MAX_BACKGROUND_TERMS} terms "
+                                 "(B0, C)")
         extra = [part for term in terms for part in (term.real, term.imag)]
         structure = Structure(len(pole_pairs), len(real_poles), len(zero_pairs), len(real_zeros),
                               len(terms))
@@ -245,18 +253,6 @@ class Structure:
 BACKGROUND_NAMES = ["background_re", "background_im",
                     "background_slope_re", "background_slope_im"]
 MAX_BACKGROUND_TERMS = len(BACKGROUND_NAMES) // 2
-
-
-def _background_tuple(background):
-    """None -> (); a number -> (B0,); a sequence of at most two numbers -> as complex."""
-    if background is None:
-        return ()
-    if np.ndim(background) == 0:
-        return (complex(background),)
-    terms = tuple(complex(b) for b in background)
-    if len(terms) > MAX_BACKGROUND_TERMS:
-        raise ValueError(f"a background has at most {MAX_BACKGROUND_TERMS} terms (B0, C)")
-    return terms
 
 
 def background_response(structure, theta, freq):
@@ -282,43 +278,16 @@ def background_response(structure, theta, freq):
     >>> background_response(structure, theta, [1e3, 2e3])
     array([0.5+0.j, 0.5+0.j])
     """
-    s = 1j * TWO_PI * np.asarray(freq, float)
-    out = np.zeros(len(s), complex)
-    for power, term in enumerate(structure.background_terms(theta)):
-        out += term * _power(s, power)
+    # B0 + C s written out: the same values as sum_k term_k s^k (numpy's complex power
+    # of a small integer exponent multiplies, and 1 times a number is that number),
+    # a few microseconds less per evaluation
+    terms = structure.background_terms(theta)
+    out = np.zeros(len(freq), complex)
+    if terms:
+        out += terms[0]
+    if len(terms) > 1:
+        out += terms[1] * (1j * TWO_PI * np.asarray(freq, float))
     return out
-
-
-def _power(s, power):
-    """s ** power for the background's powers 0 and 1 without a complex power: the same
-    values (numpy's complex power of a small integer exponent multiplies, and 1 times a
-    finite number is that number), a few microseconds less per evaluation."""
-    if power == 0:
-        return 1.0
-    return s if power == 1 else s ** power
-
-
-def _pair_factors(s, pairs):
-    """Q(s) of every pair (rows) at every s, with x = s/w."""
-    if len(pairs) == 0:
-        return np.ones((0, len(s)), complex), np.ones((0, len(s)), complex)
-    x = s[None, :] * _reciprocal(TWO_PI * pairs[:, :1])
-    return 1.0 + 2.0 * pairs[:, 1:2] * x + x * x, x
-
-
-def _real_factors(s, freqs):
-    if len(freqs) == 0:
-        return np.ones((0, len(s)), complex), np.ones((0, len(s)), complex)
-    x = s[None, :] * _reciprocal(TWO_PI * freqs[:, None])
-    return 1.0 + x, x
-
-
-def _reciprocal(w):
-    """1 / w of real ``w``, for s / w written as s * (1 / w): numpy divides a complex
-    by a real the same way (Smith's rule with a zero imaginary part scales by 1 / w),
-    so the values are the same to the bit, but a complex multiplication costs a
-    quarter of a complex division (about 9 against 36 us on 5 x 2,000 points)."""
-    return 1.0 / w
 
 
 def response(structure, theta, freq):
@@ -393,7 +362,11 @@ def _evaluate(structure, theta, freq, *, gradient):
                                  (1.0, zp, True), (1.0, rz, False)):
         if len(values) == 0:
             continue
-        q, x = _pair_factors(s, values) if paired else _real_factors(s, values)
+        # x = s / w written as s * (1 / w): numpy divides a complex by a real the same
+        # way (Smith's rule with a zero imaginary part scales by 1 / w), so the values
+        # are the same to the bit, at a quarter of the cost of a complex division
+        x = s[None, :] * (1.0 / (TWO_PI * (values[:, :1] if paired else values[:, None])))
+        q = 1.0 + 2.0 * values[:, 1:2] * x + x * x if paired else 1.0 + x
         product = np.prod(q, axis=0)
         shape = shape / product if sign < 0 else shape * product
         if gradient:
@@ -417,10 +390,11 @@ def _with_background(structure, theta, modal, G, s):
         inverse = np.where(h != 0, 1.0 / h, 0.0)
     n = structure.n_params - 2 * structure.background
     G[:n] *= ratio
-    for power in range(structure.background):
-        row = n + 2 * power
-        G[row] = inverse * _power(s, power)
-        G[row + 1] = 1j * G[row]
+    G[n] = inverse                      # d/dB0 (times 1, j); d/dC is s times it
+    G[n + 1] = 1j * inverse
+    if structure.background > 1:
+        G[n + 2] = inverse * s
+        G[n + 3] = 1j * G[n + 2]
     return h, G.T
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from afmid.selection import Candidate, Selection
 
 
@@ -30,7 +32,7 @@ def describe(candidate, data) -> str:
     """
     s = candidate.structure
     _, _, pp, _, _, _ = s.split(candidate.theta)
-    in_band = sum(data.freq[0] <= f <= data.freq[-1] for f, _ in pp)
+    in_band = int(np.count_nonzero((pp[:, 0] >= data.freq[0]) & (pp[:, 0] <= data.freq[-1])))
     text = (f"{s.pole_pairs} pole pairs ({in_band} in band), {s.zero_pairs} zero pairs, "
             f"{s.real_poles + s.real_zeros} real roots")
     return text + {0: "", 1: ", constant background", 2: ", linear background"}[s.background]
@@ -65,32 +67,31 @@ def search_selections(fitted, criterion) -> list:
     log, data = fitted.log, fitted.data
     name = criterion.upper() + (" (noise level known)" if data.noise_known else
                                 " (noise scale from the residual)")
-    out = [_order(log, name, fitted.candidate, data)]
+    rows = log.get("orders") or []
+    reason = ("lowest criterion of the vector-fit scan; after ML, pruning and growing: "
+              + describe(fitted.candidate, data))
+    if log.get("scan_top"):
+        reason = "the criterion still fell at the top of the scan; " + reason
+    orders = tuple(Candidate(f"{r['pole_pairs']} pole pairs", r["criterion"]) for r in rows)
+    out = [Selection("model order (vector-fit scan)", f"{log.get('scan_best', len(rows))} "
+                     "pole pairs", name, reason, orders)]
     if log.get("background") is not None:
         out.append(_background(log, name, fitted.candidate))
-    steps = [_step(entry) for entry in
-             log.get("pruned", []) + log.get("restarts", []) + log.get("grown", [])
-             if "(indistinguishable" not in entry.get("dropped", "")]
+    steps, accepted = [], 0
+    for entry in log.get("pruned", []) + log.get("restarts", []) + log.get("grown", []):
+        if "(indistinguishable" in entry.get("dropped", ""):
+            continue            # a cancelling dipole: its own Selection below
+        label = ("drop " + entry["dropped"]) if "dropped" in entry else ("add " + entry["added"])
+        steps.append(Candidate(label, entry["criterion"], True,
+                               "accepted" if entry["accepted"] else "rejected"))
+        accepted += bool(entry["accepted"])
     if steps:
-        accepted = sum(c.note == "accepted" for c in steps)
         out.append(Selection("pruning and growing", describe(fitted.candidate, data), name,
                              f"{accepted} of {len(steps)} trial steps accepted (each only "
                              "when it lowered the criterion; a restart with more pole "
                              "pairs only when by more than 2)", tuple(steps)))
     out += [_dipole(entry, name) for entry in log.get("cancelled", ())]
     return out
-
-
-def _order(log, name, candidate, data):
-    rows = log.get("orders") or []
-    best = log.get("scan_best", len(rows))
-    reason = f"lowest criterion of the vector-fit scan; after ML, pruning and growing: " \
-             f"{describe(candidate, data)}"
-    if log.get("scan_top"):
-        reason = "the criterion still fell at the top of the scan; " + reason
-    return Selection("model order (vector-fit scan)", f"{best} pole pairs", name, reason,
-                     tuple(Candidate(f"{r['pole_pairs']} pole pairs", r["criterion"])
-                           for r in rows))
 
 
 BACKGROUND_KINDS = ("no background", "complex constant background B0",
@@ -122,12 +123,6 @@ def _background(log, name, candidate):
         candidates.append(Candidate(chosen, None, note="reached by a later step of the "
                                                        "search (see pruning and growing)"))
     return Selection("background term", chosen, name, reason, tuple(candidates))
-
-
-def _step(entry):
-    label = ("drop " + entry["dropped"]) if "dropped" in entry else ("add " + entry["added"])
-    return Candidate(label, entry["criterion"], True,
-                     "accepted" if entry["accepted"] else "rejected")
 
 
 def _dipole(entry, name):

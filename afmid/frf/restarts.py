@@ -199,7 +199,7 @@ def try_starts(data, candidate, starts, *, kind="bic", trial_nfev=TRIAL_NFEV):
         return candidate, []    # nothing a background could stand in for: no restart wins
     best = score(candidate, data, kind)
     pairs = candidate.structure.pole_pairs
-    in_band = _in_band_pairs(candidate, data)
+    in_band = sum(inside_band(f, data) for f, _ in candidate.structure.split(candidate.theta)[2])
     log, winner = [], None
     for label, structure, theta in starts:
         if structure.pole_pairs > max(in_band, 1):
@@ -273,7 +273,3 @@ def restart_symptoms(candidate, data):
     if outcome is not None and outcome.status <= 0:
         found.append("the ML fit at its evaluation limit")
     return found
-
-
-def _in_band_pairs(candidate, data):
-    return sum(inside_band(f, data) for f, _ in candidate.structure.split(candidate.theta)[2])

@@ -85,17 +85,20 @@ def track_modes(models, labels=None, *, tolerance=MATCH_TOLERANCE) -> pd.DataFra
         for track in tracks:
             rows.append(_row(label, model, track, tolerance))
     table = pd.DataFrame(rows, columns=COLUMNS)
-    _mark_cancellations(table)
-    _mark_flips(table)
-    return table
-
-
-def _mark_cancellations(table):
-    """A mode that has a zero pair somewhere and is missing elsewhere was cancelled
-    there (a mode without zeros that leaves the band is not)."""
+    # a mode that has a zero pair somewhere and is missing elsewhere was cancelled
+    # there (a mode without zeros that leaves the band is not)
     has_zero = table.groupby("track")["zero_freq_hz"].transform(lambda z: z.notna().any())
     table["near_cancellation"] = table["near_cancellation"].astype(bool) | (
         has_zero & ~table["observed"].astype(bool))
+    # flipped: the zero changed side relative to the previous measurement with a side,
+    # passing through or around a cancellation
+    for _, group in table.groupby("track", sort=False):
+        sides = [(index, side) for index, side in zip(group.index, group["side"])
+                 if isinstance(side, str)]
+        for (_, before), (index, side) in zip(sides[:-1], sides[1:]):
+            if side != before:
+                table.at[index, "flipped"] = True
+    return table
 
 
 def _tracks(models, tolerance):
@@ -148,19 +151,6 @@ def _row(label, model, track, tolerance):
                near_cancellation=bool(abs(separation) < CANCELLATION_FRACTION
                                       * pole["zeta"] * pole["freq_hz"]))
     return row
-
-
-def _mark_flips(table):
-    """flipped: the zero changed side relative to the previous measurement with a side,
-    passing through or around a cancellation."""
-    for _, group in table.groupby("track", sort=False):
-        previous = None
-        for index, side in zip(group.index, group["side"]):
-            if not isinstance(side, str):
-                continue
-            if previous is not None and side != previous:
-                table.at[index, "flipped"] = True
-            previous = side
 
 
 def plot_flipping(models, labels=None, *, table=None, ax=None, tolerance=MATCH_TOLERANCE):
@@ -235,7 +225,13 @@ def _plot_track_zoom(axis, models, labels, group, tolerance):
 
 
 def _plot_separation(axis, table, tracks, labels):
-    positions = _positions(labels)
+    # numeric labels (set-points, ratios) keep their spacing; others are evenly spaced
+    try:
+        positions = [float(label) for label in labels]
+    except (TypeError, ValueError):
+        positions = []
+    if len(set(positions)) != len(labels):
+        positions = list(range(len(labels)))
     for track in tracks:
         group = table[table["track"] == track]
         x = np.array([positions[labels.index(lab)] for lab in group["label"]], float)
@@ -255,15 +251,6 @@ def _plot_separation(axis, table, tracks, labels):
     axis.set_xticks(positions)
     axis.set_xticklabels([str(label) for label in labels])
     axis.legend(loc="best", fontsize="small", title="mode")
-
-
-def _positions(labels):
-    """Numeric labels (set-points, ratios) keep their spacing; others are evenly spaced."""
-    try:
-        values = [float(label) for label in labels]
-    except (TypeError, ValueError):
-        return list(range(len(labels)))
-    return values if len(set(values)) == len(values) else list(range(len(labels)))
 
 
 def plot_pole_zero(models, labels=None, *, ax=None, table=None, tolerance=MATCH_TOLERANCE):
@@ -314,8 +301,14 @@ def plot_pole_zero(models, labels=None, *, ax=None, table=None, tolerance=MATCH_
     models = list(models)
     labels = list(range(len(models))) if labels is None else list(labels)
     table = track_modes(models, labels, tolerance=tolerance) if table is None else table
-    notes = (_flip_notes(table) + _cancellation_notes(table))[:2]   # two insets fit beside it
-    ax = _map_axes() if ax is None and notes else get_axes(ax)
+    notes = _notes(table)[:2]               # two insets fit beside the map
+    if ax is None and notes:    # the map leaves its right part to the zoomed insets
+        import matplotlib.pyplot as plt
+
+        from afmid.plotting import FIGURE_WIDTH
+        ax = plt.figure(figsize=(FIGURE_WIDTH, 4.6)).add_axes([0.1, 0.12, 0.5, 0.78])
+    else:
+        ax = get_axes(ax)
     scale, unit = frequency_scale([r.imag / TWO_PI for m in models for r in _in_band(m, True)])
     for k, (label, model) in enumerate(zip(labels, models)):
         _draw_roots(ax, model, str(label), f"C{k % 10}", scale)
@@ -357,10 +350,18 @@ def _draw_roots(ax, model, label, colour, scale):
                     alpha=0.6)
 
 
-def _flip_notes(table):
-    """One note per mode track whose zero changed side: (pole Hz, zeta, text)."""
-    notes = []
+def _notes(table):
+    """(pole Hz, zeta, text) per change of side of a track's zero, then per track whose
+    zero sits within CANCELLATION_FRACTION half-bandwidths of its pole without changing
+    side: at the map's scale the two are one point, and only a zoom shows the side."""
+    notes, cancellations = [], []
     for track, group in table.groupby("track", sort=False):
+        if not group["flipped"].any() and group["near_cancellation"].any():
+            row = group[group["near_cancellation"]].iloc[-1]
+            sides = ", ".join(f"{side} at {label}" for label, side in
+                              zip(group["label"], group["side"]) if isinstance(side, str))
+            cancellations.append((float(row["pole_freq_hz"]), float(row["pole_zeta"]),
+                                  f"{track}: zero and pole nearly cancel\nzero {sides}"))
         group = group.reset_index(drop=True)
         sided = [i for i, side in enumerate(group["side"]) if isinstance(side, str)]
         for before, after in zip(sided[:-1], sided[1:]):
@@ -371,32 +372,7 @@ def _flip_notes(table):
                           f"{track}: the zero flips from {group.at[before, 'side']} to "
                           f"{row['side']} its pole\nbetween {group.at[before, 'label']} and "
                           f"{row['label']}"))
-    return notes
-
-
-def _cancellation_notes(table):
-    """One note per track whose zero sits within CANCELLATION_FRACTION half-bandwidths of
-    its pole without changing side: at the map's scale the two are one point, and only a
-    zoom shows on which side the zero is."""
-    notes = []
-    for track, group in table.groupby("track", sort=False):
-        if group["flipped"].any() or not group["near_cancellation"].any():
-            continue
-        row = group[group["near_cancellation"]].iloc[-1]
-        sides = ", ".join(f"{side} at {label}" for label, side in
-                          zip(group["label"], group["side"]) if isinstance(side, str))
-        notes.append((float(row["pole_freq_hz"]), float(row["pole_zeta"]),
-                      f"{track}: zero and pole nearly cancel\nzero {sides}"))
-    return notes
-
-
-def _map_axes():
-    """A figure whose map leaves its right part to the zoomed insets of flipping modes."""
-    import matplotlib.pyplot as plt
-
-    from afmid.plotting import FIGURE_WIDTH
-    fig = plt.figure(figsize=(FIGURE_WIDTH, 4.6))
-    return fig.add_axes([0.1, 0.12, 0.5, 0.78])
+    return notes + cancellations
 
 
 def _call_out(ax, note, models, labels, slot):
@@ -420,15 +396,12 @@ def _call_out(ax, note, models, labels, slot):
     inset.tick_params(labelsize=7)
     inset.set_facecolor("lightyellow")
     inset.set_gid("flip-zoom")
-    ax.annotate(f"{freq:.4g} Hz", xy=(centre.real / TWO_PI * _axis_scale(ax),
-                                      centre.imag / TWO_PI * _axis_scale(ax)),
+    to_axis = 1e-3 if "(kHz)" in ax.get_ylabel() else 1.0
+    ax.annotate(f"{freq:.4g} Hz", xy=(centre.real / TWO_PI * to_axis,
+                                      centre.imag / TWO_PI * to_axis),
                 xytext=(8, 8), textcoords="offset points", fontsize=8,
                 bbox={"boxstyle": "round", "fc": "lightyellow", "ec": "0.6"})
     return inset
-
-
-def _axis_scale(ax):
-    return 1e-3 if "(kHz)" in ax.get_ylabel() else 1.0
 
 
 class _Roots:

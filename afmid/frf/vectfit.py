@@ -88,7 +88,7 @@ class VectorFit:
         return _basis(s, self.poles)
 
     def __call__(self, s):
-        return self.basis(s) @ self.coefficients + self.constant
+        return _basis(s, self.poles) @ self.coefficients + self.constant
 
     def zeros(self):
         """Finite zeros of the model (normalised s), from its state-space realisation.
@@ -184,8 +184,10 @@ def vector_fit(s, h, weight, poles, *, max_iterations=30, tolerance=1e-7):
     converged = False
     iteration = 0
     for iteration in range(1, max_iterations + 1):
-        moved = _stable(_relocate(s, h, weight, poles))
-        converged = _same_poles(moved, poles, tolerance)
+        moved = _relocate(s, h, weight, poles)
+        moved = -np.abs(moved.real) + 1j * moved.imag        # reflected: stable
+        converged = len(moved) == len(poles) and bool(
+            np.all(np.abs(moved - poles) <= tolerance * np.abs(poles)))
         poles = moved
         if converged:
             break
@@ -227,7 +229,8 @@ def fit_residues(s, h, weight, poles):
     phi = _basis(s, poles)
     design = np.column_stack([phi, np.ones(len(s))]) * weight[:, None]
     target = h * weight
-    solution = _real_lstsq(design, target)
+    solution = _solve(np.vstack([design.real, design.imag]),
+                      np.concatenate([target.real, target.imag]))
     return solution[:-1], float(solution[-1])
 
 
@@ -293,21 +296,6 @@ def _canonical(values):
     upper = values[~real & (values.imag > 0)]
     out = np.concatenate([values[real].real.astype(complex), upper])
     return out[np.argsort(np.abs(out))]
-
-
-def _stable(poles):
-    return -np.abs(poles.real) + 1j * poles.imag
-
-
-def _same_poles(new, old, tolerance):
-    if len(new) != len(old):
-        return False
-    return bool(np.all(np.abs(new - old) <= tolerance * np.abs(old)))
-
-
-def _real_lstsq(design, target):
-    real_design = np.vstack([design.real, design.imag])
-    return _solve(real_design, np.concatenate([target.real, target.imag]))
 
 
 def _solve(design, rhs):
