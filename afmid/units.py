@@ -212,8 +212,29 @@ def _power_text(text: str) -> str:
         raise UnitError(f"cannot read the power {text!r}") from None
 
 
+# Origin's rich-text escapes in label rows: '\+(2)' superscript (a power), '\-(x)'
+# subscript, '\g(m)' the Greek letter on that Latin key (m is mu: micro), '\i(..)',
+# '\b(..)', '\u(..)' italic, bold, underline; rewritten to plain text before the symbols
+# are read, so a Greek letter that is no unit symbol stays an unknown symbol
+_ORIGIN_ESCAPE = re.compile(r"\\([-+gibu])\(([^()]*)\)")
+_ORIGIN_GREEK = {"m": "u", "W": "Omega", "D": "Delta", "q": "theta"}
+
+
+def _origin_text(match: re.Match) -> str:
+    kind, body = match.group(1), match.group(2)
+    if kind == "+":
+        return "^" + body if body else ""
+    if kind == "g":
+        return "".join(_ORIGIN_GREEK.get(c, c) for c in body)
+    return body
+
+
 def _normalise(text: str) -> str:
     t = text.strip()
+    while "\\" in t:     # nested escapes ('\\i(\\g(m)m)'): the innermost first
+        t, n = _ORIGIN_ESCAPE.subn(_origin_text, t)
+        if not n:
+            break
     for old, new in (("µ", "u"), ("μ", "u"), ("℃", "degC"), ("℉", "degF")):
         t = t.replace(old, new)
     t = _DEGREES.sub(lambda m: _SCALES[m.group(1).lower()], t)

@@ -218,7 +218,9 @@ def test_last_row_cut_short_is_refused_naming_line(n):
 
 @pytest.mark.parametrize("n", [N_FAST, N_SLOW])
 @pytest.mark.parametrize("cell, message, column", [
-    ("", "ragged row", None),       # the trailing empty field is dropped: a short row
+    # the line writes its delimiter ('119,59.5,'): an empty cell of 'im', named (round 12:
+    # pandas' na_rep=''); a line without it is a row cut short (the test above)
+    ("", "non-numeric cell ''", "im"),
     ("NA", "missing value 'NA'", "im")])
 def test_one_empty_last_cell_outside_a_segment_is_refused(tmp_path, n, cell, message,
                                                          column):

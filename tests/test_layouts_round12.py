@@ -14,66 +14,18 @@ CURRENTLY_FAILING with what goes wrong, as strict xfails: a file that starts rea
 fails its test until it is taken off the list.
 """
 
-import json
-
-import pytest
-
-from conftest import ROOT
-from test_layouts_corpus import (check_file, check_inspect_explains,
-                                 check_round_made_by_script, check_round_shape)
-
-ROUND12 = ROOT / "tests" / "data" / "layouts_round12"
-TRUTH = json.loads((ROUND12 / "truth.json").read_text(encoding="utf-8"))
+from test_layouts_corpus import round_tests
 
 # name -> what goes wrong today.  First contact on 6ab1661 (measured by the round's
 # measure.py before any reader change): 25 of 32 met their truth (24 of the 29 readable
 # files), 7 were refused (2 of them refusals by truth with a message that does not name
-# what is missing), none read WRONG.
-CURRENTLY_FAILING: dict[str, str] = {
-    "matlab_writetable_variableunits_lost.csv":
-        "refused with the wrong message: asks only for the gain's unit (dB or linear); "
-        "the frequency's missing unit is not named, and once the gain's unit is passed "
-        "the kHz column is taken as Hz with only a warning",
-    "nanomagnetics_ezafm_spectroscopy.txt":
-        "refused with the wrong message: the space-aligned names row ('Z Fwd (nm)' with "
-        "spaces inside names) is not split, so all 4 columns are unnamed and the "
-        "refusal names no deflection in nA",
-    "ni_flexlogger_csv_timestamps_creep.csv":
-        "refused: ISO 8601 absolute 'Timestamp' cells are not a time column",
-    "origin_export_ascii_label_rows_thermal.dat":
-        "refused: Origin's rich-text superscript escape in the units row ('pm\\+(2)/Hz') "
-        "is not a unit, so the label rows are not taken (with 'pm^2/Hz' it reads, the "
-        "empty Sparklines row included)",
-    "pandas_float_format_na_rep_frf.csv":
-        "refused: 'NA' cells at the top of an unused 'coherence' column stop the read",
-    "pandas_index_label_na_rep_thermal.csv":
-        "refused: '--' (pandas na_rep) cells in the unused 'SHO fit' column are "
-        "non-numeric cells",
-    "siglent_sva1000x_vna_trace_blocks.csv":
-        "refused: the quantity of each block is in its title line ('Trace 1,S21,Log Mag' "
-        "over 'Frequency(Hz),Value'); magnitude and phase blocks are not joined",
-}
+# what is missing), none read WRONG; the same on 5250396 (after round 11's fixes).  The 7
+# were taken off by the mechanisms in docs/io.md's account of round 12 (tested on layouts
+# of their own in tests/test_io_heldout12.py): 32 of 32.
+CURRENTLY_FAILING: dict[str, str] = {}
 
-
-def _cases():
-    for name in sorted(TRUTH):
-        reason = CURRENTLY_FAILING.get(name)
-        marks = [pytest.mark.xfail(strict=True, reason=reason)] if reason else []
-        yield pytest.param(name, marks=marks, id=name)
-
-
-@pytest.mark.parametrize("name", list(_cases()))
-def test_round12_layout_reads_to_its_truth(name):
-    check_file(ROUND12 / name, TRUTH[name])
-
-
-def test_currently_failing_names_real_files():
-    assert set(CURRENTLY_FAILING) <= set(TRUTH)
-
-
-def test_round12_is_a_held_out_round():
-    """At least 16 files, each of a family of its own, all four kinds, small."""
-    check_round_shape(ROUND12, TRUTH, 12)
+ROUND12, TRUTH, _tests = round_tests(12, CURRENTLY_FAILING, new_families=True)
+globals().update(_tests)
 
 
 def test_round12_has_each_kind_about_equally():
@@ -81,16 +33,6 @@ def test_round12_has_each_kind_about_equally():
     kinds = [t["kind"] for t in TRUTH.values()]
     assert {kind: kinds.count(kind) for kind in set(kinds)} == {
         "force": 8, "frf": 8, "creep": 8, "thermal": 8}
-
-
-def test_round12_families_are_new():
-    """No family of this round is in an earlier folder's truth: held out means new."""
-    earlier = set()
-    for path in (ROOT / "tests" / "data").glob("layouts*/truth*.json"):
-        if path.parent != ROUND12:
-            earlier |= {t.get("family") for t in
-                        json.loads(path.read_text(encoding="utf-8")).values()}
-    assert not {t["family"] for t in TRUTH.values()} & earlier
 
 
 def test_round12_byte_level_variants_are_what_they_claim():
@@ -105,17 +47,3 @@ def test_round12_byte_level_variants_are_what_they_claim():
     prn = raw["excel_formatted_text_space_delimited.prn"]
     assert b"Disp. (\xb5m)" in prn and b"\t" not in prn and b"," not in prn
     assert b";0,0" in raw["ni_diadem_csv_de_creep.csv"]
-
-
-def test_round12_is_made_by_the_script(tmp_path):
-    """Regenerated files agree with the committed ones as text and numbers (a number may
-    move by its last printed digit), truth.json to 1e-9."""
-    check_round_made_by_script(ROUND12, TRUTH, "make_layouts_round12", "make_round12",
-                               tmp_path)
-
-
-@pytest.mark.parametrize("name", sorted(n for n in TRUTH if n not in CURRENTLY_FAILING))
-def test_inspect_explains_round12_file(name):
-    """`afmid inspect` agrees with the reader on every file that reads (or is refused)
-    as it must: the kind and a header structure, or the refusal naming the file."""
-    check_inspect_explains(ROUND12 / name, TRUTH[name])

@@ -18,8 +18,8 @@ __all__ = ["COMMENT_MARKS", "DELIMITERS", "NA_CELLS", "cell_value", "split_value
 
 COMMENT_MARKS = ("#", "%", "//", "!")
 # cells that stand for a missing value (pandas, R, spreadsheets, Gwyddion's plain graph
-# export pads a shorter curve with '-'); read as NaN
-NA_CELLS = ("", "NA", "NaN", "nan", "NAN", "N/A", "n/a", "#N/A", "-")
+# export pads a shorter curve with '-', pandas' na_rep='--'); read as NaN
+NA_CELLS = ("", "NA", "NaN", "nan", "NAN", "N/A", "n/a", "#N/A", "-", "--")
 DELIMITERS = {"tab": "\t", "semicolon": ";", "comma": ",", "whitespace": None}
 
 
@@ -268,3 +268,46 @@ def next_line(lines, line: int) -> str | None:
         if lines[k].strip():
             return lines[k]
     return None
+
+
+# ----------------------------------------------------------------- date-times
+# an ISO 8601 date-time (NI FlexLogger, pandas' datetime index) or Excel's form of it,
+# 'T' or a space between date and time, seconds optional, a zone or 'Z' optional
+_DATETIME = re.compile(r"\d{4}-\d{2}-\d{2}[T ]\d{2}:\d{2}(?::\d{2}(?:[.,]\d+)?)?"
+                       r"(Z|[+-]\d{2}(?::?\d{2})?)?")
+
+
+def datetime_seconds(texts) -> np.ndarray | None:
+    """Seconds from the first of a column's date-time cells, or None when a cell is
+    not an ISO 8601 date-time (or zones are given on some cells and not on others).
+
+    Parameters
+    ----------
+    texts : list of str
+        The column's cells as written (quotes allowed).
+
+    Returns
+    -------
+    numpy.ndarray or None
+        ``t - t[0]`` in seconds, float64.
+
+    Examples
+    --------
+    >>> datetime_seconds(["2024-05-02T10:15:30.125", "2024-05-02 10:15:31"])
+    array([0.   , 0.875])
+    >>> datetime_seconds(["2024-05-02", "approach"]) is None
+    True
+    """
+    cells = [t.strip().strip("'\"") for t in texts]
+    matches = [_DATETIME.fullmatch(c) for c in cells]
+    if not cells or not all(matches):
+        return None
+    zoned = {m.group(1) is not None for m in matches}
+    if len(zoned) > 1:
+        return None
+    if zoned == {False}:
+        stamps = np.array([c.replace(",", ".") for c in cells], dtype="datetime64[ns]")
+        return (stamps - stamps[0]).astype(np.int64) / 1e9
+    from datetime import datetime   # zones are rare: Python's parser, slower, exact
+    stamps = [datetime.fromisoformat(c.replace(",", ".")) for c in cells]
+    return np.array([(s - stamps[0]).total_seconds() for s in stamps])

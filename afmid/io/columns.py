@@ -290,10 +290,28 @@ def map_columns(columns: list[Column], roles: list[Role], *, source, overrides=N
     if tied:
         role, found = next(iter(tied.items()))
         raise DataError(ambiguous_message(role, found), source=source)
+    _drop_defective_options(result, roles, overrides, warnings)
     for mapped in result.values():
         if mapped.column.defect is not None:    # a bad cell where a role reads
             raise mapped.column.defect
     return result
+
+
+# roles that only add to a reading (a coherence beside a response); every other role
+# makes the reading, and a bad cell in its column refuses the file
+_AUXILIARY_ROLES = frozenset({"coherence"})
+
+
+def _drop_defective_options(result, roles, overrides, warnings) -> None:
+    """An auxiliary role (:data:`_AUXILIARY_ROLES`) whose column has a bad cell above
+    its end is not taken: the column is left unused, with its defect in the warnings,
+    where a role the reading is made of refuses the file."""
+    optional = {role.name for role in roles if not role.required} & _AUXILIARY_ROLES
+    for name in [n for n, m in result.items() if m.column.defect is not None]:
+        if name in optional and name not in overrides:
+            column = result.pop(name).column
+            warnings.append(f"column {column.label!r} looks like {name} but has a bad "
+                            "cell above its end: not used as one")
 
 
 # roles that are parts of one signal: taken from columns of one signal where a file

@@ -343,7 +343,7 @@ def _unit_at(text, tokens, i) -> tuple[int, str] | None:
 def _worded_unit(tokens, i) -> tuple[int, str] | None:
     """(last token, unit) of a unit written in words at token i, where a name cannot
     hold '/' (MATLAB ``writetable``): 'V2_per_Hz' -> V^2/Hz, 'm_per_s', and 'rad_s'
-    (rad per s: no column is in rad times seconds)."""
+    (rad per s: no column is in rad times seconds), and 'Log' of 'Log Mag' (dB)."""
     first = tokens[i][0]
     if (i + 2 < len(tokens) and tokens[i + 1][0].lower() == "per"
             and _as_unit(first) is not None):
@@ -352,6 +352,9 @@ def _worded_unit(tokens, i) -> tuple[int, str] | None:
             return i + 2, unit
     if i + 1 < len(tokens) and first.lower() == "rad" and tokens[i + 1][0].lower() == "s":
         return i + 1, "rad/s"
+    if i + 1 < len(tokens) and first.lower() == "log" and tokens[i + 1][0].lower() in (
+            "mag", "magnitude"):
+        return i, "dB"      # a network analyser's 'Log Mag' format: 20 log10 |S| in dB
     return None
 
 

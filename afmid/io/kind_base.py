@@ -18,7 +18,7 @@ from .grammar import parse_name
 from .headers import RECORD_NAMES
 from ..units import try_parse_unit
 from .metadata import recognise
-from .table import Block, Table
+from .table import Block, Column, Table
 
 __all__ = ["CREEP_ROLES", "FORCE_ROLES", "FRF_ROLES", "SWEEP_ROLES", "THERMAL_ROLES",
            "base_meta", "numeric_columns"]
@@ -149,7 +149,8 @@ def single_block(table: Table, kind: str) -> Block:
     its columns given the units the header block states for them."""
     if kind == "force-curve":
         return header_units(_one_block(table, kind), table)
-    block = _first_record(_repeated_blocks(table) or _one_block(table, kind), table)
+    block = _first_record(_titled_blocks(table) or _repeated_blocks(table)
+                          or _one_block(table, kind), table)
     return _calibrated_height(header_units(block, table), table)
 
 
@@ -262,6 +263,64 @@ def header_units(block: Block, table: Table) -> Block:
             col = replace(col, unit=unit)
         columns.append(col)
     return replace(block, columns=columns)
+
+
+def _titled_blocks(table: Table) -> Block | None:
+    """The table's blocks joined into one when each holds the same axis columns and one
+    value column that names no quantity, under a title line that does (a network
+    analyser's trace blocks: 'Trace 1,S21,Log Mag' over 'Frequency(Hz),Value'): the axis
+    once, each value column named by its block's title; None otherwise.  DataError
+    naming both blocks when their axes differ (they cannot be rows of one table)."""
+    blocks = table.blocks
+    if len(blocks) < 2 or len({tuple(c.label for c in b.columns) for b in blocks}) != 1 \
+            or len({b.data.shape for b in blocks}) != 1:
+        return None
+    generic = [c for c in blocks[0].columns if not parse(c).quantities]
+    axes = [c for c in blocks[0].columns if parse(c).quantities]
+    if len(generic) != 1 or not axes or any(b.labels for b in blocks):
+        return None
+    titles = [_title(table, b, before.last_line if before else 0)
+              for before, b in zip([None, *blocks[:-1]], blocks)]
+    if None in titles or len(set(titles)) != len(titles):
+        return None
+    _same_axes(blocks, axes, titles, table.source)
+    value = generic[0]
+    columns = [Column(k, c.name, c.unit) for k, c in enumerate(axes)]
+    columns += [Column(len(axes) + k, title, value.unit) for k, title in enumerate(titles)]
+    data = np.column_stack([blocks[0].data[:, c.index] for c in axes]
+                           + [b.data[:, value.index] for b in blocks])
+    table.warnings.append(
+        f"{len(blocks)} blocks joined on their shared {axes[0].label!r}, each value "
+        "column named by its title line: " + ", ".join(
+            f"{t!r} (lines {b.first_line}-{b.last_line})" for t, b in zip(titles, blocks)))
+    return Block(columns, data, blocks[0].first_line, blocks[-1].last_line)
+
+
+def _title(table: Table, block: Block, after: int) -> str | None:
+    """The fields of the last header line between ``after`` and the block that name a
+    quantity or an S-parameter ('S21', 'Log Mag'; not 'Trace 1'), joined; None when
+    there is no such line or it names no quantity."""
+    items = [m for m in table.meta if after < m.line < block.first_line]
+    if not items:
+        return None
+    line = items[-1].line
+    fields = [f for m in items if m.line == line for f in (m.key, m.value, m.unit) if f]
+    kept = [f for f in fields if (p := parse_name(f)).quantities or p.channel]
+    title = " ".join(kept)
+    return title if kept and parse_name(title).quantities else None
+
+
+def _same_axes(blocks, axes, titles, source) -> None:
+    first = blocks[0]
+    for title, block in zip(titles[1:], blocks[1:]):
+        for column in axes:
+            a, b = first.data[:, column.index], block.data[:, column.index]
+            if not np.allclose(a, b, rtol=1e-12, atol=0, equal_nan=True):
+                raise DataError(
+                    f"blocks {titles[0]!r} (lines {first.first_line}-{first.last_line}) "
+                    f"and {title!r} (lines {block.first_line}-{block.last_line}) have "
+                    f"different {column.label!r} values: they are not one table; save the "
+                    "traces on one axis or read each block's file alone", source=source)
 
 
 def _repeated_blocks(table: Table) -> Block | None:
@@ -440,6 +499,25 @@ def _constant_columns(columns, mappings, warnings, table, block) -> list:
     return [c for c in columns if c.index not in taken]
 
 
+def unitless_roles(mapping, roles=("freq",)) -> list[str]:
+    """'column 'F' (freq)' for each of ``roles`` mapped to a column without a unit: the
+    columns a refusal for a missing unit names beside its own (their default unit is a
+    guess that changes the result too)."""
+    return [f"{m.column.label or m.column.index!r} ({role})" for role in roles
+            if (m := mapping.get(role)) is not None and m.unit is None]
+
+
+def also_unitless(mapping, roles=("freq",)) -> str:
+    """The clause a refusal for one missing unit ends with: every other column of
+    ``roles`` whose unit is missing too (see :func:`unitless_roles`), or ''."""
+    others = unitless_roles(mapping, roles)
+    if not others:
+        return ""
+    if len(others) == 1:
+        return f"; column {others[0]} has no unit either: pass units= for it too"
+    return f"; columns {' and '.join(others)} have no unit either: pass units= for them too"
+
+
 def unit_warning(mapped, default: str, warnings: list) -> str:
     """The unit of a mapped column, else ``default`` with a warning saying so."""
     if mapped.unit is None:
@@ -451,10 +529,19 @@ def unit_warning(mapped, default: str, warnings: list) -> str:
 
 
 # ----------------------------------------------------------------- frequencies
-def frequency_values(mapping, data, source, warnings, columns=()) -> np.ndarray:
-    """The frequency in Hz, from a frequency column or a centre frequency plus shift."""
+def frequency_values(mapping, data, source, warnings, columns=(), units=None) -> np.ndarray:
+    """The frequency in Hz, from a frequency column or a centre frequency plus shift.
+
+    A frequency column without a unit is taken as Hz (with a warning) only when the
+    caller passed no ``units``: one who states the units of other columns has said the
+    header lacks them, so Hz would be a guess the caller did not make (MATLAB's
+    writetable drops a 'kHz' with the gain's 'dB')."""
     if "freq" in mapping:
         m = mapping["freq"]
+        if m.unit is None and units:
+            raise DataError(f"column {m.column.label or m.column.index!r} (freq) has no "
+                            "unit and units= does not give it; pass units={'freq': 'Hz'} "
+                            "(or 'kHz', 'MHz', 'rad/s') with the others", source=source)
         f = column_values(m, data, default_unit=unit_warning(m, "Hz", warnings))
         return f / (2 * np.pi) if m.unit.quantity == "angular_frequency" else f
     if "center_frequency" in mapping and "frequency_shift" in mapping:

@@ -9,8 +9,8 @@ import numpy as np
 from ..data import CreepTrace
 from ..errors import DataError
 from .columns import column_values, map_columns, missing_message
-from .kind_base import (CREEP_ROLES, SWEEP_ROLES, base_meta, column_notes,
-                        numeric_columns, single_block, unit_warning)
+from .kind_base import (CREEP_ROLES, SWEEP_ROLES, also_unitless, base_meta,
+                        column_notes, numeric_columns, single_block, unit_warning)
 from .metadata import recognise
 from .table import Table
 
@@ -55,6 +55,10 @@ def creep_from_table(table: Table, *, columns=None, units=None) -> CreepTrace:
     mapping = map_columns(numeric_columns(block), CREEP_ROLES, source=table.source,
                           overrides=columns, units=units, kind="creep", warnings=warnings,
                           data=block.data)
+    if mapping["y"].unit is None:   # refused naming the time and command guessed too
+        raise DataError(f"column {mapping['y'].column.label!r} (y) has no unit; pass "
+                        f"units={{'y': 'UNIT'}}{also_unitless(mapping, ('t', 'u'))}",
+                        source=table.source)
     t = _creep_time(table, block, mapping, warnings)
     u = column_values(mapping["u"], block.data,
                       default_unit=unit_warning(mapping["u"], "V", warnings))

@@ -10,8 +10,8 @@ from ..data import FrequencyResponse
 from ..errors import DataError
 from ..units import parse_unit
 from .columns import column_values, list_columns, map_columns, parse
-from .kind_base import (FRF_ROLES, base_meta, column_notes, frequency_values,
-                        numeric_columns, single_block, sort_ascending)
+from .kind_base import (FRF_ROLES, also_unitless, base_meta, column_notes,
+                        frequency_values, numeric_columns, single_block, sort_ascending)
 from .table import Table
 
 __all__ = ["frf_from_table"]
@@ -69,12 +69,13 @@ def frf_from_table(table: Table, *, columns=None, units=None) -> FrequencyRespon
                           warnings=warnings, data=block.data)
     _same_parameter(mapping, table.source)
     data = block.data
-    freq = frequency_values(mapping, data, table.source, warnings, candidates)
+    if "magnitude" in mapping and "phase" in mapping and "real" not in mapping:
+        _no_negative_gain(mapping, data, table.source)
+    freq = frequency_values(mapping, data, table.source, warnings, candidates, units)
     if "real" in mapping and "imag" in mapping:
         response = (column_values(mapping["real"], data, default_unit="1")
                     + 1j * column_values(mapping["imag"], data, default_unit="1"))
     elif "magnitude" in mapping and "phase" in mapping:
-        _no_negative_gain(mapping["magnitude"], data, table.source)
         magnitude = column_values(mapping["magnitude"], data, default_unit="1")
         response = magnitude * np.exp(1j * _phase(mapping["phase"], data, warnings))
     else:
@@ -93,14 +94,17 @@ def frf_from_table(table: Table, *, columns=None, units=None) -> FrequencyRespon
     return FrequencyResponse(freq, response, coherence, meta=meta)
 
 
-def _no_negative_gain(mapped, data, source) -> None:
+def _no_negative_gain(mapping, data, source) -> None:
     """A magnitude without a unit is a linear gain; one below zero is no linear gain
-    (dB written without its unit?): refused rather than read as either."""
+    (dB written without its unit?): refused rather than read as either, naming every
+    other column whose unit is missing too (a frequency taken as Hz is a guess)."""
+    mapped = mapping["magnitude"]
     if mapped.unit is None and (data[:, mapped.column.index] < 0).any():
+        also = also_unitless(mapping)
         raise DataError(f"column {mapped.column.label!r} (magnitude) has no unit and "
                         "values below zero: a linear gain cannot be negative, so it may "
                         "be in dB; pass units={'magnitude': 'dB'} (or '1' for a linear "
-                        "gain)", source=source)
+                        f"gain){also}", source=source)
 
 
 def _parameter_columns(columns, overrides, source):

@@ -12,8 +12,8 @@ import numpy as np
 from ..data import ThermalSpectrum
 from ..errors import DataError
 from .columns import column_values, map_columns
-from .kind_base import (THERMAL_ROLES, base_meta, column_notes, frequency_values,
-                        numeric_columns, single_block, sort_ascending)
+from .kind_base import (THERMAL_ROLES, also_unitless, base_meta, column_notes,
+                        frequency_values, numeric_columns, single_block, sort_ascending)
 from .grammar import parse_name
 from .table import Table
 
@@ -68,12 +68,12 @@ def thermal_from_table(table: Table, *, columns=None, units=None) -> ThermalSpec
         if not (columns or units):
             _refuse_level(cols, table)
         raise
-    freq = frequency_values(mapping, data, table.source, warnings, cols)
     psd_col = mapping["psd"]
     if psd_col.unit is None:
         raise DataError(f"the spectrum column {psd_col.column.label!r} has no unit; pass "
-                        "units={'psd': 'V^2/Hz'} (or m^2/Hz, V/sqrt(Hz), m/sqrt(Hz))",
-                        source=table.source)
+                        "units={'psd': 'V^2/Hz'} (or m^2/Hz, V/sqrt(Hz), m/sqrt(Hz))"
+                        f"{also_unitless(mapping)}", source=table.source)
+    freq = frequency_values(mapping, data, table.source, warnings, cols, units)
     quantity = psd_col.unit.quantity
     if quantity not in _DENSITY_KINDS:
         # a level ('V', 'dBm') or another quantity is no density: a unit assumed

@@ -31,6 +31,7 @@ from ..units import try_parse_unit
 from . import headers
 # names re-exported for the modules and tests that import them from here
 from .cells import (COMMENT_MARKS, DELIMITERS, NA_CELLS, cell_value, data_cells,  # noqa: F401
+                    datetime_seconds,
                     joins_label_rows, label_lead, label_led_cells, led_by_text,
                     make_splitter, next_line, numeric_fields, row_cells, row_piece,
                     split_value_unit, stack_pieces, text_column_indices, to_float)
@@ -191,6 +192,9 @@ def parse_table(text: str, source, encoding: str = "utf-8", notes=()) -> Table:
                                         else c for j, c in enumerate(led)],
                                len(led), table, ctx, i)
         if cells is not None:
+            if chunks and len(cells) > ncols and _widened(chunks, lines, start, i, fmt,
+                                                          len(cells)):
+                ncols = len(cells)      # the rows above ended in empty cells
             if chunks and (len(cells) > ncols or len(cells) < ncols and _lone_row(chunks)):
                 ragged(len(cells), i)   # a short row pads a block, not its first row
             # text cells (labels, a bad cell) join an open block, which checks them when
@@ -266,6 +270,21 @@ def _names_after(table: Table, ctx: _Context) -> None:
     for b in table.blocks[:-1]:
         if len(b.columns) == ncols and not any(c.name for c in b.columns):
             b.columns = list(block.columns)
+
+
+def _widened(chunks, lines, start: int, line: int, fmt: RowFormat, width: int) -> bool:
+    """Whether the block's rows above ``line`` each end in delimiters that stand for
+    empty cells up to ``width`` fields (pandas' default ``na_rep=''`` in a last column:
+    'f,psd,' above 'f,psd,fit'); their chunks are then padded with NaN columns in
+    place.  A row cut short (no trailing delimiters) stays a ragged row."""
+    sep = DELIMITERS[fmt.delimiter]
+    if sep is None or any(lines[k].count(sep) + 1 < width
+                          for k in range(start - 1, line - 1) if lines[k].strip()):
+        return False
+    for n, (data, labels, first) in enumerate(chunks):
+        pad = np.full((data.shape[0], width - data.shape[1]), np.nan)
+        chunks[n] = (np.hstack([data, pad]), labels, first)
+    return True
 
 
 def _raise_ragged(n_fields, line, ncols, lone_first_line, lines, fmt, table):
@@ -441,6 +460,7 @@ def _make_block(chunks, start, last, ctx: _Context, table: Table, fmt: RowFormat
         table.meta.extend(parse_meta_line(line, fmt.split, i))
     labels, bad = _label_columns(cells, data)
     _boolean_columns(labels, data)
+    _datetime_columns(labels, data, columns, table)
     numeric = [j for j in range(data.shape[1]) if j not in labels]
 
     def whole():        # asked only for a one-row tail: the block's last line is split
@@ -497,6 +517,21 @@ def _boolean_columns(labels: dict, data) -> None:
             del labels[j]
 
 
+def _datetime_columns(labels: dict, data, columns: list, table: Table) -> None:
+    """A text column of only ISO 8601 date-times (NI FlexLogger's 'Timestamp') is a
+    time column in seconds from its first sample (its date is said, not kept)."""
+    for j, texts in list(labels.items()):
+        seconds = datetime_seconds(texts)
+        if seconds is None:
+            continue
+        data[:, j] = seconds
+        del labels[j]
+        if columns[j].unit is None:
+            columns[j] = replace(columns[j], unit="s")
+        table.warnings.append(f"column {columns[j].label!r} holds date-times: read as "
+                              f"seconds from its first sample, {shorten(texts[0])}")
+
+
 def _last_row_whole(chunks, lines, fmt: RowFormat, ncols: int) -> bool:
     """Whether the block's last line has all ``ncols`` fields written (empty ones
     delimited), not fewer as in a line cut off."""
@@ -542,6 +577,9 @@ def _raise_bad_cell(cell, chunks, data, columns, table, lines) -> None:
     fields = make_splitter(table.delimiter)(lines[line - 1])
     name = columns[col].label if columns[col].name else col
     ncols = data.shape[1]
+    sep = DELIMITERS[table.delimiter]
+    if len(fields) < ncols and sep is not None and lines[line - 1].count(sep) >= ncols - 1:
+        fields = fields + [""] * (ncols - len(fields))   # empty cells at the line's end
     if len(fields) < ncols:
         raise DataError(f"ragged row: {len(fields)} fields where the rows above have "
                         f"{ncols}", source=table.source, line=line)
@@ -645,11 +683,24 @@ def _axis_items(ctx: _Context, table: Table):
 
 def _rows_candidate(ncols: int, ctx: _Context, table: Table):
     if table.delimiter == "whitespace":
-        ctx.text_lines = [(i, _merge_unit_tokens(f) if len(f) > ncols else f, line)
+        ctx.text_lines = [(i, _aligned_names(f, line, ncols), line)
                           for i, f, line in ctx.text_lines]
     text = [(i, f) for i, f, line in ctx.text_lines
             if not (table.delimiter == "whitespace" and re.search(r"[;=]|:\s", line))]
     return headers.rows_candidate(text, ncols, lambda f: _all_text(f, table.decimal))
+
+
+def _aligned_names(fields: list[str], line: str, ncols: int) -> list[str]:
+    """A space-delimited text row as ``ncols`` names where it can be: its units in
+    brackets joined to their names, else (names with single spaces inside, ezAFM's
+    'Z Fwd (nm)  Def Fwd (nA)') split at runs of two or more blanks."""
+    if len(fields) <= ncols:
+        return fields
+    merged = _merge_unit_tokens(fields)
+    if len(merged) == ncols:
+        return merged
+    aligned = [f for f in re.split(r"\s{2,}|\t", line.strip()) if f]
+    return aligned if len(aligned) == ncols else merged
 
 
 _COMMENT_LOOKBACK = 3     # comment lines looked at above a block, the nearest first
