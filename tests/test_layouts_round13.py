@@ -21,15 +21,9 @@ from test_layouts_corpus import round_tests
 # files), 2 were refused, 1 read WRONG (a file lacking its frequency unit read with the
 # unit assumed, with only a warning).
 CURRENTLY_FAILING: dict[str, str] = {
-    "asylum_ar_save_waves_wave_note.txt":
-        "refused: 'ZSnsr_Ext has no unit'; the wave note after the data ('ZSnsrUnits: m', "
-        "'DeflectionUnits: m', 'SpringConstant:', 'InvOLS:') is not read as a header",
     "bluesky_databroker_table_csv.csv":
         "read WRONG by the rule: 'siggen_frequency' has no unit anywhere and is taken as "
         "Hz with only a warning instead of a DataError asking for units={'freq': ...}",
-    "excel_csv_msdos_cp850_creep.csv":
-        "refused: the OEM code page 850 is decoded as cp1252, so 'µm' (0xE6) becomes 'æm', "
-        "an unknown unit",
 }
 
 ROUND13, TRUTH, _tests = round_tests(13, CURRENTLY_FAILING, new_families=True)

@@ -45,7 +45,7 @@ from .mdif import is_mdif, rewrite_mdif
 from .metalines import split_name_unit
 from . import ntmdt
 from .repairs import (duration_cells, empty_lead, glued_row, grouped_numbers, json_header,
-                      quoted_breaks, spacer_columns)
+                      quoted_breaks, spaced_datetimes, spacer_columns)
 from .rewrite import NotThisLayout, Prepared, first_data_row, head_lines
 from .numberforms import complex_cells, mathematica_exponents, quoted_decimal_commas
 from .tracerows import trace_rows
@@ -385,7 +385,8 @@ def prepare(text: str, source) -> Prepared:
             text, lines = joined.text, _header_and_rows(head_lines(joined.text))
         for transform in (mathematica_exponents, quoted_decimal_commas, complex_cells,
                           json_header,
-                          grouped_numbers, duration_cells, glued_row, empty_lead):
+                          grouped_numbers, duration_cells, spaced_datetimes, glued_row,
+                          empty_lead):
             done = transform(text, lines)
             if done is not None:
                 if joined is not None:

@@ -206,10 +206,37 @@ def _hold_block(table: Table) -> Block | None:
     return chosen
 
 
+# a column-name stem glued to 'Units' (Igor wave notes: 'ZSnsrUnits', 'DeflectionUnits')
+_GLUED_UNITS = re.compile(r"([A-Za-z][A-Za-z0-9]*[a-z0-9])Units?")
+
+
 def _unit_key_name(key: str) -> str | None:
     """The column a header key states the unit of ('Frequency unit', 'X axis units',
-    'unit of Z'), lower case; None for other keys.  String methods: linear in the key."""
-    key = key.strip().lower()
+    'unit of Z', 'ZSnsrUnits'), folded by :func:`_folded`; None for other keys."""
+    glued = _GLUED_UNITS.fullmatch(key.strip())
+    if glued:
+        return _folded(glued.group(1))
+    name = _spaced_unit_key(key.strip().lower())
+    return _folded(name) if name else None
+
+
+def _folded(name: str) -> str:
+    """A name compared without case, blanks or marks ('Z Sensor' is 'zsensor')."""
+    return re.sub(r"[\W_]+", "", name.lower())
+
+
+def _column_keys(col: Column) -> list[str]:
+    """What a unit key may call a column: its name, and its name without its segment
+    suffix ('ZSnsr_Ext' is also 'ZSnsr')."""
+    keys = [_folded(col.name)]
+    parsed = parse_name(col.name)
+    if parsed.direction is not None and parsed.words:
+        keys.append(_folded("".join(parsed.words)))
+    return keys
+
+
+def _spaced_unit_key(key: str) -> str | None:
+    """String methods: linear in the key."""
     for tail in (" units", "_units", " unit", "_unit"):
         if key.endswith(tail):
             name = key[:-len(tail)].strip(" _")
@@ -224,6 +251,13 @@ def header_units(block: Block, table: Table) -> Block:
     r"""The block with the unit of each column that names none taken from a header
     item naming that column's unit (``# Frequency unit: kHz``), with a warning; a
     unit afmid does not read leaves the column as it was.
+
+    The item may stand above or under the data (Igor's wave note after it) and key the
+    column by a stem glued to ``Units`` (``ZSnsrUnits: m``); the stem names a column by
+    its name, its name without a segment suffix (``ZSnsr_Ext``), or, naming no column
+    so, the segment columns of one signal whose name it spells out and whose quantity
+    it names (``DeflectionUnits`` for ``Defl_Ext`` and ``Defl_Ret``).  A bare
+    ``Units:`` key names no column.
 
     Parameters
     ----------
@@ -244,25 +278,51 @@ def header_units(block: Block, table: Table) -> Block:
     >>> header_units(table.blocks[0], table).columns[0].label
     'Frequency (kHz)'
     """
-    stated = {}
-    for item in table.meta:
-        name = _unit_key_name(item.key)
-        if name and try_parse_unit((item.unit or item.value).strip()) is not None:
-            stated.setdefault(name, (item.unit or item.value).strip())
-            stated.setdefault(f"line {name}", item.line)
+    stated = _stated_units(table)
     if not stated:
         return block
+    by_quantity = _stems_by_quantity(block, stated)
     columns = []
     for col in block.columns:
-        unit = stated.get(col.name.strip().lower())
-        if col.unit is None and col.unparsed_unit is None and unit is not None:
-            said = (f"column {col.name!r}: unit {unit} from the header (line "
-                    f"{stated[f'line {col.name.strip().lower()}']})")
+        key = next((k for k in _column_keys(col) if k in stated), None)
+        key = key or by_quantity.get(col.index)
+        if col.unit is None and col.unparsed_unit is None and key is not None:
+            unit, line = stated[key]
+            said = f"column {col.name!r}: unit {unit} from the header (line {line})"
             if said not in table.warnings:      # each reader tried asks again
                 table.warnings.append(said)
             col = replace(col, unit=unit)
         columns.append(col)
     return replace(block, columns=columns)
+
+
+def _stated_units(table: Table) -> dict[str, tuple[str, int]]:
+    """Folded column name -> (unit, line) of the header's unit keys (before or after
+    the data) whose value afmid reads as a unit; the first of a name counts."""
+    stated: dict[str, tuple[str, int]] = {}
+    for item in table.meta:
+        name = _unit_key_name(item.key)
+        if name and try_parse_unit((item.unit or item.value).strip()) is not None:
+            stated.setdefault(name, ((item.unit or item.value).strip(), item.line))
+    return stated
+
+
+def _stems_by_quantity(block: Block, stated) -> dict[int, str]:
+    """Column index -> the unit key of a stem that names no column but spells out an
+    abbreviated one ('Deflection' for 'Defl_Ext' and 'Defl_Ret': the column's name
+    without its suffix starts the stem, both name one quantity), when the columns so
+    named are one signal's segments."""
+    named = {k for col in block.columns for k in _column_keys(col)}
+    found: dict[int, str] = {}
+    for stem in stated:
+        quantities = parse_name(stem).quantities
+        if stem in named or len(quantities) != 1:
+            continue
+        same = [c for c in block.columns if parse_name(c.name).quantities == quantities
+                and len(base := _column_keys(c)[-1]) >= 3 and stem.startswith(base)]
+        if same and len({_column_keys(c)[-1] for c in same}) == 1:
+            found.update((c.index, stem) for c in same if c.index not in found)
+    return found
 
 
 def _titled_blocks(table: Table) -> Block | None:
@@ -518,8 +578,24 @@ def also_unitless(mapping, roles=("freq",)) -> str:
     return f"; columns {' and '.join(others)} have no unit either: pass units= for them too"
 
 
-def unit_warning(mapped, default: str, warnings: list) -> str:
-    """The unit of a mapped column, else ``default`` with a warning saying so."""
+# what a refusal for a missing unit suggests, by the unit a guess would have taken
+_UNIT_CHOICES = {"Hz": "'Hz'} (or 'kHz', 'MHz', 'rad/s')",
+                 "s": "'s'} (or 'ms', 'us', 'min')"}
+
+
+def unit_warning(mapped, default: str, warnings: list, units=None, source=None) -> str:
+    """The unit of a mapped column, else ``default`` with a warning saying so.
+
+    Only when the caller passed no ``units``: one who states the units of other
+    columns has said the header lacks them, so ``default`` would be a guess the caller
+    did not make (MATLAB's writetable drops a 'kHz' with the gain's 'dB'): a DataError
+    naming ``source`` asks for this column's unit too."""
+    if mapped.unit is None and units:
+        choices = _UNIT_CHOICES.get(default, f"{default!r}}}")
+        raise DataError(f"column {mapped.column.label or mapped.column.index!r} "
+                        f"({mapped.role}) has no unit and units= does not give it; pass "
+                        f"units={{{mapped.role!r}: {choices} with the others",
+                        source=source)
     if mapped.unit is None:
         warnings.append(f"column {mapped.column.label or mapped.column.index!r} "
                         f"({mapped.role}) has no unit: taken as {default}")
@@ -533,16 +609,11 @@ def frequency_values(mapping, data, source, warnings, columns=(), units=None) ->
     """The frequency in Hz, from a frequency column or a centre frequency plus shift.
 
     A frequency column without a unit is taken as Hz (with a warning) only when the
-    caller passed no ``units``: one who states the units of other columns has said the
-    header lacks them, so Hz would be a guess the caller did not make (MATLAB's
-    writetable drops a 'kHz' with the gain's 'dB')."""
+    caller passed no ``units`` (see :func:`unit_warning`)."""
     if "freq" in mapping:
         m = mapping["freq"]
-        if m.unit is None and units:
-            raise DataError(f"column {m.column.label or m.column.index!r} (freq) has no "
-                            "unit and units= does not give it; pass units={'freq': 'Hz'} "
-                            "(or 'kHz', 'MHz', 'rad/s') with the others", source=source)
-        f = column_values(m, data, default_unit=unit_warning(m, "Hz", warnings))
+        f = column_values(m, data, default_unit=unit_warning(m, "Hz", warnings, units,
+                                                                 source))
         return f / (2 * np.pi) if m.unit.quantity == "angular_frequency" else f
     if "center_frequency" in mapping and "frequency_shift" in mapping:
         return (column_values(mapping["center_frequency"], data, default_unit="Hz")

@@ -59,7 +59,7 @@ def creep_from_table(table: Table, *, columns=None, units=None) -> CreepTrace:
         raise DataError(f"column {mapping['y'].column.label!r} (y) has no unit; pass "
                         f"units={{'y': 'UNIT'}}{also_unitless(mapping, ('t', 'u'))}",
                         source=table.source)
-    t = _creep_time(table, block, mapping, warnings)
+    t = _creep_time(table, block, mapping, warnings, units)
     u = column_values(mapping["u"], block.data,
                       default_unit=unit_warning(mapping["u"], "V", warnings))
     y = column_values(mapping["y"], block.data, source=table.source)
@@ -72,12 +72,13 @@ def creep_from_table(table: Table, *, columns=None, units=None) -> CreepTrace:
     return CreepTrace(t, u, y, u_unit=u_unit, meta=meta)
 
 
-def _creep_time(table, block, mapping, warnings) -> np.ndarray:
-    """The time column in s, or, in a record without one (LabVIEW with X_Columns No,
-    a data recorder), the samples times the header's sample interval."""
+def _creep_time(table, block, mapping, warnings, units=None) -> np.ndarray:
+    """The time column in s (a unit-less one refused when ``units`` passes it over), or,
+    in a record without one (LabVIEW with X_Columns No, a data recorder), the samples
+    times the header's sample interval."""
     if "t" in mapping:
-        return column_values(mapping["t"], block.data,
-                             default_unit=unit_warning(mapping["t"], "s", warnings))
+        return column_values(mapping["t"], block.data, default_unit=unit_warning(
+            mapping["t"], "s", warnings, units, table.source))
     constants = recognise(table.meta)[0]
     start = constants.get("x_start", 0.0)
     if constants.get("sample_interval"):
@@ -140,9 +141,8 @@ def sweep_from_table(table: Table, *, columns=None, units=None):
                           overrides=columns, units=units, kind="sweep-record",
                           warnings=warnings, data=block.data)
     data = block.data
-    t = (column_values(mapping["t"], data,
-                       default_unit=unit_warning(mapping["t"], "s", warnings))
-         if "t" in mapping else None)
+    t = (column_values(mapping["t"], data, default_unit=unit_warning(
+        mapping["t"], "s", warnings, units, table.source)) if "t" in mapping else None)
     u = column_values(mapping["u"], data, default_unit=unit_warning(mapping["u"], "V", warnings))
     y = column_values(mapping["y"], data, default_unit=unit_warning(mapping["y"], "V", warnings))
     column_notes(block.columns, [mapping], warnings, table=table, block=block)

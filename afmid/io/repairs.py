@@ -10,7 +10,7 @@ import re
 from .grammar import parse_name
 from .rewrite import Prepared, first_data_row, number_cell, split_cells, split_lines
 
-__all__ = ["duration_cells", "glued_row", "grouped_numbers", "json_header", "quoted_breaks",
+__all__ = ["duration_cells", "spaced_datetimes", "glued_row", "grouped_numbers", "json_header", "quoted_breaks",
            "spacer_columns", "unglue_names"]
 
 
@@ -262,6 +262,86 @@ def duration_cells(text: str, lines: list[str]) -> Prepared | None:
     return Prepared("\n".join(out), None, [
         f"column {shown}: durations written with their unit ({fields[cols[0]]!r}): "
         "read as seconds"])
+
+
+# a date, blanks, a clock ('2024-05-02 10:15:30.125': Excel's and pandas' form): one
+# cell, which a split at blanks would make two
+_SPACED_STAMP = re.compile(r"(?<![\w.:-])(\d{4}-\d\d-\d\d) +(\d\d?:\d\d(?::\d\d(?:\.\d+)?)?)"
+                           r"(?![\w.:])")
+_ROW_START = re.compile(r"\s*[-+]?\.?\d")
+_STAMP_HINT = re.compile(r"-\d\d +\d\d?:")     # led by a literal: a fast scan of the head
+
+
+def spaced_datetimes(text: str, lines: list[str]) -> Prepared | None:
+    r"""Join a date cell and a clock cell of a blank-delimited file into one date-time.
+
+    Taken only when every data line (a line starting with a number) holds a date and
+    a clock side by side at the same place and no tab, ';' or ',' (those files keep
+    the blank inside a cell).  A names row with a name for each of the two (``Date
+    Time``) has them joined too (``Date/Time``).
+
+    Parameters
+    ----------
+    text : str
+        The decoded file.
+    lines : list of str
+        Its first lines, split by :func:`afmid.io.rewrite.head_lines`.
+
+    Returns
+    -------
+    Prepared or None
+        The rewritten file, None when the rule does not apply.
+
+    Examples
+    --------
+    >>> from afmid.io.rewrite import head_lines
+    >>> text = "t y\n2024-05-02 10:15:30.5 1\n2024-05-02 10:15:31 2\n"
+    >>> spaced_datetimes(text, head_lines(text)).text.splitlines()[1]
+    '2024-05-02T10:15:30.5 1'
+    """
+    if not _STAMP_HINT.search("\n".join(lines)) or _stamp_rows(lines) is None:
+        return None         # the head decides first: a comma file is not split again
+    all_lines = split_lines(text)
+    rows = _stamp_rows(all_lines)
+    if rows is None:
+        return None
+    places, first = _stamp_places(all_lines[rows[0]]), _SPACED_STAMP.search(text).group(0)
+    for k in rows:
+        all_lines[k] = _SPACED_STAMP.sub(r"\1T\2", all_lines[k])
+    _join_names(all_lines, rows[0], places)
+    return Prepared("\n".join(all_lines), None, [
+        f"date and clock cells written apart ({first!r}) "
+        "joined into one date-time cell on every data line"])
+
+
+def _stamp_rows(lines: list[str]) -> list[int] | None:
+    """The data lines, when each is blank-delimited and holds its date-and-clock pairs
+    at the same places; None otherwise."""
+    rows = [k for k, ln in enumerate(lines) if _ROW_START.match(ln)]
+    if any(mark in lines[k] for k in rows for mark in "\t;,"):
+        return None
+    places = {tuple(_stamp_places(lines[k])) for k in rows}
+    return rows if len(places) == 1 and next(iter(places)) else None
+
+
+def _stamp_places(line: str) -> list[int]:
+    """The field index of each date-and-clock pair of a blank-delimited line."""
+    return [len(line[:m.start()].split()) for m in _SPACED_STAMP.finditer(line)]
+
+
+def _join_names(all_lines: list[str], first_row: int, places) -> None:
+    """The names row above the data with one name per date and clock cell gets the two
+    joined (in place); any other names row is left as it is."""
+    above = [k for k in range(first_row) if all_lines[k].strip()]
+    if not above:
+        return
+    names = all_lines[above[-1]].split()
+    if len(names) != len(all_lines[first_row].split()) + len(places) or any(
+            number_cell(n, None) for n in names):
+        return
+    for j in sorted(places, reverse=True):
+        names[j:j + 2] = [f"{names[j]}/{names[j + 1]}"]
+    all_lines[above[-1]] = " ".join(names)
 
 
 def spacer_columns(text: str, lines: list[str]) -> Prepared | None:

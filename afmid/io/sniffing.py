@@ -21,6 +21,9 @@ step looks only at the bytes, never at the file name):
    is cp932; else cp1252 (Windows Western: ``µ`` 0xB5, ``°`` 0xB0), or latin-1 for the
    five bytes cp1252 leaves undefined.  A run of two is asked for because a lone
    accented letter of a Western file (``é`` then ``f``) also decodes as one kanji.
+   The DOS code pages cp850 and cp437 (Excel's "CSV (MS-DOS)": ``µ`` 0xE6) are taken
+   instead of cp1252 when more header units parse under them
+   (:func:`choose_code_page`; a tie keeps cp1252).
 
 Every step but plain UTF-8 (with or without its mark) is said in a note that the
 readers put in ``.meta['warnings']`` and ``afmid inspect`` shows; line endings (CRLF,
@@ -42,10 +45,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import DataError
+from ..units import try_parse_unit
 from . import limits
 from .cells import DELIMITERS, cell_value, make_splitter
 
-__all__ = ["Decoded", "choose_format", "decode", "decode_bytes", "gunzip", "is_gzip",
+__all__ = ["CODE_PAGES", "Decoded", "choose_code_page", "choose_format", "decode", "decode_bytes", "gunzip", "is_gzip",
            "read_decoded", "read_text", "text_head", "thousands_columns", "without_groups"]
 
 # a data line starts with a number, maybe quoted ('"1",0.5' from R's write.csv)
@@ -79,7 +83,7 @@ class Decoded:
         The decoded text (padding and byte-order mark removed).
     encoding : str
         The codec: 'utf-8', 'utf-8-sig', 'utf-16-le', 'utf-16-be', 'utf-32-le',
-        'utf-32-be', 'cp932', 'cp1252' or 'latin-1'.
+        'utf-32-be', 'cp932', 'cp1252', 'cp850', 'cp437' or 'latin-1'.
     notes : tuple of str
         What was not plain UTF-8 (for ``.meta['warnings']``).
 
@@ -270,9 +274,8 @@ def decode(raw: bytes, source) -> Decoded:
         notes.append(_padding_note(len(raw) - len(stripped)))
         raw = stripped
     _refuse_binary(raw, source)
-    text, encoding = _decode_8bit(raw, source)
-    if encoding not in ("utf-8", "utf-8-sig"):
-        notes.append(_ENCODING_NOTES[encoding])
+    text, encoding, note = _decode_8bit(raw, source)
+    notes.extend([note] if note else [])
     return Decoded(text, encoding, tuple(notes))
 
 
@@ -281,6 +284,10 @@ _ENCODING_NOTES = {
              "holds Japanese names",
     "cp1252": "not UTF-8: decoded as cp1252 (Windows Western: µ is byte 0xB5, ° 0xB0)",
     "latin-1": "not UTF-8: decoded as latin-1 (bytes that cp1252 leaves undefined)",
+    "cp850": "not UTF-8: decoded as cp850 (DOS Western, Excel's 'CSV (MS-DOS)': µ is "
+             "byte 0xE6, ° 0xF8): {} header unit(s) parse so, {} as cp1252",
+    "cp437": "not UTF-8: decoded as cp437 (DOS US, Excel's 'CSV (MS-DOS)': µ is "
+             "byte 0xE6, ° 0xF8): {} header unit(s) parse so, {} as cp1252",
 }
 
 
@@ -346,17 +353,18 @@ def _control_fraction(data: bytes) -> float:
     return len(data.translate(None, _NOT_CONTROL)) / max(len(data), 1)
 
 
-def _decode_8bit(raw: bytes, source) -> tuple[str, str]:
+def _decode_8bit(raw: bytes, source) -> tuple[str, str, str | None]:
+    """(text, codec, the note saying how, None for UTF-8)."""
     if raw.startswith(b"\xef\xbb\xbf"):
         try:
-            return raw[3:].decode("utf-8"), "utf-8-sig"
+            return raw[3:].decode("utf-8"), "utf-8-sig", None
         except UnicodeDecodeError as exc:
             # the byte-order mark says UTF-8: another encoding would be a guess
             raise DataError(f"starts with a UTF-8 byte-order mark but byte {exc.start + 3} "
                             "is no UTF-8; the file is damaged or mislabelled",
                             source=source) from None
     try:
-        return raw.decode("utf-8"), "utf-8"
+        return raw.decode("utf-8"), "utf-8", None
     except UnicodeDecodeError:
         pass
     try:
@@ -364,11 +372,75 @@ def _decode_8bit(raw: bytes, source) -> tuple[str, str]:
     except UnicodeDecodeError:
         text = None
     if text is not None and _JAPANESE_RUN.search(text):
-        return text, "cp932"
+        return text, "cp932", _ENCODING_NOTES["cp932"]
+    codec, units, ansi_units = choose_code_page(raw)
+    if codec != "cp1252":
+        return raw.decode(codec), codec, _ENCODING_NOTES[codec].format(units, ansi_units)
     try:
-        return raw.decode("cp1252"), "cp1252"
+        return raw.decode("cp1252"), "cp1252", _ENCODING_NOTES["cp1252"]
     except UnicodeDecodeError:
-        return raw.decode("latin-1"), "latin-1"
+        return raw.decode("latin-1"), "latin-1", _ENCODING_NOTES["latin-1"]
+
+
+# Windows programs write the ANSI code page (cp1252: µ 0xB5, ° 0xB0, ² 0xB2); Excel's
+# "CSV (MS-DOS)" and DOS-era software the OEM one (cp850, in the US cp437: µ 0xE6,
+# ° 0xF8, ² 0xFD).  Every byte decodes under each, but a header in the wrong one reads
+# 'æm' where a unit belongs.  The order breaks ties: cp1252 first (what afmid read before)
+CODE_PAGES = ("cp1252", "cp850", "cp437")
+_DATA_LINE = re.compile(rb"^\s*\"?[-+]?(\d|\.\d)")
+# a header cell: split at delimiters, blanks, brackets, key-value marks and '_' ('T_°C')
+_HEADER_CELL = re.compile(r"[^\s,;\t()\[\]{}<>=:|\"'_]+")
+_CODE_PAGE_LINES = 200
+
+
+def choose_code_page(raw: bytes) -> tuple[str, int, int]:
+    r"""The code page of 8-bit text that is not UTF-8, by the units of its header.
+
+    The header lines (lines holding a byte >= 0x80 that do not start with a number:
+    such bytes in data rows are rare; in the first and last 64 kB) are decoded under each of :data:`CODE_PAGES`;
+    the one under which more of their cells holding such a byte parse as a unit with a
+    dimension (:mod:`afmid.units`) is kept, cp1252 on a tie.
+
+    Parameters
+    ----------
+    raw : bytes
+        The file's content (not UTF-8).
+
+    Returns
+    -------
+    tuple
+        (codec, units, units under cp1252): the codec, how many header cells parse as
+        a unit under it, and how many under cp1252.
+
+    Examples
+    --------
+    >>> choose_code_page("Zeit (s);Weg (µm)\r\n0;1\r\n".encode("cp850"))
+    ('cp850', 1, 0)
+    >>> choose_code_page("Zeit (s);Weg (µm)\r\n0;1\r\n".encode("cp1252"))
+    ('cp1252', 1, 1)
+    """
+    if len(raw) > 2 * _SAMPLE:      # headers sit above the data or under it
+        raw = raw[:_SAMPLE] + b"\n" + raw[-_SAMPLE:]
+    lines = []
+    for line in raw.splitlines():
+        if not line.isascii() and not _DATA_LINE.match(line):
+            lines.append(line)
+            if len(lines) >= _CODE_PAGE_LINES:
+                break
+    counts = {codec: _unit_cells(lines, codec) for codec in CODE_PAGES}
+    best = max(CODE_PAGES, key=lambda codec: counts[codec])     # max keeps the first
+    return best, counts[best], counts["cp1252"]
+
+
+def _unit_cells(lines: list[bytes], codec: str) -> int:
+    """How many cells with a non-ASCII character parse as a unit with a dimension
+    ('a.u.'-like words are dimensionless under any decoding)."""
+    count = 0
+    for line in lines:
+        for cell in _HEADER_CELL.findall(line.decode(codec, errors="replace")):
+            unit = None if cell.isascii() else try_parse_unit(cell)
+            count += unit is not None and (any(unit.dims) or unit.decibel)
+    return count
 
 
 def read_text(path) -> tuple[str, str]:
