@@ -229,8 +229,27 @@ def _origin_text(match: re.Match) -> str:
     return body
 
 
+# Cyrillic unit spellings (GOST: 'с', 'мкм', 'кГц', 'Н/м'), respelled in Latin letters:
+# a Cyrillic prefix and a Cyrillic symbol, each as a whole word
+_CYRILLIC_PREFIXES = {"": "", "ф": "f", "п": "p", "н": "n", "мк": "u", "м": "m", "к": "k",
+                      "М": "M", "Г": "G"}
+_CYRILLIC_SYMBOLS = {"м": "m", "с": "s", "В": "V", "Н": "N", "А": "A", "К": "K", "Гц": "Hz",
+                     "рад": "rad"}
+_CYRILLIC = {prefix + symbol: latin_prefix + latin
+             for prefix, latin_prefix in _CYRILLIC_PREFIXES.items()
+             for symbol, latin in _CYRILLIC_SYMBOLS.items()}
+_CYRILLIC.update({"град": "deg", "сек": "s", "мин": "min", "ч": "h", "Па": "Pa"})
+_CYRILLIC_WORD = re.compile("[\u0400-\u04ff]+")
+
+
+def _latin_units(text: str) -> str:
+    return _CYRILLIC_WORD.sub(lambda m: _CYRILLIC.get(m.group(0), m.group(0)), text)
+
+
 def _normalise(text: str) -> str:
     t = text.strip()
+    if not t.isascii():
+        t = _latin_units(t)
     while "\\" in t:     # nested escapes ('\\i(\\g(m)m)'): the innermost first
         t, n = _ORIGIN_ESCAPE.subn(_origin_text, t)
         if not n:

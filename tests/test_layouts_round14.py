@@ -24,37 +24,6 @@ from test_layouts_corpus import round_tests
 # files), 8 were refused, 1 read WRONG (three force-volume curves in blocks joined into
 # one approach of 240 points, with no warning).
 CURRENTLY_FAILING: dict[str, str] = {
-    "asylum_mfp3d_force_columns_units_legend.txt":
-        "refused: 'found 4 columns: #0 (unnamed)...'; the 'Columns: ZSnsr_Ext, ...' and "
-        "'Units: m, m, m, m' legend lines are not taken as the names and units of a "
-        "table that has no names row",
-    "excel_ru_ru_creep_cyrillic_units.csv":
-        "refused: cp1251 is decoded as cp1252 ('Âðåìÿ, ñ'), so neither the Cyrillic "
-        "names nor the units 'с', 'В', 'мкм' are seen",
-    "labber_two_step_values_blocks.txt":
-        "refused: two blocks with the same columns and the same frequencies (one per "
-        "outer step value) are taken as one table to join side by side and rejected, "
-        "instead of repeats of which the first is read with a warning",
-    "nanoscope_analysis3_force_volume_curves_blocks.txt":
-        "read WRONG with no warning: three curves in 'Curve i of 3' blocks (each names "
-        "row repeated, Calc_Ramp starting again at 0) are joined into one approach of "
-        "240 points instead of reading the first curve and naming the others",
-    "ntmdt_nova_px_ascii_ru_cyrillic_units.txt":
-        "refused: cp1251 decoded as cp1252 ('Z-ñêàíåð, íì'); the two z columns are "
-        "then told apart by nothing (the group row 'Прямой ход'/'Обратный ход' and the "
-        "unit 'нм' are unread)",
-    "ntmdt_nova_px_thermal_ru_cyrillic.txt":
-        "refused: cp1251 decoded as cp1252 ('ÑÏÌ, íì^2/Ãö'); Cyrillic units 'кГц', "
-        "'нм^2/Гц' and the 'Жёсткость: ... Н/м' constants are unread",
-    "origin_ja_jp_label_rows_frf.csv":
-        "refused: the unitless ratio '振幅' (amplitude) beside '周波数 (Hz)' and "
-        "'位相 (deg)' is not taken as the magnitude (Japanese names, empty units cell)",
-    "piezosystem_jena_ddrive_legend_units.txt":
-        "refused: 'found 3 columns: t, CH1, CH2'; the 'Channel 1: Voltage [V]' / "
-        "'Channel 2: Position [µm]' legend lines are not carried to CH1/CH2",
-    "pipython_datarecorder_trigger_column.csv":
-        "refused: 'target (um)' is not taken as the command beside 'position (um)' "
-        "(a probe renaming it 'commanded position' reads; the trigger column is harmless)",
 }
 
 ROUND14, TRUTH, _tests = round_tests(14, CURRENTLY_FAILING, new_families=True)

@@ -67,8 +67,8 @@ def described_columns(text: str, lines: list[str]) -> Prepared | None:
     '# columns: z (m)\td (V)'
     """
     first = first_data_row(lines)
-    finders = (_numbered_keys, _key_rows, _wide_rows, _xy_pairs, _level_rows, _group_row,
-               _row_names)
+    finders = (_numbered_keys, _legend_lines, _channel_legend, _key_rows, _wide_rows,
+               _xy_pairs, _level_rows, _group_row, _row_names)
     if first is None:
         # rows with a text cell (a segment label) have no all-number row: only R's
         # row names are looked for above them
@@ -145,6 +145,85 @@ def _numbered_keys(above, ncols, sep):
     unit_list = [u if u and is_unit(u) else "" for u in unit_list]
     return ({last: columns_line(cols, unit_list)},
             f"numbered keys naming each column ({ncols} names)")
+
+
+# legend lines: one line naming every column and one giving every unit, above data
+# that has no names row (Asylum's 'Columns: ZSnsr_Ext, Defl_Ext' and 'Units: m, m')
+# (bare lines only: a comment's '# columns:' / '# units:' is the comment header's)
+_LEGEND = re.compile(r"^\s*(columns|column names|names|labels|units|column units)\s*[:=]"
+                     r"\s*(\S.*?)\s*$", re.IGNORECASE)
+
+
+def _legend_lines(above, ncols, sep):
+    """A 'Columns:' legend with one name per column (and maybe a 'Units:' legend with one
+    unit per column) over data with no names row: the legend names the columns."""
+    if _names_row_above(above, ncols, sep):
+        return None
+    found: dict[str, tuple[int, list[str]]] = {}
+    for i, ln in enumerate(above):
+        match = _LEGEND.match(ln.strip())
+        if match:
+            cells = _legend_cells(match.group(2), ncols)
+            key = "units" if "unit" in match.group(1).lower() else "names"
+            if cells is not None:
+                found[key] = (i, cells)
+    if "names" not in found:
+        return None
+    at, names = found["names"]
+    replace = {at: ""}
+    units = [""] * ncols
+    if "units" in found:
+        u_at, cells = found["units"]
+        if all(not c or is_unit(c) for c in cells):
+            units, replace[u_at] = [fix_micro(c) for c in cells], ""
+    replace[max(replace)] = columns_line(names, units)
+    return replace, f"legend lines naming each column ({', '.join(sorted(found))})"
+
+
+def _legend_cells(value: str, ncols: int) -> list[str] | None:
+    for sep in ("\t", ";", ",", None):
+        cells = [c.strip().strip("'\"") for c in value.split(sep)]
+        if len(cells) == ncols and all(cells):
+            return cells
+    return None
+
+
+def _names_row_above(above, ncols, sep) -> bool:
+    """The last non-blank line above the data is a row of text cells, one per column."""
+    rows = [ln for ln in above if ln.strip()]
+    if not rows:
+        return False
+    fields, fsep = split_cells(rows[-1])
+    return len(fields) == ncols and fsep == sep and not any(number_cell(f, sep)
+                                                            for f in fields)
+
+
+# a channel legend ('Channel 1: Voltage [V]', 'CH2 = Position [µm]') naming the generic
+# channel columns of the names row under it ('t, CH1, CH2')
+_CHANNEL_LEGEND = re.compile(r"^(?:#|%|//|!)?\s*(?:channel|ch)\s*_?(\d{1,2})\s*[:=]\s*"
+                             r"(\S.*?)\s*$", re.IGNORECASE)
+_GENERIC_CHANNEL = re.compile(r"(?:channel|ch)\s*_?(\d{1,2})", re.IGNORECASE)
+
+
+def _channel_legend(above, ncols, sep):
+    """Generic channel names ('CH1') in the names row given the name and unit of their
+    line in a channel legend above it; the legend must name every generic column."""
+    legend = {}
+    for ln in above:
+        match = _CHANNEL_LEGEND.match(ln.strip())
+        if match and not number_cell(match.group(2), None):
+            legend[int(match.group(1))] = fix_micro(match.group(2))
+    if not legend or not _names_row_above(above, ncols, sep):
+        return None
+    at = max(i for i, ln in enumerate(above) if ln.strip())
+    names = split_cells(above[at])[0]
+    generic = {j: int(m.group(1)) for j, n in enumerate(names)
+               if (m := _GENERIC_CHANNEL.fullmatch(n))}
+    if not generic or any(k not in legend for k in generic.values()):
+        return None
+    cols = [legend[generic[j]] if j in generic else n for j, n in enumerate(names)]
+    return {at: columns_line(cols, None)}, \
+        f"channel legend naming {', '.join(names[j] for j in generic)}"
 
 
 def _row_key(fields) -> str:
@@ -238,7 +317,10 @@ _GROUP_WORDS = {"approach": "approach", "extend": "approach", "extension": "appr
                 "trace": "approach", "forward": "approach", "loading": "approach",
                 "retract": "retract", "retraction": "retract", "retrace": "retract",
                 "backward": "retract", "unloading": "retract", "withdraw": "retract",
-                "annäherung": "approach", "rückzug": "retract"}
+                "annäherung": "approach", "rückzug": "retract",
+                # NT-MDT Nova in Russian: forward and backward pass, approach, retract
+                "прямой ход": "approach", "обратный ход": "retract", "подвод": "approach",
+                "отвод": "retract"}
 
 
 def _group_row(above, ncols, sep):

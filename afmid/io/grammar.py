@@ -34,10 +34,10 @@ from ..units import try_parse_unit
 APPROACH_WORDS = frozenset({"extend", "ext", "ex", "approach", "app", "appr", "trace", "fwd",
                             "forward", "loading", "extension_segment",
                             # German and French lab sheets
-                            "annäherung", "annaeherung", "approche"})
+                            "annäherung", "annaeherung", "approche", "подвод", "прямой"})
 RETRACT_WORDS = frozenset({"retract", "ret", "rt", "retr", "retrace", "bwd", "backward",
                            "back", "withdraw", "unloading", "rückzug", "rueckzug",
-                           "retrait"})
+                           "retrait", "отвод", "обратный"})
 
 # (lower-case token run) -> readings, most likely first.  Runs of two or three tokens
 # are tried before single tokens, so 'Height Sensor' is one z and 'sensor output' one
@@ -80,7 +80,9 @@ _add(("psd",), "psd", "asd", "spectral density", "power spectral density",
 _add(("command",), "command", "voltage", "input", "u", "drive", "excitation", "setpoint",
      "demand", "control", "piezo voltage", "in", "stimulus", "reference", "ref", "vin",
      # a closed-loop stage's demanded position (PI's 'Commanded Position of axis Z')
-     "commanded", "commanded position", "target position", "demand position")
+     "commanded", "commanded position", "target position", "demand position",
+     # PIPython's data recorder names the commanded position 'target' beside 'position'
+     "target")
 _add(("displacement",), "displacement", "position", "sensor output", "output", "out",
      "measured", "vout")
 _add(("coherence",), "coherence", "coh", "gamma2", "gamma^2", "gamma squared")
@@ -98,6 +100,17 @@ _add(("force",), "kraft")
 _add(("time",), "zeit")
 _add(("frequency",), "frequenz", "fréquence")
 _add(("magnitude",), "betrag", "amplitudengang")
+# Russian (NT-MDT Nova, Russian Excel) and Japanese / Chinese quantity words
+_add(("time",), "время", "時間", "时间")
+_add(("frequency",), "частота", "周波数", "频率")
+_add(("psd",), "спм", "спектральная плотность")
+_add(("magnitude",), "амплитуда", "振幅", "幅值")
+_add(("phase",), "фаза", "位相", "相位")
+_add(("displacement",), "перемещение", "смещение", "変位", "位移")
+_add(("command",), "напряжение", "電圧", "电压")
+_add(("z",), "z сканер", "сканер")
+# (not 'たわみ': round 11's truth keeps the Hitachi file named only so an error)
+_add(("deflection",), "отклонение", "изгиб", "偏转")
 _MAX_PHRASE = 3
 # words that qualify a quantity without changing it: read (no warning), kept in the
 # base name for the roles' patterns ('center frequency', 'frequency shift')

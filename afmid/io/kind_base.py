@@ -148,7 +148,10 @@ def single_block(table: Table, kind: str) -> Block:
     """The one data block a reader of ``kind`` uses (DataError when there is none),
     its columns given the units the header block states for them."""
     if kind == "force-curve":
-        return header_units(_one_block(table, kind), table)
+        # repeats first: curves saved one block each ('Curve 2 of 3') whose z starts
+        # again are never one longer curve
+        return header_units(_repeated_blocks(table, noisy=True) or _one_block(table, kind),
+                            table)
     block = _first_record(_titled_blocks(table) or _repeated_blocks(table)
                           or _one_block(table, kind), table)
     return _calibrated_height(header_units(block, table), table)
@@ -335,7 +338,9 @@ def _titled_blocks(table: Table) -> Block | None:
     if len(blocks) < 2 or len({tuple(c.label for c in b.columns) for b in blocks}) != 1 \
             or len({b.data.shape for b in blocks}) != 1:
         return None
-    generic = [c for c in blocks[0].columns if not parse(c).quantities]
+    # a value column names neither a quantity nor a channel ('Value'; not 'S21 [dB]')
+    generic = [c for c in blocks[0].columns
+               if not parse(c).quantities and not parse_name(c.name).channel]
     axes = [c for c in blocks[0].columns if parse(c).quantities]
     if len(generic) != 1 or not axes or any(b.labels for b in blocks):
         return None
@@ -383,26 +388,26 @@ def _same_axes(blocks, axes, titles, source) -> None:
                     "traces on one axis or read each block's file alone", source=source)
 
 
-def _repeated_blocks(table: Table) -> Block | None:
+def _repeated_blocks(table: Table, noisy: bool = False) -> Block | None:
     """The first of several blocks with the same columns when they are repeats of one
     measurement (a sweep saved again under its own header): some column runs strictly
-    one way in every block and starts again at each block instead of going on.  A
-    warning names the blocks left out.  None when the blocks continue each other."""
+    one way in every block and starts again at each block instead of going on.  With
+    ``noisy`` (force curves, whose measured z jitters), also a column that runs one way
+    overall in every block and whose next block starts nearer the previous one's start
+    than its end.  A warning names the blocks left out.  None when the blocks continue
+    each other."""
     blocks = table.blocks
     if len(blocks) < 2 or len({tuple(c.label for c in b.columns) for b in blocks}) != 1 \
             or len({b.data.shape[1] for b in blocks}) != 1:
         return None
     for column in blocks[0].columns:
-        axes = [b.data[:, column.index] for b in blocks]
-        if any(len(a) < MIN_POINTS or not np.isfinite(a).all() for a in axes):
-            return None
-        steps = {np.sign(np.diff(a)).min() for a in axes} | {np.sign(np.diff(a)).max()
-                                                             for a in axes}
-        if len(steps) != 1 or 0 in steps:
-            continue                    # not strictly one way in every block
-        way = steps.pop()
-        if all((b[0] - a[-1]) * way <= 0 for a, b in zip(axes, axes[1:])):
-            left = ", ".join(f"lines {b.first_line}-{b.last_line}" for b in blocks[1:4])
+        # the filled cells: a retract column shorter than its approach is padded
+        axes = [a[np.isfinite(a)] for a in (b.data[:, column.index] for b in blocks)]
+        if any(len(a) < MIN_POINTS for a in axes):
+            continue
+        if _starts_again(axes) or (noisy and _starts_again_overall(axes)):
+            left = ", ".join(_block_name(table, b, before.last_line)
+                             for before, b in zip(blocks[:3], blocks[1:4]))
             table.warnings.append(
                 f"{len(blocks)} data blocks with the same columns are repeated records "
                 f"(column {column.label!r} starts again in each): read lines "
@@ -411,6 +416,48 @@ def _repeated_blocks(table: Table) -> Block | None:
                 "another")
             return blocks[0]
     return None
+
+
+def _starts_again(axes) -> bool:
+    """Strictly one way in every block, and no block goes on from the one before."""
+    steps = {np.sign(np.diff(a)).min() for a in axes} | {np.sign(np.diff(a)).max()
+                                                         for a in axes}
+    if len(steps) != 1 or 0 in steps:
+        return False
+    way = steps.pop()
+    return all((b[0] - a[-1]) * way <= 0 for a, b in zip(axes, axes[1:]))
+
+
+def _starts_again_overall(axes) -> bool:
+    """One way overall in every block (its end-to-start change at least half its
+    range, all of one sign), each next block starting nearer the previous block's start
+    than its end: a jittering z that sweeps again."""
+    spans = [a[-1] - a[0] for a in axes]
+    if len({np.sign(d) for d in spans}) != 1 or spans[0] == 0 or any(
+            abs(d) < 0.5 * np.ptp(a) for d, a in zip(spans, axes)):
+        return False
+    return all(abs(b[0] - a[0]) < abs(b[0] - a[-1]) for a, b in zip(axes, axes[1:]))
+
+
+def _block_name(table: Table, block: Block, after: int) -> str:
+    """'lines a-b', with the text of the last header line above the block when one is
+    between it and the block before ('Curve 2 of 3 (X 1, Y 0)', a step value 'Step:
+    Drive amplitude = 0.2 V'): what tells a repeat from the first."""
+    items = [m for m in table.meta if after < m.line < block.first_line]
+    where = f"lines {block.first_line}-{block.last_line}"
+    if not items:
+        return where
+    line = items[-1].line
+    text = "; ".join(_item_text(m) for m in items if m.line == line)
+    return f"{where} ({text})"
+
+
+def _item_text(item) -> str:
+    if not item.value:
+        return item.key
+    # a key left with an open bracket was cut at a comma of the line, not at its ':'
+    return f"{item.key}{', ' if item.key.count('(') > item.key.count(')') else ': '}" \
+        f"{item.value}"
 
 
 def _first_record(block: Block, table: Table) -> Block:

@@ -25,7 +25,8 @@ CALIBRATION_KEYS = {
     "spring_constant": ({"springconstant", "k", "kc", "springconst", "forceconstant",
                          "cantileverspringconstant", "springconstantk", "kcantilever",
                          "stiffness", "cantileverstiffness", "nominalspringconstant",
-                         "calibratedspringconstant", "leverspringconstant"},
+                         "calibratedspringconstant", "leverspringconstant",
+                         "жёсткость", "жесткость"},     # Russian (NT-MDT Nova)
                         "stiffness", "N/m"),
     "invols": ({"sensitivity", "deflectionsensitivity", "invols", "deflsens",
                 "deflsensitivity", "deflectionsens", "opticalleversensitivity",
@@ -34,10 +35,10 @@ CALIBRATION_KEYS = {
                 "deflectionsensitivityinvols",
                 # a gain in V/m is the inverse of an InvOLS (AFM Workshop's 'Light
                 # Lever Gain, mV/nm'): taken as 1/gain, see _inverse_sensitivity
-                "levergain", "lightlevergain", "opticallevergain"},
+                "levergain", "lightlevergain", "opticallevergain", "чувствительность"},
                "sensitivity", None),
     "temperature": ({"temperature", "cantilevertemperature", "temp", "sampletemperature",
-                     "thermaltemperature"},
+                     "thermaltemperature", "температура"},
                     "temperature", None),
     "position_x": ({"x", "xposition", "xpos", "positionx"}, "length", "m"),
     "position_y": ({"y", "yposition", "ypos", "positiony"}, "length", "m"),
@@ -110,7 +111,8 @@ def _key_unit_after_underscore(name: str) -> tuple[str, str] | None:
 
 # compiled once: normalise_key runs for every header item of every file
 _KEY_PATH = re.compile(r"[.>:]")
-_NOT_KEY_CHARACTER = re.compile(r"[^a-z0-9]")
+# Cyrillic letters are kept: a Russian key ('Жёсткость') is a spelling, not nothing
+_NOT_KEY_CHARACTER = re.compile(r"[^a-z0-9\u0400-\u04ff]")
 
 
 # The general rule: a header key is a constant either by a NAME that means only it

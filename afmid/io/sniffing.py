@@ -18,12 +18,16 @@ step looks only at the bytes, never at the file name):
    make the file binary (a DataError).
 5. **8-bit text.** Valid UTF-8 is UTF-8.  Otherwise, when it decodes as cp932
    (Shift-JIS) and holds a run of two or more Japanese characters (kana or kanji), it
-   is cp932; else cp1252 (Windows Western: ``µ`` 0xB5, ``°`` 0xB0), or latin-1 for the
-   five bytes cp1252 leaves undefined.  A run of two is asked for because a lone
-   accented letter of a Western file (``é`` then ``f``) also decodes as one kanji.
+   is cp932; else GBK (Chinese Windows, WPS) when it decodes so and holds a run of two
+   Chinese characters, each of two bytes from 0xA1 up; else cp1252 (Windows Western:
+   ``µ`` 0xB5, ``°`` 0xB0), or latin-1 for the five bytes cp1252 leaves undefined.  A
+   run of two is asked for because a lone accented letter of a Western file (``é``
+   then ``f``) also decodes as one kanji (and, with the letter after it, as one GBK
+   character, whose second byte is then below 0xA1).
    The DOS code pages cp850 and cp437 (Excel's "CSV (MS-DOS)": ``µ`` 0xE6) are taken
    instead of cp1252 when more header units parse under them
-   (:func:`choose_code_page`; a tie keeps cp1252).
+   (:func:`choose_code_page`; a tie keeps cp1252), and so is cp1251 (Windows
+   Cyrillic: ``мкм``, ``Гц``, ``В``).
 
 Every step but plain UTF-8 (with or without its mark) is said in a note that the
 readers put in ``.meta['warnings']`` and ``afmid inspect`` shows; line endings (CRLF,
@@ -83,7 +87,7 @@ class Decoded:
         The decoded text (padding and byte-order mark removed).
     encoding : str
         The codec: 'utf-8', 'utf-8-sig', 'utf-16-le', 'utf-16-be', 'utf-32-le',
-        'utf-32-be', 'cp932', 'cp1252', 'cp850', 'cp437' or 'latin-1'.
+        'utf-32-be', 'cp932', 'gbk', 'cp1252', 'cp850', 'cp437', 'cp1251' or 'latin-1'.
     notes : tuple of str
         What was not plain UTF-8 (for ``.meta['warnings']``).
 
@@ -282,10 +286,14 @@ def decode(raw: bytes, source) -> Decoded:
 _ENCODING_NOTES = {
     "cp932": "not UTF-8: decoded as cp932 (Shift-JIS), the encoding whose decoding "
              "holds Japanese names",
+    "gbk": "not UTF-8: decoded as GBK (Chinese Windows), the encoding whose decoding "
+           "holds Chinese names",
     "cp1252": "not UTF-8: decoded as cp1252 (Windows Western: µ is byte 0xB5, ° 0xB0)",
     "latin-1": "not UTF-8: decoded as latin-1 (bytes that cp1252 leaves undefined)",
     "cp850": "not UTF-8: decoded as cp850 (DOS Western, Excel's 'CSV (MS-DOS)': µ is "
              "byte 0xE6, ° 0xF8): {} header unit(s) parse so, {} as cp1252",
+    "cp1251": "not UTF-8: decoded as cp1251 (Windows Cyrillic: 'мкм' is bytes 0xEC 0xEA "
+              "0xEC): {} header unit(s) parse so, {} as cp1252",
     "cp437": "not UTF-8: decoded as cp437 (DOS US, Excel's 'CSV (MS-DOS)': µ is "
              "byte 0xE6, ° 0xF8): {} header unit(s) parse so, {} as cp1252",
 }
@@ -367,26 +375,40 @@ def _decode_8bit(raw: bytes, source) -> tuple[str, str, str | None]:
         return raw.decode("utf-8"), "utf-8", None
     except UnicodeDecodeError:
         pass
-    try:
-        text = raw.decode("cp932")
-    except UnicodeDecodeError:
-        text = None
-    if text is not None and _JAPANESE_RUN.search(text):
-        return text, "cp932", _ENCODING_NOTES["cp932"]
+    # Shift-JIS first (what afmid read before), then GBK (Chinese Windows, WPS): the
+    # first of them under which the bytes decode and hold CJK names
+    for cjk in ("cp932", "gbk"):
+        try:
+            text = raw.decode(cjk)
+        except UnicodeDecodeError:
+            continue
+        runs = _JAPANESE_RUN.finditer(text)
+        if any(cjk == "cp932" or _gb2312_run(m.group(0)) for m in runs):
+            return text, cjk, _ENCODING_NOTES[cjk]
     codec, units, ansi_units = choose_code_page(raw)
     if codec != "cp1252":
-        return raw.decode(codec), codec, _ENCODING_NOTES[codec].format(units, ansi_units)
+        # cp1251 leaves byte 0x98 undefined: replaced, as the units were counted
+        return (raw.decode(codec, errors="replace"), codec,
+                _ENCODING_NOTES[codec].format(units, ansi_units))
     try:
         return raw.decode("cp1252"), "cp1252", _ENCODING_NOTES["cp1252"]
     except UnicodeDecodeError:
         return raw.decode("latin-1"), "latin-1", _ENCODING_NOTES["latin-1"]
 
 
+def _gb2312_run(run: str) -> bool:
+    """Chinese as GBK writes it: both bytes of every character from 0xA1 up (GB2312's
+    rows).  A Western accent and the ASCII letter after it ('él' of 'élément', 0xE9 0x6C)
+    also decode as one GBK character, never so."""
+    return all(len(b := ch.encode("gbk")) == 2 and b[1] >= 0xA1 for ch in run)
+
+
 # Windows programs write the ANSI code page (cp1252: µ 0xB5, ° 0xB0, ² 0xB2); Excel's
 # "CSV (MS-DOS)" and DOS-era software the OEM one (cp850, in the US cp437: µ 0xE6,
 # ° 0xF8, ² 0xFD).  Every byte decodes under each, but a header in the wrong one reads
-# 'æm' where a unit belongs.  The order breaks ties: cp1252 first (what afmid read before)
-CODE_PAGES = ("cp1252", "cp850", "cp437")
+# 'æm' where a unit belongs.  Russian Windows writes cp1251, whose Cyrillic units ('мкм',
+# 'Гц', 'В') parse only so.  The order breaks ties: cp1252 first (what afmid read before)
+CODE_PAGES = ("cp1252", "cp850", "cp437", "cp1251")
 _DATA_LINE = re.compile(rb"^\s*\"?[-+]?(\d|\.\d)")
 # a header cell: split at delimiters, blanks, brackets, key-value marks and '_' ('T_°C')
 _HEADER_CELL = re.compile(r"[^\s,;\t()\[\]{}<>=:|\"'_]+")
