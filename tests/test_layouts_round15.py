@@ -21,14 +21,10 @@ from test_layouts_corpus import round_tests
 # name -> what goes wrong today.  First contact on a41f829 (measured by the round's
 # measure.py after the files were frozen, before any reader change): 27 of 28 met their
 # truth (26 of the 27 readable files; the QCoDeS file refused as its truth asks), 1 was
-# refused, none read WRONG.
-CURRENTLY_FAILING: dict[str, str] = {
-    "origin_en_us_force_comments_row.csv":
-        "refused: \"columns 'Z (nm)', 'Z (nm)' all read as z and no rule prefers one\"; "
-        "Origin's third label row, the Comments 'Approach,Approach,Retract,Retract', is "
-        "not taken as one direction cell per column (a Long Name / Units / Comments "
-        "header whose Comments name the segment)",
-}
+# refused, none read WRONG.  The refused file (Origin's Comments row of directions under
+# its Long Name and Units rows) reads since the rule of a direction row anywhere among
+# the header rows (afmid.io.described).
+CURRENTLY_FAILING: dict[str, str] = {}
 
 ROUND15, TRUTH, _tests = round_tests(15, CURRENTLY_FAILING, new_families=True)
 globals().update(_tests)

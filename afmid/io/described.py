@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 
 from ..units import try_parse_unit
+from .grammar import APPROACH_WORDS, RETRACT_WORDS
 from .rewrite import Prepared, columns_line, first_data_row, number_cell, split_cells, \
     split_lines
 from .vocabulary import fix_micro, is_unit, is_units_row
@@ -68,7 +69,7 @@ def described_columns(text: str, lines: list[str]) -> Prepared | None:
     """
     first = first_data_row(lines)
     finders = (_numbered_keys, _legend_lines, _channel_legend, _key_rows, _wide_rows,
-               _xy_pairs, _level_rows, _group_row, _row_names)
+               _xy_pairs, _level_rows, _group_row, _direction_row_anywhere, _row_names)
     if first is None:
         # rows with a text cell (a segment label) have no all-number row: only R's
         # row names are looked for above them
@@ -353,6 +354,51 @@ def _group_row(above, ncols, sep):
     how = "merged direction cells" if "" in [c.strip() for c in top] else \
         "direction cells, one per group of columns"
     return replace, f"names row under a row of {how}"
+
+
+def _direction_row_anywhere(above, ncols, sep):
+    """A row of segment words, one cell per column, anywhere among the names row, a
+    units row under it and itself: Origin's Comments row 'Approach,Approach,Retract,
+    Retract' under its Long Name and Units rows, or a sheet's 'Forward,Backward' row
+    under its units.  Every cell must be a direction word (the grammar's words too:
+    'ext', 'ret') and both directions present, so a row of free text is no such row."""
+    rows = [(i, *split_cells(ln)) for i, ln in enumerate(above) if ln.strip()]
+    for n in (3, 2):
+        block = rows[-n:]
+        if len(block) < n or any(s_row != sep or len(cells) != ncols
+                                 for _, cells, s_row in block):
+            continue
+        tops = [r for r in block if _segment_cells(r[1]) is not None]
+        if len(tops) != 1:
+            continue
+        rest = [r for r in block if r is not tops[0]]
+        names, units = rest[0], (rest[1] if n == 3 else None)
+        if any(number_cell(f, sep) or not f.strip() for f in names[1]) or \
+                is_units_row(names[1]) or (units is not None and not is_units_row(
+                    [_unbracket(c) for c in units[1]])):
+            continue
+        cols = [f"{g} {name.strip()}" for g, name in zip(_segment_cells(tops[0][1]),
+                                                          names[1])]
+        unit_list = None if units is None else [fix_micro(_unbracket(c)) for c in units[1]]
+        replace = {r[0]: "" for r in block}
+        replace[block[-1][0]] = columns_line(cols, unit_list)
+        return replace, "a row of direction cells, one per column, among the header rows"
+    return None
+
+
+def _segment_cells(cells) -> list[str] | None:
+    """The cells of a row in which every cell is a direction word and both directions
+    occur ('ext,ext,ret,ret'), else None."""
+    words = [c.strip() for c in cells]
+    kinds = set()
+    for w in words:
+        low = w.lower()
+        kind = _GROUP_WORDS.get(low) or ("approach" if low in APPROACH_WORDS else
+                                        "retract" if low in RETRACT_WORDS else None)
+        if kind is None:
+            return None
+        kinds.add(kind)
+    return words if len(kinds) == 2 else None
 
 
 def _level_rows(above, ncols, sep):

@@ -23,7 +23,12 @@ step looks only at the bytes, never at the file name):
    ``µ`` 0xB5, ``°`` 0xB0), or latin-1 for the five bytes cp1252 leaves undefined.  A
    run of two is asked for because a lone accented letter of a Western file (``é``
    then ``f``) also decodes as one kanji (and, with the letter after it, as one GBK
-   character, whose second byte is then below 0xA1).
+   character, whose second byte is then below 0xA1).  Two accented letters make a run
+   too ('Déplacement élément' as cp932 is 'D駱lacement 駘駑ent'), so when bytes decode
+   both as cp932 and as cp1252 the one under which more header cells read as a unit or
+   a quantity word is kept; on a tie cp932 only for kana or a level-1 kanji (lead byte
+   below 0xE0, which no lower-case accented letter is)
+   (:func:`afmid.io.vocabulary.japanese_over_western`).
    The DOS code pages cp850 and cp437 (Excel's "CSV (MS-DOS)": ``µ`` 0xE6) are taken
    instead of cp1252 when more header units parse under them
    (:func:`choose_code_page`; a tie keeps cp1252), and so is cp1251 (Windows
@@ -49,9 +54,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import DataError
-from ..units import try_parse_unit
 from . import limits
 from .cells import DELIMITERS, cell_value, make_splitter
+from .vocabulary import CODE_PAGES, choose_code_page, japanese_over_western
 
 __all__ = ["CODE_PAGES", "Decoded", "choose_code_page", "choose_format", "decode", "decode_bytes", "gunzip", "is_gzip",
            "read_decoded", "read_text", "text_head", "thousands_columns", "without_groups"]
@@ -382,8 +387,9 @@ def _decode_8bit(raw: bytes, source) -> tuple[str, str, str | None]:
             text = raw.decode(cjk)
         except UnicodeDecodeError:
             continue
-        runs = _JAPANESE_RUN.finditer(text)
-        if any(cjk == "cp932" or _gb2312_run(m.group(0)) for m in runs):
+        runs = [m.group(0) for m in _JAPANESE_RUN.finditer(text)]
+        if cjk == "cp932" and runs and japanese_over_western(raw, runs) \
+                or cjk == "gbk" and any(_gb2312_run(run) for run in runs):
             return text, cjk, _ENCODING_NOTES[cjk]
     codec, units, ansi_units = choose_code_page(raw)
     if codec != "cp1252":
@@ -401,68 +407,6 @@ def _gb2312_run(run: str) -> bool:
     rows).  A Western accent and the ASCII letter after it ('él' of 'élément', 0xE9 0x6C)
     also decode as one GBK character, never so."""
     return all(len(b := ch.encode("gbk")) == 2 and b[1] >= 0xA1 for ch in run)
-
-
-# Windows programs write the ANSI code page (cp1252: µ 0xB5, ° 0xB0, ² 0xB2); Excel's
-# "CSV (MS-DOS)" and DOS-era software the OEM one (cp850, in the US cp437: µ 0xE6,
-# ° 0xF8, ² 0xFD).  Every byte decodes under each, but a header in the wrong one reads
-# 'æm' where a unit belongs.  Russian Windows writes cp1251, whose Cyrillic units ('мкм',
-# 'Гц', 'В') parse only so.  The order breaks ties: cp1252 first (what afmid read before)
-CODE_PAGES = ("cp1252", "cp850", "cp437", "cp1251")
-_DATA_LINE = re.compile(rb"^\s*\"?[-+]?(\d|\.\d)")
-# a header cell: split at delimiters, blanks, brackets, key-value marks and '_' ('T_°C')
-_HEADER_CELL = re.compile(r"[^\s,;\t()\[\]{}<>=:|\"'_]+")
-_CODE_PAGE_LINES = 200
-
-
-def choose_code_page(raw: bytes) -> tuple[str, int, int]:
-    r"""The code page of 8-bit text that is not UTF-8, by the units of its header.
-
-    The header lines (lines holding a byte >= 0x80 that do not start with a number:
-    such bytes in data rows are rare; in the first and last 64 kB) are decoded under each of :data:`CODE_PAGES`;
-    the one under which more of their cells holding such a byte parse as a unit with a
-    dimension (:mod:`afmid.units`) is kept, cp1252 on a tie.
-
-    Parameters
-    ----------
-    raw : bytes
-        The file's content (not UTF-8).
-
-    Returns
-    -------
-    tuple
-        (codec, units, units under cp1252): the codec, how many header cells parse as
-        a unit under it, and how many under cp1252.
-
-    Examples
-    --------
-    >>> choose_code_page("Zeit (s);Weg (µm)\r\n0;1\r\n".encode("cp850"))
-    ('cp850', 1, 0)
-    >>> choose_code_page("Zeit (s);Weg (µm)\r\n0;1\r\n".encode("cp1252"))
-    ('cp1252', 1, 1)
-    """
-    if len(raw) > 2 * _SAMPLE:      # headers sit above the data or under it
-        raw = raw[:_SAMPLE] + b"\n" + raw[-_SAMPLE:]
-    lines = []
-    for line in raw.splitlines():
-        if not line.isascii() and not _DATA_LINE.match(line):
-            lines.append(line)
-            if len(lines) >= _CODE_PAGE_LINES:
-                break
-    counts = {codec: _unit_cells(lines, codec) for codec in CODE_PAGES}
-    best = max(CODE_PAGES, key=lambda codec: counts[codec])     # max keeps the first
-    return best, counts[best], counts["cp1252"]
-
-
-def _unit_cells(lines: list[bytes], codec: str) -> int:
-    """How many cells with a non-ASCII character parse as a unit with a dimension
-    ('a.u.'-like words are dimensionless under any decoding)."""
-    count = 0
-    for line in lines:
-        for cell in _HEADER_CELL.findall(line.decode(codec, errors="replace")):
-            unit = None if cell.isascii() else try_parse_unit(cell)
-            count += unit is not None and (any(unit.dims) or unit.decibel)
-    return count
 
 
 def read_text(path) -> tuple[str, str]:

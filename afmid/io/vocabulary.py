@@ -1,7 +1,10 @@
 """The header vocabulary: which words and units name a quantity, for scoring headers.
 
 Used by :mod:`afmid.io.headers` to score header candidates and by the layout rewrites
-(:mod:`afmid.io.dialects`, :mod:`afmid.io.described`) to tell a unit cell from a name.
+(:mod:`afmid.io.dialects`, :mod:`afmid.io.described`) to tell a unit cell from a name;
+by :mod:`afmid.io.sniffing` to choose the code page of 8-bit text by the units and
+quantity words its header holds under each (:func:`choose_code_page`,
+:func:`japanese_over_western`).
 """
 
 from __future__ import annotations
@@ -9,9 +12,10 @@ from __future__ import annotations
 import re
 
 from ..units import try_parse_unit
+from .grammar import parse_name
 
-__all__ = ["QUANTITY_WORDS", "fix_micro", "is_unit", "is_units_row", "name_score",
-           "split_trailing_unit"]
+__all__ = ["CODE_PAGES", "QUANTITY_WORDS", "choose_code_page", "fix_micro", "is_unit",
+           "is_units_row", "japanese_over_western", "name_score", "split_trailing_unit"]
 
 # ----------------------------------------------------------------- vocabulary
 # Words that name a quantity in the exports afmid reads (any case); used only to score
@@ -155,3 +159,131 @@ def is_units_row(fields) -> bool:
     """
     cells = [f for f in fields if f.strip()]
     return bool(cells) and all(is_unit(f) for f in cells)
+
+
+# code pages, by the units and words their decodings of a header hold ---------------
+# (the rule of afmid.io.sniffing, step 5)
+_SAMPLE = 65536         # as afmid.io.sniffing's: its first and last 64 kB are read
+
+
+# Windows programs write the ANSI code page (cp1252: µ 0xB5, ° 0xB0, ² 0xB2); Excel's
+# "CSV (MS-DOS)" and DOS-era software the OEM one (cp850, in the US cp437: µ 0xE6,
+# ° 0xF8, ² 0xFD).  Every byte decodes under each, but a header in the wrong one reads
+# 'æm' where a unit belongs.  Russian Windows writes cp1251, whose Cyrillic units ('мкм',
+# 'Гц', 'В') parse only so.  The order breaks ties: cp1252 first (what afmid read before)
+CODE_PAGES = ("cp1252", "cp850", "cp437", "cp1251")
+_DATA_LINE = re.compile(rb"^\s*\"?[-+]?(\d|\.\d)")
+# a header cell: split at delimiters, blanks, brackets, key-value marks and '_' ('T_°C')
+_HEADER_CELL = re.compile(r"[^\s,;\t()\[\]{}<>=:|\"'_]+")
+_CODE_PAGE_LINES = 200
+
+
+def choose_code_page(raw: bytes) -> tuple[str, int, int]:
+    r"""The code page of 8-bit text that is not UTF-8, by the units of its header.
+
+    The header lines (lines holding a byte >= 0x80 that do not start with a number:
+    such bytes in data rows are rare; in the first and last 64 kB) are decoded under each of :data:`CODE_PAGES`;
+    the one under which more of their cells holding such a byte parse as a unit with a
+    dimension (:mod:`afmid.units`) is kept, cp1252 on a tie.
+
+    Parameters
+    ----------
+    raw : bytes
+        The file's content (not UTF-8).
+
+    Returns
+    -------
+    tuple
+        (codec, units, units under cp1252): the codec, how many header cells parse as
+        a unit under it, and how many under cp1252.
+
+    Examples
+    --------
+    >>> choose_code_page("Zeit (s);Weg (µm)\r\n0;1\r\n".encode("cp850"))
+    ('cp850', 1, 0)
+    >>> choose_code_page("Zeit (s);Weg (µm)\r\n0;1\r\n".encode("cp1252"))
+    ('cp1252', 1, 1)
+    """
+    lines = _header_lines(raw)
+    counts = {codec: _unit_cells(lines, codec) for codec in CODE_PAGES}
+    best = max(CODE_PAGES, key=lambda codec: counts[codec])     # max keeps the first
+    return best, counts[best], counts["cp1252"]
+
+
+def _header_lines(raw: bytes) -> list[bytes]:
+    """The lines holding a byte >= 0x80 that do not start with a number, in the first
+    and last 64 kB (headers sit above the data or under it)."""
+    if len(raw) > 2 * _SAMPLE:
+        raw = raw[:_SAMPLE] + b"\n" + raw[-_SAMPLE:]
+    lines = []
+    for line in raw.splitlines():
+        if not line.isascii() and not _DATA_LINE.match(line):
+            lines.append(line)
+            if len(lines) >= _CODE_PAGE_LINES:
+                break
+    return lines
+
+
+def _unit_cells(lines: list[bytes], codec: str) -> int:
+    """How many cells with a non-ASCII character parse as a unit with a dimension
+    ('a.u.'-like words are dimensionless under any decoding)."""
+    count = 0
+    for line in lines:
+        for cell in _HEADER_CELL.findall(line.decode(codec, errors="replace")):
+            unit = None if cell.isascii() else try_parse_unit(cell)
+            count += unit is not None and (any(unit.dims) or unit.decibel)
+    return count
+
+
+def japanese_over_western(raw: bytes, runs: list[str]) -> bool:
+    r"""Whether bytes that decode both as cp932 and as cp1252 are Japanese.
+
+    The one under which more non-ASCII header cells read as a unit with a dimension
+    or as a quantity word of :mod:`afmid.io.grammar` wins; on a tie cp932 only when
+    a run holds kana or a character whose lead byte is below 0xE0 (JIS level-1
+    kanji, full-width symbols).  A Western header's accented lower-case letters
+    (0xE0-0xFC) lead only rare kanji: 'Déplacement élément' in cp1252 decodes as
+    'D駱lacement 駘駑ent'.
+
+    Parameters
+    ----------
+    raw : bytes
+        The file's content (not UTF-8, valid cp932).
+    runs : list of str
+        The runs of Japanese characters of its cp932 decoding.
+
+    Returns
+    -------
+    bool
+        True for cp932, False for the Western code pages.
+
+    Examples
+    --------
+    >>> raw = "Déplacement élément (µm)\n1\n".encode("cp1252")
+    >>> japanese_over_western(raw, ["駘駑"])
+    False
+    >>> japanese_over_western("時間 (s)\n1\n".encode("cp932"), ["時間"])
+    True
+    """
+    lines = _header_lines(raw)
+    japanese, western = _understood_cells(lines, "cp932"), _understood_cells(lines, "cp1252")
+    if japanese != western:
+        return japanese > western
+    return any(_KANA.search(run) or any(ch.encode("cp932")[0] < 0xE0 for ch in run)
+               for run in runs)
+
+
+_KANA = re.compile("[\u3040-\u30ff]")
+
+
+def _understood_cells(lines: list[bytes], codec: str) -> int:
+    """How many non-ASCII header cells read as a unit with a dimension or as a word
+    of the column-name grammar's vocabulary under ``codec``."""
+    count = _unit_cells(lines, codec)
+    for line in lines:
+        for cell in _HEADER_CELL.findall(line.decode(codec, errors="replace")):
+            name = None if cell.isascii() or try_parse_unit(cell) else parse_name(cell)
+            # every token non-ASCII: '‰·“x' (cp932's '温度' as cp1252) is no 'x'
+            count += name is not None and bool(name.quantities) and not name.unknown \
+                and not any(token.isascii() for token in name.tokens)
+    return count
