@@ -21,14 +21,8 @@ from test_layouts_corpus import round_tests
 # name -> what goes wrong today.  First contact on e4312eb (measured by the round's
 # measure.py after the files were frozen, before any reader change): 27 of 28 met their
 # truth (27 of the 28 readable files), 1 was refused, none read WRONG.
-CURRENTLY_FAILING: dict[str, str] = {
-    "excel_en_us_thermal_side_block_constants.csv":
-        "refused: \"cannot tell which column is the psd of this thermal-spectrum file; "
-        "found 3 columns: #0 (unnamed), #1 (unnamed), #3\"; the names row "
-        "'Frequency (Hz),PSD (V^2/Hz),,Calibration,' is not taken as names when a "
-        "side block of 'label,value' cells (the calibration, in columns D:E of the "
-        "first rows only) stands beside the data",
-}
+# The side-block thermal reads since io-fix16 (afmid.io.described.side_block).
+CURRENTLY_FAILING: dict[str, str] = {}
 
 ROUND16, TRUTH, _tests = round_tests(16, CURRENTLY_FAILING, new_families=True)
 globals().update(_tests)

@@ -14,7 +14,8 @@ from .rewrite import Prepared, columns_line, first_data_row, number_cell, split_
     split_lines
 from .vocabulary import fix_micro, is_unit, is_units_row
 
-__all__ = ["described_columns", "pair_cells", "side_preamble", "star_comments"]
+__all__ = ["described_columns", "pair_cells", "side_block", "side_preamble",
+           "star_comments"]
 
 
 # columns described apart from a names row -----------------------------------------
@@ -697,3 +698,88 @@ def _counts_rows(lines, d, sep) -> bool:
 
 # numbers shown with a thousands separator ('Save cell content as shown'): a cell
 # holding both marks, the grouping one every three digits, says which mark is which
+
+
+def side_block(text: str, lines: list[str]) -> Prepared | None:
+    r"""Move a side block of 'label,value' cells beside the data into '# key: value' lines.
+
+    Cells beside the data columns (after an empty column or not) filled on the first
+    few data rows only (at most 10, and far fewer than the data's rows), each a text
+    label followed by a number (an Excel sheet's 'Spring constant (N/m),0.21' beside a
+    spectrum), are header items, not columns: each becomes a '# label: value' line after
+    the data, the names row's cells over the block are dropped, and a warning says each
+    was read from a side block.  A column of numbers that ends early is no such block.
+
+    Parameters
+    ----------
+    text : str
+        The decoded file.
+    lines : list of str
+        Its first lines, split by :func:`afmid.io.rewrite.head_lines`.
+
+    Returns
+    -------
+    Prepared or None
+        The rewritten file, None when there is no such block.
+
+    Examples
+    --------
+    >>> text = "f,p,,Cal\n1,2,,k (N/m),0.1\n" + "".join(f"{i},2\n" for i in range(2, 12))
+    >>> done = side_block(text, text.splitlines())
+    >>> done.text.splitlines()[:2], done.text.splitlines()[-1]
+    (['f,p', '1,2'], '# k (N/m): 0.1')
+    """
+    found = first_data_row(lines)
+    if found is None or found[2] not in (",", "\t", ";"):
+        return None
+    d, width, sep = found
+    pairs, i = [], d - 1
+    while i >= 0 and len(pairs) < 11:
+        got = _block_pairs(lines[i], width, sep)
+        if got is None:
+            break
+        pairs.insert(0, (i, got))
+        i -= 1
+    names = split_cells(lines[i])[0] if i >= 0 else []
+    if not pairs or len(pairs) > 10 or len(names) < width \
+            or any(number_cell(c, sep) for c in names[:width]):
+        return None
+    all_lines = split_lines(text)
+    n_data = sum(1 for ln in all_lines[d:] if len(split_cells(ln)[0]) == width)
+    if n_data < max(8, 4 * len(pairs)):
+        return None             # a block as long as the data is data
+    items, warnings = [], []
+    for j in range(i, len(all_lines)):
+        fields, fsep = split_cells(all_lines[j])
+        if fsep == sep and len(fields) >= width and (j <= i + len(pairs)
+                                                      or len(fields) == width):
+            all_lines[j] = sep.join(fields[:width])
+    for j, got in pairs:
+        for label, value in got:
+            items.append(f"# {label}: {value}")
+            warnings.append(f"{label} = {value} read from a side block beside the data "
+                            f"(line {j + 1}), not a column")
+    return Prepared("\n".join(all_lines + items),
+                    f"side block of {len(items)} label,value cells beside {width} data "
+                    "columns (moved after the data as header lines)", warnings)
+
+
+def _block_pairs(line, width, sep):
+    """The (label, value) pairs beside a row's ``width`` number cells, None when the row
+    is no data row with such a block (a number in a label's place is data)."""
+    fields, fsep = split_cells(line)
+    if fsep != sep or len(fields) <= width \
+            or not all(number_cell(c, sep) for c in fields[:width]):
+        return None
+    rest = [c for c in fields[width:] if c]
+    if len(rest) % 2 or len(rest) != len(fields[width:]) - _lead_empties(fields[width:]):
+        return None             # the block's cells are side by side, after any gap
+    pairs = list(zip(rest[::2], rest[1::2]))
+    if any(number_cell(k, sep) or not re.search(r"[A-Za-z]", k)
+           or not number_cell(v, sep) for k, v in pairs):
+        return None
+    return pairs
+
+
+def _lead_empties(cells) -> int:
+    return next((n for n, c in enumerate(cells) if c), len(cells))

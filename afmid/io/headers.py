@@ -38,7 +38,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from .described import described_columns, pair_cells, side_preamble, star_comments
+from .described import described_columns, pair_cells, side_block, side_preamble, \
+    star_comments
 from .dialects import (RECORD_NAMES, rewrite_afmformats_tab, rewrite_itx, rewrite_lvm,
                        rewrite_touchstone, rewrite_transposed, touchstone_option)
 from .mdif import is_mdif, rewrite_mdif
@@ -393,8 +394,8 @@ def prepare(text: str, source) -> Prepared:
                     done.warnings[:0] = joined.warnings
                 joined = done
                 text, lines = done.text, _header_and_rows(head_lines(done.text))
-        for rewrite in (star_comments, pair_cells, side_preamble, spacer_columns,
-                        trace_rows, described_columns):
+        for rewrite in (star_comments, pair_cells, side_preamble, side_block,
+                        spacer_columns, trace_rows, described_columns):
             done = rewrite(text, lines)
             if done is not None:
                 if joined is not None:
