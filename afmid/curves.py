@@ -5,6 +5,8 @@ Validated, immutable, SI units (m, N); re-exported by :mod:`afmid.data`.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pandas as pd
 
@@ -15,6 +17,33 @@ from .plotting import get_axes
 __all__ = ["APPROACH", "RETRACT", "Segment", "ForceCurve"]
 
 APPROACH, RETRACT = "approach", "retract"
+
+_MISSING_K = ("give the lever's spring constant (spring_constant=, N/m), or spring_constant="
+              "math.inf when z is the tip's depth (a depth-sensing indenter, no lever)")
+
+
+def _spring_constant_or_none(value, source):
+    """None, a positive finite spring constant (N/m), or ``math.inf`` (a rigid sensor).
+
+    DataError (see :func:`~afmid.data_base.positive_or_none`) for anything else.
+    """
+    # +inf is a rigid force sensor (a nanoindenter's load cell): no deflection at all
+    if isinstance(value, (int, float, np.floating)) and not isinstance(value, bool) \
+            and math.isinf(value) and value > 0:
+        return math.inf
+    return positive_or_none(value, "spring constant", source)
+
+
+def _refuse_rigid_lever(spring_constant, segments, source):
+    """DataError when ``spring_constant`` is inf for a segment stored as a deflection."""
+    if spring_constant != math.inf:
+        return
+    for seg in segments:
+        if isinstance(seg, Segment) and seg.signal_unit != "N":
+            raise DataError(f"spring_constant=inf marks a rigid sensor, but the {seg.name} "
+                            f"segment's signal is a deflection in {seg.signal_unit}: a "
+                            "lever's signal needs a finite spring constant (N/m)",
+                            source=source)
 
 
 class Segment(DataObject):
@@ -40,7 +69,8 @@ class Segment(DataObject):
     name : str, optional
         'approach' (default) or 'retract'.
     spring_constant : float, optional
-        Cantilever spring constant (N/m).
+        Cantilever spring constant (N/m); ``math.inf`` for a rigid sensor (a
+        depth-sensing indenter: the signal is the force, z the tip's depth).
     invols : float, optional
         Inverse optical lever sensitivity (m/V).
     meta : dict, optional
@@ -51,7 +81,8 @@ class Segment(DataObject):
     DataError
         When not exactly one signal form is given, an array is not numeric, finite and
         one-dimensional, the arrays differ in length or hold fewer than
-        :data:`~afmid.data_base.MIN_POINTS` points, or a constant is not a positive number.
+        :data:`~afmid.data_base.MIN_POINTS` points, a constant is not a positive number,
+        or ``spring_constant`` is inf for a signal in m or V (a lever's deflection).
 
     Examples
     --------
@@ -80,7 +111,8 @@ class Segment(DataObject):
         self.time = None if time is None else frozen_array(time, f"{name} time", source)
         same_length(source, z=self.z, signal=self._signal, time=self.time)
         self._signal_unit = {"deflection": "m", "deflection_volts": "V", "force": "N"}[kind]
-        self.spring_constant = positive_or_none(spring_constant, "spring constant", source)
+        self.spring_constant = _spring_constant_or_none(spring_constant, source)
+        _refuse_rigid_lever(self.spring_constant, [self], source)
         self.invols = positive_or_none(invols, "InvOLS", source)
         self._meta = freeze_meta(meta)
 
@@ -91,6 +123,11 @@ class Segment(DataObject):
     def signal_unit(self) -> str:
         """How the file stored the cantilever signal: 'm', 'V' or 'N'."""
         return self._signal_unit
+
+    @property
+    def rigid(self) -> bool:
+        """True for a rigid sensor (``spring_constant`` inf): no deflection, z is the depth."""
+        return self.spring_constant == math.inf
 
     def _need(self, value, what):
         if value is None:
@@ -106,8 +143,11 @@ class Segment(DataObject):
             return self._signal
         if self._signal_unit == "V":
             return self._signal * self._need(self.invols, "the InvOLS (invols=, m/V)")
-        return self._signal / self._need(self.spring_constant,
-                                         "the spring constant (spring_constant=, N/m)")
+        if self.spring_constant is None:
+            raise DataError(f"the {self.name} segment's signal is a force (N); {_MISSING_K}",
+                            source=self.source)
+        # a rigid sensor (k = inf) does not deflect: F / inf is exactly 0
+        return self._signal / self.spring_constant
 
     @property
     def deflection_volts(self) -> np.ndarray:
@@ -194,7 +234,8 @@ class ForceCurve(DataObject):
     retract : Segment, optional
         The retract sweep.
     spring_constant : float, optional
-        Cantilever spring constant (N/m).
+        Cantilever spring constant (N/m); ``math.inf`` for a rigid sensor (a
+        depth-sensing indenter, whose signal is a force in N).
     invols : float, optional
         Inverse optical lever sensitivity (m/V).
     meta : dict, optional
@@ -203,8 +244,9 @@ class ForceCurve(DataObject):
     Raises
     ------
     DataError
-        When neither segment is given, a segment is not a :class:`Segment`, or a
-        constant is not a positive number.
+        When neither segment is given, a segment is not a :class:`Segment`, a
+        constant is not a positive number, or ``spring_constant`` is inf for a
+        segment stored as a deflection (m or V).
 
     Examples
     --------
@@ -222,7 +264,8 @@ class ForceCurve(DataObject):
         if approach is None and retract is None:
             raise DataError("a force curve needs an approach or a retract segment",
                             source=source)
-        self.spring_constant = positive_or_none(spring_constant, "spring constant", source)
+        self.spring_constant = _spring_constant_or_none(spring_constant, source)
+        _refuse_rigid_lever(self.spring_constant, [approach, retract], source)
         self.invols = positive_or_none(invols, "InvOLS", source)
         self.approach = self._adopt(approach, APPROACH, source)
         self.retract = self._adopt(retract, RETRACT, source)
@@ -239,6 +282,11 @@ class ForceCurve(DataObject):
         if source is not None and seg.source is None:
             object.__setattr__(seg, "_meta", freeze_meta({**seg.meta, "source": source}))
         return seg
+
+    @property
+    def rigid(self) -> bool:
+        """True for a rigid sensor (``spring_constant`` inf): no deflection, z is the depth."""
+        return self.spring_constant == math.inf
 
     @property
     def segments(self) -> list[Segment]:
@@ -282,7 +330,7 @@ class ForceCurve(DataObject):
         >>> new.meta["invols_file"]
         5e-08
         """
-        spring_constant = positive_or_none(spring_constant, "spring constant", self.source)
+        spring_constant = _spring_constant_or_none(spring_constant, self.source)
         invols = positive_or_none(invols, "InvOLS", self.source)
         meta = dict(self._meta)
         segments = [self._recalibrated(seg, spring_constant, invols) for seg in self.segments]
@@ -297,7 +345,10 @@ class ForceCurve(DataObject):
 
     def _recalibrated(self, seg: Segment, spring_constant, invols) -> Segment:
         signal, unit = seg._signal, seg.signal_unit
-        if spring_constant is not None and unit == "N" and self.spring_constant is not None:
+        # a rigid sensor's force is its own signal: it never becomes a deflection
+        rigid = math.inf in (spring_constant, self.spring_constant)
+        if spring_constant is not None and unit == "N" and self.spring_constant is not None \
+                and not rigid:
             signal, unit = signal / self.spring_constant, "m"
         if invols is not None and unit != "V" and self.invols is not None:
             signal = signal * (float(invols) / self.invols)

@@ -212,7 +212,10 @@ def contact_result(params, seen, problem, index, fit, sensitivity, warnings, **s
                     "z_min": z_range[0], "z_max": z_range[1],
                     "force_min": float(measured.min()), "force_max": float(measured.max()),
                     "deflection_noise": problem.noise, **baseline_range(prepared)},
-        method=f"least squares, {settings['model']} with the lever in equilibrium",
+        method=f"least squares, {settings['model']} " + (
+            "on a rigid sensor (spring_constant=inf: the spring constant shown is a surrogate "
+            "lever whose F/k stays below 1e-9 of the z travel)"
+            if getattr(prepared, "rigid", False) else "with the lever in equilibrium"),
         message=outcome.message, source=prepared.source,
         selection=baseline_selection(prepared))
 

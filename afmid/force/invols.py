@@ -338,6 +338,10 @@ def fit_invols(curve, *, fit_range=None, segment="approach", flip_sign=False) ->
     50.0
     """
     source = curve.source
+    if getattr(curve, "rigid", False):
+        raise DataError("fit_invols needs a lever's photodiode signal; this curve has "
+                        "spring_constant=inf (a rigid sensor, an indenter) and no InvOLS",
+                        source=source)
     low, high = INVOLS_FIT_RANGE if fit_range is None else map(float, fit_range)
     if not 0.0 <= low < high <= 1.0:
         raise DataError(f"fit_range must be fractions 0 <= low < high <= 1 of the contact "

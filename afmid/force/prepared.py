@@ -8,10 +8,17 @@ holds the three, and :func:`apply_reference` applies them to any segment of the 
     deflection d = sign d_raw - d_free(z)        (both segments, the same baseline)
     indentation delta = (z - z_contact) - d      positive in contact
     force      F = k_c d
+
+A rigid sensor (``spring_constant`` inf: a depth-sensing indenter, no lever) is
+prepared as a surrogate lever so stiff that its deflection F/k is at most
+:data:`RIGID_DEFLECTION_RATIO` of the z travel: the indentation is z - z_contact to
+that fraction, and every step written for a lever (baseline, contact point, fit) runs
+unchanged on the measured force.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -26,7 +33,10 @@ from .sweep import (CONTACT_SIGMAS, MIN_CONTACT_POINTS, CheckedSweep, check_swee
 
 __all__ = ["PreparedSegment", "Reference", "prepare", "prepare_with_companion",
            "companion_of", "reference_from_sweep", "reference_sweep", "segment_of",
-           "apply_reference"]
+           "apply_reference", "lever_stiffness", "RIGID_DEFLECTION_RATIO"]
+
+#: A rigid sensor's surrogate deflection F/k, as a fraction of the z travel at most.
+RIGID_DEFLECTION_RATIO = 1e-9
 
 
 @dataclass(frozen=True, eq=False)
@@ -64,6 +74,9 @@ class PreparedSegment:
         -1 when the deflection was negated (``flip_sign=True``).
     warnings : tuple of str
         What a fit should know (e.g. a retract baseline away from the approach's).
+    rigid : bool
+        True for a rigid sensor (the curve's ``spring_constant`` inf): then
+        ``spring_constant`` is the surrogate :func:`lever_stiffness`.
 
     Examples
     --------
@@ -88,6 +101,7 @@ class PreparedSegment:
     contact: ContactEstimate | None = None
     sign: int = 1
     warnings: tuple = ()
+    rigid: bool = False
 
     @property
     def in_contact(self) -> np.ndarray:
@@ -489,8 +503,49 @@ def reference_sweep(curve, flip_sign) -> CheckedSweep:
     'approach'
     """
     ref_seg = curve.approach if curve.approach is not None else curve.retract
-    return checked_sweep(ref_seg.z, ref_seg.deflection, ref_seg.name, flip_sign,
+    return checked_sweep(ref_seg.z, _deflection(curve, ref_seg), ref_seg.name, flip_sign,
                          curve.source)
+
+
+def lever_stiffness(curve):
+    """The spring constant (N/m) the fit works with: the curve's, or a rigid sensor's surrogate.
+
+    For ``spring_constant`` inf the surrogate is max|F| / (RIGID_DEFLECTION_RATIO z
+    travel), over every segment: its deflection is negligible beside any indentation.
+
+    Parameters
+    ----------
+    curve : afmid.ForceCurve
+
+    Returns
+    -------
+    float or None
+        None when the curve has no spring constant.
+
+    Examples
+    --------
+    >>> import math
+    >>> from afmid import ForceCurve, Segment
+    >>> z = np.linspace(0.0, 1e-6, 20)
+    >>> curve = ForceCurve(Segment(z, force=z * 2.0), spring_constant=math.inf)
+    >>> round(float(lever_stiffness(curve)) / 1e9, 9)      # 2e-6 N over 1e-6 m, times 1e9
+    2.0
+    """
+    k = curve.spring_constant
+    if k != math.inf:
+        return k
+    force = max(float(np.max(np.abs(seg.force))) for seg in curve.segments)
+    travel = max(float(np.ptp(seg.z)) for seg in curve.segments)
+    if not (force > 0 and travel > 0):
+        return 1.0          # nothing to scale: the baseline check names the flat curve
+    return force / (RIGID_DEFLECTION_RATIO * travel)
+
+
+def _deflection(curve, seg):
+    """The segment's deflection (m), a rigid sensor's through its surrogate lever."""
+    if curve.spring_constant != math.inf:
+        return seg.deflection
+    return np.asarray(seg.force, dtype=float) / lever_stiffness(curve)
 
 
 def apply_reference(curve, seg, ref: Reference) -> PreparedSegment:
@@ -528,7 +583,7 @@ def apply_reference(curve, seg, ref: Reference) -> PreparedSegment:
     if seg is not ref_seg:
         check_sweep(seg.z, seg.name, source=source)
     z = np.asarray(seg.z, dtype=float)
-    deflection = ref.sign * seg.deflection - ref.baseline.evaluate(z)
+    deflection = ref.sign * _deflection(curve, seg) - ref.baseline.evaluate(z)
     indentation = (z - ref.contact_z) - deflection
     contact_index = _contact_boundary(seg.name, indentation, z,
                                       CONTACT_SIGMAS * ref.baseline.noise)
@@ -539,14 +594,15 @@ def apply_reference(curve, seg, ref: Reference) -> PreparedSegment:
         hint = _negative_indentation_hint(z, indentation, ref)
         raise DataError(f"too few points in contact on the {seg.name}: {n_contact} (at least "
                         f"{MIN_CONTACT_POINTS} are needed){hint}", source=source)
-    k = curve.spring_constant
+    k = lever_stiffness(curve)
     warnings = _retract_offset_warning(seg.name, z, deflection, ref)
     return PreparedSegment(name=seg.name, z=z, deflection=deflection,
                            force=None if k is None else deflection * k,
                            indentation=indentation, contact_z=float(ref.contact_z),
                            contact_index=int(contact_index), baseline=ref.baseline,
                            spring_constant=k, source=source, contact=ref.contact,
-                           sign=ref.sign, warnings=warnings)
+                           sign=ref.sign, warnings=warnings,
+                           rigid=curve.spring_constant == math.inf)
 
 
 def _negative_indentation_hint(z, indentation, ref) -> str:
