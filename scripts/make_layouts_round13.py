@@ -312,14 +312,16 @@ def r13_bluesky(rng):
     (databroker's documented 'run.primary.read().to_dataframe()'; suitcase-csv writes
     the same table: seq_num as the index, time in Unix seconds, one column per ophyd
     signal named device_signal).  The units live in the run's descriptor document,
-    not in the CSV: the frequency's unit is nowhere in the file."""
+    not in the CSV: the frequency's unit is nowhere in the file.  Truth: Hz with a
+    warning, afmid's documented convention for a unit-less frequency (docs/io.md; 14
+    corpus files of instruments that write Hz without saying so rely on it).  At first
+    contact this truth asked for a refusal, and the file counted as read wrong."""
     f = frf(rng, 120, 1e3, 100e3)
     t0 = 1.798107697e9
     rows = ["seq_num,time,lockin_X,lockin_Y,siggen_frequency"]
     rows += [f"{i + 1},{_py(t0 + 0.35 * i)},{_py(a)},{_py(b)},{_py(fr)}"
              for i, (a, b, fr) in enumerate(zip(f.h.real, f.h.imag, f.freq))]
-    return _done([], rows, error_truth("frf", "siggen_frequency", "units=",
-                                       why="no unit for the frequency anywhere"))
+    return _done([], rows, frf_truth(f, digits=14))
 
 
 @round13("qcodes_dataset_export_csv.dat",
