@@ -2634,6 +2634,49 @@ def truth_record(name, family, note, made: Made):
     return record
 
 
+def round_maker(number: int, registry: dict, default_out: Path):
+    """The ``make_round<number>(out=default_out) -> dict`` of a held-out round script.
+
+    Parameters
+    ----------
+    number : int
+        The round.
+    registry : dict
+        Its writers (file name -> (family, note, writer)), as :func:`layout` fills it.
+    default_out : Path
+        Where the round's files go by default (``tests/data/layouts_round<number>``).
+
+    Returns
+    -------
+    callable
+        ``make_round(out)``: writes the round into ``out`` and returns its truth.
+    """
+    def make_round(out: Path = default_out) -> dict:
+        return make(out, registry)
+    make_round.__name__ = make_round.__qualname__ = f"make_round{number}"
+    make_round.__doc__ = (f"Write the round-{number} held-out layouts into ``out`` (created "
+                          "if missing) and return their truth records by file name (also "
+                          "written to ``out/truth.json``).")
+    return make_round
+
+
+def run_round(make_round, default_out: Path) -> None:
+    """A round script's command line, ``[OUTDIR]``: write the round, print a summary.
+
+    Parameters
+    ----------
+    make_round : callable
+        The round's ``make_round<N>`` (see :func:`round_maker`).
+    default_out : Path
+        The directory written when no argument is given.
+    """
+    target = Path(sys.argv[1]) if len(sys.argv) > 1 else default_out
+    made = make_round(target)
+    families = {v["family"] for v in made.values()}
+    size = sum(p.stat().st_size for p in target.iterdir())
+    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")
+
+
 def make(out: Path = OUT, registry: dict | None = None) -> dict:
     """Write every layout of ``registry`` (the corpus by default) into ``out`` and
     return the truth (also written)."""

@@ -29,9 +29,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from make_layouts import round_maker, run_round  # noqa: E402
 from make_layouts import (ROOT, Made, _db, _retol, creep, creep_truth,  # noqa: E402
                           e, error_truth, force_curve, force_truth, frf, frf_truth, g,
-                          layout, make, table, thermal, thermal_truth)
+                          layout, table, thermal, thermal_truth)
 
 OUT = ROOT / "tests" / "data" / "layouts_round10"
 ROUND10: dict[str, tuple] = {}
@@ -479,32 +480,8 @@ def r10_audacity(rng):
 
 
 # ===================================================================== writing
-def make_round10(out: Path = OUT) -> dict:
-    """Write the round-10 held-out layouts into ``out`` and return their truth.
-
-    Parameters
-    ----------
-    out : Path
-        The directory to write (created if missing).
-
-    Returns
-    -------
-    dict
-        The truth records by file name (also written to ``out/truth.json``).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> truth = make_round10(Path(tempfile.mkdtemp()))
-    >>> all(t["heldout_round"] == 10 for t in truth.values())
-    True
-    """
-    return make(out, ROUND10)
+make_round10 = round_maker(10, ROUND10, OUT)
 
 
 if __name__ == "__main__":
-    target = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
-    made = make_round10(target)
-    families = {v["family"] for v in made.values()}
-    size = sum(p.stat().st_size for p in target.iterdir())
-    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")
+    run_round(make_round10, OUT)

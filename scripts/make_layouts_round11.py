@@ -34,6 +34,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from make_layouts import run_round  # noqa: E402
 from make_layouts import (ROOT, Made, _db, _s_other, creep, creep_truth,  # noqa: E402
                           e, error_truth, force_curve, force_truth, frf, frf_truth, g,
                           layout, make, table, thermal, thermal_truth)
@@ -573,8 +574,4 @@ def make_round11(out: Path = OUT) -> dict:
 
 
 if __name__ == "__main__":
-    target = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
-    made = make_round11(target)
-    families = {v["family"] for v in made.values()}
-    size = sum(p.stat().st_size for p in target.iterdir())
-    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")
+    run_round(make_round11, OUT)

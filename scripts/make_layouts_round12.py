@@ -33,9 +33,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from make_layouts import round_maker, run_round  # noqa: E402
 from make_layouts import (NANOSCOPE_HEADER, ROOT, Made, _db, _retol,  # noqa: E402
                           creep, creep_truth, e, eng, error_truth, force_curve,
-                          force_truth, frf, frf_truth, g, layout, make, table, thermal,
+                          force_truth, frf, frf_truth, g, layout, table, thermal,
                           thermal_truth)
 
 OUT = ROOT / "tests" / "data" / "layouts_round12"
@@ -697,32 +698,8 @@ def r12_horiba_thermal(rng):
 
 
 # ===================================================================== writing
-def make_round12(out: Path = OUT) -> dict:
-    """Write the round-12 held-out layouts into ``out`` and return their truth.
-
-    Parameters
-    ----------
-    out : Path
-        The directory to write (created if missing).
-
-    Returns
-    -------
-    dict
-        The truth records by file name (also written to ``out/truth.json``).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> truth = make_round12(Path(tempfile.mkdtemp()))
-    >>> all(t["heldout_round"] == 12 for t in truth.values())
-    True
-    """
-    return make(out, ROUND12)
+make_round12 = round_maker(12, ROUND12, OUT)
 
 
 if __name__ == "__main__":
-    target = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
-    made = make_round12(target)
-    families = {v["family"] for v in made.values()}
-    size = sum(p.stat().st_size for p in target.iterdir())
-    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")
+    run_round(make_round12, OUT)

@@ -35,9 +35,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from make_layouts import round_maker, run_round  # noqa: E402
 from make_layouts import (Creep, Made, _db, _retol, creep, creep_truth, e,  # noqa: E402
                           error_truth, force_curve, force_truth, frf, frf_truth, g,
-                          layout, make, table, thermal, thermal_truth)
+                          layout, table, thermal, thermal_truth)
 
 # beside the script's own tree, so that running it from /tmp/round14 never writes
 # into /work/main
@@ -632,32 +633,8 @@ def r14_nanoscope_thermal_blocks(rng):
 
 
 # ===================================================================== writing
-def make_round14(out: Path = OUT) -> dict:
-    """Write the round-14 held-out layouts into ``out`` and return their truth.
-
-    Parameters
-    ----------
-    out : Path
-        The directory to write (created if missing).
-
-    Returns
-    -------
-    dict
-        The truth records by file name (also written to ``out/truth.json``).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> truth = make_round14(Path(tempfile.mkdtemp()))
-    >>> all(t["heldout_round"] == 14 for t in truth.values())
-    True
-    """
-    return make(out, ROUND14)
+make_round14 = round_maker(14, ROUND14, OUT)
 
 
 if __name__ == "__main__":
-    target = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
-    made = make_round14(target)
-    families = {v["family"] for v in made.values()}
-    size = sum(p.stat().st_size for p in target.iterdir())
-    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")
+    run_round(make_round14, OUT)

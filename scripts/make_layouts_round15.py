@@ -33,9 +33,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from make_layouts import round_maker, run_round  # noqa: E402
 from make_layouts import (Creep, Made, _db, creep, creep_truth, e, eng,  # noqa: E402
                           error_truth, force_curve, force_truth, frf, frf_truth, g,
-                          layout, make, table, thermal, thermal_truth)
+                          layout, table, thermal, thermal_truth)
 
 # beside the script's own tree, so that running it from /tmp/round15 never writes
 # into /work/main
@@ -555,32 +556,8 @@ def r15_py_asd(rng):
 
 
 # ===================================================================== writing
-def make_round15(out: Path = OUT) -> dict:
-    """Write the round-15 held-out layouts into ``out`` and return their truth.
-
-    Parameters
-    ----------
-    out : Path
-        The directory to write (created if missing).
-
-    Returns
-    -------
-    dict
-        The truth records by file name (also written to ``out/truth.json``).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> truth = make_round15(Path(tempfile.mkdtemp()))
-    >>> all(t["heldout_round"] == 15 for t in truth.values())
-    True
-    """
-    return make(out, ROUND15)
+make_round15 = round_maker(15, ROUND15, OUT)
 
 
 if __name__ == "__main__":
-    target = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
-    made = make_round15(target)
-    families = {v["family"] for v in made.values()}
-    size = sum(p.stat().st_size for p in target.iterdir())
-    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")
+    run_round(make_round15, OUT)

@@ -36,9 +36,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from make_layouts import round_maker, run_round  # noqa: E402
 from make_layouts import (Creep, Made, _db, creep, creep_truth, e, eng,  # noqa: E402
-                          error_truth, force_curve, force_truth, frf, frf_truth, g,
-                          layout, make, table, thermal, thermal_truth)
+                          force_curve, force_truth, frf, frf_truth, g,
+                          layout, table, thermal, thermal_truth)
 
 OUT = Path(__file__).resolve().parents[1] / "tests" / "data" / "layouts_round16"
 ROUND16: dict[str, tuple] = {}
@@ -528,32 +529,8 @@ def r16_jupiter_thermal(rng):
 
 
 # ===================================================================== writing
-def make_round16(out: Path = OUT) -> dict:
-    """Write every round-16 file and its truth.json into ``out``.
-
-    Parameters
-    ----------
-    out : Path
-        The directory to write (created if missing).
-
-    Returns
-    -------
-    dict
-        The truth records by file name (also written to ``out/truth.json``).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> truth = make_round16(Path(tempfile.mkdtemp()))
-    >>> all(t["heldout_round"] == 16 for t in truth.values())
-    True
-    """
-    return make(out, ROUND16)
+make_round16 = round_maker(16, ROUND16, OUT)
 
 
 if __name__ == "__main__":
-    target = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
-    made = make_round16(target)
-    families = {v["family"] for v in made.values()}
-    size = sum(p.stat().st_size for p in target.iterdir())
-    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")
+    run_round(make_round16, OUT)

@@ -27,9 +27,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from make_layouts import round_maker, run_round  # noqa: E402
 from make_layouts import (ROOT, Made, _db, _lvm_header, _retol, creep,  # noqa: E402
                           creep_truth, e, error_truth, force_curve, force_truth, frf,
-                          frf_truth, g, layout, make, table, thermal, thermal_truth)
+                          frf_truth, g, layout, table, thermal, thermal_truth)
 
 OUT = ROOT / "tests" / "data" / "layouts_round8"
 ROUND8: dict[str, tuple] = {}
@@ -515,32 +516,8 @@ def r8_mfia_xy(rng):
     return Made("\n".join(rows) + "\n", {**frf_truth(f, digits=11), **R8})
 
 
-def make_round8(out: Path = OUT) -> dict:
-    """Write the round-8 held-out layouts into ``out`` and return their truth.
-
-    Parameters
-    ----------
-    out : Path
-        The directory to write (created if missing).
-
-    Returns
-    -------
-    dict
-        The truth records by file name (also written to ``out/truth.json``).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> truth = make_round8(Path(tempfile.mkdtemp()))
-    >>> all(t["heldout_round"] == 8 for t in truth.values())
-    True
-    """
-    return make(out, ROUND8)
+make_round8 = round_maker(8, ROUND8, OUT)
 
 
 if __name__ == "__main__":
-    target = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
-    made = make_round8(target)
-    families = {v["family"] for v in made.values()}
-    size = sum(p.stat().st_size for p in target.iterdir())
-    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")
+    run_round(make_round8, OUT)

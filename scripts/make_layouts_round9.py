@@ -26,9 +26,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from make_layouts import round_maker, run_round  # noqa: E402
 from make_layouts import (ROOT, Made, _db, _retol, comma, creep,  # noqa: E402
                           creep_truth, error_truth, force_curve, force_truth, frf,
-                          frf_truth, g, layout, make, table, thermal, thermal_truth)
+                          frf_truth, g, layout, table, thermal, thermal_truth)
 
 OUT = ROOT / "tests" / "data" / "layouts_round9"
 ROUND9: dict[str, tuple] = {}
@@ -466,32 +467,8 @@ def r9_excel_trailing_notes(rng):
 
 
 # ===================================================================== writing
-def make_round9(out: Path = OUT) -> dict:
-    """Write the round-9 held-out layouts into ``out`` and return their truth.
-
-    Parameters
-    ----------
-    out : Path
-        The directory to write (created if missing).
-
-    Returns
-    -------
-    dict
-        The truth records by file name (also written to ``out/truth.json``).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> truth = make_round9(Path(tempfile.mkdtemp()))
-    >>> all(t["heldout_round"] == 9 for t in truth.values())
-    True
-    """
-    return make(out, ROUND9)
+make_round9 = round_maker(9, ROUND9, OUT)
 
 
 if __name__ == "__main__":
-    target = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
-    made = make_round9(target)
-    families = {v["family"] for v in made.values()}
-    size = sum(p.stat().st_size for p in target.iterdir())
-    print(f"{len(made)} files, {len(families)} families, {size / 1e3:.0f} kB in {target}")
+    run_round(make_round9, OUT)
