@@ -58,7 +58,7 @@ MODULES = (
     "afmid.io.tablemodel", "afmid.io.numberforms", "afmid.io.column_constants",
     "afmid.io.uncertaincells",
     "afmid.io.characters",
-    "afmid.io.tracerows", "afmid.io.localewords", "afmid.io.pages", "afmid.io.commapairs", "afmid.io.subsecond", "afmid.io.indexaxis", "afmid.io.listnames", "afmid.io.quantitycells", "afmid.io.longtables", "afmid.io.current_signal", "afmid.io.annotated", "afmid.io.unitkeys", "afmid.io.resulttables",
+    "afmid.io.tracerows", "afmid.io.localewords", "afmid.io.pages", "afmid.io.sessionecho", "afmid.io.commapairs", "afmid.io.subsecond", "afmid.io.indexaxis", "afmid.io.listnames", "afmid.io.quantitycells", "afmid.io.longtables", "afmid.io.current_signal", "afmid.io.annotated", "afmid.io.unitkeys", "afmid.io.resulttables",
     "afmid.io.frequency_axis",
     "afmid.io.channel_roles",
     "afmid.io.described", "afmid.io.curve_repeats",

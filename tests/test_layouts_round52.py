@@ -24,10 +24,6 @@ from test_layouts_corpus import round_tests
 # name -> what goes wrong today.  First contact on c16bd4e (the newest reader;
 # the files were frozen before any reader saw them): right 20/28 (71 %), readable files right 18/26 (69 %); refused 4, WRONG 4, crash 0.
 CURRENTLY_FAILING: dict[str, str] = {
-    'ltspice_step_param_export_text_three_runs.txt':
-        'refused at first contact: no frequency column found (looked for freq/frequency/f or a unit of Hz, kHz, rad/s); found 1 columns: #0 (unnamed);',
-    'matlab_diary_fprintf_step_table.txt':
-        'refused at first contact: no command column (the u) found: no name says command and no unit decides it, so afmid cannot tell which column is the u of t',
 }
 
 ROUND52, TRUTH, _tests = round_tests(52, CURRENTLY_FAILING, new_families=True)

@@ -17,8 +17,6 @@ from test_layouts_corpus import round_tests
 # name -> what goes wrong today.  First contact on c16bd4e (the newest reader;
 # the files were frozen before any reader saw them): right 26/28 (93 %), readable files right 24/26 (92 %); refused 1, WRONG 1, crash 0.
 CURRENTLY_FAILING: dict[str, str] = {
-    'gwyddion267_graph_export_text_origin_style_setpoint_sensor_um.txt':
-        'refused at first contact: no command column (the u) found: no name says command and no unit decides it, so afmid cannot t',
     'ntmdt_nova_px35_resonance_export_csv_semicolon_mag_na.csv':
         'measured WRONG at first contact, but the truth goes against docs/io.md: it keeps the '
         "magnitude 'Mag, nA' in nA's numbers, where afmid reads every unit in SI (nA -> 1e-9 A, as "

@@ -448,22 +448,31 @@ def _xy_pairs(above, ncols, sep):
     quantity of its unit (a frequency, a time), else by its titles and 'X'."""
     rows = [(i, *split_cells(ln)) for i, ln in enumerate(above) if ln.strip()]
     at = next((k for k in range(len(rows) - 1, max(len(rows) - 3, -1), -1)
-               if _is_xy_row(rows[k][1], ncols) and rows[k][2] == sep), None)
+               if rows[k][2] == sep and (_is_xy_row(rows[k][1], ncols)
+                                         or _is_pairs_row(rows[k][1], ncols))), None)
     if at is None:
         return None
     units = [""] * ncols
     below = rows[at + 1:]
     if below:
-        cells = below[0][1] + [""] * (ncols - len(below[0][1]))
+        cells = [_unbracket(c) for c in below[0][1]] + [""] * (ncols - len(below[0][1]))
         if len(below) > 1 or len(cells) != ncols or not all(not c or is_unit(c) for c in cells):
             return None
         units = [fix_micro(c) for c in cells]
     titles, used = [[""] * ncols], [i for i, _, _ in rows[at:at + 2]]
+    pair_starts = _cell_starts(above[rows[at][0]])[::2] if sep is None else None
     for i, cells, s_row in rows[max(at - 3, 0):at]:
-        if s_row != sep or len(cells) > ncols or any(number_cell(c, sep) for c in cells):
+        if sep is None:     # blank-aligned: a title starts where its pair starts
+            cells = _aligned_titles(above[i], pair_starts)
+        elif s_row != sep or len(cells) > ncols:
+            continue
+        if cells is None or any(c and number_cell(c, sep) for c in cells):
             continue
         used.append(i)
         titles.append([cells[j - j % 2] if j - j % 2 < len(cells) else "" for j in range(ncols)])
+    if not _is_xy_row(rows[at][1], ncols) and (len(titles) == 1 or any(
+            c.strip().lower() in DIRECTION_WORDS for t in titles for c in t)):
+        return None         # no titles, or segments' ('Approach,,Retract,'): not curves
     names = []
     for j in range(ncols):
         title = " ".join(t[j].strip() for t in titles if t[j].strip())
@@ -481,6 +490,33 @@ def _xy_pairs(above, ncols, sep):
 def _is_xy_row(cells, ncols) -> bool:
     return (len(cells) == ncols and ncols >= 4 and ncols % 2 == 0
             and all(c.strip().upper() == "XY"[j % 2] for j, c in enumerate(cells)))
+
+
+def _is_pairs_row(cells, ncols) -> bool:
+    """A plot's axis labels repeated per curve ('Time  Z  Time  Z': Gwyddion's graph
+    export), two different words over every pair."""
+    names = [c.strip().lower() for c in cells]
+    return (len(names) == ncols and ncols >= 4 and ncols % 2 == 0 and names[0] != names[1]
+            and all(n and n == names[j % 2] for j, n in enumerate(names))
+            and not any(number_cell(c, None) for c in cells)
+            and not all(is_unit(_unbracket(c)) for c in cells))
+
+
+def _cell_starts(line: str) -> list[int]:
+    return [m.start() for m in re.finditer(r"\S+", line)]
+
+
+def _aligned_titles(line: str, pair_starts: list[int]) -> list[str] | None:
+    """A blank-aligned titles row (titles apart by two blanks or more) as one cell per
+    column, each title at the first column of the pair it starts over; None when a
+    title starts nowhere near a pair."""
+    cells = [""] * (2 * len(pair_starts))
+    for m in re.finditer(r"\S+(?: \S+)*", line):
+        k = next((k for k, at in enumerate(pair_starts) if abs(m.start() - at) <= 1), None)
+        if k is None:
+            return None
+        cells[2 * k] = m.group(0)
+    return cells
 
 
 def star_comments(text: str, lines: list[str]) -> Prepared | None:

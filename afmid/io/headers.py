@@ -59,6 +59,7 @@ from .longtables import long_table
 from .quantitycells import quantity_cells
 from .repairs import (duration_cells, empty_lead, glued_row, grouped_numbers, json_header,
                       quoted_breaks, spaced_datetimes, spacer_columns)
+from .sessionecho import session_prompts
 from .rewrite import NotThisLayout, Prepared, first_data_row, head_lines
 from .numberforms import (complex_cells, fortran_exponents, mathematica_exponents,
                           quoted_decimal_commas)
@@ -189,15 +190,19 @@ def rows_candidate(rows: list[tuple[int, list[str]]], ncols: int,
     stack.reverse()                                  # top to bottom
     u = next((k for k in range(len(stack) - 1, -1, -1) if _is_units_at(stack, k)), None)
     if u is None or len(stack) == 1:
-        if not stack[-1][2]:
+        titled = _run_titles(stack)
+        if not stack[titled - 1][2]:
             return None
         # the row that explains most (a quantity and a unit per field) names the
         # columns, the nearest on a tie: Prism's placeholder 'X,Y' under its titles
-        full = [k for k in range(len(stack)) if stack[k][2]]
+        full = [k for k in range(titled) if stack[k][2]]
         k = max(full, key=lambda k: (_explained(stack[k][1]), k))
+        if titled < len(stack) and not _explained(stack[k][1]):
+            return None
         return HeaderChoice("header row" + (" (above placeholder names)"
-                                            if k != len(stack) - 1 else ""),
-                            list(stack[k][1]), used_lines=[r[0] for r in stack[k:]])
+                                            if k != titled - 1 else "")
+                            + (" (above a one-cell title)" if titled < len(stack) else ""),
+                            list(stack[k][1]), used_lines=[r[0] for r in stack[k:titled]])
     around = [k for k in (u - 1, u + 1) if 0 <= k < len(stack) and stack[k][2]]
     if not around:
         return None
@@ -209,6 +214,16 @@ def rows_candidate(rows: list[tuple[int, list[str]]], ncols: int,
                         [fix_micro(c) for c in unit_cells(stack[u][1])],
                         list(stack[comments][1]) if comments is not None else None,
                         [stack[k][0] for k in used])
+
+
+def _run_titles(stack) -> int:
+    """Where the one-cell rows right above the data start, under a full row: a run's
+    title (LTspice's 'Step Information: Cp=10n (Run: 1/3)'), an echoed command, never
+    names; ``len(stack)`` when there are none."""
+    k = len(stack)
+    while k > 1 and not stack[k - 1][2] and not any(c.strip() for c in stack[k - 1][1][1:]):
+        k -= 1
+    return k if stack[k - 1][2] else len(stack)
 
 
 def _is_units_at(stack, k: int) -> bool:
@@ -535,7 +550,7 @@ def prepare(text: str, source) -> Prepared:
     notes: list[str] = []
     lines = None
     # cells and rules a whole-file layout may hold too: rewritten before it is looked for
-    for rewrite in (fortran_exponents, box_table, page_breaks):
+    for rewrite in (session_prompts, fortran_exponents, box_table, page_breaks):
         lines = head_lines(text) if lines is None else lines
         done = rewrite(text, lines)
         if done is not None:

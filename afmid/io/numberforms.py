@@ -317,12 +317,13 @@ def complex_cells(text: str, lines: list[str]) -> Prepared | None:
     found = _complex_start(lines)
     if found is None:
         return None
-    start, sep, cols, mark = found
+    start, head, sep, cols, mark = found
     all_lines = split_lines(text)
-    names = _cells(all_lines[start - 1][len(mark):], sep)
+    names = _cells(all_lines[head][len(mark):], sep)
     real = {j for j in cols if _all_zero_imag(all_lines[start:], sep, j)}
-    out = all_lines[:start - 1]
+    out = all_lines[:head]
     out.append(mark + (sep or "\t").join(_split_names(names, cols - real)))
+    out.extend(all_lines[head + 1:start])
     for ln in all_lines[start:]:
         out.append(_split_row(ln, sep, cols, real))
     shown = ", ".join(repr(names[j].strip().strip('"')) for j in sorted(cols - real))
@@ -348,12 +349,15 @@ def _complex_start(lines):
         if not cols or not all(j in cols or _PLAIN_NUMBER.match(c.strip('"'))
                                for j, c in enumerate(cells)):
             continue
-        head = lines[i - 1]
+        h = i - 1     # past one-cell lines: a run's title under the names
+        while h > 0 and i - h < 3 and len(_cells(lines[h], sep)) == 1 < len(cells):
+            h -= 1
+        head = lines[h]
         mark = "# " if head.startswith("#") else ""
         names = _cells(head.lstrip("#") if mark else head, sep)
         if len(names) != len(cells) or any(_PLAIN_NUMBER.match(n) for n in names):
             return None
-        return i, sep, cols, mark
+        return i, h, sep, cols, mark
     return None
 
 
