@@ -24,25 +24,11 @@ from test_layouts_corpus import round_tests
 
 # name -> what goes wrong today.  First contact on d65de64 (the newest reader;
 # the files were frozen before any reader saw them): right 25/28 (89 %), readable files right 23/26 (88 %); refused 3, WRONG 0, crash 0.
-CURRENTLY_FAILING: dict[str, str] = {
-    'excel_frfr_two_curve_sheets_pasted_side_by_side.csv':
-        "refused at first contact: columns 'Z approach (µm)', 'Z approach (µm)' all read as z and no rule prefers one (only their order in the f",
-    'moku_lab_fra_csv_exports_joined_by_cat.csv':
-        'refused at first contact: 3 data blocks with different columns (lines 6-105, lines 111-210, lines 216-316); a frequency-response file holds one ',
-    'r_sink_cat_print_dataframe_per_tune.txt':
-        'refused at first contact: 3 data blocks with different columns (lines 3-102, lines 105-204, lines 207-307); a thermal-spectrum file holds one table',
-}
-# name -> why read_force_curves does not yet return the truth's number of curves.
-CURVES_FAILING: dict[str, str] = {
-    'excel_frfr_two_curve_sheets_pasted_side_by_side.csv':
-        'refused at first contact (d65de64): the two z columns of one name, no rule prefers one',
-    'nanonis_z_spectroscopy_dat_files_joined_cmd_for_type.dat':
-        'first contact (d65de64): 1 curve; the 2 later files are repeated records, left out '
-        'with a warning naming their lines',
-    'r_datatable_fwrite_append_loop_setpoint_column.csv':
-        'first contact (d65de64): 1 curve; the labels starting again end the first curve, the '
-        '200 rows after it left out with a warning',
-}
+CURRENTLY_FAILING: dict[str, str] = {}
+# name -> why read_force_curves does not yet return the truth's number of curves.  First contact on
+# d65de64: 4 of 7 counts right (the Excel file refused; the Nanonis join and the data.table
+# loop gave their first curve only, with a warning naming the rows left out).
+CURVES_FAILING: dict[str, str] = {}
 
 ROUND54, TRUTH, _tests = round_tests(54, CURRENTLY_FAILING, new_families=True)
 globals().update(_tests)

@@ -22,28 +22,7 @@ from test_layouts_corpus import round_tests
 
 # name -> what goes wrong today.  First contact on d65de64 (the newest reader;
 # the files were frozen before any reader saw them): right 18/28 (64 %), readable files right 16/26 (62 %); refused 6, WRONG 4, crash 0.
-CURRENTLY_FAILING: dict[str, str] = {
-    'astropy_ascii_fixed_width_header_rows_name_unit_psd.txt':
-        'refused at first contact: no numeric data rows found (a header without data?)',
-    'astropy_ascii_ipac_table_frf_real_imag.tbl':
-        'refused at first contact: no frequency column found (looked for freq/frequency/f or a unit of Hz, kHz, rad/s); found 3 columns: #0 (unnamed), #1',
-    'astropy_ascii_mrt_force_byte_by_byte_nm_nn.txt':
-        'refused at first contact: no z column found: no name says z and no unit decides it, so afmid cannot tell which column is the z of this force',
-    'c_program_units_section_after_data_step.txt':
-        "refused at first contact: column 'y' (y) has no unit; pass units={'y': 'UNIT'}; columns 't' (t) and 'u' (u) have no unit either: pass units= fo",
-    'cpp_sweeper_names_repeated_every_50_rows_units_once.txt':
-        'refused at first contact: 4 data blocks with different columns (lines 3-52, lines 54-103, lines 105-154, lines 156-206); a frequenc',
-    'lab_script_header_spring_constant_plus_minus_thermal.txt':
-        'WRONG at first contact: spring_constant None, truth 2.568',
-    'numpy_savetxt_header_nominal_and_calibrated_spring_constant.txt':
-        'WRONG at first contact: spring_constant None, truth 0.0211786',
-    'prettytable_get_string_bordered_force_table.txt':
-        'refused at first contact: no z column found: no name says z and no unit decides it, so afmid cannot tell which column is the z of this forc',
-    'python_logging_default_format_constants_pn_nm_um_v_psd.txt':
-        'WRONG at first contact: spring_constant None, truth 1.3694',
-    'rust_debug_pretty_struct_then_csv_force_si.csv':
-        'WRONG at first contact: spring_constant None, truth 0.468574',
-}
+CURRENTLY_FAILING: dict[str, str] = {}
 
 ROUND55, TRUTH, _tests = round_tests(55, CURRENTLY_FAILING, new_families=True)
 globals().update(_tests)

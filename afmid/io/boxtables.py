@@ -17,6 +17,13 @@ before the box is looked for (a lone ``│`` in a note draws no rule and no box)
 row of element types such tables print under the names (``Float64``, ``Float64?``,
 ``f64``, ``str``, ``float64``: every word a type name, above the first number) is
 dropped, as no units.
+
+Rows framed by ``|`` at both ends need no rule line (astropy's ``fixed_width``, an org
+table without its hline, tabulate's ``jira`` with ``||`` between the names) when three
+or more of them have equally many ``|``, two are all numbers and none holds a comma,
+tab or semicolon.  A one-cell row between a box's first two rules (prettytable's and
+go-pretty's title) is its title: blanked with a warning naming it, so the row under the
+second rule is the names row; a one-cell number is no title.
 """
 
 from __future__ import annotations
@@ -64,7 +71,8 @@ def box_table(text: str, lines: list[str]) -> Prepared | None:
     Prepared or None
         The rewritten file, None when its first lines hold no such table: a run of
         at least one rule line and two or more rows that each have the same number of
-        '|' (a '|' at both ends of every row, or of none).
+        '|' (a '|' at both ends of every row, or of none), or three or more rows
+        framed by '|' without rules, two of them all numbers.
 
     Examples
     --------
@@ -78,14 +86,19 @@ def box_table(text: str, lines: list[str]) -> Prepared | None:
     drawn = _drawn(text)
     if drawn is not None:
         text, lines = drawn, [ln.translate(_BOX_CHARS) for ln in lines]
-    if "|" not in text[:16384] or not _HINT.search(text[:16384]):
+    if "|" not in text[:16384]:
         return None
-    run = _box_run(lines)
+    run = _box_run(lines) if _HINT.search(text[:16384]) else None
+    ruled = run is not None
+    run = run or _framed_run(lines)
     if run is None:
         return None
     first, outer, bars = run
     all_lines = split_lines(text)
+    if not ruled and all_lines[first].strip().startswith("||"):
+        all_lines[first] = all_lines[first].replace("||", "|")   # wiki markup's names
     out = all_lines[:first]
+    title = _title(out, first)
     end = len(all_lines)
     heading, named, types = True, False, 0
     for i in range(first, len(all_lines)):
@@ -114,6 +127,12 @@ def box_table(text: str, lines: list[str]) -> Prepared | None:
         said = said.replace("'|' between", "box-drawing characters ('\u2502', "
                             "'\u2500', '\u253c') or '|' between")
     notes = [said]
+    if not ruled:
+        notes[0] = ("a table of rows framed by '|' at both ends, without rule lines, "
+                    "read as '|'-separated, outer empty cells dropped")
+    if title is not None:
+        notes.append(f"a title row spanning the table ({title!r}) dropped: it names "
+                     "no column")
     if types:
         notes.append("a row of element types under the names (Float64, f64, ...) "
                      "dropped: types are no units")
@@ -168,12 +187,50 @@ def _box_run(lines: list[str]) -> tuple[int, bool, int] | None:
             if rows == 0:
                 outer, bars = _framed(ln), ln.count("|")
             rows += 1
+        elif rows == 1 and bars == 2 and outer and i >= 2 and _RULE.match(lines[i - 1]) \
+                and "|" in ln and _framed(ln):
+            # a title row spanning the box (prettytable's and go-pretty's title): the
+            # box starts at the rule under it
+            start, rules, rows, outer, bars = i - 1, 1, 1, True, ln.count("|")
         else:
             if _is_box(start, rules, rows, outer, bars, lines):
                 return start, outer, bars
             start, rules, rows = None, 0, 0
     return (start, outer, bars) if _is_box(start, rules, rows, outer, bars, lines) \
         else None
+
+
+def _framed_run(lines: list[str]) -> tuple[int, bool, int] | None:
+    """(first line, True, '|' per row) of a run of rows framed by '|' at both ends
+    without rule lines (astropy's fixed_width, Emacs org without hlines, wiki markup's
+    '||'-named tables): three or more rows of equally many '|' (three or more: two
+    cells), two of them all numbers, no other delimiter in them; else None."""
+    start, bars, numeric = None, 0, 0
+    for i, ln in enumerate(lines + [""]):
+        framed = _framed(ln) and not any(c in ln for c in ",\t;")
+        count = ln.count("|") if not ln.strip().startswith("||") else \
+            ln.replace("||", "|").count("|")
+        if framed and start is not None and count == bars:
+            numeric += all(map(is_number, _row_cells(ln, True)))
+            continue
+        if start is not None and i - start >= 3 and numeric >= 2:
+            return start, True, bars
+        start, bars, numeric = (i, count, 0) if framed and count >= 3 else (None, 0, 0)
+    return None
+
+
+def _title(out: list[str], first: int) -> str | None:
+    """Blank the title row over a box's first rule ('|  force curve 12  |' between two
+    rules) and the rule over it, in place; the title, or None without one."""
+    if first < 1 or not _framed(out[first - 1]) or out[first - 1].count("|") != 2:
+        return None
+    cell = out[first - 1].strip()[1:-1].strip()
+    if not cell or is_number(cell):
+        return None
+    out[first - 1] = ""
+    if first >= 2 and _RULE.match(out[first - 2]):
+        out[first - 2] = ""
+    return cell
 
 
 def _is_box(start, rules, rows, outer, bars, lines) -> bool:

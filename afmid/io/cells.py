@@ -15,7 +15,8 @@ import numpy as np
 
 from .characters import MINUS_SIGNS
 
-__all__ = ["COMMENT_MARKS", "DELIMITERS", "NA_CELLS", "cell_value", "split_value_unit",
+__all__ = ["COMMENT_MARKS", "DELIMITERS", "NA_CELLS", "cell_value", "split_top_level",
+           "split_value_unit",
            "to_float"]
 
 COMMENT_MARKS = ("#", "%", "//", "!")
@@ -414,3 +415,45 @@ def datetime_seconds(texts) -> np.ndarray | None:
     from datetime import datetime   # zones are rare: Python's parser, slower, exact
     stamps = [datetime.fromisoformat(c.replace(",", ".")) for c in cells]
     return np.array([(s - stamps[0]).total_seconds() for s in stamps])
+
+
+def split_top_level(text: str, separator: str = ",", brackets: str = "([{") -> list[str]:
+    """``text`` cut at each ``separator`` outside quotes and ``brackets``, stripped.
+
+    One pass: a printed struct's fields, a YAML flow collection's items.
+
+    Parameters
+    ----------
+    text : str
+        The text to cut.
+    separator : str, optional
+        Where to cut (``", "`` keeps a decimal comma's ``1,5`` whole).
+    brackets : str, optional
+        The opening brackets whose insides are never cut.
+
+    Returns
+    -------
+    list of str
+
+    Examples
+    --------
+    >>> split_top_level("k=0.1, f=(1, 2), s='a, b'", ", ")
+    ['k=0.1', 'f=(1, 2)', "s='a, b'"]
+    """
+    closing = {"(": ")", "[": "]", "{": "}"}
+    closers = "".join(closing[b] for b in brackets)
+    pieces, depth, quote, start = [], 0, "", 0
+    for i, char in enumerate(text):
+        if quote:
+            quote = "" if char == quote else quote
+        elif char in "'\"":
+            quote = char
+        elif char in brackets:
+            depth += 1
+        elif char in closers:
+            depth -= 1
+        elif depth == 0 and text.startswith(separator, i):
+            pieces.append(text[start:i].strip())
+            start = i + 1
+    return pieces + [text[start:].strip()]
+

@@ -6,9 +6,10 @@ Several force curves in one file of segment blocks (a force map's text export: a
 ``# index:`` lines): the first curve is read and a warning names the others, as for
 any repeated blocks.  Blocks of the same columns that each hold a whole curve, their
 rows split by a label column naming both segments (a map saved curve by curve under
-title lines, 'Direction' rows of Approach then Retract), are one curve each.  A z that
-starts again inside one segment block is cut there, with a warning, never joined to the
-rows before it.
+title lines, 'Direction' rows of Approach then Retract), are one curve each, and so are
+runs of columns when one block's names are the same run two or more times over, each
+naming both segments (curve sheets pasted side by side).  A z that starts again inside
+one segment block is cut there, with a warning, never joined to the rows before it.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from ..data import APPROACH, MIN_POINTS, RETRACT
 from .grammar import parse_name
 
 __all__ = ["block_name", "curve_tables", "first_curve_blocks", "first_curve_table",
-           "rows_before_restart", "turning_point"]
+           "rows_before_restart", "segments_named", "turning_point"]
 
 # A step against z's direction larger than this share of its whole range is z starting
 # again (a second curve's ramp), not noise on the ramp.
@@ -110,6 +111,11 @@ def curve_tables(table) -> list:
     >>> [[(m.key, m.value) for m in t.meta if m.key in ("k", "x")] for t in tables]
     [[('k', '0.1'), ('x', '0')], [('k', '0.1'), ('x', '1')]]
     """
+    grouped = _column_group_tables(table)
+    if grouped:
+        return [dataclasses.replace(t, warnings=[
+            *table.warnings, f"{_groups_said(table, len(grouped))}: this is curve {k + 1} "
+            f"of {len(grouped)}"]) for k, t in enumerate(grouped)]
     curves = _file_curves(table)
     if len(curves) < 2:
         return [table]
@@ -163,11 +169,63 @@ def first_curve_table(table, warnings: list[str]):
     >>> len(first.blocks), [m.value for m in first.meta if m.key == "x"]
     (2, ['0'])
     """
+    grouped = _column_group_tables(table)
+    if grouped:
+        warnings.append(f"{_groups_said(table, len(grouped))}: the first is read, "
+                        f"{len(grouped) - 1} left out; read_force_curves() returns every "
+                        "curve, read_force_curve(index=i) one")
+        return dataclasses.replace(grouped[0], warnings=table.warnings)
     tables = curve_tables(table)
     if len(tables) == 1:
         return table
     _warn_left_out(_file_curves(table), warnings, table)
     return dataclasses.replace(tables[0], warnings=table.warnings)
+
+
+def _column_period(block) -> int | None:
+    """The number of columns of one curve when the block's names are the same names
+    two or more times over, each run naming both segments side by side (curve sheets
+    pasted side by side, `paste` of curve files): 'Z approach, F approach, Z retract,
+    F retract' twice.  None otherwise: names that never repeat, pairs of an x and a y
+    ('Z, Approach, Z, Retract'), a run naming one segment or none ('z, defl, z, defl'
+    stays as it is)."""
+    labels = [c.label for c in block.columns]
+    n = len(labels)
+    period = next((k for k in range(2, n // 2 + 1)
+                   if n % k == 0 and labels == labels[:k] * (n // k)), None)
+    if period is None or not {APPROACH, RETRACT} <= segments_named(block.columns[:period]):
+        return None
+    return period
+
+
+def _column_group_tables(table) -> list | None:
+    """One table per run of columns when the file's one block holds whole curves side by
+    side (see :func:`_column_period`); each table has the file's header items and the
+    run's columns as its one block.  None when the block is no such layout."""
+    if len(table.blocks) != 1 or table.blocks[0].segment:
+        return None
+    block = table.blocks[0]
+    period = _column_period(block)
+    if period is None:
+        return None
+    tables = []
+    for start in range(0, len(block.columns), period):
+        run = block.columns[start:start + period]
+        where = {c.index: j for j, c in enumerate(run)}
+        part = dataclasses.replace(
+            block, columns=[dataclasses.replace(c, index=j) for j, c in enumerate(run)],
+            data=block.data[:, [c.index for c in run]],
+            labels={where[i]: cells for i, cells in (block.labels or {}).items()
+                    if i in where})
+        tables.append(dataclasses.replace(table, blocks=[part]))
+    return tables
+
+
+def _groups_said(table, count: int) -> str:
+    period = len(table.blocks[0].columns) // count
+    return (f"{count} curves side by side under one names row (the same {period} column "
+            f"names {count} times, each run approach and retract; curve k is columns "
+            f"{period}(k-1)+1 to {period}k of the data)")
 
 
 def _file_curves(table) -> list[list]:
@@ -187,10 +245,46 @@ def _side_by_side_curves(blocks) -> list[list] | None:
     'Calc_Ramp_Ex_nm ... Defl_V_Rt'); None otherwise."""
     if len(blocks) < 2 or len({tuple(c.label for c in b.columns) for b in blocks}) != 1:
         return None
-    said = {parse_name(c.name).direction for c in blocks[0].columns}
-    if not {APPROACH, RETRACT} <= said or not _starts_again(blocks):
+    if not {APPROACH, RETRACT} <= segments_named(blocks[0].columns) \
+            or not _starts_again(blocks):
         return None
     return [[b] for b in blocks]
+
+
+def segments_named(columns) -> set:
+    """The segments a block's column names hold side by side.
+
+    Each column's direction, and where only one is marked, the other by an unmarked
+    twin of a marked column's name ('Deflection' beside 'Deflection [bwd]', Nanonis),
+    as kind_force pairs them.
+
+    Parameters
+    ----------
+    columns : list of afmid.io.tablemodel.Column
+        A block's columns (or one curve's run of them).
+
+    Returns
+    -------
+    set of str
+        ``approach`` and/or ``retract``; empty when no name says a direction.
+
+    Examples
+    --------
+    >>> from afmid.io.tablemodel import Column
+    >>> sorted(segments_named([Column(0, "Z rel", "m"), Column(1, "Deflection", "V"),
+    ...                        Column(2, "Deflection [bwd]", "V")]))
+    ['approach', 'retract']
+    >>> sorted(segments_named([Column(0, "Z rel", "m"), Column(1, "Current [bwd]", "A"),
+    ...                        Column(2, "Deflection", "V")]))
+    ['retract']
+    """
+    parsed = [parse_name(c.name) for c in columns]
+    said = {p.direction for p in parsed} - {None}
+    if len(said) == 1:
+        marked = {p.base for p in parsed if p.direction}
+        if any(not p.direction and p.base in marked for p in parsed):
+            said.add(RETRACT if said == {APPROACH} else APPROACH)
+    return said
 
 
 def _ramp_curves(blocks) -> list[list] | None:
@@ -269,8 +363,7 @@ def _whole_curve(block) -> str:
     """How an unlabelled block holds a whole curve."""
     if _segment_numbers([block]) is not None:
         return "a segment column numbering approach and retract"
-    said = {parse_name(c.name).direction for c in block.columns}
-    if {APPROACH, RETRACT} <= said:
+    if {APPROACH, RETRACT} <= segments_named(block.columns):
         return "approach and retract columns side by side"
     return "a whole ramp of z, out and back"
 

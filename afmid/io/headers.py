@@ -59,11 +59,14 @@ from .longtables import long_table
 from .quantitycells import quantity_cells
 from .repairs import (duration_cells, empty_lead, glued_row, grouped_numbers, json_header,
                       quoted_breaks, spaced_datetimes, spacer_columns)
+from .logrecords import log_records
 from .sessionecho import session_prompts
 from .rewrite import NotThisLayout, Prepared, first_data_row, head_lines
 from .numberforms import (complex_cells, fortran_exponents, mathematica_exponents,
                           quoted_decimal_commas)
 from .boxtables import box_table
+from .barstack import bar_stack
+from .bytecolumns import byte_columns
 from .pages import page_breaks
 from .commapairs import comma_pairs
 from .octavetext import rewrite_octave_text
@@ -550,7 +553,8 @@ def prepare(text: str, source) -> Prepared:
     notes: list[str] = []
     lines = None
     # cells and rules a whole-file layout may hold too: rewritten before it is looked for
-    for rewrite in (session_prompts, fortran_exponents, box_table, page_breaks):
+    for rewrite in (log_records, session_prompts, fortran_exponents, box_table, bar_stack,
+                    byte_columns, page_breaks):
         lines = head_lines(text) if lines is None else lines
         done = rewrite(text, lines)
         if done is not None:

@@ -303,7 +303,7 @@ def _repeated_blocks(table: Table, noisy: bool = False) -> Block | None:
 def _restart_column(blocks, noisy: bool):
     """The column that starts again in each of several blocks of the same columns (see
     :func:`_repeated_blocks`), or None."""
-    if len(blocks) < 2 or len({tuple(c.label for c in b.columns) for b in blocks}) != 1 \
+    if len(blocks) < 2 or len({column_labels(b) for b in blocks}) != 1 \
             or len({b.data.shape[1] for b in blocks}) != 1:
         return None
     for column in blocks[0].columns:
@@ -314,6 +314,44 @@ def _restart_column(blocks, noisy: bool):
         if _starts_again(axes) or (noisy and _starts_again_overall(axes)):
             return column
     return None
+
+
+# afmid's two names for a first column that counts the rows: 'row' where the head's
+# rewrite named R's row names, 'index' where a block's own names row one cell short did
+_INDEX_NAMES = ("row", "index")
+
+
+def column_labels(block: Block) -> tuple[str, ...]:
+    """The labels of the block's columns, by which blocks have the same columns.
+
+    A unit-less first column named 'row' or 'index' that counts the rows by one is the
+    row index under either name: R's print of one data frame per record has it named
+    once by the head's rewrite, then under each print's own names row.
+
+    Parameters
+    ----------
+    block : afmid.io.table.Block
+        A data block.
+
+    Returns
+    -------
+    tuple of str
+        Its columns' labels, a row index labelled 'index'.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> data = np.column_stack([np.arange(1.0, 6.0), np.ones(5)])
+    >>> column_labels(Block([Column(0, "row"), Column(1, "psd", "m^2/Hz")], data, 1, 5))
+    ('index', 'psd (m^2/Hz)')
+    """
+    labels = tuple(c.label for c in block.columns)
+    first = block.columns[0] if block.columns else None
+    if first is None or first.unit is not None or first.name.lower() not in _INDEX_NAMES \
+            or len(block.data) < 2:
+        return labels
+    steps = np.diff(block.data[:, 0])
+    return ("index", *labels[1:]) if np.all(steps == 1) else labels
 
 
 def _record_items(table: Table) -> list:
@@ -434,7 +472,7 @@ def _one_block(table: Table, kind: str) -> Block:
     if len(table.blocks) == 1:
         return table.blocks[0]
     widths = {b.data.shape[1] for b in table.blocks}
-    names = {tuple(c.label for c in b.columns) for b in table.blocks}
+    names = {column_labels(b) for b in table.blocks}
     if len(widths) == 1 and len(names) == 1:
         data = np.vstack([b.data for b in table.blocks])
         first = table.blocks[0]

@@ -92,6 +92,8 @@ def force_curves_from_table(table: Table, *, columns=None, units=None) -> list[F
     A force map's text export writes an extend and a retract block per curve; each
     curve is read from its own blocks and header items (see
     :func:`afmid.io.curve_repeats.curve_tables`), its place in ``.meta['curve_index']``.
+    Curves joined under one names row, their segment label column starting again (an
+    approach after a retract), are one curve per restart.
 
     Parameters
     ----------
@@ -122,6 +124,8 @@ def force_curves_from_table(table: Table, *, columns=None, units=None) -> list[F
     [0, 1, 2]
     """
     tables = curve_tables(table)
+    if len(tables) == 1:
+        tables = _label_curve_tables(table)
     if len(tables) == 1:
         return [force_curve_from_table(table, columns=columns, units=units)]
     return [force_curve_from_table(t, columns=columns, units=units).with_meta(curve_index=i)
@@ -256,14 +260,10 @@ def _split_by_labels(block, kw):
     """Rows split by a text column whose cells name the segment ('approach'/'retract',
     'Extend'/'Retract', quoted or not); rows of other labels (a pause) are left out,
     with a warning.  A text column that names no segment is reported unused."""
-    labels = getattr(block, "labels", None) or {}
     warnings = kw["warnings"]
-    for index, cells in labels.items():
-        label = block.columns[index].label or f"#{index}"
-        cells = _carried_down(cells, label, warnings)
-        names = np.array([_label_direction(str(c)) or "" for c in cells])
-        if not (names != "").any():
-            continue
+    found = _segment_labels(block, warnings)
+    if found is not None:
+        label, cells, names = found
         mapping = map_columns(numeric_columns(block), FORCE_ROLES, **kw, data=block.data)
         data = block.data
         cut = _second_curve_row(names)
@@ -271,7 +271,8 @@ def _split_by_labels(block, kw):
             warnings.append(f"the labels of column {label!r} start another curve at data "
                             f"row {cut + 1} (an approach again after a retract: curves "
                             f"joined one after another): the first curve is read, the "
-                            f"{len(names) - cut} rows after it left out (not joined)")
+                            f"{len(names) - cut} rows after it left out (not joined); "
+                            "read_force_curves() returns every curve")
             names, cells, data = names[:cut], cells[:cut], data[:cut]
         others = sorted({str(c).strip() for c, n in zip(cells, names) if not n})
         if others:
@@ -281,6 +282,51 @@ def _split_by_labels(block, kw):
         return [(seg, mapping, data[names == seg]) for seg in (APPROACH, RETRACT)
                 if (names == seg).any()]
     return None
+
+
+def _segment_labels(block, warnings: list[str]):
+    """(label, cells, directions) of the block's first text column whose cells name a
+    segment (cells carried down where a column names each segment once), else None."""
+    for index, cells in (getattr(block, "labels", None) or {}).items():
+        label = block.columns[index].label or f"#{index}"
+        cells = _carried_down(cells, label, warnings)
+        names = np.array([_label_direction(str(c)) or "" for c in cells])
+        if (names != "").any():
+            return label, cells, names
+    return None
+
+
+def _label_curve_tables(table) -> list:
+    """One table per curve of a label column that starts again (curves joined under one
+    names row, each an approach after the previous retract): each holds the file's
+    header items and its curve's rows, from its first approach row to the row before
+    the next curve's (as :func:`_second_curve_row` ends the first).  ``[table]`` for
+    one curve, several blocks or no label column."""
+    if len(table.blocks) != 1 or table.blocks[0].segment:
+        return [table]
+    block = table.blocks[0]
+    found = _segment_labels(block, [])
+    if found is None:
+        return [table]
+    label, _, names = found
+    marked = np.flatnonzero(names != "")
+    said = names[marked]
+    starts = marked[1:][(said[1:] == APPROACH) & (said[:-1] == RETRACT)].tolist()
+    if not starts:
+        return [table]
+    bounds = [0, *starts, len(names)]
+    lines = block.last_line - block.first_line + 1 == len(names)
+    tables = []
+    for k, (a, b) in enumerate(zip(bounds, bounds[1:])):
+        part = replace(block, data=block.data[a:b],
+                       labels={i: cells[a:b] for i, cells in (block.labels or {}).items()},
+                       first_line=block.first_line + a if lines else block.first_line,
+                       last_line=block.first_line + b - 1 if lines else block.last_line)
+        note = (f"{len(bounds) - 1} curves in the label column {label!r} (an approach "
+                f"again after a retract starts the next): this is curve {k + 1} of "
+                f"{len(bounds) - 1}, data rows {a + 1}-{b}")
+        tables.append(replace(table, blocks=[part], warnings=[*table.warnings, note]))
+    return tables
 
 
 def _second_curve_row(names: np.ndarray) -> int | None:

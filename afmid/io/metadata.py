@@ -27,8 +27,8 @@ from .table import MetaItem, split_name_unit, split_value_unit
 CALIBRATION_KEYS = {
     "spring_constant": ({"springconstant", "k", "kc", "springconst", "forceconstant",
                          "cantileverspringconstant", "springconstantk", "kcantilever", "cantileverk",
-                         "stiffness", "cantileverstiffness", "nominalspringconstant",
-                         "calibratedspringconstant", "leverspringconstant",
+                         "stiffness", "cantileverstiffness", "calibratedspringconstant",
+                         "leverspringconstant",
                          "жёсткость", "жесткость",     # Russian (NT-MDT Nova)
                          # Spanish, Portuguese, Italian (accents folded)
                          "constanteelastica", "constantedemola", "constantederesorte",
@@ -303,6 +303,9 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
     for item in items:
         text = f"{item.value} {item.unit}" if item.unit else item.value
         header.setdefault(item.key, text.strip())
+        written, uncertainty = stated_value(item.value)
+        if written != item.value:
+            item = MetaItem(item.key, written, item.unit, item.line)
         card = None if item.unit else card_value(item.value)
         if card is not None:    # 'SPRINGK = 1.7 / [N/m] spring constant'
             item = MetaItem(item.key, card[0], card[1], item.line)
@@ -321,7 +324,8 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
             quantity = _QUANTITY_OF.get(key) or _quantity_by_unit(key, key_unit, item,
                                                                    warnings)
         if quantity is None:
-            _warn_unknown_constant(item, key, key_unit, text, warnings)
+            if not _warn_prior(item, key, text, warnings):
+                _warn_unknown_constant(item, key, key_unit, text, warnings)
             continue
         value, unit_text = vendor_value(item.value.strip().strip("'\""))
         if quantity in AXIS_KEYS:
@@ -369,6 +373,9 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
             continue
         found[quantity] = si
         origin[quantity] = f"{item.key} = {text.strip()!r} (line {item.line})"
+        if uncertainty:
+            warnings.append(f"line {item.line}: {item.key} = {text.strip()!r}: the value "
+                            f"taken, its uncertainty ({uncertainty}) left out")
         if value == 1.0 and quantity in _OVERRIDE:
             ones.append(quantity)
     _drop_default_ones(ones, found, origin, warnings)
@@ -429,6 +436,90 @@ def _axis_value(quantity: str, value, unit_text, found: dict) -> None:
     si = float(unit.to_si(value))
     if math.isfinite(si) and (si > 0 or quantity == "x_start"):
         found[quantity] = si
+
+
+# A constant's value as a script prints it: a value and its uncertainty ('2.568 +/- 0.13
+# N/m', '(2.568 ± 0.13) N/m', '2.568 N/m ± 5 %': the value is the constant, the
+# uncertainty no second value of it), and a printer's field separator after it (Rust's
+# '{:#?}' and pretty JSON end each field's line with ',')
+_PLUS_MINUS = re.compile(r"±|\+/-|\+-")     # no '\s*' around it: a run of blanks stays linear
+_NUMBER = re.compile(r"[-+]?(?:\d+(?:[.,]\d*)?|[.,]\d+)(?:[eE][-+]?\d+)?")
+_SHARED_EXPONENT = re.compile(r"[eE][-+]?\d+")
+
+
+def stated_value(text: str) -> tuple[str, str | None]:
+    """A header value without its uncertainty and a trailing field separator.
+
+    Parameters
+    ----------
+    text : str
+        A header item's value as written.
+
+    Returns
+    -------
+    tuple of (str, str or None)
+        The value with its unit ('2.568 N/m'), and the uncertainty left out ('± 0.13'),
+        None when there was none.  A value whose '±' joins no two numbers, or two
+        numbers in different units, is returned as written.
+
+    Examples
+    --------
+    >>> stated_value("2.568 +/- 0.13 N/m"), stated_value("(2.50 ± 0.25)e-27 m^2/Hz")
+    (('2.568 N/m', '± 0.13'), ('2.50e-27 m^2/Hz', '± 0.25e-27'))
+    >>> stated_value("0.46857428,"), stated_value("1.0 N/m +/- 3 K")
+    (('0.46857428', None), ('1.0 N/m +/- 3 K', None))
+    """
+    text = text.strip()
+    if text.endswith(",") and not text.endswith(",,"):
+        text = text[:-1].rstrip()
+    mark = _PLUS_MINUS.search(text) if "±" in text or "+/-" in text or "+-" in text \
+        else None
+    if mark is None:
+        return text, None
+    before, after = text[:mark.start()].strip(), text[mark.end():].strip()
+    opened = before.startswith("(")
+    before = before[1:].strip() if opened else before
+    error = _NUMBER.match(after)
+    value = _NUMBER.match(before)
+    if error is None or value is None:
+        return text, None
+    unit, rest, exponent = before[value.end():].strip(), after[error.end():].strip(), ""
+    if opened:
+        if not rest.startswith(")"):
+            return text, None
+        shared = _SHARED_EXPONENT.match(rest, 1)
+        exponent = shared.group() if shared else ""
+        rest = rest[shared.end() if shared else 1:].strip()
+    percent = rest == "%"
+    if (unit and rest and not percent and rest != unit) or split_value_unit(
+            value.group())[0] is None:
+        return text, None
+    said = f"± {error.group()}{exponent}" + (" %" if percent else "")
+    return f"{value.group()}{exponent} {unit or ('' if percent else rest)}".strip(), said
+
+
+# a constant qualified as stated before any calibration ('nominal_spring_constant', the
+# cantilever box's value; 'datasheet k', 'target temperature', 'initial guess k') is
+# another statement than the calibrated constant: said, never taken, never a conflict
+_PRIOR_WORDS = ("nominal", "datasheet", "target", "initialguess", "initial", "guess",
+                "expected", "typical", "manufacturers", "manufacturer", "vendor",
+                "catalogue", "catalog", "specified", "spec")
+_PRIOR_QUANTITIES = frozenset({"spring_constant", "invols", "temperature"})
+
+
+def _warn_prior(item: MetaItem, key: str, text: str, warnings: list) -> bool:
+    """Whether the key is a :data:`_PRIOR_WORDS` word before or after a constant's
+    spelling ('nominalspringconstant', 'knominal'); its warning then said."""
+    for word in _PRIOR_WORDS:
+        base = key[len(word):] if key.startswith(word) else (
+            key[:-len(word)] if key.endswith(word) else None)
+        quantity = _QUANTITY_OF.get(base) if base else None
+        if quantity in _PRIOR_QUANTITIES:
+            warnings.append(f"line {item.line}: {item.key} = {text.strip()!r} is a {word} "
+                            f"value, not a calibrated {quantity.replace('_', ' ')}: not "
+                            "taken; kept in meta['header']")
+            return True
+    return False
 
 
 # keys that name a calibration constant in a spelling afmid does not take: said, not

@@ -9,11 +9,13 @@ from __future__ import annotations
 import re
 
 from ..units import try_parse_unit
+from .cells import split_top_level
+from .logrecords import log_message
 from .tablemodel import MetaItem
 from .vocabulary import fix_micro
 
 __all__ = ["card_value", "key_value", "list_items", "parse_meta_line", "spaced_item",
-           "split_name_unit", "trailing_group", "unbracket"]
+           "split_name_unit", "struct_items", "trailing_group", "unbracket"]
 
 # a key holds some character that is no space, digit, sign or point ('1.5 = 3' is no key)
 _KEY_WORD = re.compile(r"[^\s0-9.+-]")
@@ -44,7 +46,15 @@ def parse_meta_line(text: str, split, line: int) -> list[MetaItem]:
     [MetaItem(key='Spring constant', value='0.1 N/m', unit=None, line=3)]
     >>> parse_meta_line("k\\t0.1\\tN/m", None, 4)
     [MetaItem(key='k', value='0.1', unit='N/m', line=4)]
+    >>> parse_meta_line("INFO:thermal:T = 295.78 K", None, 5)
+    [MetaItem(key='thermal: T', value='295.78 K', unit=None, line=5)]
     """
+    message = log_message(text)     # a log record's line says what its message says
+    if message:
+        text = message
+    fields = struct_items(text, line)
+    if fields:
+        return fields
     pair = key_value(text)
     if pair:
         return [_pair_item(*_inner_item(key, value), line)
@@ -125,6 +135,63 @@ def spaced_item(text: str, line: int) -> MetaItem | None:
     if unit is not None and try_parse_unit(unit) is None:
         return None
     return MetaItem(" ".join(tokens[:number]), tokens[number], unit, line)
+
+
+# a struct or map printed on one line: an optional type name ('Calibration', Julia's
+# 'Dict{String, Any}', 'std::map'), then its fields in one pair of brackets
+_STRUCT_TYPE = re.compile(r"[A-Za-z_][\w.:]*(?:\{[^{}()]{0,200}\}(?=\())?|")
+_CLOSING = {"}": "{", ")": "("}
+# one field: a name (bare, quoted, or C's '.name') and its value after ':', '=' or '=>'
+_FIELD = re.compile(r"""\.?(?:[A-Za-z_]\w*|"[^"]{1,80}"|'[^']{1,80}')\s*(?:=>|:|=)\s*(?=\S)""")
+
+
+def struct_items(text: str, line: int) -> list[MetaItem] | None:
+    """The fields of a struct or map a program printed on one line, as items.
+
+    Go's '%+v' (``{StartHz:100 Points:150}``), Julia's ``Dict{String, Any}("k" =>
+    0.08, ...)``, Kotlin's and C++ printers' ``Calibration(k=0.08, invols=4.5e-08)``:
+    a type name or none, an opening bracket, fields 'name: value', 'name=value' or
+    '"name" => value' separated by ', ' (Go: by blanks), and the closing bracket.
+
+    Parameters
+    ----------
+    text : str
+        A header line without its comment mark.
+    line : int
+        Its line number, recorded in each item.
+
+    Returns
+    -------
+    list of MetaItem or None
+        One item per field; None unless the line is such a struct of two fields or
+        more, each a name and a value ('Spring constant (N/m)', 'f(x) = 3 (fit)' are
+        none).
+
+    Examples
+    --------
+    >>> [(i.key, i.value) for i in struct_items("{K:0.08 InvOLS:4.5e-08}", 1)]
+    [('K', '0.08'), ('InvOLS', '4.5e-08')]
+    >>> [i.value for i in struct_items('Dict{String, Any}("k" => 0.08, "n" => 2)', 1)]
+    ['0.08', '2']
+    >>> struct_items("Spring constant (N/m)", 1) is None
+    True
+    """
+    text = text.strip()
+    if len(text) < 5 or text[-1] not in _CLOSING:
+        return None
+    start = _STRUCT_TYPE.match(text).end()
+    if text[start:start + 1] != _CLOSING[text[-1]]:
+        return None
+    body = text[start + 1:-1].strip()
+    pieces = split_top_level(body, ", ") if ", " in body else body.split()
+    items = []
+    for piece in pieces:
+        field = _FIELD.match(piece)
+        if field is None:
+            return None
+        name = piece[:field.end()].rstrip().rstrip("=>:").rstrip().lstrip(".").strip("'\"")
+        items.append(MetaItem(name, piece[field.end():].strip(), None, line))
+    return items if len(items) >= 2 else None
 
 
 def _inner_item(key: str, value: str) -> tuple[str, str]:

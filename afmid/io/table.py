@@ -47,6 +47,7 @@ from .rowindex import index_named
 from .trailingrows import trailing_rows
 from .tablemodel import Block, Column, MetaItem, Table, shorten  # noqa: F401
 from .unitkeys import section_units
+from .unitsection import units_section
 
 
 # ----------------------------------------------------------------- parsing
@@ -124,6 +125,7 @@ def parse_table(text: str, source, encoding: str = "utf-8", notes=()) -> Table:
                   warnings=list(notes) + list(prepared.warnings) + _group_notes(grouped),
                   header_structure=prepared.structure, line_ends=line_ends)
     ctx = _Context()
+    sections: list[tuple[int, str]] = []     # (line, title) of each '[section]' line
     chunks: list[tuple[np.ndarray, dict, int]] = []    # (rows, labels, first line)
     start = ncols = 0
 
@@ -181,6 +183,7 @@ def parse_table(text: str, source, encoding: str = "utf-8", notes=()) -> Table:
         if re.fullmatch(r"\[[^\]]+\]", stripped):
             close_block(i - 1)
             ctx.section = stripped[1:-1]
+            sections.append((i, ctx.section))
             ctx.segment = _segment_word(ctx.section) or ctx.segment
             continue
         fields = split(line)
@@ -235,6 +238,7 @@ def parse_table(text: str, source, encoding: str = "utf-8", notes=()) -> Table:
     table.meta.extend(m for i, _, ln in ctx.text_lines for m in parse_meta_line(ln, split, i))
     results_as_items(table)     # a short trailing table of other columns: header items
     section_units(table)
+    units_section(table, sections)
     return table
 
 
@@ -581,7 +585,25 @@ def _header_columns(ncols: int, ctx: _Context, table: Table) -> list[Column]:
         return [Column(j, "") for j in range(ncols)]
     if table.header_structure is None or not table.blocks:
         table.header_structure = table.header_structure or choice.describe()
-    return _named_columns(choice.names, choice.units, choice.comments)
+    return _page_units(_named_columns(choice.names, choice.units, choice.comments), table)
+
+
+def _page_units(columns: list[Column], table: Table) -> list[Column]:
+    """Columns that state no unit under the names of the block before, whose units its
+    header stated, with those units: a console program repeats its names line on every
+    page and its units line only under the first.  Names that differ, or any unit of
+    their own, keep the columns as they are (a repeated names row with other units is
+    another table)."""
+    previous = table.blocks[-1].columns if table.blocks else []
+    if len(previous) != len(columns) or any(c.unit or c.unparsed_unit for c in columns) \
+            or all(c.unit is None for c in previous) \
+            or [c.name for c in previous] != [c.name for c in columns]:
+        return columns
+    _once(table, "the names row repeated without units over later data blocks (first at "
+                 f"line {table.blocks[-1].last_line + 1}): the units of the block above "
+                 f"kept ({', '.join(repr(c.label) for c in previous)})")
+    return [replace(c, unit=p.unit, unparsed_unit=p.unparsed_unit)
+            for c, p in zip(columns, previous)]
 
 
 def _named_columns(names, units, comments=None) -> list[Column]:

@@ -282,8 +282,14 @@ def _drop_empty_lead(all_lines, d, sep, names) -> list[str]:
             f"the columns are {', '.join(repr(n) for n in names)}"]
 
 
+# a key ending in a number ('Channel 1') is an item of that one channel, not a row of
+# every column's names: its digits are kept, so it matches no names or units key
+_NUMBERED_KEY = re.compile(r".*[A-Za-z][\s_]*\d+\W*")
+
+
 def _key(fields) -> str:
-    return re.sub(r"[^a-z]", "", fields[0].lower())
+    numbered = _NUMBERED_KEY.fullmatch(fields[0].strip()) is not None
+    return re.sub(r"[^a-z0-9]" if numbered else r"[^a-z]", "", fields[0].lower())
 
 
 def _unit(cell: str) -> str:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 
 from ..errors import DataError
+from .cells import split_top_level
 from .rewrite import NotThisLayout, Prepared, columns_line, split_lines
 
 __all__ = ["is_ecsv", "rewrite_ecsv", "rewrite_yaml_lists"]
@@ -57,23 +58,9 @@ def _scalar(text: str) -> str:
     return _SPECIAL.get(s.lower(), s)
 
 
-def _split_flow(inner: str) -> list[str]:
+def _flow_items(inner: str) -> list[str]:
     """The items of a flow collection's inside, split at commas outside quotes."""
-    items, depth, quote, start = [], 0, "", 0
-    for k, ch in enumerate(inner):
-        if quote:
-            quote = "" if ch == quote else quote
-        elif ch in "'\"":
-            quote = ch
-        elif ch in "[{":
-            depth += 1
-        elif ch in "]}":
-            depth -= 1
-        elif ch == "," and depth == 0:
-            items.append(inner[start:k].strip())
-            start = k + 1
-    items.append(inner[start:].strip())
-    return [item for item in items if item]
+    return [item for item in split_top_level(inner, ",", "[{") if item]
 
 
 def _flow_mapping(text: str) -> dict[str, str] | None:
@@ -83,7 +70,7 @@ def _flow_mapping(text: str) -> dict[str, str] | None:
     if not (s.startswith("{") and s.endswith("}")):
         return None
     pairs = {}
-    for item in _split_flow(s[1:-1]):
+    for item in _flow_items(s[1:-1]):
         key, sep, value = item.partition(":")
         if not sep or value[:1] not in ("", " ") or value.strip()[:1] in ("[", "{"):
             return None
@@ -263,7 +250,7 @@ def _flow_list(lines, k, value, source) -> tuple[list[tuple[int, str]], int]:
     if not text.endswith("]") or text.count("[") != 1:
         _refuse(source, start, lines[start], "a flow list not closed on its lines, or "
                 "holding a list")
-    items = _split_flow(text[1:-1])
+    items = _flow_items(text[1:-1])
     if any(item.startswith(("{", "[")) for item in items):
         _refuse(source, start, lines[start], "a list of mappings or lists")
     return [(start, _scalar(item)) for item in items], k + 1
