@@ -11,6 +11,7 @@ import re
 from ..units import try_parse_unit
 from .rewrite import Prepared, columns_line, first_data_row, number_cell, split_cells, \
     split_lines
+from .curvetitles import unbracket, xy_pairs
 from .rowindex import without_type_row
 from .vocabulary import DIRECTION_WORDS, fix_micro, is_unit, is_units_row, segment_cells
 
@@ -70,7 +71,7 @@ def described_columns(text: str, lines: list[str]) -> Prepared | None:
     """
     first = first_data_row(lines)
     finders = (_numbered_keys, _legend_lines, _channel_legend, _key_rows, _wide_rows,
-               _xy_pairs, _level_rows, _group_row, _direction_row_anywhere, _row_names)
+               xy_pairs, _level_rows, _group_row, _direction_row_anywhere, _row_names)
     if first is None:
         # rows with a text cell (a segment label) have no all-number row: only R's
         # row names are looked for above them
@@ -325,7 +326,7 @@ def _group_row(above, ncols, sep):
     rows = [(i, *split_cells(ln)) for i, ln in enumerate(above) if ln.strip()]
     units_at = None
     if len(rows) >= 3 and rows[-1][2] == sep and len(rows[-1][1]) == ncols \
-            and is_units_row([_unbracket(c) for c in rows[-1][1]]):
+            and is_units_row([unbracket(c) for c in rows[-1][1]]):
         units_at, rows = rows[-1], rows[:-1]
     if len(rows) < 2:
         return None
@@ -340,7 +341,7 @@ def _group_row(above, ncols, sep):
     cols = [f"{group} {name}" for group, name in zip(groups, names)]
     replace = {i_top: "", i_names: columns_line(cols, None)}
     if units_at is not None:
-        unit_list = [fix_micro(_unbracket(c)) for c in units_at[1]]
+        unit_list = [fix_micro(unbracket(c)) for c in units_at[1]]
         replace.update({i_names: "", units_at[0]: columns_line(cols, unit_list)})
     how = "merged direction cells" if "" in [c.strip() for c in top] else \
         "direction cells, one per group of columns"
@@ -366,11 +367,11 @@ def _direction_row_anywhere(above, ncols, sep):
         names, units = rest[0], (rest[1] if n == 3 else None)
         if any(number_cell(f, sep) or not f.strip() for f in names[1]) or \
                 is_units_row(names[1]) or (units is not None and not is_units_row(
-                    [_unbracket(c) for c in units[1]])):
+                    [unbracket(c) for c in units[1]])):
             continue
         cols = [f"{g} {name.strip()}" for g, name in zip(segment_cells(tops[0][1]),
                                                           names[1])]
-        unit_list = None if units is None else [fix_micro(_unbracket(c)) for c in units[1]]
+        unit_list = None if units is None else [fix_micro(unbracket(c)) for c in units[1]]
         replace = {r[0]: "" for r in block}
         replace[block[-1][0]] = columns_line(cols, unit_list)
         return replace, "a row of direction cells, one per column, among the header rows"
@@ -427,96 +428,6 @@ def _group_spans(top, ncols) -> list[str] | None:
             group = cells[j]
         out.append(group)
     return out
-
-
-def _unbracket(cell: str) -> str:
-    """'[nm]' or '(nm)' -> 'nm': a units row's cells in brackets (Gwyddion, PicoScope)."""
-    cell = cell.strip()
-    if len(cell) > 1 and cell[0] + cell[-1] in ("[]", "()"):
-        return cell[1:-1].strip()
-    return cell
-
-
-_AXIS_NAMES = {"frequency": "frequency", "time": "time"}
-
-
-def _xy_pairs(above, ncols, sep):
-    """Columns in X,Y pairs, one pair per trace, with the trace's title in rows of merged
-    cells above ('Gain,,Phase,' then 'Ch1,,Ch1,' over 'X,Y,X,Y' and a units row
-    'Hz,dB,Hz,deg': Audio Precision's export).  X and Y are the axes of a plot here, not
-    a lock-in's real and imaginary parts: each Y is named by its titles, each X by the
-    quantity of its unit (a frequency, a time), else by its titles and 'X'."""
-    rows = [(i, *split_cells(ln)) for i, ln in enumerate(above) if ln.strip()]
-    at = next((k for k in range(len(rows) - 1, max(len(rows) - 3, -1), -1)
-               if rows[k][2] == sep and (_is_xy_row(rows[k][1], ncols)
-                                         or _is_pairs_row(rows[k][1], ncols))), None)
-    if at is None:
-        return None
-    units = [""] * ncols
-    below = rows[at + 1:]
-    if below:
-        cells = [_unbracket(c) for c in below[0][1]] + [""] * (ncols - len(below[0][1]))
-        if len(below) > 1 or len(cells) != ncols or not all(not c or is_unit(c) for c in cells):
-            return None
-        units = [fix_micro(c) for c in cells]
-    titles, used = [[""] * ncols], [i for i, _, _ in rows[at:at + 2]]
-    pair_starts = _cell_starts(above[rows[at][0]])[::2] if sep is None else None
-    for i, cells, s_row in rows[max(at - 3, 0):at]:
-        if sep is None:     # blank-aligned: a title starts where its pair starts
-            cells = _aligned_titles(above[i], pair_starts)
-        elif s_row != sep or len(cells) > ncols:
-            continue
-        if cells is None or any(c and number_cell(c, sep) for c in cells):
-            continue
-        used.append(i)
-        titles.append([cells[j - j % 2] if j - j % 2 < len(cells) else "" for j in range(ncols)])
-    if not _is_xy_row(rows[at][1], ncols) and (len(titles) == 1 or any(
-            c.strip().lower() in DIRECTION_WORDS for t in titles for c in t)):
-        return None         # no titles, or segments' ('Approach,,Retract,'): not curves
-    names = []
-    for j in range(ncols):
-        title = " ".join(t[j].strip() for t in titles if t[j].strip())
-        quantity = try_parse_unit(units[j]).quantity if units[j] and try_parse_unit(
-            units[j]) else None
-        if j % 2 == 0:
-            names.append(_AXIS_NAMES.get(quantity) or f"{title} X".strip())
-        else:
-            names.append(title or "Y")
-    replace = dict.fromkeys(used, "")
-    replace[rows[at][0]] = columns_line(names, units)
-    return replace, "X,Y column pairs under rows of trace titles"
-
-
-def _is_xy_row(cells, ncols) -> bool:
-    return (len(cells) == ncols and ncols >= 4 and ncols % 2 == 0
-            and all(c.strip().upper() == "XY"[j % 2] for j, c in enumerate(cells)))
-
-
-def _is_pairs_row(cells, ncols) -> bool:
-    """A plot's axis labels repeated per curve ('Time  Z  Time  Z': Gwyddion's graph
-    export), two different words over every pair."""
-    names = [c.strip().lower() for c in cells]
-    return (len(names) == ncols and ncols >= 4 and ncols % 2 == 0 and names[0] != names[1]
-            and all(n and n == names[j % 2] for j, n in enumerate(names))
-            and not any(number_cell(c, None) for c in cells)
-            and not all(is_unit(_unbracket(c)) for c in cells))
-
-
-def _cell_starts(line: str) -> list[int]:
-    return [m.start() for m in re.finditer(r"\S+", line)]
-
-
-def _aligned_titles(line: str, pair_starts: list[int]) -> list[str] | None:
-    """A blank-aligned titles row (titles apart by two blanks or more) as one cell per
-    column, each title at the first column of the pair it starts over; None when a
-    title starts nowhere near a pair."""
-    cells = [""] * (2 * len(pair_starts))
-    for m in re.finditer(r"\S+(?: \S+)*", line):
-        k = next((k for k, at in enumerate(pair_starts) if abs(m.start() - at) <= 1), None)
-        if k is None:
-            return None
-        cells[2 * k] = m.group(0)
-    return cells
 
 
 def star_comments(text: str, lines: list[str]) -> Prepared | None:
