@@ -20,26 +20,7 @@ from test_layouts_corpus import round_tests
 
 # name -> what goes wrong today.  First contact on a6a4b9c (the newest reader;
 # the files were frozen before any reader saw them): right 19/28 (68 %), readable files right 17/26 (65 %); refused 0, WRONG 9, crash 0.
-CURRENTLY_FAILING: dict[str, str] = {
-    'clojure_prn_edn_map_then_csv_force_nm.csv':
-        'WRONG at first contact: spring_constant None, truth 0.398134',
-    'docker_env_file_echoed_then_csv_force_nm_per_mv.txt':
-        'WRONG at first contact: spring_constant None, truth 0.47813',
-    'electron_app_json5_settings_with_comments_then_csv_force_nm.txt':
-        'WRONG at first contact: spring_constant None, truth 0.188984',
-    'go_slog_texthandler_calibration_lines_then_csv_force_nm.csv':
-        'WRONG at first contact: spring_constant None, truth 0.0233497',
-    'java_properties_store_thermal_unicode_escapes.txt':
-        'WRONG at first contact: spring_constant None, truth 1.88931',
-    'jupyter_print_dict_of_pint_quantities_then_csv_psd.txt':
-        'WRONG at first contact: spring_constant None, truth 1.61349',
-    'loguru_lines_invols_before_and_after_realignment_psd.txt':
-        'WRONG at first contact: spring_constant None, truth 0.53919',
-    'macos_plistlib_xml_settings_then_csv_force_si.txt':
-        'WRONG at first contact: spring_constant None, truth 0.396585',
-    'swift_dump_struct_then_csv_thermal_psd_m2.txt':
-        'WRONG at first contact: temperature None, truth 297.11',
-}
+CURRENTLY_FAILING: dict[str, str] = {}
 
 ROUND56, TRUTH, _tests = round_tests(56, CURRENTLY_FAILING, new_families=True)
 globals().update(_tests)

@@ -20,22 +20,7 @@ from test_layouts_corpus import round_tests
 # tabulate_fancy_grid_psd_khz_v2hz.txt from 200 to 140 points.
 # name -> what goes wrong today.  First contact on a6a4b9c (the newest reader;
 # the files were frozen before any reader saw them): right 21/28 (75 %), readable files right 20/26 (77 %); refused 7, WRONG 0, crash 0.
-CURRENTLY_FAILING: dict[str, str] = {
-    'astropy_ascii_aastex_deluxetable_psd_units.tex':
-        'refused at first contact: no psd column found: no name says psd and no unit decides it, so afmid cannot tell which column is the psd of this',
-    'astropy_ascii_latex_bode_units_row.tex':
-        "refused at first contact: column 'gain' (magnitude) has no unit and values below zero: a linear gain cannot be negative, so it may be in dB; pass un",
-    'astropy_ascii_rst_header_rows_unit_force.rst':
-        "refused at first contact: column 'deflection' (deflection) has no unit; pass units={'deflection': 'UNIT'}",
-    'h5dump_h5py_step_datasets_units_attributes.txt':
-        'refused at first contact: no numeric data rows found (a header without data?)',
-    'r_print_matrix_no_dimnames_sink_step_refusal.txt':
-        'refused at first contact: /work/main/tests/data/layouts_round57/r_print_matrix_no_dimnames_sink_step_refusal.txt: no numeric data rows found (a header without data?)',
-    'tabulate_asciidoc_force_side_by_side_notes.adoc':
-        'refused at first contact: no numeric data rows found (a header without data?)',
-    'tabulate_psql_bode_frf.txt':
-        'refused at first contact: no frequency column found (looked for freq/frequency/f or a unit of Hz, kHz, rad/s); found 3 columns: #0 (unnamed), #1 (unnamed), #2 (',
-}
+CURRENTLY_FAILING: dict[str, str] = {}
 
 ROUND57, TRUTH, _tests = round_tests(57, CURRENTLY_FAILING, new_families=True)
 globals().update(_tests)

@@ -38,6 +38,10 @@ __all__ = ["box_table"]
 # and at the ends, nothing else; at least three dashes, so '-' or '--' cells are not one
 _RULE = re.compile(r"^\s*[|+:]*\s*[-=]{3,}[-=:+| ]*$")
 _HINT = re.compile(r"^\s*[|+:]*\s*-{3,}", re.M)
+# a '|' inside a cell ('|H| (dB)'), while the row is cut at the box's junctions
+_KEPT_BAR = "\x1f"
+# AsciiDoc's table fence: '|===' (any number of '=' after three)
+_FENCE = re.compile(r"^\|={3,}\s*$")
 # box-drawing characters (Unicode's Box Drawing block, light, heavy, double, dashed and
 # rounded): DataFrames.jl, PrettyTables.jl, polars, rich and tabulate's '*_grid' and
 # 'rounded_*' formats draw their cells and rules with them
@@ -88,6 +92,12 @@ def box_table(text: str, lines: list[str]) -> Prepared | None:
         text, lines = drawn, [ln.translate(_BOX_CHARS) for ln in lines]
     if "|" not in text[:16384]:
         return None
+    fenced = _fenced(text, lines)
+    if fenced is not None:
+        return fenced
+    cuts = _junctions(lines) if _HINT.search(text[:16384]) else None
+    if cuts is not None:
+        lines = [_protect(ln, cuts) for ln in lines]
     run = _box_run(lines) if _HINT.search(text[:16384]) else None
     ruled = run is not None
     run = run or _framed_run(lines)
@@ -95,6 +105,8 @@ def box_table(text: str, lines: list[str]) -> Prepared | None:
         return None
     first, outer, bars = run
     all_lines = split_lines(text)
+    if cuts is not None:
+        all_lines = [_protect(ln, cuts) for ln in all_lines]
     if not ruled and all_lines[first].strip().startswith("||"):
         all_lines[first] = all_lines[first].replace("||", "|")   # wiki markup's names
     out = all_lines[:first]
@@ -136,7 +148,7 @@ def box_table(text: str, lines: list[str]) -> Prepared | None:
     if types:
         notes.append("a row of element types under the names (Float64, f64, ...) "
                      "dropped: types are no units")
-    return Prepared("\n".join(out), warnings=notes)
+    return Prepared("\n".join(out).replace(_KEPT_BAR, "|"), warnings=notes)
 
 
 def _drawn(text: str) -> str | None:
@@ -166,7 +178,54 @@ def _row_cells(line: str, outer: bool) -> list[str]:
     s = line.strip()
     if outer:
         s = s[1:-1]
-    return [c.strip() for c in s.split("|")]
+    return [c.strip().replace(_KEPT_BAR, "|") for c in s.split("|")]
+
+
+def _junctions(lines: list[str]) -> tuple[int, ...] | None:
+    """The positions of the '+' and '|' of the first rule framed by them
+    ('+----+----+', '|----+----|'): where a box's cells end; None without one."""
+    for ln in lines:
+        s = ln.rstrip()
+        if s.lstrip()[:1] in "+|" and s[-1:] in "+|" and _RULE.match(s) and "-" in s:
+            cuts = tuple(k for k, c in enumerate(s) if c in "+|")
+            return cuts if len(cuts) >= 3 else None
+    return None
+
+
+def _protect(line: str, cuts: tuple[int, ...]) -> str:
+    """A row with a '|' at every junction of the box's rules and more '|' besides: those
+    others are characters of a cell ('|H| (dB)'), kept apart from the bars."""
+    if line.count("|") <= len(cuts) or any(
+            k >= len(line) or line[k] != "|" for k in cuts):
+        return line
+    at = set(cuts)
+    return "".join(c if c != "|" or k in at else _KEPT_BAR for k, c in enumerate(line))
+
+
+def _fenced(text: str, lines: list[str]) -> Prepared | None:
+    """An AsciiDoc table (tabulate's 'asciidoc'): rows of '|'-led cells between two
+    '|===' fences, a '[cols=...]' attribute line over the first blanked; None unless
+    two rows or more, each of as many cells, lie between the fences."""
+    start = next((i for i, ln in enumerate(lines) if _FENCE.match(ln)), None)
+    if start is None:
+        return None
+    all_lines = split_lines(text)
+    end = next((i for i in range(start + 1, len(all_lines)) if _FENCE.match(all_lines[i])),
+               None)
+    if end is None:
+        return None
+    rows = [ln.strip()[1:].split("|") for ln in all_lines[start + 1:end] if ln.strip()]
+    if len(rows) < 2 or len({len(r) for r in rows}) != 1 or any(
+            not ln.lstrip().startswith("|") for ln in all_lines[start + 1:end] if ln.strip()):
+        return None
+    out = all_lines[:start] + [""]
+    if start and all_lines[start - 1].lstrip().startswith("["):
+        out[start - 1] = ""                   # the block's attributes: '[cols=...]'
+    out += ["\t".join(c.strip() for c in ln.strip()[1:].split("|")) if ln.strip() else ""
+            for ln in all_lines[start + 1:end]]
+    out += [""] + all_lines[end + 1:]
+    return Prepared("\n".join(out), warnings=[
+        "an AsciiDoc table ('|===' fences, cells after '|') read as '|'-separated"])
 
 
 def _box_run(lines: list[str]) -> tuple[int, bool, int] | None:

@@ -67,6 +67,8 @@ from .numberforms import (complex_cells, fortran_exponents, mathematica_exponent
 from .boxtables import box_table
 from .barstack import bar_stack
 from .bytecolumns import byte_columns
+from .matrixmarks import matrix_marks
+from .rulecolumns import rule_columns
 from .pages import page_breaks
 from .commapairs import comma_pairs
 from .octavetext import rewrite_octave_text
@@ -80,6 +82,7 @@ from .xmlitems import xml_items
 from .dictitems import dict_items
 from .jsoncolumns import json_columns
 from .cdltext import is_cdl, rewrite_cdl
+from .h5dumptext import is_h5dump, rewrite_h5dump
 from .wrappedrows import wrapped_rows
 from .vocabulary import (QUANTITY_WORDS, fix_micro, is_unit, is_units_row, name_score,
                          split_trailing_unit, unit_cells)
@@ -554,7 +557,7 @@ def prepare(text: str, source) -> Prepared:
     lines = None
     # cells and rules a whole-file layout may hold too: rewritten before it is looked for
     for rewrite in (log_records, session_prompts, fortran_exponents, box_table, bar_stack,
-                    byte_columns, page_breaks):
+                    byte_columns, rule_columns, page_breaks, matrix_marks):
         lines = head_lines(text) if lines is None else lines
         done = rewrite(text, lines)
         if done is not None:
@@ -584,6 +587,8 @@ def _layout(text: str, source) -> Prepared:
                 return columns
         if is_cdl(first):
             return rewrite_cdl(text, source)
+        if is_h5dump(first):
+            return rewrite_h5dump(text, source)
         option = touchstone_option(head)
         if option is not None:
             return rewrite_touchstone(text, option, source)

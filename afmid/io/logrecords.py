@@ -19,7 +19,7 @@ from .rewrite import Prepared, split_lines
 
 __all__ = ["log_message", "log_records"]
 
-_LEVEL = (r"(?:TRACE|DEBUG|INFO|NOTICE|WARNING|WARN|ERROR|CRITICAL|FATAL|SEVERE|"
+_LEVEL = (r"(?:TRACE|DEBUG|INFO|SUCCESS|NOTICE|WARNING|WARN|ERROR|CRITICAL|FATAL|SEVERE|"
           r"FINEST|FINER|FINE|CONFIG)")
 # a date and a time of day (ISO 8601, Go's '2026/12/24', a zone or fraction after it),
 # or a time with seconds alone; syslog's 'Dec 24 10:00:00'.  Each part is a fixed run
@@ -36,7 +36,9 @@ _LEVEL_WORD = re.compile(rf"\[?{_LEVEL}\]?(?![\w.])")
 _LEVEL_ALONE = re.compile(rf"(?:\[{_LEVEL}\]|{_LEVEL}(?= *[|:]))")
 # log4j's thread ('[main]') and a logger's name before ' - ' ('lab.Thermal - ')
 _THREAD = re.compile(r"\[[^\]\n]{1,80}\] *")
-_DASH_LOGGER = re.compile(r"[\w.$]{1,120} +- +")
+# loguru's default '{name}:{function}:{line} - ' ('__main__:calibrate:42 - ', a
+# function '<module>')
+_DASH_LOGGER = re.compile(r"[\w.$]{1,120}(?::[\w.$<>]{1,120}:\d{1,9})? +- +")
 # a bracket opened before the stamp closes after the logger's name (Rust's env_logger:
 # '[2026-12-24T10:00:00Z INFO  thermal] message')
 _BRACKET_LOGGER = re.compile(r"[^\]\s]{0,120}\] *")
@@ -65,6 +67,8 @@ def log_message(text: str) -> str | None:
     >>> log_message("2026-12-24 10:00:00,123 - thermal - INFO - k = 0.1 N/m")
     'k = 0.1 N/m'
     >>> log_message("Dec 24 10:00:00 labpc thermal[4242]: T = 296 K")
+    'T = 296 K'
+    >>> log_message("2026-12-24 09:12:44.123 | INFO     | __main__:fit:88 - T = 296 K")
     'T = 296 K'
     >>> log_message("INFO text about the run") is None
     True

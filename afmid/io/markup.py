@@ -27,6 +27,13 @@ _AMP = re.compile(r"(?<!\\)&")
 # a row's end: '\\' with an optional spacing argument and a rule after it
 _ROW_END = re.compile(r"\\\\(?:\s*\[[^\]]*\])?\s*(?:\\(?:hline|midrule|cline\{[^}]*\}))?\s*$")
 _ESCAPED = re.compile(r"\\([&%_#$])")
+# a degree sign set as a superscript circle ('{}^{\circ}', '^\circ', astropy's
+# '$\mathrm{{}^{\circ}}$' for deg): the circle alone, which the unit parser reads as '°'
+_DEGREE = re.compile(r"(?:\{\})?\^\{?\\circ\}?")
+# AASTeX's deluxetable (astropy's ascii.aastex): '\tablehead{\colhead{a} & ...}' holds
+# the names and units rows, the rows run from '\startdata' to '\enddata'
+_DELUXE = re.compile(r"^\s*\\begin\{deluxetable\*?\}")
+_COLHEAD = re.compile(r"\\colhead\{((?:[^{}]|\{(?:[^{}]|\{[^{}]*\})*\})*)\}")
 _MIN_ROWS = 2
 
 
@@ -59,6 +66,8 @@ def rewrite_tabular(text: str, head: list[str]) -> Prepared | None:
     >>> rewrite_tabular(tex, tex.splitlines()).text.splitlines()[2:6]
     ['z (nm)\tF (pN)', '', '1\t2', '3\t4']
     """
+    if any(_DELUXE.match(line) for line in head):
+        return _deluxetable(text)
     if not any(_BEGIN.match(line) for line in head):
         return None
     lines = split_lines(text)
@@ -84,8 +93,36 @@ def rewrite_tabular(text: str, head: list[str]) -> Prepared | None:
 def _tabular_row(row: str) -> str:
     """One tabular row as tab-separated cells, TeX escapes undone."""
     row = _ROW_END.sub("", row)
-    cells = (_ESCAPED.sub(r"\1", c).replace("\t", " ").strip() for c in _AMP.split(row))
+    cells = (_DEGREE.sub(r"\\circ", _ESCAPED.sub(r"\1", c)).replace("\t", " ").strip()
+             for c in _AMP.split(row))
     return "\t".join(cells)
+
+
+def _deluxetable(text: str) -> Prepared | None:
+    r"""An AASTeX deluxetable in afmid's plain layout: the ``\colhead`` cells of its
+    ``\tablehead`` as rows (names, then units, split at ``\\``) ending on the head's
+    line (the names on the ``\begin`` line above), each row between ``\startdata`` and ``\enddata`` on its line (the last one needs
+    no ``\\``); None without two rows."""
+    lines = split_lines(text)
+    out = [""] * len(lines)
+    rows, inside = 0, False
+    for k, line in enumerate(lines):
+        s = line.strip()
+        if s.startswith("\\tablehead") and not inside:
+            heads = [h for h in (_COLHEAD.findall(p) for p in re.split(r"\\\\", s)) if h]
+            for j, cells in enumerate(heads[-(k + 1):]):   # the rows end on the head's line
+                out[k - min(len(heads), k + 1) + 1 + j] = "\t".join(map(_tabular_row, cells))
+        elif s.startswith("\\startdata"):
+            inside = True
+        elif s.startswith("\\enddata"):
+            break
+        elif inside and _AMP.search(s):
+            out[k] = _tabular_row(s)
+            rows += 1
+    if rows < _MIN_ROWS:
+        return None
+    return Prepared("\n".join(out), "AASTeX deluxetable (\\colhead names and units, "
+                    "'&' cells from \\startdata to \\enddata)")
 
 
 def rewrite_html_table(text: str, head: list[str]) -> Prepared | None:

@@ -20,6 +20,7 @@ import numpy as np
 
 from ..units import try_parse_unit
 from .grammar import parse_name
+from .keysuffix import glued_unit
 from .metalines import card_value
 from .table import MetaItem, split_name_unit, split_value_unit
 
@@ -118,25 +119,33 @@ def normalise_key(key: str) -> tuple[str, str | None]:
         head, found, tail = name.rpartition(mark)
         if unit is None and found and tail.strip() and try_parse_unit(tail.strip()):
             name, unit = head, tail.strip()
-    name = _KEY_PATH.split(name.strip().rstrip(":"))[-1] or name
+    parts = _KEY_PATH.split(name.strip().rstrip(":"))
+    name = parts[-1] or name
     key = _key_letters(name)
-    if unit is None and "_" in name and key not in _QUANTITY_OF:
-        return _key_unit_after_underscore(name) or (key, None)
-    return key, unit
+    if unit is not None or _known_key(key):
+        return key, unit
+    # a dotted or colon path's last parts may be one name ('spring.constant')
+    for first in range(len(parts) - 1, max(len(parts) - 3, 0) - 1, -1):
+        joined = "_".join(part.strip() for part in parts[first:] if part.strip())
+        if first < len(parts) - 1 and _known_key(_key_letters(joined)):
+            return _key_letters(joined), None
+        glued = glued_unit(joined, _known_key, _key_letters, _unit_fits)
+        if glued is not None:       # 'T_K', 'invols_nm_per_V', 'temperatureK'
+            return glued
+    return key, None
 
 
-def _key_unit_after_underscore(name: str) -> tuple[str, str] | None:
-    """A script's variable name with its unit after an underscore ('T_K', 'k_N_per_m',
-    'invols_nm_per_V'): (key, unit) when the rest is a constant's name or symbol."""
-    parts = name.strip().split("_")
-    key = ""
-    for cut in range(1, len(parts)):
-        key += _key_letters(parts[cut - 1])
-        if key in _QUANTITY_OF or key in BY_UNIT:   # only then is the rest parsed
-            unit = "/".join(" ".join(parts[cut:]).split(" per "))
-            if unit_kind(unit) is not None:
-                return key, unit
-    return None
+def _known_key(key: str) -> bool:
+    return key in _QUANTITY_OF or key in BY_UNIT
+
+
+def _unit_fits(key: str, unit: str, strict: bool) -> bool:
+    """Whether a unit is of a quantity afmid knows, strict: of the kind of the constant
+    ``key`` names ('T' and 'K'; 'k' and 'Hz' is not)."""
+    kind = unit_kind(unit)
+    if not strict:
+        return kind is not None
+    return kind is not None and kind == _KIND_OF.get(_QUANTITY_OF.get(key) or BY_UNIT.get(key))
 
 
 # compiled once: normalise_key runs for every header item of every file
@@ -300,12 +309,16 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
     header: dict[str, str] = {}
     warnings: list[str] = []
     ones: list[str] = []       # constants written as exactly 1 (defaults?)
+    prefix = common_prefix([item.key for item in items])
     for item in items:
         text = f"{item.value} {item.unit}" if item.unit else item.value
         header.setdefault(item.key, text.strip())
         written, uncertainty = stated_value(item.value)
         if written != item.value:
             item = MetaItem(item.key, written, item.unit, item.line)
+        printed = None if item.unit else printed_quantity(item.value)
+        if printed is not None:     # "<Quantity(1.61349, 'newton / meter')>"
+            item = MetaItem(item.key, printed[0], printed[1], item.line)
         card = None if item.unit else card_value(item.value)
         if card is not None:    # 'SPRINGK = 1.7 / [N/m] spring constant'
             item = MetaItem(item.key, card[0], card[1], item.line)
@@ -316,6 +329,11 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
         if quantity is None and card is not None and card[2]:
             # a keyword no spelling afmid knows ('SPRINGK'): its comment names it
             key, key_unit = normalise_key(card[2])
+            quantity = _QUANTITY_OF.get(key) or _quantity_by_unit(key, key_unit, item,
+                                                                   warnings)
+        if quantity is None and prefix and item.key.strip().startswith(prefix):
+            # every key of the file in one namespace ('AFM_INVOLS_NM_PER_MV'): without it
+            key, key_unit = normalise_key(item.key.strip()[len(prefix):])
             quantity = _QUANTITY_OF.get(key) or _quantity_by_unit(key, key_unit, item,
                                                                    warnings)
         if quantity is None and "," in item.key:
@@ -380,6 +398,39 @@ def recognise(items: list[MetaItem]) -> tuple[dict, dict, list[str]]:
             ones.append(quantity)
     _drop_default_ones(ones, found, origin, warnings)
     return found, header, warnings
+
+
+def common_prefix(keys: list[str]) -> str:
+    """The namespace every one of two or more keys starts with ('AFM_').
+
+    The first word and its underscore, shared by all keys ('AFM_RIG',
+    'AFM_INVOLS_NM_PER_MV'): no part of any key's name.
+
+    Parameters
+    ----------
+    keys : list of str
+        A header's keys.
+
+    Returns
+    -------
+    str
+        The prefix, '' when the keys share none, when it is a constant's own name or
+        symbol ('k_' of 'k_N_per_m', 'k_err') or a qualifier ('nominal_').
+
+    Examples
+    --------
+    >>> common_prefix(["AFM_RIG", "AFM_SPRING_CONSTANT_N_PER_M"]), common_prefix(["k_a", "k_b"])
+    ('AFM_', '')
+    """
+    first, _, _ = (keys[0].strip().partition("_") if keys else ("", "", ""))
+    prefix = first + "_"
+    if len(keys) < 2 or not first or not all(
+            k.strip().startswith(prefix) and len(k.strip()) > len(prefix) for k in keys):
+        return ""
+    letters = _key_letters(first)
+    if _known_key(letters) or any(letters.startswith(w) for w in _PRIOR_WORDS):
+        return ""
+    return prefix
 
 
 # a count of samples per time ('S/s', 'kSa/s', 'samples/s', 'Pts/s'): a rate in Hz only
@@ -496,6 +547,49 @@ def stated_value(text: str) -> tuple[str, str | None]:
         return text, None
     said = f"± {error.group()}{exponent}" + (" %" if percent else "")
     return f"{value.group()}{exponent} {unit or ('' if percent else rest)}".strip(), said
+
+
+# a quantity object as its class prints it: pint's repr "<Quantity(1.61349, 'newton /
+# meter')>", unyt's "unyt_quantity(1.61349, 'N/m')", astropy's "<Quantity 1.61349 N / m>"
+_QUANTITY_NUMBER = r"([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)"
+_CALL_QUANTITY = re.compile(rf"<?[A-Za-z_][\w.]*\(\s*{_QUANTITY_NUMBER},\s*(['\"])([^'\"]+)\2\)>?")
+_PRINTED_MAX = 200     # one quantity's print, not a line of data
+_ANGLE_QUANTITY = re.compile(rf"<[A-Za-z_][\w.]*\s{_QUANTITY_NUMBER}\s([^<>]+)>")
+
+
+def printed_quantity(text: str) -> tuple[str, str] | None:
+    """A value printed as a quantity object: its number and its unit as written.
+
+    Parameters
+    ----------
+    text : str
+        A header item's value.
+
+    Returns
+    -------
+    tuple of (str, str) or None
+        The number and the unit, None unless the text is a class's print of exactly one
+        number and a unit afmid knows (a 'Point(1.0, 2.0)' or a 'Probe(0.1, "MLCT")'
+        is none).
+
+    Examples
+    --------
+    >>> printed_quantity("<Quantity(1.61349, 'newton / meter')>")
+    ('1.61349', 'newton / meter')
+    >>> printed_quantity("<Quantity 37.8 nm / V>"), printed_quantity("Point(1.0, 2.0)")
+    (('37.8', 'nm / V'), None)
+    """
+    text = text.strip()
+    if len(text) > _PRINTED_MAX or text[-1:] not in (")", ">") or (
+            "(" not in text and not text.startswith("<")):
+        return None
+    match = _CALL_QUANTITY.fullmatch(text) or _ANGLE_QUANTITY.fullmatch(text)
+    if match is None:
+        return None
+    number, unit = match.group(1), match.group(match.lastindex).strip()
+    if split_value_unit(number)[0] is None or try_parse_unit(unit) is None:
+        return None
+    return number, unit
 
 
 # a constant qualified as stated before any calibration ('nominal_spring_constant', the

@@ -1,7 +1,8 @@
 """Metadata lines and header cells of text exports: key-value pairs in the layouts labs
 write (``key: value``, ``key = value``, ``key := value``, ``key<TAB>value<TAB>unit``,
-``@key value unit`` with only blanks between, alternating keys and values) and a
-column label's name and unit (``Z (nm)``, ``Deflection [V]``, ``Force, nN``).
+``@key value unit`` with only blanks between, alternating keys and values, a printed
+struct's fields, a line of logfmt pairs; a comment after a value and Java's escapes in
+it) and a column label's name and unit (``Z (nm)``, ``Deflection [V]``, ``Force, nN``).
 """
 
 from __future__ import annotations
@@ -14,8 +15,8 @@ from .logrecords import log_message
 from .tablemodel import MetaItem
 from .vocabulary import fix_micro
 
-__all__ = ["card_value", "key_value", "list_items", "parse_meta_line", "spaced_item",
-           "split_name_unit", "struct_items", "trailing_group", "unbracket"]
+__all__ = ["card_value", "key_value", "list_items", "pair_run", "parse_meta_line",
+           "spaced_item", "split_name_unit", "struct_items", "trailing_group", "unbracket"]
 
 # a key holds some character that is no space, digit, sign or point ('1.5 = 3' is no key)
 _KEY_WORD = re.compile(r"[^\s0-9.+-]")
@@ -52,7 +53,7 @@ def parse_meta_line(text: str, split, line: int) -> list[MetaItem]:
     message = log_message(text)     # a log record's line says what its message says
     if message:
         text = message
-    fields = struct_items(text, line)
+    fields = struct_items(text, line) or pair_run(text, line)
     if fields:
         return fields
     pair = key_value(text)
@@ -141,8 +142,13 @@ def spaced_item(text: str, line: int) -> MetaItem | None:
 # 'Dict{String, Any}', 'std::map'), then its fields in one pair of brackets
 _STRUCT_TYPE = re.compile(r"[A-Za-z_][\w.:]*(?:\{[^{}()]{0,200}\}(?=\())?|")
 _CLOSING = {"}": "{", ")": "("}
-# one field: a name (bare, quoted, or C's '.name') and its value after ':', '=' or '=>'
-_FIELD = re.compile(r"""\.?(?:[A-Za-z_]\w*|"[^"]{1,80}"|'[^']{1,80}')\s*(?:=>|:|=)\s*(?=\S)""")
+# one field: a name (bare or kebab-case, quoted, or C's '.name') and its value after
+# ':', '=' or '=>'; or a keyword (EDN's and Lisp plists' ':spring-constant') and its
+# value after a blank
+_FIELD = re.compile(r"""(?:\.?(?:[A-Za-z_][\w-]*|"[^"]{1,80}"|'[^']{1,80}')\s*(?:=>|:|=)"""
+                    r"""|:[A-Za-z_][\w.?!*-]*(?=\s))\s*(?=\S)""")
+# a keyword alone, its value the next blank-separated piece (EDN without commas)
+_KEYWORD = re.compile(r":[A-Za-z_][\w.?!*-]*")
 
 
 def struct_items(text: str, line: int) -> list[MetaItem] | None:
@@ -150,8 +156,10 @@ def struct_items(text: str, line: int) -> list[MetaItem] | None:
 
     Go's '%+v' (``{StartHz:100 Points:150}``), Julia's ``Dict{String, Any}("k" =>
     0.08, ...)``, Kotlin's and C++ printers' ``Calibration(k=0.08, invols=4.5e-08)``:
-    a type name or none, an opening bracket, fields 'name: value', 'name=value' or
-    '"name" => value' separated by ', ' (Go: by blanks), and the closing bracket.
+    a type name or none, an opening bracket, fields 'name: value', 'name=value',
+    '"name" => value' or a keyword and its value (EDN's and Lisp plists'
+    ``:spring-constant 0.398134``; names may be kebab-case) separated by ', ' (Go,
+    EDN without commas: by blanks), and the closing bracket.
 
     Parameters
     ----------
@@ -183,15 +191,82 @@ def struct_items(text: str, line: int) -> list[MetaItem] | None:
     if text[start:start + 1] != _CLOSING[text[-1]]:
         return None
     body = text[start + 1:-1].strip()
-    pieces = split_top_level(body, ", ") if ", " in body else body.split()
+    pieces = split_top_level(body, ", ") if ", " in body else _blank_pieces(body)
+    items = _field_items(pieces, line)
+    return items if items and len(items) >= 2 else None
+
+
+def _blank_pieces(text: str) -> list[str]:
+    """The blank-separated pieces of ``text`` (quotes and brackets kept whole), a
+    keyword alone joined to the value after it (':k 0.08 :n 2')."""
+    pieces = [p for p in split_top_level(text, " ") if p]
+    out: list[str] = []
+    for piece in pieces:
+        if out and _KEYWORD.fullmatch(out[-1]):
+            out[-1] += " " + piece
+        else:
+            out.append(piece)
+    return out
+
+
+def _field_items(pieces: list[str], line: int) -> list[MetaItem] | None:
+    """One item per piece 'name: value', 'name=value', '"name" => value' or ':name
+    value'; None when a piece is no field."""
     items = []
     for piece in pieces:
         field = _FIELD.match(piece)
         if field is None:
             return None
-        name = piece[:field.end()].rstrip().rstrip("=>:").rstrip().lstrip(".").strip("'\"")
+        name = piece[:field.end()].rstrip().rstrip("=>:").rstrip().lstrip(".:").strip("'\"")
         items.append(MetaItem(name, piece[field.end():].strip(), None, line))
-    return items if len(items) >= 2 else None
+    return items
+
+
+# a logfmt pair ('spring_constant_N_per_m=0.0233497', 'msg="thermal fit done"'): a name,
+# '=' with no blank around it, and a value (a quoted one may hold blanks)
+_LOGFMT_PAIR = re.compile(r"""[A-Za-z_][\w.\-/]*=(?:"(?:[^"\\]|\\.)*"|[^\s"=]+)""")
+
+
+def pair_run(text: str, line: int) -> list[MetaItem] | None:
+    """The pairs of a line that is blank-separated 'name=value' pairs and nothing else.
+
+    Go's slog text handler and logfmt loggers write a record as such pairs ('time=...
+    level=INFO msg="thermal fit done" spring_constant_N_per_m=0.0233497 q=2.9'), a
+    shell's ``env`` or an ``export`` several on a line: each pair is an item, a quoted
+    value without its quotes.
+
+    Parameters
+    ----------
+    text : str
+        A header line without its comment mark.
+    line : int
+        Its line number, recorded in each item.
+
+    Returns
+    -------
+    list of MetaItem or None
+        None unless the line is two or more such pairs: 'k = 3 retries', 'k=3
+        retries', 'Spring constant: 0.1 N/m' and a sentence with a pair in it are none.
+
+    Examples
+    --------
+    >>> [(i.key, i.value) for i in pair_run('level=INFO msg="fit done" k_N_per_m=0.02', 1)]
+    [('level', 'INFO'), ('msg', 'fit done'), ('k_N_per_m', '0.02')]
+    >>> pair_run("k=3 retries", 1) is None
+    True
+    """
+    if text.count("=") < 2:
+        return None
+    pieces = [p for p in split_top_level(text.strip(), " ", "") if p]
+    if len(pieces) < 2 or not all(_LOGFMT_PAIR.fullmatch(p) for p in pieces):
+        return None
+    items = []
+    for piece in pieces:
+        name, _, value = piece.partition("=")
+        if value.startswith('"'):
+            value = re.sub(r"\\(.)", r"\1", value[1:-1])
+        items.append(MetaItem(name, value, None, line))
+    return items
 
 
 def _inner_item(key: str, value: str) -> tuple[str, str]:
@@ -213,10 +288,91 @@ def _inner_item(key: str, value: str) -> tuple[str, str]:
 
 def _pair_item(key: str, value: str, line: int) -> MetaItem:
     unit = None
+    if "\\" in value:
+        value = unescaped(value)
     if "\t" in value or ";" in value:
         parts = [p.strip() for p in re.split(r"[\t;]", value) if p.strip()]
         value, unit = (parts[0], parts[1]) if len(parts) == 2 else (value, None)
+    elif "/" in value or "#" in value:
+        value, unit = commented_value(value)
     return MetaItem(key, value, unit, line)
+
+
+# a comment after a value: '//' (JSON5, JavaScript, C++) or '#' (TOML, shell), after
+# a blank or the value's trailing comma
+_COMMENT_MARK = re.compile(r"[\s,](?://|#)")
+
+
+def commented_value(value: str) -> tuple[str, str | None]:
+    """A number value without the comment after it, and the unit the comment opens with.
+
+    ``springConstant: 0.188984, // N/m, thermal tune`` (JSON5 settings): the value is
+    the number, its trailing comma dropped; the comment's first word is the unit when
+    afmid knows it as one ('// thermal tune' gives none).  A value that does not start
+    with a number, or holds more than a number and a unit before the mark, stays whole
+    (a comment mark inside a text is part of the text).
+
+    Parameters
+    ----------
+    value : str
+        A header item's value.
+
+    Returns
+    -------
+    tuple of (str, str or None)
+        The value and the unit from its comment (None when it names none).
+
+    Examples
+    --------
+    >>> commented_value("0.188984, // N/m, thermal tune")
+    ('0.188984', 'N/m')
+    >>> commented_value("1.0  # Hz")
+    ('1.0', 'Hz')
+    >>> commented_value("probe #3, // spare")
+    ('probe #3, // spare', None)
+    """
+    mark = _COMMENT_MARK.search(value)
+    if mark is None:
+        return value, None
+    before = value[:mark.start() + (value[mark.start()] == ",")].strip()
+    before = before[:-1].rstrip() if before.endswith(",") else before
+    words = before.split()
+    if not words or len(words) > 1 + _MAX_UNIT_WORDS or not _NUMBER_TOKEN.fullmatch(words[0]):
+        return value, None
+    if len(words) > 1:          # a unit written with the number: the comment adds none
+        return before, None
+    comment = value[mark.end():].lstrip("/# ")
+    first = re.split(r"[\s,;]", comment, maxsplit=1)[0] if comment else ""
+    unit = fix_micro(unbracket(first)) if first else None
+    return before, unit if unit and try_parse_unit(unit) is not None else None
+
+
+# Java's .properties escapes ('\u00B0', '\:' ...), written by Properties.store
+_ESCAPE = re.compile(r"\\(?:u([0-9A-Fa-f]{4})|([:=#! \\]))")
+
+
+def unescaped(value: str) -> str:
+    r"""The value with Java's .properties escapes replaced by their characters.
+
+    ``Properties.store`` writes a character outside Latin-1 as '\uXXXX' and a ':',
+    '=', '#', '!' or blank in a value after a backslash; any other backslash (a
+    Windows path's) stays.
+
+    Parameters
+    ----------
+    value : str
+        A header item's value.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> unescaped(r"24.7\u00B0C"), unescaped(r"HQ\:NSC36/B"), unescaped(r"C:\users")
+    ('24.7°C', 'HQ:NSC36/B', 'C:\\users')
+    """
+    return _ESCAPE.sub(lambda m: chr(int(m.group(1), 16)) if m.group(1) else m.group(2), value)
 
 
 # where a value may end and the next item begin: ', ' (a space after the comma, so the

@@ -9,7 +9,13 @@ cluster then *Write Delimited Spreadsheet*), puts one element per line:
   tag -> text (a ``unit="Hz"`` attribute its unit; a unit in the tag is read as in any
   key);
 - a ``<Name>Spring constant (N/m)</Name>`` leaf followed by a ``<Val>0.181047</Val>``
-  leaf is one item, the name's text -> the value's text.
+  leaf is one item, the name's text -> the value's text; so is a property list's
+  (Python's ``plistlib``, Apple's ``writeToFile``) ``<key>SpringConstant</key>``
+  followed by a ``<real>``, ``<integer>``, ``<string>`` or ``<date>`` leaf, or by an
+  empty ``<true/>`` or ``<false/>``.  A document type line (``<!DOCTYPE plist ...>``)
+  is one construct like a declaration.  An element named by a ``key`` or ``name``
+  attribute is that item (Java's ``Properties.storeToXML``: ``<entry
+  key="spring.constant">0.0823</entry>``; .NET's ``<add key="k" value="0.1" />``).
 
 The rule: the file's first (or last) lines, blank lines aside, are each one XML
 construct (a declaration, a comment, an opening or closing tag, a leaf element on one
@@ -33,10 +39,19 @@ _NAME = r"[A-Za-z_][\w.:-]*"
 _LEAF = re.compile(rf"<({_NAME})((?:\s[^<>]*)?)>([^<>]*)</\1\s*>")
 _OPEN = re.compile(rf"<({_NAME})(?:\s[^<>]*)?>")
 _CLOSE = re.compile(rf"</({_NAME})\s*>")
-_OTHER = re.compile(rf"<\?[^<>]*\?>|<!--.*-->|<{_NAME}(?:\s[^<>]*)?/>")
+# a declaration, a document type ('<!DOCTYPE plist ...>'), a comment, an empty element
+_OTHER = re.compile(rf"<\?[^<>]*\?>|<!--.*-->|<!DOCTYPE\s[^<>]*>|<{_NAME}(?:\s[^<>]*)?/>")
+_EMPTY = re.compile(rf"<({_NAME})\s*/>")
 _UNIT_ATTRIBUTE = re.compile(r"""\bunits?\s*=\s*["']([^"']*)["']""")
-# the tags whose leaves pair a name with a value (LabVIEW's Flatten To XML)
-_NAME_TAG, _VALUE_TAG = "name", "val"
+# an element named by its attribute: Java's Properties.storeToXML '<entry
+# key="spring.constant">0.0823</entry>', .NET's appSettings '<add key="k" value="0.1"/>'
+_KEY_ATTRIBUTE = re.compile(r"""(?<![\w-])(?:key|name)\s*=\s*["']([^"']+)["']""")
+_VALUE_ATTRIBUTE = re.compile(r"""(?<![\w-])value\s*=\s*["']([^"']*)["']""")
+# the tags whose leaves pair a name with the value leaf after it: LabVIEW's Flatten To
+# XML (<Name>, <Val>), Apple's property list (<key>, then <real>, <integer>, <string>,
+# <date> or an empty <true/> or <false/>)
+_NAME_TAGS = {"name": {"val"}, "key": {"real", "integer", "string", "date", "value"}}
+_EMPTY_VALUES = {"true", "false"}
 # the longest block looked at: a settings block, not an XML data file
 _MAX_BLOCK = 400
 
@@ -116,7 +131,9 @@ def _block(out: list[str], order: range) -> list[int] | None:
             return None
         taken.append(k)
         what, found = kind
-        leaves += what == "leaf" and bool(found.group(3).strip())
+        leaves += (what == "leaf" and bool(found.group(3).strip())) or (
+            what == "other" and line.endswith("/>") and _VALUE_ATTRIBUTE.search(line)
+            is not None and _KEY_ATTRIBUTE.search(line) is not None)
         if what in ("open", "close"):
             opening = (what == "open") == forward
             if opening:
@@ -130,21 +147,45 @@ def _block(out: list[str], order: range) -> list[int] | None:
 
 def _rewrite(out: list[str], block: list[int]) -> None:
     """Each line of the block as a comment, each leaf (or Name/Val pair) an item."""
-    name = None                 # a Name leaf waiting for its Val
+    name = None                 # a Name (or key) leaf waiting for its value
     for k in block:
-        what, found = _kind(out[k].strip())
+        line = out[k].strip()
+        what, found = _kind(line)
         out[k] = "#"
+        empty = _EMPTY.fullmatch(line) if what == "other" else None
+        if empty and name is not None and empty.group(1) in _EMPTY_VALUES \
+                and name[2] == "key":           # plist's <true/> after its <key>
+            out[name[0]] = f"# {name[1]}: {empty.group(1)}"
+        elif what == "other" and line.endswith("/>"):
+            _attribute_item(out, k, line)
         if what != "leaf":
+            # a plist's value is the element right after its key (a <dict> or <array>
+            # there is no value of it); LabVIEW's Val may follow its Name later
+            name = None if name is not None and name[2] == "key" else name
             continue
         tag, value = found.group(1), found.group(3).strip()
-        if tag.lower() == _NAME_TAG:
-            name = (k, value)
+        if tag.lower() in _NAME_TAGS:
+            name = (k, value, tag.lower())
+            if name[2] == "key" and value:      # an item of its own until paired
+                out[k] = f"# {tag}: {value}"
             continue
-        if tag.lower() == _VALUE_TAG and name is not None:
+        if name is not None and tag.lower() in _NAME_TAGS[name[2]]:
             out[name[0]] = f"# {name[1]}: {value}"
             name = None
             continue
+        name = None if name is not None and name[2] == "key" else name
         unit = _UNIT_ATTRIBUTE.search(found.group(2))
+        named = _KEY_ATTRIBUTE.search(found.group(2))
+        tag = named.group(1) if named else tag
         if value:
             out[k] = f"# {tag}: {value} {unit.group(1)}".rstrip() if unit else \
                 f"# {tag}: {value}"
+
+
+def _attribute_item(out: list[str], k: int, line: str) -> None:
+    """An empty element whose attributes are a key and a value, as one item."""
+    named, value = _KEY_ATTRIBUTE.search(line), _VALUE_ATTRIBUTE.search(line)
+    if named and value and value.group(1).strip():
+        unit = _UNIT_ATTRIBUTE.search(line)
+        out[k] = f"# {named.group(1)}: {value.group(1).strip()}" + (
+            f" {unit.group(1)}" if unit else "")
