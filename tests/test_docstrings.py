@@ -56,7 +56,7 @@ MODULES = (
     "afmid.io.octavetext",
     "afmid.io.dialects", "afmid.io.choice", "afmid.io.mdif", "afmid.io.metalines",
     "afmid.io.tablemodel", "afmid.io.numberforms", "afmid.io.column_constants",
-    "afmid.io.uncertaincells", "afmid.io.curvetitles",
+    "afmid.io.uncertaincells", "afmid.io.curvetitles", "afmid.io.axisrestart",
     "afmid.io.characters",
     "afmid.io.barstack", "afmid.io.bytecolumns", "afmid.io.rulecolumns", "afmid.io.matrixmarks", "afmid.io.h5dumptext",
     "afmid.io.tracerows", "afmid.io.localewords", "afmid.io.commapairs", "afmid.io.subsecond", "afmid.io.indexaxis", "afmid.io.listnames", "afmid.io.quantitycells", "afmid.io.longtables", "afmid.io.current_signal", "afmid.io.annotated", "afmid.io.unitkeys", "afmid.io.resulttables",

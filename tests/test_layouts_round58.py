@@ -22,18 +22,10 @@ from test_layouts_corpus import round_tests
 # name -> what goes wrong today.  First contact on b5eb755 (the newest reader;
 # the files were frozen before any reader saw them): right 22/28 (79 %), readable files right 20/26 (77 %); refused 1, WRONG 5, crash 0.
 CURRENTLY_FAILING: dict[str, str] = {
-    'cpp_boost_ptree_write_info_quoted_units_then_csv_force.txt':
-        'WRONG at first contact: spring_constant None, truth 0.4565',
-    'go_println_map_settings_then_csv_psd_m2.csv':
-        'WRONG at first contact: spring_constant None, truth 0.978285',
     'igor_keyword_list_note_line_then_save_delimited_force_si.txt':
-        "refused at first contact: column 'ZSnsr_Ext' (z) has no unit; pass units={'z': 'UNIT'}",
-    'macos_defaults_read_ascii_plist_then_tab_psd.txt':
-        'WRONG at first contact: spring_constant None, truth 1.39526',
-    'qt_qsettings_ini_percent_encoded_keys_then_psd.txt':
-        'WRONG at first contact: spring_constant None, truth 0.644631',
-    'rust_debug_oneline_struct_then_csv_force_nm.csv':
-        'WRONG at first contact: spring_constant None, truth 0.330711',
+        "refused at first contact: column 'ZSnsr_Ext' (z) has no unit; pass units={'z': 'UNIT'}. "
+        "Left so: the file states no unit for its waves, and docs/io.md gives a column a unit "
+        "only from what the file says; the truth's SI is the writer's knowledge of Igor",
 }
 
 ROUND58, TRUTH, _tests = round_tests(58, CURRENTLY_FAILING, new_families=True)

@@ -29,25 +29,13 @@ from test_layouts_corpus import round_tests
 # name -> what goes wrong today.  First contact on b5eb755 (the newest reader;
 # the files were frozen before any reader saw them): right 22/28 (79 %), readable files right 20/26 (77 %); refused 4, WRONG 2, crash 0.
 CURRENTLY_FAILING: dict[str, str] = {
-    'labview_write_to_spreadsheet_file_append_transposed_curves.txt':
-        'WRONG at first contact: approach.z: 120 points, truth 40',
-    'matlab_writetable_writemode_append_names_once_stiffness_column.txt':
-        'refused at first contact: frequency is not strictly increasing: decreasing value 100.0 Hz at index 55',
     'numpy_savetxt_header_footer_per_tune_fit_k_after_block.txt':
-        'WRONG at first contact: spring_constant None, truth 0.2761',
-    'pandas_concat_keys_multiindex_to_csv_tunes.csv':
-        'refused at first contact: frequency is not strictly increasing: decreasing value 24860.934042365967 Hz at index 80',
-    'r_cat_comment_write_table_append_names_first_only_tunes.txt':
-        'refused at first contact: frequency is not strictly increasing: decreasing value 14686.8018548416 Hz at index 80',
-    'r_sink_append_write_csv_row_names_per_sweep.txt':
-        "refused at first contact: blocks 'sweep 1 setpoint 0.5 nN' (lines 3-57) and 'sweep 2 setpoint 1 nN' (lines 60-114) have different 're_m_per",
+        'WRONG at first contact: spring_constant None, truth 0.2761.  A doubtful truth: the '
+        "'# fit: k' line after tune 1's rows is as much above tune 2, and docs/io.md's rule "
+        '(repeated records keep the values above them) gives it to no one tune',
 }
 # name -> why read_force_curves does not yet return the truth's number of curves.
-CURVES_FAILING: dict[str, str] = {
-    'labview_write_to_spreadsheet_file_append_transposed_curves.txt':
-        'first contact (b5eb755): 1 curve; the three appended curves, z starting again with no '
-        'separator, are read as one (6 of 7 counts right at first contact)',
-}
+CURVES_FAILING: dict[str, str] = {}
 
 ROUND59, TRUTH, _tests = round_tests(59, CURRENTLY_FAILING, new_families=True)
 globals().update(_tests)

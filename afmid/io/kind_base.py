@@ -227,7 +227,8 @@ def _titled_blocks(table: Table) -> Block | None:
             or len({b.data.shape for b in blocks}) != 1:
         return None
     # a value column names neither a quantity nor a channel ('Value'; not 'S21 [dB]')
-    generic = [c for c in blocks[0].columns
+    index = column_labels(blocks[0])[0] == "index"    # row numbers are no value column
+    generic = [c for c in blocks[0].columns[index:]
                if not parse(c).quantities and not parse_name(c.name).channel]
     axes = [c for c in blocks[0].columns if parse(c).quantities]
     if len(generic) != 1 or not axes or any(b.labels for b in blocks):
@@ -316,17 +317,19 @@ def _restart_column(blocks, noisy: bool):
     return None
 
 
-# afmid's two names for a first column that counts the rows: 'row' where the head's
-# rewrite named R's row names, 'index' where a block's own names row one cell short did
-_INDEX_NAMES = ("row", "index")
+# afmid's names for a first column that counts the rows: 'row' where the head's
+# rewrite named R's row names, 'index' where a block's own names row one cell short did,
+# none where R's write.csv wrote its row names' empty name ('""')
+_INDEX_NAMES = ("row", "index", "")
 
 
 def column_labels(block: Block) -> tuple[str, ...]:
     """The labels of the block's columns, by which blocks have the same columns.
 
-    A unit-less first column named 'row' or 'index' that counts the rows by one is the
-    row index under either name: R's print of one data frame per record has it named
-    once by the head's rewrite, then under each print's own names row.
+    A unit-less first column named 'row' or 'index', or with no name (R's write.csv),
+    that counts the rows by one is the row index under any of these names: R's print of
+    one data frame per record has it named once by the head's rewrite, then under each
+    print's own names row.
 
     Parameters
     ----------
@@ -358,13 +361,20 @@ def _record_items(table: Table) -> list:
     """The header items the constants are read from: with repeated records, each under
     its own copy of the header, a later copy's restatement of a key above the first
     record is that record's own (Asylum thermal exports joined by 'cat', each with its
-    spring constant), so the first record keeps its values."""
+    spring constant), so the first record keeps its values.  A key differing only in
+    its digits is the same key restated (a record's number: 'tune 2: k' after 'tune 1:
+    k')."""
     blocks = table.blocks
     if _restart_column(blocks, noisy=True) is None:
         return table.meta
-    above = {m.key for m in table.meta if m.line < blocks[0].first_line}
+    above = {_undigited(m.key) for m in table.meta if m.line < blocks[0].first_line}
     return [m for m in table.meta if not (blocks[0].last_line < m.line < blocks[-1].first_line
-                                          and m.key in above)]
+                                          and _undigited(m.key) in above)]
+
+
+def _undigited(key: str) -> str:
+    """A header key without its digits, by which a record's restated key is known."""
+    return re.sub(r"\d+", "#", key)
 
 
 def _starts_again(axes) -> bool:

@@ -16,7 +16,7 @@ from .tablemodel import MetaItem
 from .vocabulary import fix_micro
 
 __all__ = ["card_value", "key_value", "list_items", "pair_run", "parse_meta_line",
-           "spaced_item", "split_name_unit", "struct_items", "trailing_group", "unbracket"]
+           "percent_decoded", "quoted_item", "spaced_item", "split_name_unit", "struct_items", "trailing_group", "unbracket"]
 
 # a key holds some character that is no space, digit, sign or point ('1.5 = 3' is no key)
 _KEY_WORD = re.compile(r"[^\s0-9.+-]")
@@ -53,7 +53,7 @@ def parse_meta_line(text: str, split, line: int) -> list[MetaItem]:
     message = log_message(text)     # a log record's line says what its message says
     if message:
         text = message
-    fields = struct_items(text, line) or pair_run(text, line)
+    fields = struct_items(text, line) or pair_run(text, line) or quoted_item(text, line)
     if fields:
         return fields
     pair = key_value(text)
@@ -141,7 +141,8 @@ def spaced_item(text: str, line: int) -> MetaItem | None:
 # a struct or map printed on one line: an optional type name ('Calibration', Julia's
 # 'Dict{String, Any}', 'std::map'), then its fields in one pair of brackets
 _STRUCT_TYPE = re.compile(r"[A-Za-z_][\w.:]*(?:\{[^{}()]{0,200}\}(?=\())?|")
-_CLOSING = {"}": "{", ")": "("}
+# Go's fmt prints a map as 'map[k:v k2:v2]'
+_CLOSING = {"}": "{", ")": "(", "]": "["}
 # one field: a name (bare or kebab-case, quoted, or C's '.name') and its value after
 # ':', '=' or '=>'; or a keyword (EDN's and Lisp plists' ':spring-constant') and its
 # value after a blank
@@ -154,9 +155,11 @@ _KEYWORD = re.compile(r":[A-Za-z_][\w.?!*-]*")
 def struct_items(text: str, line: int) -> list[MetaItem] | None:
     """The fields of a struct or map a program printed on one line, as items.
 
-    Go's '%+v' (``{StartHz:100 Points:150}``), Julia's ``Dict{String, Any}("k" =>
-    0.08, ...)``, Kotlin's and C++ printers' ``Calibration(k=0.08, invols=4.5e-08)``:
-    a type name or none, an opening bracket, fields 'name: value', 'name=value',
+    Go's '%+v' (``{StartHz:100 Points:150}``) and map print (``map[k:0.08
+    n:2]``), Julia's ``Dict{String, Any}("k" => 0.08, ...)``, Kotlin's and C++
+    printers' ``Calibration(k=0.08, invols=4.5e-08)``, Rust's '{:?}' and Haskell's
+    Show (``Calibration { k: 0.08, n: 2 }``, a blank before a brace only): a type
+    name or none, an opening bracket, fields 'name: value', 'name=value',
     '"name" => value' or a keyword and its value (EDN's and Lisp plists'
     ``:spring-constant 0.398134``; names may be kebab-case) separated by ', ' (Go,
     EDN without commas: by blanks), and the closing bracket.
@@ -188,8 +191,10 @@ def struct_items(text: str, line: int) -> list[MetaItem] | None:
     if len(text) < 5 or text[-1] not in _CLOSING:
         return None
     start = _STRUCT_TYPE.match(text).end()
-    if text[start:start + 1] != _CLOSING[text[-1]]:
-        return None
+    if start and text[-1] == "}" and text[start:start + 2] == " {":
+        start += 1              # Rust's Debug: 'Calibration { k: 0.08, n: 2 }'
+    if text[start:start + 1] != _CLOSING[text[-1]] or (text[-1] == "]" and not start):
+        return None             # a bare '[...]' is a list (EDN's vector), not Go's map
     body = text[start + 1:-1].strip()
     pieces = split_top_level(body, ", ") if ", " in body else _blank_pieces(body)
     items = _field_items(pieces, line)
@@ -220,6 +225,45 @@ def _field_items(pieces: list[str], line: int) -> list[MetaItem] | None:
         name = piece[:field.end()].rstrip().rstrip("=>:").rstrip().lstrip(".:").strip("'\"")
         items.append(MetaItem(name, piece[field.end():].strip(), None, line))
     return items
+
+
+# a name and a quoted value with only blanks between (Boost.PropertyTree's INFO format:
+# 'spring_constant "456.5 pN/nm"'); the name one word, so a sentence is never one
+_QUOTED_ITEM = re.compile(r'([A-Za-z_][\w.-]*)[ \t]+"([^"\\]*)"')
+
+
+def quoted_item(text: str, line: int) -> list[MetaItem] | None:
+    """The item of a line that is one name and a double-quoted value.
+
+    Boost.PropertyTree's ``write_info`` quotes a value holding blanks (``size "1.5
+    um"``), as do Tcl's and nginx's settings: the name is the key, the text inside the
+    quotes its value (a ':' or '=' in it, as in ``probe "HQ:NSC36/B"``, is part of it).
+
+    Parameters
+    ----------
+    text : str
+        A header line without its comment mark.
+    line : int
+        Its line number, recorded in the item.
+
+    Returns
+    -------
+    list of MetaItem or None
+        One item; None unless the whole line is one such name and quoted value (``set
+        k "0.1"`` or a sentence with a quote in it is none).
+
+    Examples
+    --------
+    >>> quoted_item('spring_constant "456.5 pN/nm"', 4)
+    [MetaItem(key='spring_constant', value='456.5 pN/nm', unit=None, line=4)]
+    >>> quoted_item('the "best" tip', 1) is None
+    True
+    """
+    text = text.strip()
+    if not text.endswith('"'):
+        return None
+    match = _QUOTED_ITEM.fullmatch(text)
+    return [MetaItem(match.group(1), match.group(2), None, line)] if match else None
 
 
 # a logfmt pair ('spring_constant_N_per_m=0.0233497', 'msg="thermal fit done"'): a name,
@@ -290,6 +334,10 @@ def _pair_item(key: str, value: str, line: int) -> MetaItem:
     unit = None
     if "\\" in value:
         value = unescaped(value)
+    if value.endswith(";") and value.count(";") == 1:
+        value = value[:-1].rstrip()     # a statement's end (ASCII plists, C, MATLAB)
+    if "%" in key:
+        key = percent_decoded(key)
     if "\t" in value or ";" in value:
         parts = [p.strip() for p in re.split(r"[\t;]", value) if p.strip()]
         value, unit = (parts[0], parts[1]) if len(parts) == 2 else (value, None)
@@ -345,6 +393,39 @@ def commented_value(value: str) -> tuple[str, str | None]:
     first = re.split(r"[\s,;]", comment, maxsplit=1)[0] if comment else ""
     unit = fix_micro(unbracket(first)) if first else None
     return before, unit if unit and try_parse_unit(unit) is not None else None
+
+
+# a URL-style escape in a key: '%20' is a blank, '%3A' a ':' (Qt's QSettings INI files)
+_PERCENT = re.compile(r"%([0-9A-Fa-f]{2})")
+
+
+def percent_decoded(key: str) -> str:
+    """The key with its percent escapes decoded, when it is one word holding them.
+
+    Qt's ``QSettings`` writes an INI key's blanks and other special characters as
+    '%XX' (``spring%20constant``), as URLs do; a key with blanks in it (``load 50%``,
+    ``humidity %RH``) or an escape that is no printable ASCII character stays as it is.
+
+    Parameters
+    ----------
+    key : str
+        A header item's key.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> percent_decoded("spring%20constant"), percent_decoded("ratio 50%20")
+    ('spring constant', 'ratio 50%20')
+    """
+    if any(c.isspace() for c in key):
+        return key
+    codes = [int(h, 16) for h in _PERCENT.findall(key)]
+    if not codes or not all(32 <= c < 127 for c in codes):
+        return key
+    return _PERCENT.sub(lambda m: chr(int(m.group(1), 16)), key)
 
 
 # Java's .properties escapes ('\u00B0', '\:' ...), written by Properties.store

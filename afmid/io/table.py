@@ -44,6 +44,7 @@ from .datanotes import LIST_LINE as _LIST_LINE, SEGMENT_TITLE as _SEGMENT_TITLE
 from .datanotes import note_inside_rows, segment_word as _segment_word
 from .resulttables import results_as_items
 from .rowindex import index_named
+from .axisrestart import split_restarts
 from .trailingrows import trailing_rows
 from .tablemodel import Block, Column, MetaItem, Table, shorten  # noqa: F401
 from .unitkeys import section_units
@@ -239,6 +240,7 @@ def parse_table(text: str, source, encoding: str = "utf-8", notes=()) -> Table:
     results_as_items(table)     # a short trailing table of other columns: header items
     section_units(table)
     units_section(table, sections)
+    split_restarts(table)       # records appended under one names row: one block each
     return table
 
 
