@@ -8,6 +8,7 @@ a file that starts reading fails its test until it is taken off the list.
 
 import json
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -261,6 +262,50 @@ def round_tests(number: int, currently_failing: dict, *, new_families: bool = Fa
     for name, test in tests.items():
         test.__name__ = test.__qualname__ = name
     return directory, truth, tests
+
+
+def curve_count_tests(number: int, directory, truth: dict, curves_failing: dict):
+    """The curve-count tests of a round whose force truths say how many curves
+    ``read_force_curves`` returns ({test name: test}, as :func:`round_tests`): every
+    force file counts its curves, each is read, the first is ``read_force_curve``'s
+    (the same z).  A name in ``curves_failing`` is a strict xfail."""
+    several = sorted(name for name, t in truth.items() if t.get("curves"))
+
+    def every_force_file_counts_its_curves():
+        """Every force file holds several curves and its truth says how many."""
+        assert several == sorted(n for n, t in truth.items() if t["kind"] == "force")
+        assert all(truth[n]["curves"] >= 2 for n in several)
+
+    def cases():
+        for name in several:
+            reason = curves_failing.get(name)
+            marks = [pytest.mark.xfail(strict=True, reason=reason)] if reason else []
+            yield pytest.param(name, marks=marks, id=name)
+
+    @pytest.mark.parametrize("name", list(cases()))
+    def read_force_curves_returns_every_curve(name):
+        """read_force_curves returns every curve of the file; the first is the one
+        read_force_curve gives (the same z)."""
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            curves = afmid.read_force_curves(directory / name)
+            first = afmid.read_force_curve(directory / name)
+        assert len(curves) == truth[name]["curves"]
+        a, b = curves[0].approach, first.approach
+        assert a is not None and b is not None
+        assert a.z == pytest.approx(b.z, rel=1e-12, abs=1e-18)
+
+    def curves_failing_names_real_files():
+        assert set(curves_failing) <= set(several)
+
+    tests = {f"test_round{number}_every_force_file_counts_its_curves":
+             every_force_file_counts_its_curves,
+             f"test_round{number}_read_force_curves_returns_every_curve":
+             read_force_curves_returns_every_curve,
+             "test_curves_failing_names_real_files": curves_failing_names_real_files}
+    for name, test in tests.items():
+        test.__name__ = test.__qualname__ = name
+    return tests
 
 
 def test_not_yet_read_names_real_files():

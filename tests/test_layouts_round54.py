@@ -15,12 +15,7 @@ CURRENTLY_FAILING (CURVES_FAILING for the count) with what goes wrong, as strict
 xfails: a file that starts reading fails its test until it is taken off the list.
 """
 
-import warnings
-
-import pytest
-
-import afmid
-from test_layouts_corpus import round_tests
+from test_layouts_corpus import curve_count_tests, round_tests
 
 # name -> what goes wrong today.  First contact on d65de64 (the newest reader;
 # the files were frozen before any reader saw them): right 25/28 (89 %), readable files right 23/26 (88 %); refused 3, WRONG 0, crash 0.
@@ -32,8 +27,8 @@ CURVES_FAILING: dict[str, str] = {}
 
 ROUND54, TRUTH, _tests = round_tests(54, CURRENTLY_FAILING, new_families=True)
 globals().update(_tests)
+globals().update(curve_count_tests(54, ROUND54, TRUTH, CURVES_FAILING))
 
-SEVERAL = sorted(name for name, t in TRUTH.items() if t.get("curves"))
 
 
 def test_round54_has_each_kind_equally():
@@ -50,38 +45,6 @@ def test_round54_refusals_by_truth():
     assert refused == {
         "coolterm_capture_append_gauge_logger_sensor_only_refusal.txt": ["command"],
         "numpy_savetxt_one_handle_repeated_tunes_no_units_refusal.txt": ["unit"]}
-
-
-def test_round54_every_force_file_counts_its_curves():
-    """Every force file holds several curves and its truth says how many."""
-    force = sorted(n for n, t in TRUTH.items() if t["kind"] == "force")
-    assert SEVERAL == force
-    assert all(TRUTH[n]["curves"] >= 2 for n in SEVERAL)
-
-
-def _curves_cases():
-    for name in SEVERAL:
-        reason = CURVES_FAILING.get(name)
-        marks = [pytest.mark.xfail(strict=True, reason=reason)] if reason else []
-        yield pytest.param(name, marks=marks, id=name)
-
-
-@pytest.mark.parametrize("name", list(_curves_cases()))
-def test_round54_read_force_curves_returns_every_curve(name):
-    """read_force_curves returns every curve of the file; the first is the one
-    read_force_curve gives (the same z)."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        curves = afmid.read_force_curves(ROUND54 / name)
-        first = afmid.read_force_curve(ROUND54 / name)
-    assert len(curves) == TRUTH[name]["curves"]
-    a, b = curves[0].approach, first.approach
-    assert a is not None and b is not None
-    assert a.z == pytest.approx(b.z, rel=1e-12, abs=1e-18)
-
-
-def test_curves_failing_names_real_files():
-    assert set(CURVES_FAILING) <= set(SEVERAL)
 
 
 def test_round54_records_are_in_the_bytes():

@@ -19,12 +19,7 @@ CURRENTLY_FAILING (CURVES_FAILING for the count) with what goes wrong, as strict
 xfails: a file that starts reading fails its test until it is taken off the list.
 """
 
-import warnings
-
-import pytest
-
-import afmid
-from test_layouts_corpus import round_tests
+from test_layouts_corpus import curve_count_tests, round_tests
 
 # name -> what goes wrong today.  First contact on b5eb755 (the newest reader;
 # the files were frozen before any reader saw them): right 22/28 (79 %), readable files right 20/26 (77 %); refused 4, WRONG 2, crash 0.
@@ -39,8 +34,8 @@ CURVES_FAILING: dict[str, str] = {}
 
 ROUND59, TRUTH, _tests = round_tests(59, CURRENTLY_FAILING, new_families=True)
 globals().update(_tests)
+globals().update(curve_count_tests(59, ROUND59, TRUTH, CURVES_FAILING))
 
-SEVERAL = sorted(name for name, t in TRUTH.items() if t.get("curves"))
 
 
 def test_round59_has_each_kind_equally():
@@ -57,38 +52,6 @@ def test_round59_refusals_by_truth():
     assert refused == {
         "awk_nr1_fnr_gt1_header_once_sr865_scans_r_only_refusal.csv": ["phase"],
         "minicom_capture_stage_controller_steps_no_time_refusal.txt": ["time"]}
-
-
-def test_round59_every_force_file_counts_its_curves():
-    """Every force file holds several curves and its truth says how many."""
-    force = sorted(n for n, t in TRUTH.items() if t["kind"] == "force")
-    assert SEVERAL == force
-    assert all(TRUTH[n]["curves"] >= 2 for n in SEVERAL)
-
-
-def _curves_cases():
-    for name in SEVERAL:
-        reason = CURVES_FAILING.get(name)
-        marks = [pytest.mark.xfail(strict=True, reason=reason)] if reason else []
-        yield pytest.param(name, marks=marks, id=name)
-
-
-@pytest.mark.parametrize("name", list(_curves_cases()))
-def test_round59_read_force_curves_returns_every_curve(name):
-    """read_force_curves returns every curve of the file; the first is the one
-    read_force_curve gives (the same z)."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        curves = afmid.read_force_curves(ROUND59 / name)
-        first = afmid.read_force_curve(ROUND59 / name)
-    assert len(curves) == TRUTH[name]["curves"]
-    a, b = curves[0].approach, first.approach
-    assert a is not None and b is not None
-    assert a.z == pytest.approx(b.z, rel=1e-12, abs=1e-18)
-
-
-def test_curves_failing_names_real_files():
-    assert set(CURVES_FAILING) <= set(SEVERAL)
 
 
 def _text(name):

@@ -435,9 +435,9 @@ _ESCAPE = re.compile(r"\\(?:u([0-9A-Fa-f]{4})|([:=#! \\]))")
 def unescaped(value: str) -> str:
     r"""The value with Java's .properties escapes replaced by their characters.
 
-    ``Properties.store`` writes a character outside Latin-1 as '\uXXXX' and a ':',
-    '=', '#', '!' or blank in a value after a backslash; any other backslash (a
-    Windows path's) stays.
+    ``Properties.store`` writes a character outside Latin-1 as '\u' and four hex digits
+    ('\u00B0'), and a ':', '=', '#', '!' or blank in a value after a backslash; any
+    other backslash (a Windows path's) stays.
 
     Parameters
     ----------
